@@ -1,0 +1,6 @@
+add_executable(volohm
+  main.cc
+  replicate_command.cc
+  replicate_report.cc)
+target_link_libraries(volohm PRIVATE volohm_learning volohm_core CLI11::CLI11)
+set_target_properties(volohm PROPERTIES OUTPUT_NAME volohm)

@@ -1,0 +1,40 @@
+// The volohm command line: one binary, one subcommand per job.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "apps/replicate_command.h"
+#include "core/check.h"
+#include "core/version.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "volohm: a planning-augmented hybrid navigation stack, and the FrozenLake replication of "
+      "'Volitional Ohm' (Ohm 2025).\nRun `volohm <command> --help` for a command's flags."};
+  app.set_version_flag("--version", std::string(volohm::core::Version()));
+  app.require_subcommand(1);
+  const auto replicate = volohm::apps::AddReplicateCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "volohm: " << e.what() << "\nRun with --help for the flags.\n";
+    return 2;
+  }
+  try {
+    if (app.got_subcommand("replicate")) return replicate();
+  } catch (const volohm::core::InputError& e) {
+    std::cerr << "volohm: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "volohm: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

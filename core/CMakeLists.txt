@@ -1,0 +1,19 @@
+add_library(volohm_core
+  atomic_file.cc
+  check.cc
+  csv_table.cc
+  frozen_lake_map.cc
+  gnuplot.cc
+  info_metrics.cc
+  json_file.cc
+  progress.cc
+  rng.cc
+  statistics.cc
+  text_table.cc
+  ${VOLOHM_VERSION_CC})
+add_dependencies(volohm_core volohm_version_stamp)
+set_source_files_properties(${VOLOHM_VERSION_CC} PROPERTIES GENERATED TRUE)
+target_include_directories(volohm_core PUBLIC ${VOLOHM_ROOT})
+target_link_libraries(volohm_core
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE Boost::boost)

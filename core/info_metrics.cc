@@ -1,0 +1,185 @@
+#include "core/info_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "core/check.h"
+
+namespace volohm::core {
+
+double EntropyBits(const std::vector<double>& counts) {
+  double total = 0;
+  for (const double c : counts) {
+    VOLOHM_THROW_UNLESS(c >= 0 && std::isfinite(c),
+                        "entropy count " << c << " is invalid; expected a finite count >= 0");
+    total += c;
+  }
+  if (total <= 0) return 0;
+  double h = 0;
+  for (const double c : counts) {
+    if (c > 0) h -= (c / total) * std::log2(c / total);
+  }
+  return h;
+}
+
+double MutualInformationBits(const std::vector<double>& joint, int num_x, int num_y) {
+  VOLOHM_THROW_UNLESS(num_x > 0 && num_y > 0 &&
+                          joint.size() == static_cast<size_t>(num_x) * num_y,
+                      "joint table of " << joint.size() << " entries does not match "
+                                        << num_x << "x" << num_y);
+  std::vector<double> px(num_x, 0.0), py(num_y, 0.0);
+  double total = 0;
+  for (int x = 0; x < num_x; ++x) {
+    for (int y = 0; y < num_y; ++y) {
+      const double c = joint[x * num_y + y];
+      VOLOHM_THROW_UNLESS(c >= 0 && std::isfinite(c),
+                          "joint count " << c << " is invalid; expected a finite count >= 0");
+      px[x] += c;
+      py[y] += c;
+      total += c;
+    }
+  }
+  if (total <= 0) return 0;
+  double mi = 0;
+  for (int x = 0; x < num_x; ++x) {
+    for (int y = 0; y < num_y; ++y) {
+      const double c = joint[x * num_y + y];
+      if (c > 0) mi += (c / total) * std::log2(c * total / (px[x] * py[y]));
+    }
+  }
+  return std::max(0.0, mi);
+}
+
+double MutualInformationBits(const std::vector<int>& x, const std::vector<int>& y, int num_x,
+                             int num_y) {
+  VOLOHM_THROW_UNLESS(x.size() == y.size(), "paired observations have " << x.size() << " and "
+                                                                       << y.size()
+                                                                       << " values; expected equal");
+  std::vector<double> joint(static_cast<size_t>(num_x) * num_y, 0.0);
+  for (size_t i = 0; i < x.size(); ++i) {
+    VOLOHM_THROW_UNLESS(x[i] >= 0 && x[i] < num_x && y[i] >= 0 && y[i] < num_y,
+                        "observation (" << x[i] << ", " << y[i] << ") lies outside [0, " << num_x
+                                        << ") x [0, " << num_y << ")");
+    joint[static_cast<size_t>(x[i]) * num_y + y[i]] += 1;
+  }
+  return MutualInformationBits(joint, num_x, num_y);
+}
+
+void SampleEntropyOptions::Validate() const {
+  VOLOHM_THROW_UNLESS(m >= 0, "sampen m = " << m << " is invalid; expected m >= 0");
+  VOLOHM_THROW_UNLESS(std::isfinite(r) && r > 0,
+                      "sampen r = " << r << " is invalid; expected a finite r > 0");
+}
+
+namespace {
+
+double StandardDeviationWithDivisor(const std::vector<double>& x, bool sample) {
+  const double n = static_cast<double>(x.size());
+  if (x.size() < 2) return 0;
+  const double mean = std::accumulate(x.begin(), x.end(), 0.0) / n;
+  double ss = 0;
+  for (const double v : x) ss += (v - mean) * (v - mean);
+  return std::sqrt(ss / (sample ? n - 1 : n));
+}
+
+bool AllIntegers(const std::vector<double>& x) {
+  return std::all_of(x.begin(), x.end(), [](double v) { return std::floor(v) == v; });
+}
+
+// Exact-match counting: sort the template starts by their (m+1)-tuples; equal m-prefixes and
+// equal (m+1)-tuples then form contiguous runs, and each run of length k adds k(k-1)/2 pairs.
+void CountExactMatches(const std::vector<double>& x, int m, int64_t& a, int64_t& b) {
+  const int n_templates = static_cast<int>(x.size()) - m;
+  std::vector<int> starts(n_templates);
+  std::iota(starts.begin(), starts.end(), 0);
+  std::sort(starts.begin(), starts.end(), [&](int i, int j) {
+    for (int k = 0; k <= m; ++k) {
+      if (x[i + k] != x[j + k]) return x[i + k] < x[j + k];
+    }
+    return i < j;
+  });
+  const auto same_prefix = [&](int i, int j, int length) {
+    for (int k = 0; k < length; ++k) {
+      if (x[i + k] != x[j + k]) return false;
+    }
+    return true;
+  };
+  const auto add_runs = [&](int length) {
+    int64_t pairs = 0;
+    int64_t run = 1;
+    for (int t = 1; t < n_templates; ++t) {
+      if (same_prefix(starts[t - 1], starts[t], length)) {
+        ++run;
+      } else {
+        pairs += run * (run - 1) / 2;
+        run = 1;
+      }
+    }
+    return pairs + run * (run - 1) / 2;
+  };
+  b = add_runs(m);
+  a = add_runs(m + 1);
+}
+
+template <typename Within>
+void CountPairs(const std::vector<double>& x, int m, Within within, int64_t& a, int64_t& b) {
+  const int n_templates = static_cast<int>(x.size()) - m;
+  a = 0;
+  b = 0;
+  for (int i = 0; i < n_templates; ++i) {
+    for (int j = i + 1; j < n_templates; ++j) {
+      int k = 0;
+      while (k < m && within(x[i + k] - x[j + k])) ++k;
+      if (k < m) continue;
+      ++b;
+      if (within(x[i + m] - x[j + m])) ++a;
+    }
+  }
+}
+
+}  // namespace
+
+SampleEntropyResult SampleEntropy(const std::vector<double>& x,
+                                  const SampleEntropyOptions& options) {
+  options.Validate();
+  for (const double v : x) {
+    VOLOHM_THROW_UNLESS(std::isfinite(v), "sampen input value " << v << " is not finite");
+  }
+  SampleEntropyResult result;
+  switch (options.tolerance) {
+    case ToleranceRule::kAbsolute:
+      result.tolerance = options.r;
+      break;
+    case ToleranceRule::kSdPopulation:
+      result.tolerance = options.r * StandardDeviationWithDivisor(x, false);
+      break;
+    case ToleranceRule::kSdSample:
+      result.tolerance = options.r * StandardDeviationWithDivisor(x, true);
+      break;
+  }
+  const bool strict = options.comparison == MatchComparison::kStrict;
+  if (static_cast<int>(x.size()) > options.m + 1) {
+    const double t = result.tolerance;
+    const bool exact_only = strict ? t <= 1.0 : t < 1.0;
+    if (exact_only && AllIntegers(x) && (strict ? t > 0 : t >= 0)) {
+      CountExactMatches(x, options.m, result.a, result.b);
+    } else if (strict) {
+      CountPairs(x, options.m, [t](double d) { return std::fabs(d) < t; }, result.a, result.b);
+    } else {
+      CountPairs(x, options.m, [t](double d) { return std::fabs(d) <= t; }, result.a,
+                 result.b);
+    }
+  }
+  if (result.b == 0) {
+    result.value = std::numeric_limits<double>::quiet_NaN();
+  } else if (result.a == 0) {
+    result.value = std::numeric_limits<double>::infinity();
+  } else {
+    result.value = -std::log(static_cast<double>(result.a) / static_cast<double>(result.b));
+  }
+  return result;
+}
+
+}  // namespace volohm::core

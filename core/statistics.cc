@@ -1,0 +1,247 @@
+#include "core/statistics.h"
+
+#include <algorithm>
+#include <array>
+#include <boost/math/distributions/chi_squared.hpp>
+#include <boost/math/distributions/normal.hpp>
+#include <boost/math/distributions/students_t.hpp>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+
+#include "core/check.h"
+
+namespace volohm::core {
+namespace {
+
+void RequireFinite(const std::vector<double>& x, const char* what, size_t min_size) {
+  VOLOHM_THROW_UNLESS(x.size() >= min_size, what << " needs at least " << min_size
+                                                 << " values; got " << x.size());
+  for (const double v : x) {
+    VOLOHM_THROW_UNLESS(std::isfinite(v), what << " got a non-finite value " << v);
+  }
+}
+
+double SumOfSquares(const std::vector<double>& x, double mean) {
+  double ss = 0;
+  for (const double v : x) ss += (v - mean) * (v - mean);
+  return ss;
+}
+
+double TwoSidedTP(double t, double df) {
+  if (!std::isfinite(t)) return std::isnan(t) ? std::numeric_limits<double>::quiet_NaN() : 0.0;
+  const boost::math::students_t dist(df);
+  return 2 * boost::math::cdf(boost::math::complement(dist, std::fabs(t)));
+}
+
+}  // namespace
+
+double Mean(const std::vector<double>& x) {
+  RequireFinite(x, "mean", 1);
+  return std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
+}
+
+double StandardDeviation(const std::vector<double>& x, int ddof) {
+  VOLOHM_THROW_UNLESS(ddof >= 0, "ddof = " << ddof << " is invalid; expected >= 0");
+  RequireFinite(x, "standard deviation", static_cast<size_t>(ddof) + 1);
+  return std::sqrt(SumOfSquares(x, Mean(x)) / static_cast<double>(x.size() - ddof));
+}
+
+double Median(std::vector<double> x) {
+  RequireFinite(x, "median", 1);
+  const size_t n = x.size();
+  std::nth_element(x.begin(), x.begin() + n / 2, x.end());
+  const double upper = x[n / 2];
+  if (n % 2 == 1) return upper;
+  const double lower = *std::max_element(x.begin(), x.begin() + n / 2);
+  return 0.5 * (lower + upper);
+}
+
+double InterquartileMean(std::vector<double> x) {
+  RequireFinite(x, "interquartile mean", 1);
+  std::sort(x.begin(), x.end());
+  const size_t cut = x.size() / 4;
+  return std::accumulate(x.begin() + cut, x.end() - cut, 0.0) /
+         static_cast<double>(x.size() - 2 * cut);
+}
+
+Interval BootstrapCi(const std::vector<double>& x,
+                     const std::function<double(std::vector<double>)>& statistic,
+                     int resamples, double confidence, Rng& rng) {
+  RequireFinite(x, "bootstrap", 1);
+  VOLOHM_THROW_UNLESS(resamples >= 10,
+                      "bootstrap resamples = " << resamples << " is invalid; expected >= 10");
+  VOLOHM_THROW_UNLESS(confidence > 0 && confidence < 1,
+                      "bootstrap confidence = " << confidence << " is invalid; expected (0, 1)");
+  std::vector<double> estimates(resamples);
+  std::vector<double> draw(x.size());
+  const auto n = static_cast<uint32_t>(x.size());
+  for (double& estimate : estimates) {
+    for (double& v : draw) v = x[rng.UniformInt(n)];
+    estimate = statistic(draw);
+  }
+  std::sort(estimates.begin(), estimates.end());
+  // Linear interpolation between order statistics (numpy.percentile's default).
+  const auto quantile = [&](double q) {
+    const double pos = q * (resamples - 1);
+    const auto lo = static_cast<size_t>(std::floor(pos));
+    const size_t hi = std::min(lo + 1, estimates.size() - 1);
+    return estimates[lo] + (pos - lo) * (estimates[hi] - estimates[lo]);
+  };
+  const double tail = (1 - confidence) / 2;
+  return {quantile(tail), quantile(1 - tail)};
+}
+
+TTestResult StudentTTest(const std::vector<double>& a, const std::vector<double>& b) {
+  RequireFinite(a, "Student t-test (sample a)", 2);
+  RequireFinite(b, "Student t-test (sample b)", 2);
+  const double na = a.size(), nb = b.size();
+  const double ma = Mean(a), mb = Mean(b);
+  const double df = na + nb - 2;
+  const double pooled = (SumOfSquares(a, ma) + SumOfSquares(b, mb)) / df;
+  TTestResult r;
+  r.df = df;
+  r.t = (ma - mb) / std::sqrt(pooled * (1 / na + 1 / nb));
+  r.p = TwoSidedTP(r.t, df);
+  return r;
+}
+
+TTestResult WelchTTest(const std::vector<double>& a, const std::vector<double>& b) {
+  RequireFinite(a, "Welch t-test (sample a)", 2);
+  RequireFinite(b, "Welch t-test (sample b)", 2);
+  const double na = a.size(), nb = b.size();
+  const double ma = Mean(a), mb = Mean(b);
+  const double va = SumOfSquares(a, ma) / (na - 1) / na;
+  const double vb = SumOfSquares(b, mb) / (nb - 1) / nb;
+  TTestResult r;
+  r.t = (ma - mb) / std::sqrt(va + vb);
+  r.df = (va + vb) * (va + vb) / (va * va / (na - 1) + vb * vb / (nb - 1));
+  r.p = TwoSidedTP(r.t, r.df);
+  return r;
+}
+
+double CohensD(const std::vector<double>& a, const std::vector<double>& b) {
+  RequireFinite(a, "Cohen's d (sample a)", 2);
+  RequireFinite(b, "Cohen's d (sample b)", 2);
+  const double ma = Mean(a), mb = Mean(b);
+  const double pooled = (SumOfSquares(a, ma) + SumOfSquares(b, mb)) /
+                        static_cast<double>(a.size() + b.size() - 2);
+  return (ma - mb) / std::sqrt(pooled);
+}
+
+MannWhitneyResult MannWhitneyU(const std::vector<double>& a, const std::vector<double>& b) {
+  RequireFinite(a, "Mann-Whitney U (sample a)", 1);
+  RequireFinite(b, "Mann-Whitney U (sample b)", 1);
+  const double na = a.size(), nb = b.size(), n = na + nb;
+  // Midranks of the pooled sample, and the tie term sum(t^3 - t).
+  std::vector<std::pair<double, int>> pooled;
+  pooled.reserve(a.size() + b.size());
+  for (const double v : a) pooled.push_back({v, 0});
+  for (const double v : b) pooled.push_back({v, 1});
+  std::sort(pooled.begin(), pooled.end());
+  double rank_sum_a = 0, tie_term = 0;
+  for (size_t i = 0; i < pooled.size();) {
+    size_t j = i;
+    while (j < pooled.size() && pooled[j].first == pooled[i].first) ++j;
+    const double midrank = 0.5 * static_cast<double>(i + 1 + j);
+    const double t = static_cast<double>(j - i);
+    tie_term += t * t * t - t;
+    for (size_t k = i; k < j; ++k) {
+      if (pooled[k].second == 0) rank_sum_a += midrank;
+    }
+    i = j;
+  }
+  MannWhitneyResult r;
+  r.u = rank_sum_a - na * (na + 1) / 2;
+  r.prob_a_less = 1 - r.u / (na * nb);
+  const double mu = na * nb / 2;
+  const double sigma = std::sqrt(na * nb / 12 * ((n + 1) - tie_term / (n * (n - 1))));
+  if (sigma == 0) {
+    r.p = 1;
+    return r;
+  }
+  const double u_max = std::max(r.u, na * nb - r.u);
+  const double z = (u_max - mu - 0.5) / sigma;
+  const boost::math::normal normal;
+  r.p = std::min(1.0, 2 * boost::math::cdf(boost::math::complement(normal, z)));
+  return r;
+}
+
+void CensoredSample::Validate() const {
+  VOLOHM_THROW_UNLESS(time.size() == observed.size(),
+                      "censored sample has " << time.size() << " times but " << observed.size()
+                                             << " event flags; expected equal counts");
+  for (const double t : time) {
+    VOLOHM_THROW_UNLESS(std::isfinite(t) && t >= 0,
+                        "censored sample time " << t << " is invalid; expected finite >= 0");
+  }
+}
+
+KaplanMeierCurve KaplanMeier(const CensoredSample& sample) {
+  sample.Validate();
+  std::map<double, std::pair<int, int>> by_time;  // time -> (events, censored)
+  for (size_t i = 0; i < sample.time.size(); ++i) {
+    auto& counts = by_time[sample.time[i]];
+    (sample.observed[i] ? counts.first : counts.second) += 1;
+  }
+  KaplanMeierCurve curve;
+  curve.median = std::numeric_limits<double>::infinity();
+  int at_risk = static_cast<int>(sample.time.size());
+  double survival = 1;
+  for (const auto& [time, counts] : by_time) {
+    SurvivalStep step;
+    step.time = time;
+    step.at_risk = at_risk;
+    step.events = counts.first;
+    step.censored = counts.second;
+    if (at_risk > 0) survival *= 1.0 - static_cast<double>(counts.first) / at_risk;
+    step.survival = survival;
+    if (survival <= 0.5 && !std::isfinite(curve.median)) curve.median = time;
+    curve.steps.push_back(step);
+    at_risk -= counts.first + counts.second;
+  }
+  return curve;
+}
+
+LogRankResult LogRankTest(const CensoredSample& a, const CensoredSample& b) {
+  a.Validate();
+  b.Validate();
+  // time -> (events a, events b, leaving a, leaving b)
+  std::map<double, std::array<int, 4>> by_time;
+  for (size_t i = 0; i < a.time.size(); ++i) {
+    auto& c = by_time[a.time[i]];
+    c[0] += a.observed[i] ? 1 : 0;
+    c[2] += 1;
+  }
+  for (size_t i = 0; i < b.time.size(); ++i) {
+    auto& c = by_time[b.time[i]];
+    c[1] += b.observed[i] ? 1 : 0;
+    c[3] += 1;
+  }
+  double at_risk_a = a.time.size(), at_risk_b = b.time.size();
+  double variance = 0;
+  LogRankResult r;
+  for (const auto& [time, c] : by_time) {
+    const double d = c[0] + c[1];
+    const double n = at_risk_a + at_risk_b;
+    if (d > 0 && n > 0) {
+      r.observed_a += c[0];
+      r.expected_a += d * at_risk_a / n;
+      if (n > 1) variance += d * (at_risk_a / n) * (at_risk_b / n) * (n - d) / (n - 1);
+    }
+    at_risk_a -= c[2];
+    at_risk_b -= c[3];
+  }
+  if (variance <= 0) {
+    r.chi_squared = 0;
+    r.p = 1;
+    return r;
+  }
+  r.chi_squared = (r.observed_a - r.expected_a) * (r.observed_a - r.expected_a) / variance;
+  const boost::math::chi_squared dist(1);
+  r.p = boost::math::cdf(boost::math::complement(dist, r.chi_squared));
+  return r;
+}
+
+}  // namespace volohm::core

@@ -1,0 +1,19 @@
+add_library(volohm_learning
+  agent.cc
+  agent_factory.cc
+  dyna_model.cc
+  frozen_lake.cc
+  frozen_lake_values.cc
+  page_hinkley.cc
+  ph_reset_rule.cc
+  q_learner.cc
+  replicate_config.cc
+  replicate_experiment.cc
+  replicate_options.cc
+  replicate_summary.cc
+  simple_rules.cc
+  vdbe_rule.cc
+  volitional_rule.cc)
+target_link_libraries(volohm_learning
+  PUBLIC volohm_core
+  PRIVATE yaml-cpp Threads::Threads)

@@ -1,0 +1,68 @@
+#include "learning/agent_factory.h"
+
+#include <algorithm>
+
+#include "core/check.h"
+
+namespace volohm::learning {
+
+void AgentConfig::Validate() const {
+  learner.Validate();
+  fixed.Validate();
+  random.Validate();
+  volitional.Validate();
+  vdbe.Validate();
+  ph_reset.Validate();
+  dyna.Validate();
+  FixedEpsilonOptions{dyna_epsilon}.Validate();
+}
+
+const std::vector<std::string>& KnownAgentNames() {
+  static const std::vector<std::string> names = {"fixed", "random",  "volitional", "vdbe",
+                                                 "ph-reset", "dyna-q", "dyna-q-plus"};
+  return names;
+}
+
+const std::vector<std::string>& PaperAgentNames() {
+  static const std::vector<std::string> names = {"fixed", "random", "volitional"};
+  return names;
+}
+
+namespace {
+std::string JoinNames() {
+  std::string out;
+  for (const auto& n : KnownAgentNames()) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+}  // namespace
+
+Agent MakeAgent(const std::string& name, int num_states, int num_actions,
+                const AgentConfig& config) {
+  QLearner learner(num_states, num_actions, config.learner);
+  if (name == "fixed") {
+    return Agent(name, std::move(learner), std::make_unique<FixedEpsilonRule>(config.fixed));
+  }
+  if (name == "random") {
+    return Agent(name, std::move(learner), std::make_unique<RandomEpsilonRule>(config.random));
+  }
+  if (name == "volitional") {
+    return Agent(name, std::move(learner), std::make_unique<VolitionalRule>(config.volitional));
+  }
+  if (name == "vdbe") {
+    return Agent(name, std::move(learner),
+                 std::make_unique<VdbeRule>(num_states, num_actions, config.vdbe));
+  }
+  if (name == "ph-reset") {
+    return Agent(name, std::move(learner), std::make_unique<PhResetRule>(config.ph_reset));
+  }
+  if (name == "dyna-q" || name == "dyna-q-plus") {
+    DynaOptions dyna = config.dyna;
+    dyna.plus = name == "dyna-q-plus";
+    return Agent(name, std::move(learner),
+                 std::make_unique<FixedEpsilonRule>(FixedEpsilonOptions{config.dyna_epsilon}),
+                 dyna);
+  }
+  VOLOHM_THROW_UNLESS(false, "unknown agent '" << name << "'; expected one of " << JoinNames());
+}
+
+}  // namespace volohm::learning

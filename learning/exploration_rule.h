@@ -1,0 +1,50 @@
+// An exploration rule sets the epsilon of epsilon-greedy action selection, and may adapt it
+// from what the learner experiences. Rules with `per_step()` true are asked for epsilon before
+// every action and told every TD error; the others are consulted once per episode, which keeps
+// the step loop free of virtual calls.
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include "core/rng.h"
+
+namespace volohm::learning {
+
+struct EpisodeOutcome {
+  double episode_return = 0;
+  int steps = 0;
+};
+
+class ExplorationRule {
+ public:
+  virtual ~ExplorationRule() = default;
+
+  virtual std::string name() const = 0;
+
+  // Epsilon for the actions of the current episode (state-independent rules).
+  virtual double epsilon() const = 0;
+
+  virtual void BeginEpisode(core::Rng& /*rng*/) {}
+  virtual void EndEpisode(const EpisodeOutcome& /*outcome*/) {}
+
+  // An Om event signalled from outside the learner: the world model saw the map change.
+  virtual void OnOmEvent() {}
+
+  // The learner has mastered its task: performance-drop detectors may arm now.
+  virtual void OnMastery() {}
+
+  // Per-step rules (VDBE, exponential-time decay).
+  virtual bool per_step() const { return false; }
+  virtual double StepEpsilon(int /*state*/) const { return epsilon(); }
+  // `scaled_td_error` is alpha * (target - Q(s, a)) of the update just made in `state`.
+  virtual void AfterUpdate(int /*state*/, double /*scaled_td_error*/) {}
+
+  // The learning rate to use now, given the learner's base rate (ph-reset decays and resets it).
+  virtual double learning_rate(double base) const { return base; }
+
+  // How often the rule's detector has fired (volitional spikes, Page-Hinkley alarms).
+  virtual int triggers() const { return 0; }
+};
+
+}  // namespace volohm::learning

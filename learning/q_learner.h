@@ -1,0 +1,87 @@
+// Tabular Q-learning: Q(s,a) += alpha * (r + gamma * max_a' Q(s',a') - Q(s,a)).
+#pragma once
+
+#include <vector>
+
+#include "core/rng.h"
+
+namespace volohm::learning {
+
+enum class TieBreak {
+  kRandom,  // uniform among the maximal actions
+  kFirst,   // the lowest maximal index (numpy's argmax)
+};
+
+struct QLearnerOptions {
+  double alpha = 0.5;   // learning rate, in (0, 1]
+  double gamma = 0.99;  // discount, in [0, 1]
+  TieBreak tie_break = TieBreak::kRandom;
+  // When true, the target of a transition into a terminal state is r alone; when false it
+  // bootstraps through Q(s', .) (the released script's defect).
+  bool mask_terminals = true;
+  double initial_q = 0.0;
+
+  void Validate() const;
+};
+
+class QLearner {
+ public:
+  QLearner(int num_states, int num_actions, const QLearnerOptions& options);
+
+  // The greedy action under the tie rule; draws from `rng` only when there is a tie.
+  int Greedy(int state, core::Rng& rng) const {
+    const double* row = Row(state);
+    int best = 0;
+    int ties = 1;
+    for (int a = 1; a < num_actions_; ++a) {
+      if (row[a] > row[best]) {
+        best = a;
+        ties = 1;
+      } else if (row[a] == row[best]) {
+        ++ties;
+      }
+    }
+    if (ties == 1 || options_.tie_break == TieBreak::kFirst) return best;
+    int pick = static_cast<int>(rng.UniformInt(static_cast<uint32_t>(ties)));
+    for (int a = best;; ++a) {
+      if (row[a] == row[best] && pick-- == 0) return a;
+    }
+  }
+
+  double MaxQ(int state) const {
+    const double* row = Row(state);
+    double best = row[0];
+    for (int a = 1; a < num_actions_; ++a) best = row[a] > best ? row[a] : best;
+    return best;
+  }
+
+  // One Q-learning update with learning rate `alpha`; returns the TD error (before scaling).
+  double Update(int state, int action, double reward, int next_state, bool terminated,
+                double alpha) {
+    const bool bootstrap = !terminated || !options_.mask_terminals;
+    const double target = reward + (bootstrap ? options_.gamma * MaxQ(next_state) : 0.0);
+    double& q = q_[state * num_actions_ + action];
+    const double td_error = target - q;
+    q += alpha * td_error;
+    return td_error;
+  }
+
+  // The maximal actions of `state` under the tie rule: all of them for kRandom, the first for
+  // kFirst. Writes them to `out` (room for num_actions) and returns how many.
+  int GreedyActions(int state, int* out) const;
+
+  const double* Row(int state) const { return &q_[state * num_actions_]; }
+  double q(int state, int action) const { return q_[state * num_actions_ + action]; }
+  void set_q(int state, int action, double value) { q_[state * num_actions_ + action] = value; }
+  int num_states() const { return num_states_; }
+  int num_actions() const { return num_actions_; }
+  const QLearnerOptions& options() const { return options_; }
+
+ private:
+  int num_states_;
+  int num_actions_;
+  QLearnerOptions options_;
+  std::vector<double> q_;
+};
+
+}  // namespace volohm::learning

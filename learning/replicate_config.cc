@@ -1,0 +1,302 @@
+#include "learning/replicate_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include "core/check.h"
+
+namespace volohm::learning {
+namespace {
+
+// Reads one mapping, dispatching each key to its handler; unknown keys are errors.
+class Section {
+ public:
+  Section(const YAML::Node& node, std::string source, std::string prefix)
+      : node_(node), source_(std::move(source)), prefix_(std::move(prefix)) {
+    VOLOHM_THROW_UNLESS(node_.IsMap(), source_ << ": " << (prefix_.empty() ? "the document" : prefix_)
+                                               << " is not a mapping; expected key: value pairs");
+  }
+
+  template <typename T>
+  Section& Field(const std::string& key, T& target) {
+    handlers_[key] = [this, key, &target](const YAML::Node& value) {
+      target = As<T>(value, key);
+    };
+    return *this;
+  }
+
+  Section& Custom(const std::string& key, std::function<void(const YAML::Node&)> handler) {
+    handlers_[key] = std::move(handler);
+    return *this;
+  }
+
+  void Apply() {
+    for (const auto& item : node_) {
+      const std::string key = item.first.as<std::string>();
+      const auto handler = handlers_.find(key);
+      VOLOHM_THROW_UNLESS(handler != handlers_.end(),
+                          source_ << ": unknown key '" << Path(key) << "'; expected one of "
+                                  << KnownKeys());
+      handler->second(item.second);
+    }
+  }
+
+  std::string Path(const std::string& key) const {
+    return prefix_.empty() ? key : prefix_ + "." + key;
+  }
+  const std::string& source() const { return source_; }
+
+  template <typename T>
+  T As(const YAML::Node& value, const std::string& key) const {
+    try {
+      return value.as<T>();
+    } catch (const YAML::Exception&) {
+      VOLOHM_THROW_UNLESS(false, source_ << ": key '" << Path(key) << "' has the value '"
+                                         << YAML::Dump(value) << "'; expected " << TypeName<T>());
+    }
+  }
+
+ private:
+  template <typename T>
+  static const char* TypeName() {
+    if constexpr (std::is_same_v<T, bool>) return "true or false";
+    if constexpr (std::is_integral_v<T>) return "an integer";
+    if constexpr (std::is_floating_point_v<T>) return "a number";
+    if constexpr (std::is_same_v<T, std::string>) return "a string";
+    return "a list of strings";
+  }
+
+  std::string KnownKeys() const {
+    std::string out;
+    for (const auto& [k, h] : handlers_) out += (out.empty() ? "" : ", ") + k;
+    return out;
+  }
+
+  const YAML::Node& node_;
+  std::string source_;
+  std::string prefix_;
+  std::map<std::string, std::function<void(const YAML::Node&)>> handlers_;
+};
+
+template <typename Enum>
+Enum Choose(const Section& s, const std::string& key, const std::string& value,
+            const std::vector<std::pair<std::string, Enum>>& choices) {
+  std::string names;
+  for (const auto& [name, e] : choices) {
+    if (name == value) return e;
+    names += (names.empty() ? "" : ", ") + name;
+  }
+  VOLOHM_THROW_UNLESS(false, s.source() << ": key '" << s.Path(key) << "' has the value '"
+                                        << value << "'; expected one of " << names);
+}
+
+}  // namespace
+
+void ApplyReplicateConfig(const std::string& text, const std::string& source,
+                          ReplicateOptions& o) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    VOLOHM_THROW_UNLESS(false, source << ":" << e.mark.line + 1 << ": not valid YAML or JSON: "
+                                      << e.msg);
+  }
+  if (root.IsNull()) return;
+  AgentConfig& a = o.agent;
+  Section top(root, source, "");
+  std::string protocol, criterion, tie_break, event_text;
+  top.Field("map", o.map)
+      .Field("slippery", o.slippery)
+      .Field("success_rate", o.success_rate)
+      .Field("max_episode_steps", o.max_episode_steps)
+      .Field("trials", o.trials)
+      .Field("seed", o.seed)
+      .Field("threads", o.threads)
+      .Field("min_post_episodes", o.min_post_episodes)
+      .Field("pre_trace_episodes", o.pre_trace_episodes)
+      .Field("bootstrap_resamples", o.bootstrap_resamples)
+      .Custom("agents",
+              [&](const YAML::Node& v) {
+                if (v.IsScalar() && v.as<std::string>() == "all") {
+                  o.agents = KnownAgentNames();
+                } else {
+                  o.agents = top.As<std::vector<std::string>>(v, "agents");
+                }
+              })
+      .Custom("protocol",
+              [&](const YAML::Node& v) {
+                o.protocol = Choose<Protocol>(top, "protocol", top.As<std::string>(v, "protocol"),
+                                              {{"corrected", Protocol::kCorrected},
+                                               {"released", Protocol::kReleased}});
+              })
+      .Custom("criterion",
+              [&](const YAML::Node& v) {
+                o.criterion =
+                    Choose<Criterion>(top, "criterion", top.As<std::string>(v, "criterion"),
+                                      {{"behaviour", Criterion::kBehaviour},
+                                       {"greedy", Criterion::kGreedy}});
+              })
+      .Custom("budget", [&](const YAML::Node& v) { o.budget = top.As<int>(v, "budget"); })
+      .Custom("tie_break",
+              [&](const YAML::Node& v) {
+                o.tie_break =
+                    Choose<TieBreak>(top, "tie_break", top.As<std::string>(v, "tie_break"),
+                                     {{"random", TieBreak::kRandom}, {"first", TieBreak::kFirst}});
+              })
+      .Custom("mask_terminals",
+              [&](const YAML::Node& v) { o.mask_terminals = top.As<bool>(v, "mask_terminals"); })
+      .Custom("event",
+              [&](const YAML::Node& v) {
+                if (v.IsSequence()) {
+                  o.event.automatic = false;
+                  o.event.cells = top.As<std::vector<int>>(v, "event");
+                } else if (top.As<std::string>(v, "event") == "auto") {
+                  o.event.automatic = true;
+                  o.event.cells.clear();
+                } else {
+                  VOLOHM_THROW_UNLESS(false, source << ": key 'event' has the value '"
+                                                    << YAML::Dump(v)
+                                                    << "'; expected a list of cells or auto");
+                }
+              })
+      .Custom("learner",
+              [&](const YAML::Node& v) {
+                Section(v, source, "learner")
+                    .Field("alpha", a.learner.alpha)
+                    .Field("gamma", a.learner.gamma)
+                    .Field("initial_q", a.learner.initial_q)
+                    .Apply();
+              })
+      .Custom("fixed",
+              [&](const YAML::Node& v) {
+                Section(v, source, "fixed").Field("epsilon", a.fixed.epsilon).Apply();
+              })
+      .Custom("random",
+              [&](const YAML::Node& v) {
+                Section(v, source, "random")
+                    .Field("low", a.random.low)
+                    .Field("high", a.random.high)
+                    .Apply();
+              })
+      .Custom("volitional",
+              [&](const YAML::Node& v) {
+                Section s(v, source, "volitional");
+                s.Field("spike", a.volitional.spike)
+                    .Field("floor", a.volitional.floor)
+                    .Field("factor", a.volitional.factor)
+                    .Field("rate", a.volitional.rate)
+                    .Field("window", a.volitional.window)
+                    .Field("threshold", a.volitional.threshold)
+                    .Field("refractory_episodes", a.volitional.refractory_episodes)
+                    .Field("arm_after_mastery", a.volitional.arm_after_mastery)
+                    .Custom("decay",
+                            [&](const YAML::Node& d) {
+                              a.volitional.decay = Choose<VolitionalDecay>(
+                                  s, "decay", s.As<std::string>(d, "decay"),
+                                  {{"multiplicative", VolitionalDecay::kMultiplicative},
+                                   {"exponential", VolitionalDecay::kExponential}});
+                            })
+                    .Custom("trigger",
+                            [&](const YAML::Node& t) {
+                              a.volitional.trigger = Choose<VolitionalTrigger>(
+                                  s, "trigger", s.As<std::string>(t, "trigger"),
+                                  {{"drop", VolitionalTrigger::kDrop},
+                                   {"om-event", VolitionalTrigger::kOmEvent},
+                                   {"both", VolitionalTrigger::kBoth}});
+                            })
+                    .Apply();
+              })
+      .Custom("vdbe",
+              [&](const YAML::Node& v) {
+                Section(v, source, "vdbe")
+                    .Field("sigma", a.vdbe.sigma)
+                    .Field("initial_epsilon", a.vdbe.initial_epsilon)
+                    .Apply();
+              })
+      .Custom("ph_reset",
+              [&](const YAML::Node& v) {
+                Section(v, source, "ph_reset")
+                    .Field("initial_epsilon", a.ph_reset.initial_epsilon)
+                    .Field("epsilon_floor", a.ph_reset.epsilon_floor)
+                    .Field("epsilon_factor", a.ph_reset.epsilon_factor)
+                    .Field("alpha_factor", a.ph_reset.alpha_factor)
+                    .Field("alpha_floor", a.ph_reset.alpha_floor)
+                    .Field("delta", a.ph_reset.test.delta)
+                    .Field("lambda", a.ph_reset.test.lambda)
+                    .Apply();
+              })
+      .Custom("dyna",
+              [&](const YAML::Node& v) {
+                Section(v, source, "dyna")
+                    .Field("planning_steps", a.dyna.planning_steps)
+                    .Field("kappa", a.dyna.kappa)
+                    .Field("epsilon", a.dyna_epsilon)
+                    .Apply();
+              })
+      .Custom("mastery",
+              [&](const YAML::Node& v) {
+                Section(v, source, "mastery")
+                    .Field("k", o.mastery.k)
+                    .Field("min_episodes", o.mastery.min_episodes)
+                    .Field("max_episodes", o.mastery.max_episodes)
+                    .Apply();
+              })
+      .Custom("greedy",
+              [&](const YAML::Node& v) {
+                Section(v, source, "greedy")
+                    .Field("k", o.greedy_k)
+                    .Field("tolerance", o.greedy_tolerance)
+                    .Apply();
+              })
+      .Custom("behaviour",
+              [&](const YAML::Node& v) {
+                Section(v, source, "behaviour")
+                    .Field("window", o.behaviour_window)
+                    .Field("threshold", o.behaviour_threshold)
+                    .Apply();
+              })
+      .Custom("metrics", [&](const YAML::Node& v) {
+        Section s(v, source, "metrics");
+        s.Field("mi_window", o.mi_window)
+            .Field("sampen_window", o.sampen_window)
+            .Custom("sampen",
+                    [&](const YAML::Node& e) {
+                      Section t(e, source, "metrics.sampen");
+                      t.Field("m", o.sampen.m)
+                          .Field("r", o.sampen.r)
+                          .Custom("tolerance",
+                                  [&](const YAML::Node& x) {
+                                    o.sampen.tolerance = Choose<core::ToleranceRule>(
+                                        t, "tolerance", t.As<std::string>(x, "tolerance"),
+                                        {{"sd-population", core::ToleranceRule::kSdPopulation},
+                                         {"sd-sample", core::ToleranceRule::kSdSample},
+                                         {"absolute", core::ToleranceRule::kAbsolute}});
+                                  })
+                          .Custom("comparison",
+                                  [&](const YAML::Node& x) {
+                                    o.sampen.comparison = Choose<core::MatchComparison>(
+                                        t, "comparison", t.As<std::string>(x, "comparison"),
+                                        {{"strict", core::MatchComparison::kStrict},
+                                         {"inclusive", core::MatchComparison::kInclusive}});
+                                  })
+                          .Apply();
+                    })
+            .Apply();
+      });
+  top.Apply();
+}
+
+void LoadReplicateConfig(const std::string& path, ReplicateOptions& options) {
+  std::ifstream in(path);
+  VOLOHM_THROW_UNLESS(in.good(), path << ": cannot open the config file; expected a readable "
+                                         "YAML or JSON file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  ApplyReplicateConfig(buffer.str(), path, options);
+}
+
+}  // namespace volohm::learning
