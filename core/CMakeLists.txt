@@ -6,6 +6,7 @@ add_library(volohm_core
   gnuplot.cc
   info_metrics.cc
   json_file.cc
+  parallel.cc
   progress.cc
   rng.cc
   statistics.cc
@@ -16,4 +17,4 @@ set_source_files_properties(${VOLOHM_VERSION_CC} PROPERTIES GENERATED TRUE)
 target_include_directories(volohm_core PUBLIC ${VOLOHM_ROOT})
 target_link_libraries(volohm_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE Boost::boost)
+  PRIVATE Boost::boost Threads::Threads)

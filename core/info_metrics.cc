@@ -88,9 +88,55 @@ bool AllIntegers(const std::vector<double>& x) {
   return std::all_of(x.begin(), x.end(), [](double v) { return std::floor(v) == v; });
 }
 
-// Exact-match counting: sort the template starts by their (m+1)-tuples; equal m-prefixes and
-// equal (m+1)-tuples then form contiguous runs, and each run of length k adds k(k-1)/2 pairs.
+// Pairs within runs of equal elements of a sorted range of n, where same_as_previous(t) tells
+// whether element t equals element t - 1: a run of length k adds k(k-1)/2.
+template <typename SameAsPrevious>
+int64_t PairsInRuns(int n, SameAsPrevious same_as_previous) {
+  int64_t pairs = 0, run = 1;
+  for (int t = 1; t < n; ++t) {
+    if (same_as_previous(t)) {
+      ++run;
+    } else {
+      pairs += run * (run - 1) / 2;
+      run = 1;
+    }
+  }
+  return pairs + run * (run - 1) / 2;
+}
+
+// Exact-match counting. Each (m+1)-template is encoded as a base-k number of the ranks of its
+// values (k distinct values); sorting the codes makes equal templates, and equal m-prefixes
+// (code / k), contiguous. Returns false when the codes would not fit in 64 bits.
+bool CountExactMatchesEncoded(const std::vector<double>& x, int m, int64_t& a, int64_t& b) {
+  std::vector<double> distinct(x);
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  const auto k = static_cast<uint64_t>(distinct.size());
+  uint64_t limit = 1;
+  for (int j = 0; j <= m; ++j) {
+    if (limit > (uint64_t{1} << 62) / k) return false;
+    limit *= k;
+  }
+  std::vector<uint64_t> rank(x.size());
+  for (size_t i = 0; i < x.size(); ++i) {
+    rank[i] = std::lower_bound(distinct.begin(), distinct.end(), x[i]) - distinct.begin();
+  }
+  const int n_templates = static_cast<int>(x.size()) - m;
+  std::vector<uint64_t> codes(n_templates);
+  for (int i = 0; i < n_templates; ++i) {
+    uint64_t code = 0;
+    for (int j = 0; j <= m; ++j) code = code * k + rank[i + j];
+    codes[i] = code;
+  }
+  std::sort(codes.begin(), codes.end());
+  a = PairsInRuns(n_templates, [&](int t) { return codes[t] == codes[t - 1]; });
+  b = PairsInRuns(n_templates, [&](int t) { return codes[t] / k == codes[t - 1] / k; });
+  return true;
+}
+
+// Exact-match counting for any alphabet: sort template starts lexicographically.
 void CountExactMatches(const std::vector<double>& x, int m, int64_t& a, int64_t& b) {
+  if (CountExactMatchesEncoded(x, m, a, b)) return;
   const int n_templates = static_cast<int>(x.size()) - m;
   std::vector<int> starts(n_templates);
   std::iota(starts.begin(), starts.end(), 0);
@@ -100,27 +146,14 @@ void CountExactMatches(const std::vector<double>& x, int m, int64_t& a, int64_t&
     }
     return i < j;
   });
-  const auto same_prefix = [&](int i, int j, int length) {
+  const auto same_prefix = [&](int t, int length) {
     for (int k = 0; k < length; ++k) {
-      if (x[i + k] != x[j + k]) return false;
+      if (x[starts[t - 1] + k] != x[starts[t] + k]) return false;
     }
     return true;
   };
-  const auto add_runs = [&](int length) {
-    int64_t pairs = 0;
-    int64_t run = 1;
-    for (int t = 1; t < n_templates; ++t) {
-      if (same_prefix(starts[t - 1], starts[t], length)) {
-        ++run;
-      } else {
-        pairs += run * (run - 1) / 2;
-        run = 1;
-      }
-    }
-    return pairs + run * (run - 1) / 2;
-  };
-  b = add_runs(m);
-  a = add_runs(m + 1);
+  b = PairsInRuns(n_templates, [&](int t) { return same_prefix(t, m); });
+  a = PairsInRuns(n_templates, [&](int t) { return same_prefix(t, m + 1); });
 }
 
 template <typename Within>

@@ -21,17 +21,10 @@ Rng::Rng(uint64_t seed) {
   }
 }
 
-uint32_t Rng::UniformInt(uint32_t n) {
+uint32_t Rng::UniformIntSlow(uint32_t n, uint64_t product) {
   VOLOHM_DEMAND(n > 0);
-  uint64_t product = (NextU64() >> 32) * n;
-  uint32_t low = static_cast<uint32_t>(product);
-  if (low < n) {
-    const uint32_t threshold = static_cast<uint32_t>(-n) % n;
-    while (low < threshold) {
-      product = (NextU64() >> 32) * n;
-      low = static_cast<uint32_t>(product);
-    }
-  }
+  const uint32_t threshold = static_cast<uint32_t>(-n) % n;
+  while (static_cast<uint32_t>(product) < threshold) product = (NextU64() >> 32) * n;
   return static_cast<uint32_t>(product >> 32);
 }
 

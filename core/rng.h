@@ -33,7 +33,11 @@ class Rng {
   }
 
   // Uniform over {0, ..., n - 1}; n > 0. Lemire's multiply-shift, without modulo bias.
-  uint32_t UniformInt(uint32_t n);
+  uint32_t UniformInt(uint32_t n) {
+    uint64_t product = (NextU64() >> 32) * n;
+    if (static_cast<uint32_t>(product) < n) return UniformIntSlow(n, product);
+    return static_cast<uint32_t>(product >> 32);
+  }
 
   // True with probability p (p <= 0 never, p >= 1 always).
   bool Bernoulli(double p) { return Uniform01() < p; }
@@ -42,6 +46,8 @@ class Rng {
   double Normal();
 
  private:
+  // The rejection step of UniformInt, rarely taken.
+  uint32_t UniformIntSlow(uint32_t n, uint64_t product);
   static uint64_t RotateLeft(uint64_t x, int k) {
     return (x << k) | (x >> (64 - k));
   }

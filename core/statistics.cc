@@ -60,25 +60,43 @@ double Median(std::vector<double> x) {
 
 double InterquartileMean(std::vector<double> x) {
   RequireFinite(x, "interquartile mean", 1);
-  std::sort(x.begin(), x.end());
-  const size_t cut = x.size() / 4;
-  return std::accumulate(x.begin() + cut, x.end() - cut, 0.0) /
-         static_cast<double>(x.size() - 2 * cut);
+  // Two selections instead of a sort: the values below x[cut] and above x[n - cut - 1] go.
+  const size_t n = x.size(), cut = n / 4;
+  if (cut > 0) {
+    std::nth_element(x.begin(), x.begin() + cut, x.end());
+    std::nth_element(x.begin() + cut, x.end() - cut - 1, x.end());
+  }
+  return std::accumulate(x.begin() + cut, x.end() - cut, 0.0) / static_cast<double>(n - 2 * cut);
+}
+
+double InterquartileMeanOfSorted(const std::vector<double>& sorted) {
+  VOLOHM_THROW_UNLESS(!sorted.empty(), "interquartile mean needs at least 1 value; got 0");
+  const size_t n = sorted.size(), cut = n / 4;
+  return std::accumulate(sorted.begin() + cut, sorted.end() - cut, 0.0) /
+         static_cast<double>(n - 2 * cut);
 }
 
 Interval BootstrapCi(const std::vector<double>& x,
-                     const std::function<double(std::vector<double>)>& statistic,
+                     const std::function<double(const std::vector<double>&)>& statistic,
                      int resamples, double confidence, Rng& rng) {
   RequireFinite(x, "bootstrap", 1);
   VOLOHM_THROW_UNLESS(resamples >= 10,
                       "bootstrap resamples = " << resamples << " is invalid; expected >= 10");
   VOLOHM_THROW_UNLESS(confidence > 0 && confidence < 1,
                       "bootstrap confidence = " << confidence << " is invalid; expected (0, 1)");
-  std::vector<double> estimates(resamples);
-  std::vector<double> draw(x.size());
+  std::vector<double> sorted(x);
+  std::sort(sorted.begin(), sorted.end());
   const auto n = static_cast<uint32_t>(x.size());
+  std::vector<double> estimates(resamples);
+  std::vector<uint32_t> counts(n);
+  std::vector<double> draw(n);
   for (double& estimate : estimates) {
-    for (double& v : draw) v = x[rng.UniformInt(n)];
+    std::fill(counts.begin(), counts.end(), 0);
+    for (uint32_t i = 0; i < n; ++i) ++counts[rng.UniformInt(n)];
+    size_t k = 0;
+    for (uint32_t i = 0; i < n; ++i) {
+      for (uint32_t c = 0; c < counts[i]; ++c) draw[k++] = sorted[i];
+    }
     estimate = statistic(draw);
   }
   std::sort(estimates.begin(), estimates.end());

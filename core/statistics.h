@@ -25,9 +25,14 @@ struct Interval {
   double high = 0;
 };
 
+// The interquartile mean of a sample already sorted in ascending order.
+double InterquartileMeanOfSorted(const std::vector<double>& sorted);
+
 // Percentile bootstrap confidence interval of `statistic`, with `resamples` draws from `rng`.
+// The statistic receives each resample sorted in ascending order (resamples are built by
+// counting draws over the sorted sample, so no resample is sorted by comparison).
 Interval BootstrapCi(const std::vector<double>& x,
-                     const std::function<double(std::vector<double>)>& statistic,
+                     const std::function<double(const std::vector<double>&)>& statistic,
                      int resamples, double confidence, Rng& rng);
 
 struct TTestResult {

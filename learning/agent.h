@@ -19,9 +19,9 @@ class Agent {
 
   // Call at the start of every episode: the rule draws or updates its episode epsilon.
   void BeginEpisode(core::Rng& rng) {
-    rule_->BeginEpisode(rng);
-    episode_epsilon_ = rule_->epsilon();
-    alpha_ = rule_->learning_rate(learner_.options().alpha);
+    const EpisodeSettings settings = rule_->BeginEpisode(rng, learner_.options().alpha);
+    episode_epsilon_ = settings.epsilon;
+    alpha_ = settings.alpha;
   }
 
   // Epsilon-greedy: with probability epsilon a uniform action, else the greedy one.

@@ -11,6 +11,12 @@
 
 namespace volohm::learning {
 
+// What an episode runs with: its epsilon (state-independent rules) and learning rate.
+struct EpisodeSettings {
+  double epsilon = 0;
+  double alpha = 0;
+};
+
 struct EpisodeOutcome {
   double episode_return = 0;
   int steps = 0;
@@ -25,7 +31,11 @@ class ExplorationRule {
   // Epsilon for the actions of the current episode (state-independent rules).
   virtual double epsilon() const = 0;
 
-  virtual void BeginEpisode(core::Rng& /*rng*/) {}
+  // Called at the start of every episode, once: the rule may draw from `rng` (random) or
+  // change the learner's base rate `alpha` (ph-reset).
+  virtual EpisodeSettings BeginEpisode(core::Rng& /*rng*/, double alpha) {
+    return {epsilon(), alpha};
+  }
   virtual void EndEpisode(const EpisodeOutcome& /*outcome*/) {}
 
   // An Om event signalled from outside the learner: the world model saw the map change.
@@ -39,9 +49,6 @@ class ExplorationRule {
   virtual double StepEpsilon(int /*state*/) const { return epsilon(); }
   // `scaled_td_error` is alpha * (target - Q(s, a)) of the update just made in `state`.
   virtual void AfterUpdate(int /*state*/, double /*scaled_td_error*/) {}
-
-  // The learning rate to use now, given the learner's base rate (ph-reset decays and resets it).
-  virtual double learning_rate(double base) const { return base; }
 
   // How often the rule's detector has fired (volitional spikes, Page-Hinkley alarms).
   virtual int triggers() const { return 0; }

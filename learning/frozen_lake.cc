@@ -88,28 +88,17 @@ int FrozenLake::Reset(core::Rng& rng) {
   return state_;
 }
 
-StepResult FrozenLake::Step(int action, core::Rng& rng) {
-  VOLOHM_ASSERT(action >= 0 && action < kNumActions);
-  const Transition* begin = TransitionsBegin(state_, action);
-  const Transition* end = TransitionsEnd(state_, action);
-  const Transition* chosen = begin;
-  if (end - begin > 1) {
-    // Gymnasium's categorical_sample: the first entry whose cumulative probability exceeds u
-    // (numpy's argmax of an all-false mask is the first entry).
-    const double u = rng.Uniform01();
-    double cumulative = 0;
-    for (const Transition* t = begin; t != end; ++t) {
-      cumulative += t->probability;
-      if (cumulative > u) {
-        chosen = t;
-        break;
-      }
-    }
+const FrozenLake::Transition* FrozenLake::Sample(const Transition* begin, const Transition* end,
+                                                 core::Rng& rng) {
+  // Gymnasium's categorical_sample: the first entry whose cumulative probability exceeds u
+  // (numpy's argmax of an all-false mask is the first entry).
+  const double u = rng.Uniform01();
+  double cumulative = 0;
+  for (const Transition* t = begin; t != end; ++t) {
+    cumulative += t->probability;
+    if (cumulative > u) return t;
   }
-  state_ = chosen->next_state;
-  ++steps_;
-  return {state_, chosen->reward, chosen->terminated,
-          !chosen->terminated && steps_ >= options_.max_episode_steps};
+  return begin;
 }
 
 }  // namespace volohm::learning

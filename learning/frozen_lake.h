@@ -39,7 +39,16 @@ class FrozenLake final : public Environment {
   FrozenLake(core::TileMap map, const FrozenLakeOptions& options);
 
   int Reset(core::Rng& rng) override;
-  StepResult Step(int action, core::Rng& rng) override;
+  // Inline: the replicate loop steps a FrozenLake millions of times a second.
+  StepResult Step(int action, core::Rng& rng) override {
+    const Transition* begin = TransitionsBegin(state_, action);
+    const Transition* end = TransitionsEnd(state_, action);
+    const Transition* chosen = end - begin == 1 ? begin : Sample(begin, end, rng);
+    state_ = chosen->next_state;
+    ++steps_;
+    return {state_, chosen->reward, chosen->terminated,
+            !chosen->terminated && steps_ >= options_.max_episode_steps};
+  }
   int NumActions() const override { return kNumActions; }
   int NumStates() const override { return map_.size(); }
 
@@ -64,6 +73,8 @@ class FrozenLake final : public Environment {
 
  private:
   void BuildTransitions();
+  static const Transition* Sample(const Transition* begin, const Transition* end,
+                                  core::Rng& rng);
 
   core::TileMap map_;
   FrozenLakeOptions options_;

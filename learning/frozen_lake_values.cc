@@ -96,4 +96,41 @@ double GreedySuccessProbability(const FrozenLake& env, const QLearner& q, int ho
   return MeanOverStarts(env, v);
 }
 
+GreedyRouteCheck::GreedyRouteCheck(int num_states) : in_next_(num_states, 0) {
+  frontier_.reserve(num_states);
+  next_.reserve(num_states);
+}
+
+bool GreedyRouteCheck::AlwaysReachesGoal(const FrozenLake& env, const QLearner& q, int horizon) {
+  VOLOHM_DEMAND(!env.options().slippery && env.NumStates() == static_cast<int>(in_next_.size()));
+  // The set of states the greedy policy can be in after k steps, layer by layer.
+  std::vector<int>& frontier = frontier_;
+  std::vector<int>& next = next_;
+  std::vector<char>& in_next = in_next_;
+  frontier = env.start_states();
+  int actions[kA];
+  for (int k = 0; k < horizon && !frontier.empty(); ++k) {
+    next.clear();
+    for (const int s : frontier) {
+      const int count = q.GreedyActions(s, actions);
+      for (int i = 0; i < count; ++i) {
+        const auto* t = env.TransitionsBegin(s, actions[i]);
+        const core::Tile tile = env.map()[t->next_state];
+        if (tile == core::Tile::kGoal) continue;
+        if (tile == core::Tile::kHole) {
+          for (const int m : next) in_next[m] = 0;
+          return false;
+        }
+        if (!in_next[t->next_state]) {
+          in_next[t->next_state] = 1;
+          next.push_back(t->next_state);
+        }
+      }
+    }
+    for (const int s : next) in_next[s] = 0;
+    frontier.swap(next);
+  }
+  return frontier.empty();
+}
+
 }  // namespace volohm::learning

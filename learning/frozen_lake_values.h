@@ -21,4 +21,18 @@ double OptimalSuccessProbability(const FrozenLake& env, int horizon);
 // P(a goal is entered within `horizon` steps) when following the greedy policy of `q`.
 double GreedySuccessProbability(const FrozenLake& env, const QLearner& q, int horizon);
 
+// On a deterministic map: whether every route the greedy policy of a Q-table can take (any
+// tied action under the random tie rule) enters a goal within `horizon` steps. Equivalent to
+// GreedySuccessProbability(env, q, horizon) == 1, at a fraction of its cost; the object keeps
+// its buffers so that repeated checks do not allocate.
+class GreedyRouteCheck {
+ public:
+  explicit GreedyRouteCheck(int num_states);
+  bool AlwaysReachesGoal(const FrozenLake& env, const QLearner& q, int horizon);
+
+ private:
+  std::vector<int> frontier_, next_;
+  std::vector<char> in_next_;
+};
+
 }  // namespace volohm::learning

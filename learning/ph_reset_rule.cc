@@ -43,8 +43,8 @@ void PhResetRule::EndEpisode(const EpisodeOutcome& outcome) {
   alpha_scale_ *= options_.alpha_factor;
 }
 
-double PhResetRule::learning_rate(double base) const {
-  return std::max(std::min(base, options_.alpha_floor), base * alpha_scale_);
+EpisodeSettings PhResetRule::BeginEpisode(core::Rng& /*rng*/, double alpha) {
+  return {epsilon_, std::max(std::min(alpha, options_.alpha_floor), alpha * alpha_scale_)};
 }
 
 }  // namespace volohm::learning

@@ -24,7 +24,7 @@ class PhResetRule final : public ExplorationRule {
   std::string name() const override { return "ph-reset"; }
   double epsilon() const override { return epsilon_; }
   void EndEpisode(const EpisodeOutcome& outcome) override;
-  double learning_rate(double base) const override;
+  EpisodeSettings BeginEpisode(core::Rng& rng, double alpha) override;
   int triggers() const override { return triggers_; }
 
  private:

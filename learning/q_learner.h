@@ -30,29 +30,13 @@ class QLearner {
 
   // The greedy action under the tie rule; draws from `rng` only when there is a tie.
   int Greedy(int state, core::Rng& rng) const {
-    const double* row = Row(state);
-    int best = 0;
-    int ties = 1;
-    for (int a = 1; a < num_actions_; ++a) {
-      if (row[a] > row[best]) {
-        best = a;
-        ties = 1;
-      } else if (row[a] == row[best]) {
-        ++ties;
-      }
-    }
-    if (ties == 1 || options_.tie_break == TieBreak::kFirst) return best;
-    int pick = static_cast<int>(rng.UniformInt(static_cast<uint32_t>(ties)));
-    for (int a = best;; ++a) {
-      if (row[a] == row[best] && pick-- == 0) return a;
-    }
+    // Four actions (FrozenLake, 4-connected grids) get a loop the compiler can unroll.
+    return num_actions_ == 4 ? GreedyOver<4>(Row(state), 4, rng)
+                             : GreedyOver<0>(Row(state), num_actions_, rng);
   }
 
   double MaxQ(int state) const {
-    const double* row = Row(state);
-    double best = row[0];
-    for (int a = 1; a < num_actions_; ++a) best = row[a] > best ? row[a] : best;
-    return best;
+    return num_actions_ == 4 ? MaxOver<4>(Row(state), 4) : MaxOver<0>(Row(state), num_actions_);
   }
 
   // One Q-learning update with learning rate `alpha`; returns the TD error (before scaling).
@@ -78,6 +62,35 @@ class QLearner {
   const QLearnerOptions& options() const { return options_; }
 
  private:
+  // kN > 0 fixes the action count at compile time; kN == 0 uses `n`.
+  template <int kN>
+  int GreedyOver(const double* row, int n, core::Rng& rng) const {
+    const int count = kN > 0 ? kN : n;
+    int best = 0;
+    int ties = 1;
+    for (int a = 1; a < count; ++a) {
+      if (row[a] > row[best]) {
+        best = a;
+        ties = 1;
+      } else if (row[a] == row[best]) {
+        ++ties;
+      }
+    }
+    if (ties == 1 || options_.tie_break == TieBreak::kFirst) return best;
+    int pick = static_cast<int>(rng.UniformInt(static_cast<uint32_t>(ties)));
+    for (int a = best;; ++a) {
+      if (row[a] == row[best] && pick-- == 0) return a;
+    }
+  }
+
+  template <int kN>
+  static double MaxOver(const double* row, int n) {
+    const int count = kN > 0 ? kN : n;
+    double best = row[0];
+    for (int a = 1; a < count; ++a) best = row[a] > best ? row[a] : best;
+    return best;
+  }
+
   int num_states_;
   int num_actions_;
   QLearnerOptions options_;

@@ -1,15 +1,13 @@
 #include "learning/replicate_experiment.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <deque>
 #include <limits>
-#include <mutex>
-#include <thread>
 
 #include "core/check.h"
+#include "core/parallel.h"
 #include "learning/episode.h"
 #include "learning/frozen_lake_values.h"
 
@@ -21,20 +19,22 @@ namespace {
 // map its success probability within the step cap is within `tolerance` of the optimum.
 class GreedyOptimality {
  public:
-  GreedyOptimality(const FrozenLake& env, double tolerance) {
+  GreedyOptimality(const FrozenLake& env, double tolerance) : route_check_(env.NumStates()) {
     if (env.options().slippery) {
       horizon_ = env.options().max_episode_steps;
       target_ = (1 - tolerance) * OptimalSuccessProbability(env, horizon_);
     } else {
       horizon_ = core::ShortestRouteLength(env.map());
-      target_ = 1 - 1e-9;
     }
   }
-  bool Holds(const FrozenLake& env, const QLearner& q) const {
-    return horizon_ > 0 && GreedySuccessProbability(env, q, horizon_) >= target_;
+  bool Holds(const FrozenLake& env, const QLearner& q) {
+    if (horizon_ <= 0) return false;
+    if (!env.options().slippery) return route_check_.AlwaysReachesGoal(env, q, horizon_);
+    return GreedySuccessProbability(env, q, horizon_) >= target_;
   }
 
  private:
+  GreedyRouteCheck route_check_;
   int horizon_ = 0;
   double target_ = 1;
 };
@@ -106,7 +106,7 @@ TrialResult RunReplicateTrial(const ReplicateOptions& options, const core::TileM
 
   // Pre-training to mastery.
   {
-    const GreedyOptimality optimal(env, options.greedy_tolerance);
+    GreedyOptimality optimal(env, options.greedy_tolerance);
     int streak = 0;
     while (result.pretrain_episodes < options.mastery.max_episodes) {
       const EpisodeOutcome outcome = RunEpisode(env, agent, rng, remember);
@@ -137,12 +137,15 @@ TrialResult RunReplicateTrial(const ReplicateOptions& options, const core::TileM
                            : options.event.cells;
   env.SetHoles(result.event_cells);
   agent.OnOmEvent();
-  const GreedyOptimality optimal(env, options.greedy_tolerance);
+  GreedyOptimality optimal(env, options.greedy_tolerance);
 
   // Post-event episodes. The states and actions of each are kept for the metric window.
   const int budget = options.ResolvedBudget();
-  const int min_episodes = std::min(budget, options.min_post_episodes);
+  const int min_episodes = options.keep_traces ? std::min(budget, options.min_post_episodes) : 0;
   std::vector<int> states, actions, episode_end;
+  states.reserve(4096);
+  actions.reserve(4096);
+  episode_end.reserve(1024);
   std::deque<double> window;
   double window_sum = 0;
   int streak = 0;
@@ -212,38 +215,14 @@ ReplicateResult RunReplicate(const ReplicateOptions& options,
                       options.map << ": no goal is reachable from the start; expected a "
                                      "solvable map");
   const auto start = std::chrono::steady_clock::now();
-  const int num_agents = static_cast<int>(options.agents.size());
-  const int total = num_agents * options.trials;
+  const int total = static_cast<int>(options.agents.size()) * options.trials;
   result.trials.resize(total);
-  std::atomic<int> next{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  const auto worker = [&]() {
-    while (true) {
-      const int index = next.fetch_add(1);
-      if (index >= total) return;
-      try {
-        result.trials[index] = RunReplicateTrial(options, result.map,
-                                                 options.agents[index / options.trials],
-                                                 index % options.trials);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        next = total;
-        return;
-      }
-      if (on_trial_done) on_trial_done();
-    }
-  };
-  const int threads = std::min(options.threads, total);
-  if (threads <= 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
-  if (failure) std::rethrow_exception(failure);
+  core::ParallelFor(total, options.threads, [&](int index) {
+    result.trials[index] = RunReplicateTrial(options, result.map,
+                                             options.agents[index / options.trials],
+                                             index % options.trials);
+    if (on_trial_done) on_trial_done();
+  });
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -71,8 +71,8 @@ struct ReplicateOptions {
   core::SampleEntropyOptions sampen;  // m 2, r 0.2 x population SD, strict `<`
   int sampen_window = 100;            // actions in each SampEn trace point
 
-  // Every trial runs at least this many post-event episodes (or the budget), so that traces
-  // have a common length; convergence counts are unaffected.
+  // With traces kept, every trial runs at least this many post-event episodes (or the
+  // budget), so that traces have a common length; convergence counts are unaffected.
   int min_post_episodes = 100;
   int pre_trace_episodes = 20;  // pre-event episodes kept in the traces
   bool keep_traces = true;      // per-episode traces (episodes.csv, plots)

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/json_file.h"
+#include "core/parallel.h"
 #include "core/text_table.h"
 #include "core/version.h"
 
@@ -55,7 +56,7 @@ EpisodesSummary SummarizeEpisodes(const std::vector<const TrialResult*>& trials,
   core::Rng rng(core::DeriveSeed(options.seed, std::string("bootstrap-") + CriterionName(c),
                                  agent, 0));
   s.iqm_ci95 = core::BootstrapCi(
-      x, [](std::vector<double> v) { return core::InterquartileMean(std::move(v)); },
+      x, [](const std::vector<double>& sorted) { return core::InterquartileMeanOfSorted(sorted); },
       options.bootstrap_resamples, 0.95, rng);
   s.km_median = core::KaplanMeier(CensoredOf(trials, c)).median;
   return s;
@@ -250,7 +251,17 @@ const Comparison* ReplicateSummary::FindComparison(const std::string& a, const s
 ReplicateSummary Summarize(const ReplicateResult& result) {
   ReplicateSummary s;
   const auto& options = result.options;
-  for (const auto& name : options.agents) {
+  // The bootstrap intervals dominate: compute the (agent, criterion) summaries in parallel,
+  // each with its own seed.
+  const int num_agents = static_cast<int>(options.agents.size());
+  std::vector<EpisodesSummary> episodes(2 * num_agents);
+  core::ParallelFor(2 * num_agents, options.threads, [&](int i) {
+    const std::string& name = options.agents[i / 2];
+    const Criterion c = i % 2 == 0 ? Criterion::kGreedy : Criterion::kBehaviour;
+    episodes[i] = SummarizeEpisodes(result.TrialsOf(name), c, options, name);
+  });
+  for (int i = 0; i < num_agents; ++i) {
+    const std::string& name = options.agents[i];
     const auto trials = result.TrialsOf(name);
     AgentSummary a;
     a.name = name;
@@ -263,8 +274,8 @@ ReplicateSummary Summarize(const ReplicateResult& result) {
       sampen.push_back(t->sampen);
       triggers += t->triggers_after_event;
     }
-    a.greedy = SummarizeEpisodes(trials, Criterion::kGreedy, options, name);
-    a.behaviour = SummarizeEpisodes(trials, Criterion::kBehaviour, options, name);
+    a.greedy = episodes[2 * i];
+    a.behaviour = episodes[2 * i + 1];
     a.mi_bits = SummarizeFinite(mi);
     a.sampen = SummarizeFinite(sampen);
     a.triggers_after_event = trials.empty() ? 0 : triggers / trials.size();

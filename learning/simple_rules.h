@@ -31,8 +31,9 @@ class RandomEpsilonRule final : public ExplorationRule {
   explicit RandomEpsilonRule(const RandomEpsilonOptions& options);
   std::string name() const override { return "random"; }
   double epsilon() const override { return epsilon_; }
-  void BeginEpisode(core::Rng& rng) override {
+  EpisodeSettings BeginEpisode(core::Rng& rng, double alpha) override {
     epsilon_ = rng.Uniform(options_.low, options_.high);
+    return {epsilon_, alpha};
   }
 
  private:
