@@ -6,8 +6,11 @@
 namespace volohm::learning {
 
 struct PageHinkleyOptions {
-  double delta = 0.05;  // tolerated drop per observation, >= 0
-  double lambda = 3.0;  // alarm threshold, > 0
+  // With returns in {0, 1} at a mastered 90% success rate these keep a stationary stream
+  // quiet (a failure adds about 0.8, a success takes 0.2 away), and a collapse to 0 alarms
+  // after about 7 observations.
+  double delta = 0.1;   // tolerated drop per observation, >= 0
+  double lambda = 5.0;  // alarm threshold, > 0
   void Validate() const;
 };
 

@@ -1,1 +1,46 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# Real inputs from ../shared/data (beside the checkout); small fixtures in tests/data.
+get_filename_component(VOLOHM_SHARED_DATA "${VOLOHM_ROOT}/../shared/data" ABSOLUTE)
+set(VOLOHM_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+function(volohm_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE volohm_learning volohm_core GTest::gtest GTest::gtest_main
+                        GTest::gmock)
+  target_compile_definitions(${name} PRIVATE
+    VOLOHM_SHARED_DATA="${VOLOHM_SHARED_DATA}"
+    VOLOHM_TEST_DATA="${VOLOHM_TEST_DATA}"
+    VOLOHM_BINARY="$<TARGET_FILE:volohm>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+volohm_test(core_tests
+  core/atomic_file_test.cc
+  core/csv_table_test.cc
+  core/frozen_lake_map_test.cc
+  core/info_metrics_test.cc
+  core/parallel_test.cc
+  core/rng_test.cc
+  core/sample_entropy_cases_test.cc
+  core/statistics_test.cc
+  core/text_table_test.cc)
+
+volohm_test(learning_tests
+  learning/agent_factory_test.cc
+  learning/dyna_model_test.cc
+  learning/exploration_rules_test.cc
+  learning/frozen_lake_test.cc
+  learning/frozen_lake_values_test.cc
+  learning/page_hinkley_test.cc
+  learning/q_learner_test.cc
+  learning/replicate_config_test.cc
+  learning/replicate_experiment_test.cc
+  learning/replicate_options_test.cc
+  learning/replicate_summary_test.cc
+  learning/volitional_rule_test.cc)
+
+volohm_test(apps_tests
+  apps/replicate_cli_test.cc)
+add_dependencies(apps_tests volohm)

@@ -1,0 +1,59 @@
+#include "core/atomic_file.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/json_file.h"
+
+namespace volohm::core {
+namespace {
+
+std::string TempDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("volohm_test_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+std::string Read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(AtomicFile, WritesContentsAndLeavesNoTemporary) {
+  const std::string dir = TempDir("atomic");
+  WriteFileAtomically(dir + "/a.txt", "first");
+  WriteFileAtomically(dir + "/a.txt", "second");
+  EXPECT_EQ(Read(dir + "/a.txt"), "second");
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    (void)entry;
+    ++files;
+  }
+  EXPECT_EQ(files, 1);
+}
+
+TEST(AtomicFile, UnwritableDirectoryIsNamed) {
+  try {
+    WriteFileAtomically("/nonexistent_dir/x.txt", "x");
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent_dir/x.txt"), std::string::npos);
+  }
+}
+
+TEST(JsonFile, NonFiniteNumbersBecomeNull) {
+  const std::string dir = TempDir("json");
+  WriteJsonAtomically(dir + "/s.json", {{"a", JsonNumber(NAN)}, {"b", JsonNumber(1.5)}});
+  const auto parsed = nlohmann::json::parse(Read(dir + "/s.json"));
+  EXPECT_TRUE(parsed["a"].is_null());
+  EXPECT_DOUBLE_EQ(parsed["b"].get<double>(), 1.5);
+}
+
+}  // namespace
+}  // namespace volohm::core

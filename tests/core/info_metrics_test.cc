@@ -1,0 +1,94 @@
+#include "core/info_metrics.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/check.h"
+#include "core/rng.h"
+
+namespace volohm::core {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+TEST(Entropy, UniformOverFourIsTwoBits) {
+  EXPECT_DOUBLE_EQ(EntropyBits({1, 1, 1, 1}), 2.0);
+  EXPECT_DOUBLE_EQ(EntropyBits({5, 0, 0}), 0.0);
+  EXPECT_DOUBLE_EQ(EntropyBits({0, 0}), 0.0);
+  EXPECT_NEAR(EntropyBits({1, 3}), 0.811278124459, 1e-12);
+}
+
+TEST(Entropy, RejectsNegativeCounts) {
+  EXPECT_THAT([] { EntropyBits({1, -1}); }, ThrowsMessage<InputError>(HasSubstr("count -1")));
+}
+
+TEST(MutualInformation, IndependentVariablesShareNothing) {
+  EXPECT_NEAR(MutualInformationBits({2, 2, 2, 2}, 2, 2), 0.0, 1e-15);
+}
+
+TEST(MutualInformation, DeterminedVariableSharesItsEntropy) {
+  // y = x over 4 equally likely values: I = H(X) = 2 bits.
+  const std::vector<int> x = {0, 1, 2, 3, 0, 1, 2, 3};
+  EXPECT_NEAR(MutualInformationBits(x, x, 4, 4), 2.0, 1e-12);
+}
+
+TEST(MutualInformation, PlugInValueOfASmallTable) {
+  // p = [[0.4, 0.1], [0.1, 0.4]]: I = 1 - H(0.2) = 0.278071905...
+  EXPECT_NEAR(MutualInformationBits({4, 1, 1, 4}, 2, 2), 1 - 0.721928094887, 1e-12);
+}
+
+TEST(MutualInformation, RejectsOutOfRangeObservation) {
+  EXPECT_THAT([] { MutualInformationBits(std::vector<int>{0, 5}, std::vector<int>{0, 1}, 2, 2); },
+              ThrowsMessage<InputError>(HasSubstr("(5, 1) lies outside")));
+}
+
+TEST(SampleEntropyOptions, DefaultIsValid) { EXPECT_NO_THROW(SampleEntropyOptions{}.Validate()); }
+
+TEST(SampleEntropyOptions, RejectsNonPositiveTolerance) {
+  SampleEntropyOptions o;
+  o.r = 0;
+  EXPECT_THAT([&] { o.Validate(); }, ThrowsMessage<InputError>(HasSubstr("sampen r = 0")));
+  o.r = NAN;
+  EXPECT_THAT([&] { o.Validate(); }, ThrowsMessage<InputError>(HasSubstr("expected a finite r > 0")));
+  o = {};
+  o.m = -1;
+  EXPECT_THAT([&] { o.Validate(); }, ThrowsMessage<InputError>(HasSubstr("sampen m = -1")));
+}
+
+// The exact-match path (integer data, tolerance < 1) must count what the pair count counts.
+TEST(SampleEntropy, FastPathAgreesWithPairCount) {
+  Rng rng(5);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<double> ints(300), shifted(300);
+    for (int i = 0; i < 300; ++i) {
+      ints[i] = rng.UniformInt(3 + trial % 4);
+      shifted[i] = ints[i] * 1.0000001;  // not integers: forces the O(N^2) count
+    }
+    for (int m = 0; m <= 3; ++m) {
+      SampleEntropyOptions o;
+      o.m = m;
+      o.tolerance = ToleranceRule::kAbsolute;
+      o.r = 0.5;
+      const auto fast = SampleEntropy(ints, o);
+      const auto slow = SampleEntropy(shifted, o);
+      EXPECT_EQ(fast.a, slow.a) << "m = " << m;
+      EXPECT_EQ(fast.b, slow.b) << "m = " << m;
+    }
+  }
+}
+
+TEST(SampleEntropy, UndefinedWhenNoTemplatesMatch) {
+  SampleEntropyOptions o;
+  o.tolerance = ToleranceRule::kAbsolute;
+  o.r = 0.5;
+  const auto r = SampleEntropy({0, 1, 2, 3, 4, 5}, o);
+  EXPECT_EQ(r.b, 0);
+  EXPECT_TRUE(std::isnan(r.value));
+  EXPECT_FALSE(r.defined());
+}
+
+}  // namespace
+}  // namespace volohm::core
