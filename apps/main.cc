@@ -10,8 +10,10 @@
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "volohm: a planning-augmented hybrid navigation stack, and the FrozenLake replication of "
-      "'Volitional Ohm' (Ohm 2025).\nRun `volohm <command> --help` for a command's flags."};
+      "volohm: a planning-augmented hybrid navigation stack, and the "
+      "FrozenLake replication of "
+      "'Volitional Ohm' (Ohm 2025).\nRun `volohm <command> --help` for a "
+      "command's flags."};
   app.set_version_flag("--version", std::string(volohm::core::Version()));
   app.require_subcommand(1);
   const auto replicate = volohm::apps::AddReplicateCommand(app);

@@ -43,7 +43,8 @@ std::vector<std::string> SplitAgents(const std::string& text) {
 
 int Run(const CLI::App& command, const ReplicateFlags& flags) {
   learning::ReplicateOptions options;
-  if (!flags.config.empty()) learning::LoadReplicateConfig(flags.config, options);
+  if (!flags.config.empty())
+    learning::LoadReplicateConfig(flags.config, options);
   const auto given = [&](const char* name) { return command.count(name) > 0; };
   if (given("--map")) options.map = flags.map;
   if (given("--slippery")) options.slippery = flags.slippery;
@@ -51,12 +52,15 @@ int Run(const CLI::App& command, const ReplicateFlags& flags) {
   if (given("--trials")) options.trials = flags.trials;
   if (given("--seed")) options.seed = flags.seed;
   if (given("--threads")) options.threads = flags.threads;
-  if (given("--protocol")) options.protocol = learning::ParseProtocol(flags.protocol);
-  if (given("--criterion")) options.criterion = learning::ParseCriterion(flags.criterion);
+  if (given("--protocol"))
+    options.protocol = learning::ParseProtocol(flags.protocol);
+  if (given("--criterion"))
+    options.criterion = learning::ParseCriterion(flags.criterion);
   if (given("--budget")) options.budget = flags.budget;
   if (given("--no-traces")) options.keep_traces = false;
   if (given("--event")) {
-    options.event = learning::ParseEventSpec(flags.event, learning::LoadReplicateMap(options.map));
+    options.event = learning::ParseEventSpec(
+        flags.event, learning::LoadReplicateMap(options.map));
   }
   options.Validate();
 
@@ -73,7 +77,8 @@ int Run(const CLI::App& command, const ReplicateFlags& flags) {
     std::cout << "Wrote " << flags.out << "/summary.json, trials.csv"
               << (options.keep_traces ? ", episodes.csv" : "") << ", report.md";
     if (plots.empty() && options.keep_traces) {
-      std::cout << "; gnuplot not found, so the plots are scripts (*.gp) to render later";
+      std::cout << "; gnuplot not found, so the plots are scripts (*.gp) to "
+                   "render later";
     }
     for (const auto& p : plots) std::cout << ", " << p;
     std::cout << "\n";
@@ -85,39 +90,54 @@ int Run(const CLI::App& command, const ReplicateFlags& flags) {
 
 std::function<int()> AddReplicateCommand(CLI::App& app) {
   auto flags = std::make_shared<ReplicateFlags>();
-  CLI::App* cmd = app.add_subcommand(
-      "replicate",
-      "The paper's FrozenLake experiment: pre-train to mastery, apply the Om event, count the "
-      "episodes to re-converge; paper figures side by side with measured ones.");
-  cmd->add_option("--map", flags->map, "4x4, 8x8 (Gymnasium's maps) or a file of S/F/H/G rows")
+  CLI::App* cmd =
+      app.add_subcommand("replicate",
+                         "The paper's FrozenLake experiment: pre-train to "
+                         "mastery, apply the Om event, count the "
+                         "episodes to re-converge; paper figures side by side "
+                         "with measured ones.");
+  cmd->add_option("--map", flags->map,
+                  "4x4, 8x8 (Gymnasium's maps) or a file of S/F/H/G rows")
       ->capture_default_str();
   cmd->add_flag("--slippery", flags->slippery,
-                "Gymnasium's slippery dynamics (default: deterministic, as the released script)");
+                "Gymnasium's slippery dynamics (default: deterministic, as the "
+                "released script)");
   cmd->add_option("--agents", flags->agents,
-                  "comma-separated agents, or all: fixed, random, volitional, vdbe, ph-reset, "
+                  "comma-separated agents, or all: fixed, random, volitional, "
+                  "vdbe, ph-reset, "
                   "dyna-q, dyna-q-plus (default: fixed,random,volitional)");
   cmd->add_option("--trials", flags->trials, "trials per agent (default 50)");
-  cmd->add_option("--seed", flags->seed, "base seed; trial seeds derive from it (default 20250831)");
-  cmd->add_option("--threads", flags->threads, "worker threads; results do not depend on it")
+  cmd->add_option("--seed", flags->seed,
+                  "base seed; trial seeds derive from it (default 20250831)");
+  cmd->add_option("--threads", flags->threads,
+                  "worker threads; results do not depend on it")
       ->capture_default_str();
   cmd->add_option("--protocol", flags->protocol,
-                  "corrected (default: masked terminals, random ties, budget 1000) or released "
+                  "corrected (default: masked terminals, random ties, budget "
+                  "1000) or released "
                   "(first-index ties, no masking, post-event cap 50)");
   cmd->add_option("--criterion", flags->criterion,
-                  "headline convergence criterion: behaviour (default, the released rule: mean "
-                  "return of the last 5 episodes >= 0.8) or greedy (greedy policy optimal 5 "
+                  "headline convergence criterion: behaviour (default, the "
+                  "released rule: mean "
+                  "return of the last 5 episodes >= 0.8) or greedy (greedy "
+                  "policy optimal 5 "
                   "times in a row); both are always computed");
-  cmd->add_option("--budget", flags->budget,
-                  "post-event episode budget; runs that do not converge are censored at it "
-                  "(default: the protocol's)");
-  cmd->add_option("--event", flags->event,
-                  "cells that become holes: state indices or row:col, comma-separated, or auto "
-                  "(a cell on each agent's greedy route) (default: 9, as released)");
+  cmd->add_option(
+      "--budget", flags->budget,
+      "post-event episode budget; runs that do not converge are censored at it "
+      "(default: the protocol's)");
+  cmd->add_option(
+      "--event", flags->event,
+      "cells that become holes: state indices or row:col, comma-separated, or "
+      "auto "
+      "(a cell on each agent's greedy route) (default: 9, as released)");
   cmd->add_option("--config", flags->config,
-                  "YAML or JSON file of options (the `config` block of a summary.json works); "
+                  "YAML or JSON file of options (the `config` block of a "
+                  "summary.json works); "
                   "flags override it");
   cmd->add_option("--out", flags->out,
-                  "write summary.json, trials.csv, episodes.csv, report.md and PNG plots here");
+                  "write summary.json, trials.csv, episodes.csv, report.md and "
+                  "PNG plots here");
   cmd->add_flag("--no-traces", flags->no_traces,
                 "skip per-episode traces (episodes.csv, plots) for speed");
   cmd->add_flag("--quiet", flags->quiet, "no progress line on stderr");

@@ -1,4 +1,5 @@
-// `volohm replicate`: flags -> ReplicateOptions -> RunReplicate -> terminal table and files.
+// `volohm replicate`: flags -> ReplicateOptions -> RunReplicate -> terminal
+// table and files.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -6,8 +7,8 @@
 
 namespace volohm::apps {
 
-// Registers the subcommand on `app`; the returned callable runs it after parsing and returns
-// the process exit code.
+// Registers the subcommand on `app`; the returned callable runs it after
+// parsing and returns the process exit code.
 std::function<int()> AddReplicateCommand(CLI::App& app);
 
 }  // namespace volohm::apps

@@ -36,39 +36,50 @@ const learning::PaperFigures::Row* PaperRow(const std::string& agent) {
 std::string Describe(const ReplicateResult& r) {
   const auto& o = r.options;
   std::ostringstream s;
-  s << "FrozenLake " << o.map << (o.slippery ? " slippery" : " deterministic") << ", "
-    << learning::ProtocolName(o.protocol) << " protocol (ties "
-    << (o.ResolvedLearner().tie_break == learning::TieBreak::kFirst ? "first" : "random")
-    << ", terminals " << (o.ResolvedLearner().mask_terminals ? "masked" : "not masked")
-    << ", budget " << o.ResolvedBudget() << "), " << o.trials << " trials per agent, seed "
-    << o.seed << "\nOm event: ";
+  s << "FrozenLake " << o.map << (o.slippery ? " slippery" : " deterministic")
+    << ", " << learning::ProtocolName(o.protocol) << " protocol (ties "
+    << (o.ResolvedLearner().tie_break == learning::TieBreak::kFirst ? "first"
+                                                                    : "random")
+    << ", terminals "
+    << (o.ResolvedLearner().mask_terminals ? "masked" : "not masked")
+    << ", budget " << o.ResolvedBudget() << "), " << o.trials
+    << " trials per agent, seed " << o.seed << "\nOm event: ";
   if (o.event.automatic) {
     s << "auto (a cell on each agent's greedy route)";
   } else {
     for (size_t i = 0; i < o.event.cells.size(); ++i) {
-      s << (i ? ", " : "") << "state " << o.event.cells[i] << " " << r.map.CellOf(o.event.cells[i]);
+      s << (i ? ", " : "") << "state " << o.event.cells[i] << " "
+        << r.map.CellOf(o.event.cells[i]);
     }
     s << " becomes a hole";
   }
   return s.str();
 }
 
-std::string EpisodesTable(const ReplicateSummary& s, Criterion c, bool with_paper) {
-  std::vector<std::string> header = {"agent",  "n",      "mastered", "converged", "censored",
-                                     "mean",   "SD",     "median",   "IQM [95% CI]", "MI bits",
-                                     "SampEn"};
+std::string EpisodesTable(const ReplicateSummary& s, Criterion c,
+                          bool with_paper) {
+  std::vector<std::string> header = {
+      "agent", "n",      "mastered",     "converged", "censored", "mean",
+      "SD",    "median", "IQM [95% CI]", "MI bits",   "SampEn"};
   if (with_paper) {
-    for (const char* h : {"| paper mean", "paper SD", "paper MI"}) header.push_back(h);
+    for (const char* h : {"| paper mean", "paper SD", "paper MI"})
+      header.push_back(h);
   }
   core::TextTable table(header);
   for (const auto& a : s.agents) {
     const auto& e = a.by(c);
-    std::vector<std::string> row = {
-        a.name,        std::to_string(a.n),     std::to_string(a.mastered),
-        std::to_string(e.converged), std::to_string(e.censored), F(e.mean),
-        F(e.sd),       F(e.median, 1),
-        F(e.iqm, 1) + " [" + F(e.iqm_ci95.low, 1) + ", " + F(e.iqm_ci95.high, 1) + "]",
-        F(a.mi_bits.mean, 3), F(a.sampen.mean, 3)};
+    std::vector<std::string> row = {a.name,
+                                    std::to_string(a.n),
+                                    std::to_string(a.mastered),
+                                    std::to_string(e.converged),
+                                    std::to_string(e.censored),
+                                    F(e.mean),
+                                    F(e.sd),
+                                    F(e.median, 1),
+                                    F(e.iqm, 1) + " [" + F(e.iqm_ci95.low, 1) +
+                                        ", " + F(e.iqm_ci95.high, 1) + "]",
+                                    F(a.mi_bits.mean, 3),
+                                    F(a.sampen.mean, 3)};
     if (with_paper) {
       const auto* p = PaperRow(a.name);
       row.push_back(p ? "| " + F(p->mean) : "| -");
@@ -81,14 +92,16 @@ std::string EpisodesTable(const ReplicateSummary& s, Criterion c, bool with_pape
 }
 
 std::string ComparisonTable(const ReplicateSummary& s, Criterion c) {
-  core::TextTable table({"volitional vs", "Student t(df)", "p", "Welch t(df)", "p", "Cohen's d",
-                         "Mann-Whitney p", "P(vol fewer)", "log-rank p"});
+  core::TextTable table({"volitional vs", "Student t(df)", "p", "Welch t(df)",
+                         "p", "Cohen's d", "Mann-Whitney p", "P(vol fewer)",
+                         "log-rank p"});
   for (const auto& cmp : s.comparisons) {
     if (cmp.criterion != c) continue;
-    table.AddRow({cmp.b, F(cmp.student.t) + " (" + F(cmp.student.df, 0) + ")", P(cmp.student.p),
-                  F(cmp.welch.t) + " (" + F(cmp.welch.df, 1) + ")", P(cmp.welch.p),
-                  F(cmp.cohens_d), P(cmp.mann_whitney.p), F(cmp.mann_whitney.prob_a_less),
-                  P(cmp.logrank.p)});
+    table.AddRow({cmp.b, F(cmp.student.t) + " (" + F(cmp.student.df, 0) + ")",
+                  P(cmp.student.p),
+                  F(cmp.welch.t) + " (" + F(cmp.welch.df, 1) + ")",
+                  P(cmp.welch.p), F(cmp.cohens_d), P(cmp.mann_whitney.p),
+                  F(cmp.mann_whitney.prob_a_less), P(cmp.logrank.p)});
   }
   return table.Render();
 }
@@ -99,14 +112,16 @@ Criterion Other(Criterion c) {
 
 }  // namespace
 
-std::string FormatReplicateReport(const ReplicateResult& r, const ReplicateSummary& s) {
+std::string FormatReplicateReport(const ReplicateResult& r,
+                                  const ReplicateSummary& s) {
   const Criterion c = r.options.criterion;
   std::ostringstream out;
   out << Describe(r) << "\n\n";
   out << "Post-event episodes to convergence, " << learning::CriterionName(c)
       << " criterion (headline; censored runs count at the budget)\n"
       << EpisodesTable(s, c, true) << "\n";
-  out << "The same trials, " << learning::CriterionName(Other(c)) << " criterion\n"
+  out << "The same trials, " << learning::CriterionName(Other(c))
+      << " criterion\n"
       << EpisodesTable(s, Other(c), false) << "\n";
   if (!s.comparisons.empty()) {
     out << "Comparisons, " << learning::CriterionName(c)
@@ -115,55 +130,65 @@ std::string FormatReplicateReport(const ReplicateResult& r, const ReplicateSumma
   }
   out << "Paper claims (paper: 50 trials per agent; t(98) = 15.98, d = 3.18)\n";
   for (const auto& claim : s.claims) {
-    out << "  [" << learning::VerdictName(claim.verdict) << "] " << claim.statement
-        << "\n      measured: " << claim.measured << "\n";
+    out << "  [" << learning::VerdictName(claim.verdict) << "] "
+        << claim.statement << "\n      measured: " << claim.measured << "\n";
   }
   int supported = 0, refuted = 0;
   for (const auto& claim : s.claims) {
     supported += claim.verdict == learning::Verdict::kSupported;
     refuted += claim.verdict == learning::Verdict::kNotSupported;
   }
-  out << "This run supports " << supported << " of the paper's claims and does not support "
-      << refuted << "; " << s.claims.size() - supported - refuted << " cannot be tested.\n";
-  out << "Ran " << r.trials.size() << " trials in " << F(r.wall_seconds, 3) << " s on "
-      << r.options.threads << " thread(s).\n";
+  out << "This run supports " << supported
+      << " of the paper's claims and does not support " << refuted << "; "
+      << s.claims.size() - supported - refuted << " cannot be tested.\n";
+  out << "Ran " << r.trials.size() << " trials in " << F(r.wall_seconds, 3)
+      << " s on " << r.options.threads << " thread(s).\n";
   return out.str();
 }
 
 namespace {
 
 void WriteTrials(const std::string& dir, const ReplicateResult& r) {
-  core::CsvTable t({"agent", "trial", "seed", "mastered", "converged", "episodes", "mi_bits",
-                    "sampen", "greedy_converged", "greedy_episodes", "behaviour_converged",
-                    "behaviour_episodes", "pretrain_episodes", "event_cells", "triggers"});
+  core::CsvTable t(
+      {"agent", "trial", "seed", "mastered", "converged", "episodes", "mi_bits",
+       "sampen", "greedy_converged", "greedy_episodes", "behaviour_converged",
+       "behaviour_episodes", "pretrain_episodes", "event_cells", "triggers"});
   const Criterion c = r.options.criterion;
   for (const auto& trial : r.trials) {
     std::string cells;
-    for (const int cell : trial.event_cells) cells += (cells.empty() ? "" : " ") + std::to_string(cell);
-    t.AddRow({trial.agent, std::to_string(trial.trial), std::to_string(trial.seed),
-              std::to_string(trial.mastered), std::to_string(trial.by(c).converged),
-              std::to_string(trial.by(c).episodes), core::FormatDouble(trial.mi_bits),
-              core::FormatDouble(trial.sampen), std::to_string(trial.greedy.converged),
-              std::to_string(trial.greedy.episodes), std::to_string(trial.behaviour.converged),
-              std::to_string(trial.behaviour.episodes), std::to_string(trial.pretrain_episodes),
-              cells, std::to_string(trial.triggers_after_event)});
+    for (const int cell : trial.event_cells)
+      cells += (cells.empty() ? "" : " ") + std::to_string(cell);
+    t.AddRow(
+        {trial.agent, std::to_string(trial.trial), std::to_string(trial.seed),
+         std::to_string(trial.mastered), std::to_string(trial.by(c).converged),
+         std::to_string(trial.by(c).episodes),
+         core::FormatDouble(trial.mi_bits), core::FormatDouble(trial.sampen),
+         std::to_string(trial.greedy.converged),
+         std::to_string(trial.greedy.episodes),
+         std::to_string(trial.behaviour.converged),
+         std::to_string(trial.behaviour.episodes),
+         std::to_string(trial.pretrain_episodes), cells,
+         std::to_string(trial.triggers_after_event)});
   }
   t.WriteAtomically(dir + "/trials.csv");
 }
 
 void WriteEpisodes(const std::string& dir, const ReplicateResult& r) {
-  core::CsvTable t({"agent", "trial", "episode", "return", "steps", "epsilon", "sampen"});
+  core::CsvTable t(
+      {"agent", "trial", "episode", "return", "steps", "epsilon", "sampen"});
   for (const auto& trial : r.trials) {
     for (const auto& e : trial.trace) {
-      t.AddRow({trial.agent, std::to_string(trial.trial), std::to_string(e.episode),
-                core::FormatDouble(e.episode_return), std::to_string(e.steps),
-                core::FormatDouble(e.epsilon), core::FormatDouble(e.sampen)});
+      t.AddRow({trial.agent, std::to_string(trial.trial),
+                std::to_string(e.episode), core::FormatDouble(e.episode_return),
+                std::to_string(e.steps), core::FormatDouble(e.epsilon),
+                core::FormatDouble(e.sampen)});
     }
   }
   t.WriteAtomically(dir + "/episodes.csv");
 }
 
-// Means over trials per relative episode: return, epsilon, SampEn (finite values only).
+// Means over trials per relative episode: return, epsilon, SampEn (finite
+// values only).
 std::string CurveData(const ReplicateResult& r) {
   struct Sums {
     double ret = 0, eps = 0, sampen = 0;
@@ -172,12 +197,14 @@ std::string CurveData(const ReplicateResult& r) {
   std::ostringstream out;
   out << "# episode";
   for (const auto& agent : r.options.agents) {
-    out << " " << agent << "_return " << agent << "_epsilon " << agent << "_sampen";
+    out << " " << agent << "_return " << agent << "_epsilon " << agent
+        << "_sampen";
   }
   out << "\n";
   std::map<int, std::vector<Sums>> by_episode;
   for (const auto& trial : r.trials) {
-    const size_t a = std::find(r.options.agents.begin(), r.options.agents.end(), trial.agent) -
+    const size_t a = std::find(r.options.agents.begin(), r.options.agents.end(),
+                               trial.agent) -
                      r.options.agents.begin();
     for (const auto& e : trial.trace) {
       auto& row = by_episode[e.episode];
@@ -217,70 +244,102 @@ std::string KaplanMeierData(const ReplicateResult& r) {
     }
     const auto curve = core::KaplanMeier(sample);
     out << "# " << agent << "\n0 1\n";
-    for (const auto& step : curve.steps) out << step.time << " " << step.survival << "\n";
+    for (const auto& step : curve.steps)
+      out << step.time << " " << step.survival << "\n";
     out << "\n\n";
   }
   return out.str();
 }
 
-std::vector<std::string> WritePlots(const std::string& dir, const ReplicateResult& r) {
+std::vector<std::string> WritePlots(const std::string& dir,
+                                    const ReplicateResult& r) {
   core::WriteFileAtomically(dir + "/curves.dat", CurveData(r));
   core::WriteFileAtomically(dir + "/kaplan_meier.dat", KaplanMeierData(r));
   const auto& agents = r.options.agents;
   std::vector<std::string> rendered;
+  // Every trial runs at least this many post-event episodes: beyond it, means
+  // would be over the slow survivors only.
+  const int common =
+      std::min(r.options.ResolvedBudget(), r.options.min_post_episodes);
+  const std::string xrange = "set xrange [" +
+                             std::to_string(1 - r.options.pre_trace_episodes) +
+                             ":" + std::to_string(common) + "]\n";
   std::ostringstream lc;
-  lc << "set title 'Learning curve around the Om event (mean over " << r.options.trials
-     << " trials)'\nset xlabel 'episode relative to the event'\nset ylabel 'return'\n"
-     << "set y2label 'epsilon'\nset ytics nomirror\nset y2tics\nset yrange [0:1.05]\n"
+  lc << "set title 'Learning curve around the Om event (mean over "
+     << r.options.trials
+     << " trials)'\nset xlabel 'episode relative to the event'\nset ylabel "
+        "'return'\n"
+     << "set y2label 'epsilon'\nset ytics nomirror\nset y2tics\nset yrange "
+        "[0:1.05]\n"
      << "set y2range [0:1.05]\nset grid\nset key outside right\n"
-     << "set arrow from 0.5, graph 0 to 0.5, graph 1 nohead dt 2 lc 'gray'\nplot ";
+     << xrange
+     << "set arrow from 0.5, graph 0 to 0.5, graph 1 nohead dt 2 lc "
+        "'gray'\nplot ";
   for (size_t i = 0; i < agents.size(); ++i) {
     const int column = 2 + 3 * static_cast<int>(i);
-    lc << (i ? ", " : "") << "'curves.dat' using 1:" << column << " with lines lw 2 lc " << i + 1
-       << " title '" << agents[i] << " return', 'curves.dat' using 1:" << column + 1
-       << " axes x1y2 with lines dt 2 lc " << i + 1 << " title '" << agents[i] << " epsilon'";
+    lc << (i ? ", " : "") << "'curves.dat' using 1:" << column
+       << " with lines lw 2 lc " << i + 1 << " title '" << agents[i]
+       << " return', 'curves.dat' using 1:" << column + 1
+       << " axes x1y2 with lines dt 2 lc " << i + 1 << " title '" << agents[i]
+       << " epsilon'";
   }
-  if (core::RenderGnuplot(dir, "learning_curve", lc.str())) rendered.push_back("learning_curve.png");
+  if (core::RenderGnuplot(dir, "learning_curve", lc.str()))
+    rendered.push_back("learning_curve.png");
 
   std::ostringstream km;
-  km << "set title 'Kaplan-Meier: share not yet converged (" << learning::CriterionName(r.options.criterion)
-     << " criterion)'\nset xlabel 'post-event episodes'\nset ylabel 'not converged'\n"
+  km << "set title 'Kaplan-Meier: share not yet converged ("
+     << learning::CriterionName(r.options.criterion)
+     << " criterion)'\nset xlabel 'post-event episodes'\nset ylabel 'not "
+        "converged'\n"
      << "set yrange [0:1.05]\nset grid\nset key top right\nplot ";
   for (size_t i = 0; i < agents.size(); ++i) {
-    km << (i ? ", " : "") << "'kaplan_meier.dat' index " << i << " using 1:2 with steps lw 2 lc "
-       << i + 1 << " title '" << agents[i] << "'";
+    km << (i ? ", " : "") << "'kaplan_meier.dat' index " << i
+       << " using 1:2 with steps lw 2 lc " << i + 1 << " title '" << agents[i]
+       << "'";
   }
-  if (core::RenderGnuplot(dir, "kaplan_meier", km.str())) rendered.push_back("kaplan_meier.png");
+  if (core::RenderGnuplot(dir, "kaplan_meier", km.str()))
+    rendered.push_back("kaplan_meier.png");
 
   std::ostringstream se;
   se << "set title 'Sample entropy of the last " << r.options.sampen_window
-     << " actions (mean over trials)'\nset xlabel 'episode relative to the event'\n"
-     << "set ylabel 'SampEn(m=" << r.options.sampen.m << ")'\nset grid\nset key top right\n"
-     << "set arrow from 0.5, graph 0 to 0.5, graph 1 nohead dt 2 lc 'gray'\nplot ";
+     << " actions (mean over trials)'\nset xlabel 'episode relative to the "
+        "event'\n"
+     << "set ylabel 'SampEn(m=" << r.options.sampen.m
+     << ")'\nset grid\nset key top right\n"
+     << xrange
+     << "set arrow from 0.5, graph 0 to 0.5, graph 1 nohead dt 2 lc "
+        "'gray'\nplot ";
   for (size_t i = 0; i < agents.size(); ++i) {
-    se << (i ? ", " : "") << "'curves.dat' using 1:" << 4 + 3 * static_cast<int>(i)
+    se << (i ? ", " : "")
+       << "'curves.dat' using 1:" << 4 + 3 * static_cast<int>(i)
        << " with lines lw 2 lc " << i + 1 << " title '" << agents[i] << "'";
   }
-  if (core::RenderGnuplot(dir, "sampen", se.str())) rendered.push_back("sampen.png");
+  if (core::RenderGnuplot(dir, "sampen", se.str()))
+    rendered.push_back("sampen.png");
   return rendered;
 }
 
 }  // namespace
 
-std::vector<std::string> WriteReplicateOutputs(const std::string& dir, const ReplicateResult& r,
+std::vector<std::string> WriteReplicateOutputs(const std::string& dir,
+                                               const ReplicateResult& r,
                                                const ReplicateSummary& s) {
   core::EnsureDirectory(dir);
-  core::WriteJsonAtomically(dir + "/summary.json", learning::SummaryToJson(r, s));
+  core::WriteJsonAtomically(dir + "/summary.json",
+                            learning::SummaryToJson(r, s));
   WriteTrials(dir, r);
   if (r.options.keep_traces) WriteEpisodes(dir, r);
-  const auto plots = r.options.keep_traces ? WritePlots(dir, r) : std::vector<std::string>{};
+  const auto plots =
+      r.options.keep_traces ? WritePlots(dir, r) : std::vector<std::string>{};
   std::ostringstream md;
   md << "# volohm replicate\n\nversion " << core::Version() << "\n\n```\n"
      << FormatReplicateReport(r, s) << "```\n\n";
-  md << "Files: `summary.json` (complete, machine-readable), `trials.csv` (one row per trial), "
+  md << "Files: `summary.json` (complete, machine-readable), `trials.csv` (one "
+        "row per trial), "
         "`episodes.csv` (per-episode traces around the event)";
   if (plots.empty()) {
-    md << ". gnuplot was not available: the plot scripts (`*.gp`) and their data are here; "
+    md << ". gnuplot was not available: the plot scripts (`*.gp`) and their "
+          "data are here; "
           "render them with `gnuplot NAME.gp`.\n";
   } else {
     md << ".\n\n";

@@ -1,4 +1,5 @@
-// What `volohm replicate` shows and writes: the terminal report, and the files of `--out DIR`.
+// What `volohm replicate` shows and writes: the terminal report, and the files
+// of `--out DIR`.
 #pragma once
 
 #include <string>
@@ -12,10 +13,11 @@ namespace volohm::apps {
 std::string FormatReplicateReport(const learning::ReplicateResult& result,
                                   const learning::ReplicateSummary& summary);
 
-// Writes summary.json, trials.csv, episodes.csv, report.md and the plots into `dir`.
-// Returns the names of the plots that gnuplot rendered (empty without gnuplot).
-std::vector<std::string> WriteReplicateOutputs(const std::string& dir,
-                                               const learning::ReplicateResult& result,
-                                               const learning::ReplicateSummary& summary);
+// Writes summary.json, trials.csv, episodes.csv, report.md and the plots into
+// `dir`. Returns the names of the plots that gnuplot rendered (empty without
+// gnuplot).
+std::vector<std::string> WriteReplicateOutputs(
+    const std::string& dir, const learning::ReplicateResult& result,
+    const learning::ReplicateSummary& summary);
 
 }  // namespace volohm::apps

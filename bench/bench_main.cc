@@ -1,4 +1,5 @@
-// volohm_bench: every speed figure of the project, measured with Google Benchmark.
+// volohm_bench: every speed figure of the project, measured with Google
+// Benchmark.
 #include <benchmark/benchmark.h>
 
 BENCHMARK_MAIN();

@@ -13,14 +13,16 @@
 namespace volohm {
 namespace {
 
-// volohm's own path: FrozenLake::Step + epsilon-greedy Agent::Act + QLearner::Update through
-// learning::RunEpisode, on the 4x4 deterministic map with a fixed epsilon of 0.1.
+// volohm's own path: FrozenLake::Step + epsilon-greedy Agent::Act +
+// QLearner::Update through learning::RunEpisode, on the 4x4 deterministic map
+// with a fixed epsilon of 0.1.
 void BM_FrozenLakeStepWithQUpdate(benchmark::State& state) {
   learning::FrozenLakeOptions env_options;
   env_options.slippery = state.range(0) != 0;
   learning::FrozenLake env(core::NamedFrozenLakeMap("4x4"), env_options);
   learning::AgentConfig config;
-  learning::Agent agent = learning::MakeAgent("fixed", env.NumStates(), env.NumActions(), config);
+  learning::Agent agent =
+      learning::MakeAgent("fixed", env.NumStates(), env.NumActions(), config);
   core::Rng rng(7);
   int64_t steps = 0;
   for (auto _ : state) {
@@ -28,13 +30,14 @@ void BM_FrozenLakeStepWithQUpdate(benchmark::State& state) {
     steps += outcome.steps;
   }
   state.SetItemsProcessed(steps);
-  state.counters["steps_per_second"] =
-      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  state.counters["steps_per_second"] = benchmark::Counter(
+      static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_FrozenLakeStepWithQUpdate)->Arg(0)->Arg(1)->ArgName("slippery");
 
-// The reference: the same dynamics and update hand-inlined over flat arrays, no abstractions.
-// Its rate divided by the one above is the cost of volohm's structure.
+// The reference: the same dynamics and update hand-inlined over flat arrays, no
+// abstractions. Its rate divided by the one above is the cost of volohm's
+// structure.
 void BM_ReferenceStepWithQUpdate(benchmark::State& state) {
   const core::TileMap map = core::NamedFrozenLakeMap("4x4");
   learning::FrozenLake env(map, {});
@@ -93,13 +96,13 @@ void BM_ReferenceStepWithQUpdate(benchmark::State& state) {
     benchmark::DoNotOptimize(q);
   }
   state.SetItemsProcessed(steps);
-  state.counters["steps_per_second"] =
-      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  state.counters["steps_per_second"] = benchmark::Counter(
+      static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ReferenceStepWithQUpdate);
 
-// Whole replicate runs of the default experiment (three agents), one thread, no traces:
-// trials per second as `items`.
+// Whole replicate runs of the default experiment (three agents), one thread, no
+// traces: trials per second as `items`.
 void BM_ReplicateTrials(benchmark::State& state) {
   learning::ReplicateOptions options;
   options.trials = static_cast<int>(state.range(0));

@@ -17,9 +17,11 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
   const std::string temporary = path + ".tmp." + std::to_string(::getpid());
   std::FILE* file = std::fopen(temporary.c_str(), "wb");
   if (file == nullptr) {
-    throw std::runtime_error(path + ": cannot open for writing: " + std::strerror(errno));
+    throw std::runtime_error(
+        path + ": cannot open for writing: " + std::strerror(errno));
   }
-  const bool written = std::fwrite(contents.data(), 1, contents.size(), file) == contents.size();
+  const bool written =
+      std::fwrite(contents.data(), 1, contents.size(), file) == contents.size();
   const bool flushed = std::fflush(file) == 0 && ::fsync(::fileno(file)) == 0;
   const bool closed = std::fclose(file) == 0;
   if (!written || !flushed || !closed) {
@@ -29,7 +31,8 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {
     const std::string reason = std::strerror(errno);
     std::remove(temporary.c_str());
-    throw std::runtime_error(path + ": cannot rename the temporary file: " + reason);
+    throw std::runtime_error(path +
+                             ": cannot rename the temporary file: " + reason);
   }
 }
 

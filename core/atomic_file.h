@@ -1,15 +1,17 @@
-// Crash-safe file output: contents go to a temporary file beside the target, which is then
-// renamed over it, so a reader never sees a half-written file.
+// Crash-safe file output: contents go to a temporary file beside the target,
+// which is then renamed over it, so a reader never sees a half-written file.
 #pragma once
 
 #include <string>
 
 namespace volohm::core {
 
-// Writes `contents` to `path` atomically. Throws std::runtime_error naming the path on failure.
+// Writes `contents` to `path` atomically. Throws std::runtime_error naming the
+// path on failure.
 void WriteFileAtomically(const std::string& path, const std::string& contents);
 
-// Creates `dir` and its parents if needed. Throws InputError naming the path on failure.
+// Creates `dir` and its parents if needed. Throws InputError naming the path on
+// failure.
 void EnsureDirectory(const std::string& dir);
 
 }  // namespace volohm::core

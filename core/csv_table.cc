@@ -29,7 +29,8 @@ void AppendRow(const std::vector<std::string>& fields, std::string& out) {
 
 }  // namespace
 
-CsvTable::CsvTable(std::vector<std::string> header) : header_(std::move(header)) {
+CsvTable::CsvTable(std::vector<std::string> header)
+    : header_(std::move(header)) {
   VOLOHM_DEMAND(!header_.empty());
 }
 

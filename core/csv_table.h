@@ -1,4 +1,5 @@
-// A CSV table built in memory and written atomically (RFC 4180 quoting where needed).
+// A CSV table built in memory and written atomically (RFC 4180 quoting where
+// needed).
 #pragma once
 
 #include <initializer_list>

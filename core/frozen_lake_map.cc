@@ -33,37 +33,44 @@ TileMap ParseFrozenLakeMap(std::string_view text, std::string_view source) {
     if (line.empty()) continue;
     for (size_t col = 0; col < line.size(); ++col) {
       VOLOHM_THROW_UNLESS(IsTileChar(line[col]),
-                          source << ":" << line_number << ": unknown map character '"
-                                 << line[col] << "' at column " << col + 1
+                          source << ":" << line_number
+                                 << ": unknown map character '" << line[col]
+                                 << "' at column " << col + 1
                                  << "; expected one of S, F, H, G");
     }
     if (!rows.empty()) {
-      VOLOHM_THROW_UNLESS(line.size() == rows.front().size(),
-                          source << ":" << line_number << ": row has " << line.size()
-                                 << " tiles but the first row has " << rows.front().size()
-                                 << "; expected a rectangular map");
+      VOLOHM_THROW_UNLESS(
+          line.size() == rows.front().size(),
+          source << ":" << line_number << ": row has " << line.size()
+                 << " tiles but the first row has " << rows.front().size()
+                 << "; expected a rectangular map");
     }
     rows.emplace_back(line);
     line_numbers.push_back(line_number);
   }
-  VOLOHM_THROW_UNLESS(!rows.empty(),
-                      source << ": the map is empty; expected rows of S, F, H, G");
-  TileMap map(static_cast<int>(rows.size()), static_cast<int>(rows.front().size()),
-              Tile::kFrozen);
+  VOLOHM_THROW_UNLESS(
+      !rows.empty(),
+      source << ": the map is empty; expected rows of S, F, H, G");
+  TileMap map(static_cast<int>(rows.size()),
+              static_cast<int>(rows.front().size()), Tile::kFrozen);
   for (int r = 0; r < map.rows(); ++r) {
-    for (int c = 0; c < map.cols(); ++c) map.at({r, c}) = static_cast<Tile>(rows[r][c]);
+    for (int c = 0; c < map.cols(); ++c)
+      map.at({r, c}) = static_cast<Tile>(rows[r][c]);
   }
-  VOLOHM_THROW_UNLESS(!CellsWithTile(map, Tile::kStart).empty(),
-                      source << ": the map has no start tile; expected at least one 'S'");
-  VOLOHM_THROW_UNLESS(!CellsWithTile(map, Tile::kGoal).empty(),
-                      source << ": the map has no goal tile; expected at least one 'G'");
+  VOLOHM_THROW_UNLESS(
+      !CellsWithTile(map, Tile::kStart).empty(),
+      source << ": the map has no start tile; expected at least one 'S'");
+  VOLOHM_THROW_UNLESS(
+      !CellsWithTile(map, Tile::kGoal).empty(),
+      source << ": the map has no goal tile; expected at least one 'G'");
   return map;
 }
 
 TileMap LoadFrozenLakeMap(const std::string& path) {
   std::ifstream in(path);
-  VOLOHM_THROW_UNLESS(in.good(), path << ": cannot open the map file; expected a readable "
-                                         "file of S/F/H/G rows, or the name 4x4 or 8x8");
+  VOLOHM_THROW_UNLESS(in.good(),
+                      path << ": cannot open the map file; expected a readable "
+                              "file of S/F/H/G rows, or the name 4x4 or 8x8");
   std::stringstream buffer;
   buffer << in.rdbuf();
   return ParseFrozenLakeMap(buffer.str(), path);
@@ -75,16 +82,19 @@ TileMap NamedFrozenLakeMap(std::string_view name) {
   }
   if (name == "8x8") {
     return ParseFrozenLakeMap(
-        "SFFFFFFF\nFFFFFFFF\nFFFHFFFF\nFFFFFHFF\nFFFHFFFF\nFHHFFFHF\nFHFFHFHF\nFFFHFFFG\n",
+        "SFFFFFFF\nFFFFFFFF\nFFFHFFFF\nFFFFFHFF\nFFFHFFFF\nFHHFFFHF\nFHFFHFHF\n"
+        "FFFHFFFG\n",
         "8x8");
   }
-  VOLOHM_THROW_UNLESS(false, "unknown named map '" << name << "'; expected 4x4 or 8x8");
+  VOLOHM_THROW_UNLESS(
+      false, "unknown named map '" << name << "'; expected 4x4 or 8x8");
 }
 
 std::string FormatFrozenLakeMap(const TileMap& map) {
   std::string out;
   for (int r = 0; r < map.rows(); ++r) {
-    for (int c = 0; c < map.cols(); ++c) out += static_cast<char>(map.at({r, c}));
+    for (int c = 0; c < map.cols(); ++c)
+      out += static_cast<char>(map.at({r, c}));
     out += '\n';
   }
   return out;

@@ -1,5 +1,6 @@
-// Plots rendered by gnuplot when it is installed. The script and its data are always written,
-// so a user without gnuplot can render them later with `gnuplot NAME.gp`.
+// Plots rendered by gnuplot when it is installed. The script and its data are
+// always written, so a user without gnuplot can render them later with `gnuplot
+// NAME.gp`.
 #pragma once
 
 #include <string>
@@ -9,10 +10,10 @@ namespace volohm::core {
 // True when a `gnuplot` executable is on PATH.
 bool GnuplotAvailable();
 
-// Writes `dir`/`name`.gp (a PNG terminal and output, then `body`) and, when gnuplot is
-// available, runs it from `dir`. The PNG is rendered to a temporary name and renamed.
-// Returns true when `dir`/`name`.png was rendered.
-bool RenderGnuplot(const std::string& dir, const std::string& name, const std::string& body,
-                   int width = 900, int height = 540);
+// Writes `dir`/`name`.gp (a PNG terminal and output, then `body`) and, when
+// gnuplot is available, runs it from `dir`. The PNG is rendered to a temporary
+// name and renamed. Returns true when `dir`/`name`.png was rendered.
+bool RenderGnuplot(const std::string& dir, const std::string& name,
+                   const std::string& body, int width = 900, int height = 540);
 
 }  // namespace volohm::core

@@ -1,5 +1,5 @@
-// Row-major 2D grids and their cells. Row 0 is the top line of a map; a cell's linear index is
-// row * cols + col (Gymnasium's state numbering).
+// Row-major 2D grids and their cells. Row 0 is the top line of a map; a cell's
+// linear index is row * cols + col (Gymnasium's state numbering).
 #pragma once
 
 #include <cstddef>
@@ -27,10 +27,13 @@ class Grid {
  public:
   Grid() = default;
   Grid(int rows, int cols, T fill)
-      : rows_(rows), cols_(cols), cells_(static_cast<size_t>(rows) * cols, fill) {
+      : rows_(rows),
+        cols_(cols),
+        cells_(static_cast<size_t>(rows) * cols, fill) {
     VOLOHM_THROW_UNLESS(rows > 0 && cols > 0,
-                        "grid size " << rows << "x" << cols
-                                     << " is invalid; expected positive rows and cols");
+                        "grid size "
+                            << rows << "x" << cols
+                            << " is invalid; expected positive rows and cols");
   }
 
   int rows() const { return rows_; }

@@ -12,8 +12,9 @@ namespace volohm::core {
 double EntropyBits(const std::vector<double>& counts) {
   double total = 0;
   for (const double c : counts) {
-    VOLOHM_THROW_UNLESS(c >= 0 && std::isfinite(c),
-                        "entropy count " << c << " is invalid; expected a finite count >= 0");
+    VOLOHM_THROW_UNLESS(
+        c >= 0 && std::isfinite(c),
+        "entropy count " << c << " is invalid; expected a finite count >= 0");
     total += c;
   }
   if (total <= 0) return 0;
@@ -24,18 +25,21 @@ double EntropyBits(const std::vector<double>& counts) {
   return h;
 }
 
-double MutualInformationBits(const std::vector<double>& joint, int num_x, int num_y) {
+double MutualInformationBits(const std::vector<double>& joint, int num_x,
+                             int num_y) {
   VOLOHM_THROW_UNLESS(num_x > 0 && num_y > 0 &&
                           joint.size() == static_cast<size_t>(num_x) * num_y,
-                      "joint table of " << joint.size() << " entries does not match "
-                                        << num_x << "x" << num_y);
+                      "joint table of " << joint.size()
+                                        << " entries does not match " << num_x
+                                        << "x" << num_y);
   std::vector<double> px(num_x, 0.0), py(num_y, 0.0);
   double total = 0;
   for (int x = 0; x < num_x; ++x) {
     for (int y = 0; y < num_y; ++y) {
       const double c = joint[x * num_y + y];
-      VOLOHM_THROW_UNLESS(c >= 0 && std::isfinite(c),
-                          "joint count " << c << " is invalid; expected a finite count >= 0");
+      VOLOHM_THROW_UNLESS(
+          c >= 0 && std::isfinite(c),
+          "joint count " << c << " is invalid; expected a finite count >= 0");
       px[x] += c;
       py[y] += c;
       total += c;
@@ -52,15 +56,17 @@ double MutualInformationBits(const std::vector<double>& joint, int num_x, int nu
   return std::max(0.0, mi);
 }
 
-double MutualInformationBits(const std::vector<int>& x, const std::vector<int>& y, int num_x,
-                             int num_y) {
-  VOLOHM_THROW_UNLESS(x.size() == y.size(), "paired observations have " << x.size() << " and "
-                                                                       << y.size()
-                                                                       << " values; expected equal");
+double MutualInformationBits(const std::vector<int>& x,
+                             const std::vector<int>& y, int num_x, int num_y) {
+  VOLOHM_THROW_UNLESS(x.size() == y.size(), "paired observations have "
+                                                << x.size() << " and "
+                                                << y.size()
+                                                << " values; expected equal");
   std::vector<double> joint(static_cast<size_t>(num_x) * num_y, 0.0);
   for (size_t i = 0; i < x.size(); ++i) {
     VOLOHM_THROW_UNLESS(x[i] >= 0 && x[i] < num_x && y[i] >= 0 && y[i] < num_y,
-                        "observation (" << x[i] << ", " << y[i] << ") lies outside [0, " << num_x
+                        "observation (" << x[i] << ", " << y[i]
+                                        << ") lies outside [0, " << num_x
                                         << ") x [0, " << num_y << ")");
     joint[static_cast<size_t>(x[i]) * num_y + y[i]] += 1;
   }
@@ -68,9 +74,11 @@ double MutualInformationBits(const std::vector<int>& x, const std::vector<int>& 
 }
 
 void SampleEntropyOptions::Validate() const {
-  VOLOHM_THROW_UNLESS(m >= 0, "sampen m = " << m << " is invalid; expected m >= 0");
-  VOLOHM_THROW_UNLESS(std::isfinite(r) && r > 0,
-                      "sampen r = " << r << " is invalid; expected a finite r > 0");
+  VOLOHM_THROW_UNLESS(m >= 0,
+                      "sampen m = " << m << " is invalid; expected m >= 0");
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(r) && r > 0,
+      "sampen r = " << r << " is invalid; expected a finite r > 0");
 }
 
 namespace {
@@ -85,11 +93,13 @@ double StandardDeviationWithDivisor(const std::vector<double>& x, bool sample) {
 }
 
 bool AllIntegers(const std::vector<double>& x) {
-  return std::all_of(x.begin(), x.end(), [](double v) { return std::floor(v) == v; });
+  return std::all_of(x.begin(), x.end(),
+                     [](double v) { return std::floor(v) == v; });
 }
 
-// Pairs within runs of equal elements of a sorted range of n, where same_as_previous(t) tells
-// whether element t equals element t - 1: a run of length k adds k(k-1)/2.
+// Pairs within runs of equal elements of a sorted range of n, where
+// same_as_previous(t) tells whether element t equals element t - 1: a run of
+// length k adds k(k-1)/2.
 template <typename SameAsPrevious>
 int64_t PairsInRuns(int n, SameAsPrevious same_as_previous) {
   int64_t pairs = 0, run = 1;
@@ -104,10 +114,12 @@ int64_t PairsInRuns(int n, SameAsPrevious same_as_previous) {
   return pairs + run * (run - 1) / 2;
 }
 
-// Exact-match counting. Each (m+1)-template is encoded as a base-k number of the ranks of its
-// values (k distinct values); sorting the codes makes equal templates, and equal m-prefixes
-// (code / k), contiguous. Returns false when the codes would not fit in 64 bits.
-bool CountExactMatchesEncoded(const std::vector<double>& x, int m, int64_t& a, int64_t& b) {
+// Exact-match counting. Each (m+1)-template is encoded as a base-k number of
+// the ranks of its values (k distinct values); sorting the codes makes equal
+// templates, and equal m-prefixes (code / k), contiguous. Returns false when
+// the codes would not fit in 64 bits.
+bool CountExactMatchesEncoded(const std::vector<double>& x, int m, int64_t& a,
+                              int64_t& b) {
   std::vector<double> distinct(x);
   std::sort(distinct.begin(), distinct.end());
   distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
@@ -119,7 +131,8 @@ bool CountExactMatchesEncoded(const std::vector<double>& x, int m, int64_t& a, i
   }
   std::vector<uint64_t> rank(x.size());
   for (size_t i = 0; i < x.size(); ++i) {
-    rank[i] = std::lower_bound(distinct.begin(), distinct.end(), x[i]) - distinct.begin();
+    rank[i] = std::lower_bound(distinct.begin(), distinct.end(), x[i]) -
+              distinct.begin();
   }
   const int n_templates = static_cast<int>(x.size()) - m;
   std::vector<uint64_t> codes(n_templates);
@@ -130,12 +143,15 @@ bool CountExactMatchesEncoded(const std::vector<double>& x, int m, int64_t& a, i
   }
   std::sort(codes.begin(), codes.end());
   a = PairsInRuns(n_templates, [&](int t) { return codes[t] == codes[t - 1]; });
-  b = PairsInRuns(n_templates, [&](int t) { return codes[t] / k == codes[t - 1] / k; });
+  b = PairsInRuns(n_templates,
+                  [&](int t) { return codes[t] / k == codes[t - 1] / k; });
   return true;
 }
 
-// Exact-match counting for any alphabet: sort template starts lexicographically.
-void CountExactMatches(const std::vector<double>& x, int m, int64_t& a, int64_t& b) {
+// Exact-match counting for any alphabet: sort template starts
+// lexicographically.
+void CountExactMatches(const std::vector<double>& x, int m, int64_t& a,
+                       int64_t& b) {
   if (CountExactMatchesEncoded(x, m, a, b)) return;
   const int n_templates = static_cast<int>(x.size()) - m;
   std::vector<int> starts(n_templates);
@@ -157,7 +173,8 @@ void CountExactMatches(const std::vector<double>& x, int m, int64_t& a, int64_t&
 }
 
 template <typename Within>
-void CountPairs(const std::vector<double>& x, int m, Within within, int64_t& a, int64_t& b) {
+void CountPairs(const std::vector<double>& x, int m, Within within, int64_t& a,
+                int64_t& b) {
   const int n_templates = static_cast<int>(x.size()) - m;
   a = 0;
   b = 0;
@@ -178,7 +195,8 @@ SampleEntropyResult SampleEntropy(const std::vector<double>& x,
                                   const SampleEntropyOptions& options) {
   options.Validate();
   for (const double v : x) {
-    VOLOHM_THROW_UNLESS(std::isfinite(v), "sampen input value " << v << " is not finite");
+    VOLOHM_THROW_UNLESS(std::isfinite(v),
+                        "sampen input value " << v << " is not finite");
   }
   SampleEntropyResult result;
   switch (options.tolerance) {
@@ -199,10 +217,13 @@ SampleEntropyResult SampleEntropy(const std::vector<double>& x,
     if (exact_only && AllIntegers(x) && (strict ? t > 0 : t >= 0)) {
       CountExactMatches(x, options.m, result.a, result.b);
     } else if (strict) {
-      CountPairs(x, options.m, [t](double d) { return std::fabs(d) < t; }, result.a, result.b);
+      CountPairs(
+          x, options.m, [t](double d) { return std::fabs(d) < t; }, result.a,
+          result.b);
     } else {
-      CountPairs(x, options.m, [t](double d) { return std::fabs(d) <= t; }, result.a,
-                 result.b);
+      CountPairs(
+          x, options.m, [t](double d) { return std::fabs(d) <= t; }, result.a,
+          result.b);
     }
   }
   if (result.b == 0) {
@@ -210,7 +231,8 @@ SampleEntropyResult SampleEntropy(const std::vector<double>& x,
   } else if (result.a == 0) {
     result.value = std::numeric_limits<double>::infinity();
   } else {
-    result.value = -std::log(static_cast<double>(result.a) / static_cast<double>(result.b));
+    result.value = -std::log(static_cast<double>(result.a) /
+                             static_cast<double>(result.b));
   }
   return result;
 }

@@ -1,5 +1,5 @@
-// Information-theoretic metrics: Shannon entropy and plug-in mutual information in bits, and
-// sample entropy SampEn(m, r) in nats (Richman and Moorman 2000).
+// Information-theoretic metrics: Shannon entropy and plug-in mutual information
+// in bits, and sample entropy SampEn(m, r) in nats (Richman and Moorman 2000).
 #pragma once
 
 #include <cstdint>
@@ -7,32 +7,37 @@
 
 namespace volohm::core {
 
-// Shannon entropy, in bits, of the distribution proportional to `counts` (non-negative; zeros
-// contribute nothing). 0 for an all-zero vector.
+// Shannon entropy, in bits, of the distribution proportional to `counts`
+// (non-negative; zeros contribute nothing). 0 for an all-zero vector.
 double EntropyBits(const std::vector<double>& counts);
 
-// Plug-in estimate of I(X;Y) in bits from a joint count table laid out row-major as
-// joint[x * num_y + y]. 0 when the table is empty.
-double MutualInformationBits(const std::vector<double>& joint, int num_x, int num_y);
+// Plug-in estimate of I(X;Y) in bits from a joint count table laid out
+// row-major as joint[x * num_y + y]. 0 when the table is empty.
+double MutualInformationBits(const std::vector<double>& joint, int num_x,
+                             int num_y);
 
-// I(X;Y) in bits of paired observations x[i], y[i] with 0 <= x < num_x, 0 <= y < num_y.
-double MutualInformationBits(const std::vector<int>& x, const std::vector<int>& y,
-                             int num_x, int num_y);
+// I(X;Y) in bits of paired observations x[i], y[i] with 0 <= x < num_x, 0 <= y
+// < num_y.
+double MutualInformationBits(const std::vector<int>& x,
+                             const std::vector<int>& y, int num_x, int num_y);
 
 enum class ToleranceRule {
   kAbsolute,      // tolerance = r
-  kSdPopulation,  // tolerance = r * SD with divisor N (antropy, EntropyHub Python)
-  kSdSample,      // tolerance = r * SD with divisor N - 1 (nolds, EntropyHub MATLAB)
+  kSdPopulation,  // tolerance = r * SD with divisor N (antropy, EntropyHub
+                  // Python)
+  kSdSample,      // tolerance = r * SD with divisor N - 1 (nolds, EntropyHub
+                  // MATLAB)
 };
 
 enum class MatchComparison {
-  kStrict,     // |x_i - x_j| < tolerance (PhysioNet sampen.c, nolds, antropy's Numba path)
+  kStrict,     // |x_i - x_j| < tolerance (PhysioNet sampen.c, nolds, antropy's
+               // Numba path)
   kInclusive,  // |x_i - x_j| <= tolerance (EntropyHub, antropy's KD-tree path)
 };
 
 struct SampleEntropyOptions {
-  int m = 2;        // template length, >= 0
-  double r = 0.2;   // tolerance factor, > 0 (see `tolerance`)
+  int m = 2;       // template length, >= 0
+  double r = 0.2;  // tolerance factor, > 0 (see `tolerance`)
   ToleranceRule tolerance = ToleranceRule::kSdPopulation;
   MatchComparison comparison = MatchComparison::kStrict;
 
@@ -48,10 +53,11 @@ struct SampleEntropyResult {
   bool defined() const { return a > 0 && b > 0; }
 };
 
-// SampEn(m, r) with the Richman-Moorman convention: both counts use the same N - m template
-// starts, self-matches are excluded, and the distance is Chebyshev. Integer-valued sequences
-// whose tolerance admits only exact matches (actions, say) are counted in O(N log N) by sorting
-// templates; any other sequence takes the exact O(N^2) pair count.
+// SampEn(m, r) with the Richman-Moorman convention: both counts use the same N
+// - m template starts, self-matches are excluded, and the distance is
+// Chebyshev. Integer-valued sequences whose tolerance admits only exact matches
+// (actions, say) are counted in O(N log N) by sorting templates; any other
+// sequence takes the exact O(N^2) pair count.
 SampleEntropyResult SampleEntropy(const std::vector<double>& x,
                                   const SampleEntropyOptions& options);
 

@@ -6,7 +6,8 @@
 
 namespace volohm::core {
 
-// Writes `value` indented by two spaces. Non-finite numbers become null (JSON has no NaN).
+// Writes `value` indented by two spaces. Non-finite numbers become null (JSON
+// has no NaN).
 void WriteJsonAtomically(const std::string& path, const nlohmann::json& value);
 
 // A JSON number, or null when `value` is NaN or infinite.

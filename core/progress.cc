@@ -21,7 +21,8 @@ void Progress::Tick(long count) {
   const long done = done_.fetch_add(count) + count;
   if (!shown_) return;
   const auto now = std::chrono::steady_clock::now();
-  if (done < total_ && now - last_draw_ < std::chrono::milliseconds(100)) return;
+  if (done < total_ && now - last_draw_ < std::chrono::milliseconds(100))
+    return;
   std::unique_lock<std::mutex> lock(draw_mutex_, std::try_to_lock);
   if (!lock.owns_lock()) return;
   last_draw_ = now;
@@ -30,13 +31,14 @@ void Progress::Tick(long count) {
 
 void Progress::Draw(long done, bool final) {
   const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_)
+          .count();
   const double fraction = total_ > 0 ? static_cast<double>(done) / total_ : 1.0;
   constexpr int kWidth = 30;
   const int filled = static_cast<int>(fraction * kWidth);
-  std::fprintf(stderr, "\r%s [%.*s%*s] %ld/%ld  %.1fs%s", label_.c_str(), filled,
-               "##############################", kWidth - filled, "", done, total_, seconds,
-               final ? "\n" : "");
+  std::fprintf(stderr, "\r%s [%.*s%*s] %ld/%ld  %.1fs%s", label_.c_str(),
+               filled, "##############################", kWidth - filled, "",
+               done, total_, seconds, final ? "\n" : "");
   std::fflush(stderr);
 }
 

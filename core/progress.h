@@ -1,5 +1,6 @@
-// A progress line on stderr for long runs: shown only when stderr is a terminal and not
-// silenced, redrawn at most ten times a second. Tick() is safe to call from several threads.
+// A progress line on stderr for long runs: shown only when stderr is a terminal
+// and not silenced, redrawn at most ten times a second. Tick() is safe to call
+// from several threads.
 #pragma once
 
 #include <atomic>

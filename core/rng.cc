@@ -24,7 +24,8 @@ Rng::Rng(uint64_t seed) {
 uint32_t Rng::UniformIntSlow(uint32_t n, uint64_t product) {
   VOLOHM_DEMAND(n > 0);
   const uint32_t threshold = static_cast<uint32_t>(-n) % n;
-  while (static_cast<uint32_t>(product) < threshold) product = (NextU64() >> 32) * n;
+  while (static_cast<uint32_t>(product) < threshold)
+    product = (NextU64() >> 32) * n;
   return static_cast<uint32_t>(product >> 32);
 }
 
@@ -39,7 +40,8 @@ double Rng::Normal() {
 }
 
 namespace {
-// FNV-1a over the bytes of a name, so that seeds depend on names, not on list positions.
+// FNV-1a over the bytes of a name, so that seeds depend on names, not on list
+// positions.
 uint64_t HashName(std::string_view name) {
   uint64_t h = 0xcbf29ce484222325ULL;
   for (const char c : name) {

@@ -1,5 +1,6 @@
-// The one random number generator of the project: xoshiro256** (Blackman and Vigna, 2018),
-// seeded through splitmix64. It is passed explicitly (house style 7); nothing here is global.
+// The one random number generator of the project: xoshiro256** (Blackman and
+// Vigna, 2018), seeded through splitmix64. It is passed explicitly (house style
+// 7); nothing here is global.
 #pragma once
 
 #include <cstdint>
@@ -25,14 +26,17 @@ class Rng {
   }
 
   // Uniform on [0, 1), with 53 random bits.
-  double Uniform01() { return static_cast<double>(NextU64() >> 11) * 0x1.0p-53; }
+  double Uniform01() {
+    return static_cast<double>(NextU64() >> 11) * 0x1.0p-53;
+  }
 
   // Uniform on [low, high).
   double Uniform(double low, double high) {
     return low + (high - low) * Uniform01();
   }
 
-  // Uniform over {0, ..., n - 1}; n > 0. Lemire's multiply-shift, without modulo bias.
+  // Uniform over {0, ..., n - 1}; n > 0. Lemire's multiply-shift, without
+  // modulo bias.
   uint32_t UniformInt(uint32_t n) {
     uint64_t product = (NextU64() >> 32) * n;
     if (static_cast<uint32_t>(product) < n) return UniformIntSlow(n, product);
@@ -57,8 +61,8 @@ class Rng {
 // One step of splitmix64: a bijective 64-bit mixer.
 uint64_t SplitMix64(uint64_t x);
 
-// The seed of one trial, derived from (base seed, experiment, agent, trial). Independent of the
-// order in which trials run and of the thread count.
+// The seed of one trial, derived from (base seed, experiment, agent, trial).
+// Independent of the order in which trials run and of the thread count.
 uint64_t DeriveSeed(uint64_t base_seed, std::string_view experiment,
                     std::string_view agent, uint64_t trial);
 

@@ -15,11 +15,14 @@
 namespace volohm::core {
 namespace {
 
-void RequireFinite(const std::vector<double>& x, const char* what, size_t min_size) {
-  VOLOHM_THROW_UNLESS(x.size() >= min_size, what << " needs at least " << min_size
-                                                 << " values; got " << x.size());
+void RequireFinite(const std::vector<double>& x, const char* what,
+                   size_t min_size) {
+  VOLOHM_THROW_UNLESS(x.size() >= min_size, what << " needs at least "
+                                                 << min_size << " values; got "
+                                                 << x.size());
   for (const double v : x) {
-    VOLOHM_THROW_UNLESS(std::isfinite(v), what << " got a non-finite value " << v);
+    VOLOHM_THROW_UNLESS(std::isfinite(v),
+                        what << " got a non-finite value " << v);
   }
 }
 
@@ -30,7 +33,8 @@ double SumOfSquares(const std::vector<double>& x, double mean) {
 }
 
 double TwoSidedTP(double t, double df) {
-  if (!std::isfinite(t)) return std::isnan(t) ? std::numeric_limits<double>::quiet_NaN() : 0.0;
+  if (!std::isfinite(t))
+    return std::isnan(t) ? std::numeric_limits<double>::quiet_NaN() : 0.0;
   const boost::math::students_t dist(df);
   return 2 * boost::math::cdf(boost::math::complement(dist, std::fabs(t)));
 }
@@ -39,13 +43,16 @@ double TwoSidedTP(double t, double df) {
 
 double Mean(const std::vector<double>& x) {
   RequireFinite(x, "mean", 1);
-  return std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
+  return std::accumulate(x.begin(), x.end(), 0.0) /
+         static_cast<double>(x.size());
 }
 
 double StandardDeviation(const std::vector<double>& x, int ddof) {
-  VOLOHM_THROW_UNLESS(ddof >= 0, "ddof = " << ddof << " is invalid; expected >= 0");
+  VOLOHM_THROW_UNLESS(ddof >= 0,
+                      "ddof = " << ddof << " is invalid; expected >= 0");
   RequireFinite(x, "standard deviation", static_cast<size_t>(ddof) + 1);
-  return std::sqrt(SumOfSquares(x, Mean(x)) / static_cast<double>(x.size() - ddof));
+  return std::sqrt(SumOfSquares(x, Mean(x)) /
+                   static_cast<double>(x.size() - ddof));
 }
 
 double Median(std::vector<double> x) {
@@ -60,30 +67,36 @@ double Median(std::vector<double> x) {
 
 double InterquartileMean(std::vector<double> x) {
   RequireFinite(x, "interquartile mean", 1);
-  // Two selections instead of a sort: the values below x[cut] and above x[n - cut - 1] go.
+  // Two selections instead of a sort: the values below x[cut] and above x[n -
+  // cut - 1] go.
   const size_t n = x.size(), cut = n / 4;
   if (cut > 0) {
     std::nth_element(x.begin(), x.begin() + cut, x.end());
     std::nth_element(x.begin() + cut, x.end() - cut - 1, x.end());
   }
-  return std::accumulate(x.begin() + cut, x.end() - cut, 0.0) / static_cast<double>(n - 2 * cut);
+  return std::accumulate(x.begin() + cut, x.end() - cut, 0.0) /
+         static_cast<double>(n - 2 * cut);
 }
 
 double InterquartileMeanOfSorted(const std::vector<double>& sorted) {
-  VOLOHM_THROW_UNLESS(!sorted.empty(), "interquartile mean needs at least 1 value; got 0");
+  VOLOHM_THROW_UNLESS(!sorted.empty(),
+                      "interquartile mean needs at least 1 value; got 0");
   const size_t n = sorted.size(), cut = n / 4;
   return std::accumulate(sorted.begin() + cut, sorted.end() - cut, 0.0) /
          static_cast<double>(n - 2 * cut);
 }
 
-Interval BootstrapCi(const std::vector<double>& x,
-                     const std::function<double(const std::vector<double>&)>& statistic,
-                     int resamples, double confidence, Rng& rng) {
+Interval BootstrapCi(
+    const std::vector<double>& x,
+    const std::function<double(const std::vector<double>&)>& statistic,
+    int resamples, double confidence, Rng& rng) {
   RequireFinite(x, "bootstrap", 1);
-  VOLOHM_THROW_UNLESS(resamples >= 10,
-                      "bootstrap resamples = " << resamples << " is invalid; expected >= 10");
+  VOLOHM_THROW_UNLESS(
+      resamples >= 10,
+      "bootstrap resamples = " << resamples << " is invalid; expected >= 10");
   VOLOHM_THROW_UNLESS(confidence > 0 && confidence < 1,
-                      "bootstrap confidence = " << confidence << " is invalid; expected (0, 1)");
+                      "bootstrap confidence = "
+                          << confidence << " is invalid; expected (0, 1)");
   std::vector<double> sorted(x);
   std::sort(sorted.begin(), sorted.end());
   const auto n = static_cast<uint32_t>(x.size());
@@ -111,7 +124,8 @@ Interval BootstrapCi(const std::vector<double>& x,
   return {quantile(tail), quantile(1 - tail)};
 }
 
-TTestResult StudentTTest(const std::vector<double>& a, const std::vector<double>& b) {
+TTestResult StudentTTest(const std::vector<double>& a,
+                         const std::vector<double>& b) {
   RequireFinite(a, "Student t-test (sample a)", 2);
   RequireFinite(b, "Student t-test (sample b)", 2);
   const double na = a.size(), nb = b.size();
@@ -125,7 +139,8 @@ TTestResult StudentTTest(const std::vector<double>& a, const std::vector<double>
   return r;
 }
 
-TTestResult WelchTTest(const std::vector<double>& a, const std::vector<double>& b) {
+TTestResult WelchTTest(const std::vector<double>& a,
+                       const std::vector<double>& b) {
   RequireFinite(a, "Welch t-test (sample a)", 2);
   RequireFinite(b, "Welch t-test (sample b)", 2);
   const double na = a.size(), nb = b.size();
@@ -148,7 +163,8 @@ double CohensD(const std::vector<double>& a, const std::vector<double>& b) {
   return (ma - mb) / std::sqrt(pooled);
 }
 
-MannWhitneyResult MannWhitneyU(const std::vector<double>& a, const std::vector<double>& b) {
+MannWhitneyResult MannWhitneyU(const std::vector<double>& a,
+                               const std::vector<double>& b) {
   RequireFinite(a, "Mann-Whitney U (sample a)", 1);
   RequireFinite(b, "Mann-Whitney U (sample b)", 1);
   const double na = a.size(), nb = b.size(), n = na + nb;
@@ -174,7 +190,8 @@ MannWhitneyResult MannWhitneyU(const std::vector<double>& a, const std::vector<d
   r.u = rank_sum_a - na * (na + 1) / 2;
   r.prob_a_less = 1 - r.u / (na * nb);
   const double mu = na * nb / 2;
-  const double sigma = std::sqrt(na * nb / 12 * ((n + 1) - tie_term / (n * (n - 1))));
+  const double sigma =
+      std::sqrt(na * nb / 12 * ((n + 1) - tie_term / (n * (n - 1))));
   if (sigma == 0) {
     r.p = 1;
     return r;
@@ -188,11 +205,13 @@ MannWhitneyResult MannWhitneyU(const std::vector<double>& a, const std::vector<d
 
 void CensoredSample::Validate() const {
   VOLOHM_THROW_UNLESS(time.size() == observed.size(),
-                      "censored sample has " << time.size() << " times but " << observed.size()
-                                             << " event flags; expected equal counts");
+                      "censored sample has "
+                          << time.size() << " times but " << observed.size()
+                          << " event flags; expected equal counts");
   for (const double t : time) {
-    VOLOHM_THROW_UNLESS(std::isfinite(t) && t >= 0,
-                        "censored sample time " << t << " is invalid; expected finite >= 0");
+    VOLOHM_THROW_UNLESS(
+        std::isfinite(t) && t >= 0,
+        "censored sample time " << t << " is invalid; expected finite >= 0");
   }
 }
 
@@ -213,7 +232,8 @@ KaplanMeierCurve KaplanMeier(const CensoredSample& sample) {
     step.at_risk = at_risk;
     step.events = counts.first;
     step.censored = counts.second;
-    if (at_risk > 0) survival *= 1.0 - static_cast<double>(counts.first) / at_risk;
+    if (at_risk > 0)
+      survival *= 1.0 - static_cast<double>(counts.first) / at_risk;
     step.survival = survival;
     if (survival <= 0.5 && !std::isfinite(curve.median)) curve.median = time;
     curve.steps.push_back(step);
@@ -246,7 +266,8 @@ LogRankResult LogRankTest(const CensoredSample& a, const CensoredSample& b) {
     if (d > 0 && n > 0) {
       r.observed_a += c[0];
       r.expected_a += d * at_risk_a / n;
-      if (n > 1) variance += d * (at_risk_a / n) * (at_risk_b / n) * (n - d) / (n - 1);
+      if (n > 1)
+        variance += d * (at_risk_a / n) * (at_risk_b / n) * (n - d) / (n - 1);
     }
     at_risk_a -= c[2];
     at_risk_b -= c[3];
@@ -256,7 +277,8 @@ LogRankResult LogRankTest(const CensoredSample& a, const CensoredSample& b) {
     r.p = 1;
     return r;
   }
-  r.chi_squared = (r.observed_a - r.expected_a) * (r.observed_a - r.expected_a) / variance;
+  r.chi_squared =
+      (r.observed_a - r.expected_a) * (r.observed_a - r.expected_a) / variance;
   const boost::math::chi_squared dist(1);
   r.p = boost::math::cdf(boost::math::complement(dist, r.chi_squared));
   return r;

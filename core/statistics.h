@@ -1,5 +1,6 @@
-// Descriptive statistics, two-sample tests and survival analysis for censored samples.
-// Every function throws InputError on an input it cannot summarise (too few values, NaN).
+// Descriptive statistics, two-sample tests and survival analysis for censored
+// samples. Every function throws InputError on an input it cannot summarise
+// (too few values, NaN).
 #pragma once
 
 #include <functional>
@@ -11,13 +12,15 @@ namespace volohm::core {
 
 double Mean(const std::vector<double>& x);
 
-// Standard deviation with divisor N - ddof (ddof 1: the sample SD; ddof 0: numpy's default).
+// Standard deviation with divisor N - ddof (ddof 1: the sample SD; ddof 0:
+// numpy's default).
 double StandardDeviation(const std::vector<double>& x, int ddof = 1);
 
 double Median(std::vector<double> x);
 
-// Interquartile mean: the mean after removing floor(N / 4) values from each end of the sorted
-// sample (scipy.stats.trim_mean(x, 0.25), the IQM of Agarwal et al. 2021).
+// Interquartile mean: the mean after removing floor(N / 4) values from each end
+// of the sorted sample (scipy.stats.trim_mean(x, 0.25), the IQM of Agarwal et
+// al. 2021).
 double InterquartileMean(std::vector<double> x);
 
 struct Interval {
@@ -28,12 +31,14 @@ struct Interval {
 // The interquartile mean of a sample already sorted in ascending order.
 double InterquartileMeanOfSorted(const std::vector<double>& sorted);
 
-// Percentile bootstrap confidence interval of `statistic`, with `resamples` draws from `rng`.
-// The statistic receives each resample sorted in ascending order (resamples are built by
-// counting draws over the sorted sample, so no resample is sorted by comparison).
-Interval BootstrapCi(const std::vector<double>& x,
-                     const std::function<double(const std::vector<double>&)>& statistic,
-                     int resamples, double confidence, Rng& rng);
+// Percentile bootstrap confidence interval of `statistic`, with `resamples`
+// draws from `rng`. The statistic receives each resample sorted in ascending
+// order (resamples are built by counting draws over the sorted sample, so no
+// resample is sorted by comparison).
+Interval BootstrapCi(
+    const std::vector<double>& x,
+    const std::function<double(const std::vector<double>&)>& statistic,
+    int resamples, double confidence, Rng& rng);
 
 struct TTestResult {
   double t = 0;
@@ -41,24 +46,30 @@ struct TTestResult {
   double p = 1;  // two-sided
 };
 
-// Two-sample t-test with a pooled variance (scipy.stats.ttest_ind, equal_var=True).
-TTestResult StudentTTest(const std::vector<double>& a, const std::vector<double>& b);
+// Two-sample t-test with a pooled variance (scipy.stats.ttest_ind,
+// equal_var=True).
+TTestResult StudentTTest(const std::vector<double>& a,
+                         const std::vector<double>& b);
 
 // Welch's t-test with the Welch-Satterthwaite degrees of freedom.
-TTestResult WelchTTest(const std::vector<double>& a, const std::vector<double>& b);
+TTestResult WelchTTest(const std::vector<double>& a,
+                       const std::vector<double>& b);
 
 // Cohen's d: (mean(a) - mean(b)) / pooled SD (divisor n_a + n_b - 2).
 double CohensD(const std::vector<double>& a, const std::vector<double>& b);
 
 struct MannWhitneyResult {
-  double u = 0;            // U of sample a: #(a_i > b_j) + #(a_i == b_j) / 2
-  double p = 1;            // two-sided, normal approximation with tie and continuity corrections
-  double prob_a_less = 0;  // P(a < b) + P(a == b) / 2: the probability of improvement when
-                           // smaller is better
+  double u = 0;  // U of sample a: #(a_i > b_j) + #(a_i == b_j) / 2
+  double p =
+      1;  // two-sided, normal approximation with tie and continuity corrections
+  double prob_a_less = 0;  // P(a < b) + P(a == b) / 2: the probability of
+                           // improvement when smaller is better
 };
 
-// Mann-Whitney U test (scipy.stats.mannwhitneyu, method="asymptotic", use_continuity=True).
-MannWhitneyResult MannWhitneyU(const std::vector<double>& a, const std::vector<double>& b);
+// Mann-Whitney U test (scipy.stats.mannwhitneyu, method="asymptotic",
+// use_continuity=True).
+MannWhitneyResult MannWhitneyU(const std::vector<double>& a,
+                               const std::vector<double>& b);
 
 // A sample of times to an event, some of them right-censored.
 struct CensoredSample {
@@ -77,10 +88,12 @@ struct SurvivalStep {
 
 struct KaplanMeierCurve {
   std::vector<SurvivalStep> steps;  // one per distinct time, ascending
-  double median = 0;  // the first time with S(t) <= 0.5; +inf if S never falls that low
+  double median =
+      0;  // the first time with S(t) <= 0.5; +inf if S never falls that low
 };
 
-// The Kaplan-Meier estimator. At a tied time, events are counted before censorings.
+// The Kaplan-Meier estimator. At a tied time, events are counted before
+// censorings.
 KaplanMeierCurve KaplanMeier(const CensoredSample& sample);
 
 struct LogRankResult {
@@ -90,7 +103,8 @@ struct LogRankResult {
   double expected_a = 0;
 };
 
-// The two-sample log-rank (Mantel-Cox) test, chi-squared with one degree of freedom.
+// The two-sample log-rank (Mantel-Cox) test, chi-squared with one degree of
+// freedom.
 LogRankResult LogRankTest(const CensoredSample& a, const CensoredSample& b);
 
 }  // namespace volohm::core

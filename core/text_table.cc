@@ -11,13 +11,14 @@ namespace volohm::core {
 namespace {
 
 bool LooksNumeric(const std::string& s) {
-  return !s.empty() && (std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '-' ||
-                        s[0] == '+' || s[0] == '<');
+  return !s.empty() && (std::isdigit(static_cast<unsigned char>(s[0])) ||
+                        s[0] == '-' || s[0] == '+' || s[0] == '<');
 }
 
 }  // namespace
 
-TextTable::TextTable(std::vector<std::string> header) : header_(std::move(header)) {
+TextTable::TextTable(std::vector<std::string> header)
+    : header_(std::move(header)) {
   VOLOHM_DEMAND(!header_.empty());
 }
 
@@ -31,9 +32,11 @@ std::string TextTable::Render() const {
   std::vector<size_t> width(header_.size());
   for (size_t c = 0; c < header_.size(); ++c) width[c] = header_[c].size();
   for (const auto& row : rows_) {
-    for (size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], row[c].size());
+    for (size_t c = 0; c < row.size(); ++c)
+      width[c] = std::max(width[c], row[c].size());
   }
-  const auto render_row = [&](const std::vector<std::string>& row, bool header) {
+  const auto render_row = [&](const std::vector<std::string>& row,
+                              bool header) {
     std::string line;
     for (size_t c = 0; c < row.size(); ++c) {
       const std::string pad(width[c] - row[c].size(), ' ');
@@ -46,7 +49,8 @@ std::string TextTable::Render() const {
   };
   std::string out = render_row(header_, true);
   size_t total = 0;
-  for (size_t c = 0; c < width.size(); ++c) total += width[c] + (c + 1 < width.size() ? 2 : 0);
+  for (size_t c = 0; c < width.size(); ++c)
+    total += width[c] + (c + 1 < width.size() ? 2 : 0);
   out += std::string(total, '-') + "\n";
   for (const auto& row : rows_) out += render_row(row, false);
   return out;

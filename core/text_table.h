@@ -13,7 +13,8 @@ class TextTable {
   // Appends a row; missing trailing cells are left blank.
   void AddRow(std::vector<std::string> cells);
 
-  // Header, a rule of dashes, then the rows. Text columns align left, numeric ones right.
+  // Header, a rule of dashes, then the rows. Text columns align left, numeric
+  // ones right.
   std::string Render() const;
 
  private:
@@ -21,7 +22,8 @@ class TextTable {
   std::vector<std::vector<std::string>> rows_;
 };
 
-// `value` with `decimals` digits after the point; "-" for NaN, "inf" for infinity.
+// `value` with `decimals` digits after the point; "-" for NaN, "inf" for
+// infinity.
 std::string Fixed(double value, int decimals);
 
 }  // namespace volohm::core

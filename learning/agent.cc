@@ -4,7 +4,8 @@
 
 namespace volohm::learning {
 
-Agent::Agent(std::string name, QLearner learner, std::unique_ptr<ExplorationRule> rule,
+Agent::Agent(std::string name, QLearner learner,
+             std::unique_ptr<ExplorationRule> rule,
              std::optional<DynaOptions> dyna)
     : name_(std::move(name)),
       learner_(std::move(learner)),

@@ -1,5 +1,5 @@
-// A tabular agent: a Q-learner, the exploration rule that sets its epsilon, and, for Dyna-Q and
-// Dyna-Q+, a model replayed after each real step.
+// A tabular agent: a Q-learner, the exploration rule that sets its epsilon,
+// and, for Dyna-Q and Dyna-Q+, a model replayed after each real step.
 #pragma once
 
 #include <memory>
@@ -14,28 +14,35 @@ namespace volohm::learning {
 
 class Agent {
  public:
-  Agent(std::string name, QLearner learner, std::unique_ptr<ExplorationRule> rule,
+  Agent(std::string name, QLearner learner,
+        std::unique_ptr<ExplorationRule> rule,
         std::optional<DynaOptions> dyna = std::nullopt);
 
-  // Call at the start of every episode: the rule draws or updates its episode epsilon.
+  // Call at the start of every episode: the rule draws or updates its episode
+  // epsilon.
   void BeginEpisode(core::Rng& rng) {
-    const EpisodeSettings settings = rule_->BeginEpisode(rng, learner_.options().alpha);
+    const EpisodeSettings settings =
+        rule_->BeginEpisode(rng, learner_.options().alpha);
     episode_epsilon_ = settings.epsilon;
     alpha_ = settings.alpha;
   }
 
-  // Epsilon-greedy: with probability epsilon a uniform action, else the greedy one.
+  // Epsilon-greedy: with probability epsilon a uniform action, else the greedy
+  // one.
   int Act(int state, core::Rng& rng) {
-    const double epsilon = per_step_ ? rule_->StepEpsilon(state) : episode_epsilon_;
+    const double epsilon =
+        per_step_ ? rule_->StepEpsilon(state) : episode_epsilon_;
     if (rng.Uniform01() < epsilon) {
-      return static_cast<int>(rng.UniformInt(static_cast<uint32_t>(learner_.num_actions())));
+      return static_cast<int>(
+          rng.UniformInt(static_cast<uint32_t>(learner_.num_actions())));
     }
     return learner_.Greedy(state, rng);
   }
 
-  void Learn(int state, int action, double reward, int next_state, bool terminated,
-             core::Rng& rng) {
-    const double td = learner_.Update(state, action, reward, next_state, terminated, alpha_);
+  void Learn(int state, int action, double reward, int next_state,
+             bool terminated, core::Rng& rng) {
+    const double td =
+        learner_.Update(state, action, reward, next_state, terminated, alpha_);
     ++time_;
     if (per_step_) rule_->AfterUpdate(state, alpha_ * td);
     if (dyna_) {
@@ -52,7 +59,8 @@ class Agent {
   const QLearner& learner() const { return learner_; }
   QLearner& mutable_learner() { return learner_; }
   const ExplorationRule& rule() const { return *rule_; }
-  // Epsilon as set at the start of the current episode (per-step rules: their mean or current).
+  // Epsilon as set at the start of the current episode (per-step rules: their
+  // mean or current).
   double episode_epsilon() const { return episode_epsilon_; }
   double alpha() const { return alpha_; }
 

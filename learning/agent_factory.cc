@@ -18,13 +18,15 @@ void AgentConfig::Validate() const {
 }
 
 const std::vector<std::string>& KnownAgentNames() {
-  static const std::vector<std::string> names = {"fixed", "random",  "volitional", "vdbe",
-                                                 "ph-reset", "dyna-q", "dyna-q-plus"};
+  static const std::vector<std::string> names = {
+      "fixed",    "random", "volitional", "vdbe",
+      "ph-reset", "dyna-q", "dyna-q-plus"};
   return names;
 }
 
 const std::vector<std::string>& PaperAgentNames() {
-  static const std::vector<std::string> names = {"fixed", "random", "volitional"};
+  static const std::vector<std::string> names = {"fixed", "random",
+                                                 "volitional"};
   return names;
 }
 
@@ -40,29 +42,36 @@ Agent MakeAgent(const std::string& name, int num_states, int num_actions,
                 const AgentConfig& config) {
   QLearner learner(num_states, num_actions, config.learner);
   if (name == "fixed") {
-    return Agent(name, std::move(learner), std::make_unique<FixedEpsilonRule>(config.fixed));
+    return Agent(name, std::move(learner),
+                 std::make_unique<FixedEpsilonRule>(config.fixed));
   }
   if (name == "random") {
-    return Agent(name, std::move(learner), std::make_unique<RandomEpsilonRule>(config.random));
+    return Agent(name, std::move(learner),
+                 std::make_unique<RandomEpsilonRule>(config.random));
   }
   if (name == "volitional") {
-    return Agent(name, std::move(learner), std::make_unique<VolitionalRule>(config.volitional));
+    return Agent(name, std::move(learner),
+                 std::make_unique<VolitionalRule>(config.volitional));
   }
   if (name == "vdbe") {
-    return Agent(name, std::move(learner),
-                 std::make_unique<VdbeRule>(num_states, num_actions, config.vdbe));
+    return Agent(
+        name, std::move(learner),
+        std::make_unique<VdbeRule>(num_states, num_actions, config.vdbe));
   }
   if (name == "ph-reset") {
-    return Agent(name, std::move(learner), std::make_unique<PhResetRule>(config.ph_reset));
+    return Agent(name, std::move(learner),
+                 std::make_unique<PhResetRule>(config.ph_reset));
   }
   if (name == "dyna-q" || name == "dyna-q-plus") {
     DynaOptions dyna = config.dyna;
     dyna.plus = name == "dyna-q-plus";
     return Agent(name, std::move(learner),
-                 std::make_unique<FixedEpsilonRule>(FixedEpsilonOptions{config.dyna_epsilon}),
+                 std::make_unique<FixedEpsilonRule>(
+                     FixedEpsilonOptions{config.dyna_epsilon}),
                  dyna);
   }
-  VOLOHM_THROW_UNLESS(false, "unknown agent '" << name << "'; expected one of " << JoinNames());
+  VOLOHM_THROW_UNLESS(
+      false, "unknown agent '" << name << "'; expected one of " << JoinNames());
 }
 
 }  // namespace volohm::learning

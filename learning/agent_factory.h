@@ -20,8 +20,8 @@ struct AgentConfig {
   VolitionalOptions volitional;
   VdbeOptions vdbe;
   PhResetOptions ph_reset;
-  DynaOptions dyna;                  // dyna-q and dyna-q-plus; `plus` is set by the name
-  double dyna_epsilon = 0.1;         // their fixed epsilon
+  DynaOptions dyna;  // dyna-q and dyna-q-plus; `plus` is set by the name
+  double dyna_epsilon = 0.1;  // their fixed epsilon
 
   void Validate() const;
 };
@@ -32,7 +32,8 @@ const std::vector<std::string>& KnownAgentNames();
 // The paper's three agents: fixed, random, volitional.
 const std::vector<std::string>& PaperAgentNames();
 
-// Throws InputError naming the agent and the known names when `name` is unknown.
+// Throws InputError naming the agent and the known names when `name` is
+// unknown.
 Agent MakeAgent(const std::string& name, int num_states, int num_actions,
                 const AgentConfig& config);
 

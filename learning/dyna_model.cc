@@ -7,13 +7,16 @@
 namespace volohm::learning {
 
 void DynaOptions::Validate() const {
-  VOLOHM_THROW_UNLESS(planning_steps >= 0, "dyna.planning_steps = " << planning_steps
-                                                                    << " is invalid; expected >= 0");
-  VOLOHM_THROW_UNLESS(std::isfinite(kappa) && kappa >= 0,
-                      "dyna.kappa = " << kappa << " is invalid; expected a value >= 0");
+  VOLOHM_THROW_UNLESS(planning_steps >= 0,
+                      "dyna.planning_steps = " << planning_steps
+                                               << " is invalid; expected >= 0");
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(kappa) && kappa >= 0,
+      "dyna.kappa = " << kappa << " is invalid; expected a value >= 0");
 }
 
-DynaModel::DynaModel(int num_states, int num_actions, const DynaOptions& options)
+DynaModel::DynaModel(int num_states, int num_actions,
+                     const DynaOptions& options)
     : num_actions_(num_actions),
       options_(options),
       entries_(static_cast<size_t>(num_states) * num_actions),
@@ -22,8 +25,8 @@ DynaModel::DynaModel(int num_states, int num_actions, const DynaOptions& options
   options_.Validate();
 }
 
-void DynaModel::Record(int state, int action, double reward, int next_state, bool terminated,
-                       long now) {
+void DynaModel::Record(int state, int action, double reward, int next_state,
+                       bool terminated, long now) {
   Entry& e = entries_[state * num_actions_ + action];
   if (!e.known) tried_[state].push_back(action);
   e = {true, reward, next_state, terminated, now};
@@ -33,7 +36,8 @@ void DynaModel::Record(int state, int action, double reward, int next_state, boo
   }
 }
 
-void DynaModel::Plan(QLearner& q, double alpha, long now, core::Rng& rng) const {
+void DynaModel::Plan(QLearner& q, double alpha, long now,
+                     core::Rng& rng) const {
   if (visited_states_.empty()) return;
   const auto num_visited = static_cast<uint32_t>(visited_states_.size());
   for (int i = 0; i < options_.planning_steps; ++i) {

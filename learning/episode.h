@@ -1,5 +1,6 @@
-// One episode of an agent in a tabular environment. Templated on the environment so that a
-// final class (FrozenLake) is stepped without virtual calls.
+// One episode of an agent in a tabular environment. Templated on the
+// environment so that a final class (FrozenLake) is stepped without virtual
+// calls.
 #pragma once
 
 #include "core/rng.h"
@@ -8,9 +9,11 @@
 
 namespace volohm::learning {
 
-// Runs one episode and returns its outcome. `on_step(state, action)` sees every decision.
+// Runs one episode and returns its outcome. `on_step(state, action)` sees every
+// decision.
 template <typename Env, typename OnStep>
-EpisodeOutcome RunEpisode(Env& env, Agent& agent, core::Rng& rng, OnStep&& on_step) {
+EpisodeOutcome RunEpisode(Env& env, Agent& agent, core::Rng& rng,
+                          OnStep&& on_step) {
   agent.BeginEpisode(rng);
   int state = env.Reset(rng);
   EpisodeOutcome outcome;

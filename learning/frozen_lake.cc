@@ -10,19 +10,23 @@ using core::Cell;
 using core::Tile;
 
 void FrozenLakeOptions::Validate() const {
-  VOLOHM_THROW_UNLESS(std::isfinite(success_rate) && success_rate >= 0 && success_rate <= 1,
-                      "frozen_lake.success_rate = " << success_rate
-                                                    << " is invalid; expected a value in [0, 1]");
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(success_rate) && success_rate >= 0 && success_rate <= 1,
+      "frozen_lake.success_rate = "
+          << success_rate << " is invalid; expected a value in [0, 1]");
   for (const double r : reward_schedule) {
-    VOLOHM_THROW_UNLESS(std::isfinite(r), "frozen_lake.reward_schedule has the non-finite value "
-                                              << r);
+    VOLOHM_THROW_UNLESS(
+        std::isfinite(r),
+        "frozen_lake.reward_schedule has the non-finite value " << r);
   }
-  VOLOHM_THROW_UNLESS(max_episode_steps > 0, "frozen_lake.max_episode_steps = "
-                                                 << max_episode_steps
-                                                 << " is invalid; expected > 0");
+  VOLOHM_THROW_UNLESS(max_episode_steps > 0,
+                      "frozen_lake.max_episode_steps = "
+                          << max_episode_steps << " is invalid; expected > 0");
 }
 
-int RegisteredStepCap(std::string_view map_name) { return map_name == "8x8" ? 200 : 100; }
+int RegisteredStepCap(std::string_view map_name) {
+  return map_name == "8x8" ? 200 : 100;
+}
 
 FrozenLake::FrozenLake(core::TileMap map, const FrozenLakeOptions& options)
     : map_(std::move(map)), options_(options) {
@@ -35,8 +39,9 @@ FrozenLake::FrozenLake(core::TileMap map, const FrozenLakeOptions& options)
 void FrozenLake::SetHoles(const std::vector<int>& cells) {
   for (const int cell : cells) {
     VOLOHM_THROW_UNLESS(cell >= 0 && cell < map_.size(),
-                        "hole cell " << cell << " lies outside the " << map_.rows() << "x"
-                                     << map_.cols() << " map");
+                        "hole cell " << cell << " lies outside the "
+                                     << map_.rows() << "x" << map_.cols()
+                                     << " map");
     map_[cell] = Tile::kHole;
   }
   starts_ = core::CellsWithTile(map_, Tile::kStart);
@@ -50,16 +55,26 @@ void FrozenLake::BuildTransitions() {
   const auto move = [&](int state, int action) {
     Cell c = map_.CellOf(state);
     switch (action) {
-      case 0: c.col = std::max(c.col - 1, 0); break;
-      case 1: c.row = std::min(c.row + 1, map_.rows() - 1); break;
-      case 2: c.col = std::min(c.col + 1, map_.cols() - 1); break;
-      default: c.row = std::max(c.row - 1, 0); break;
+      case 0:
+        c.col = std::max(c.col - 1, 0);
+        break;
+      case 1:
+        c.row = std::min(c.row + 1, map_.rows() - 1);
+        break;
+      case 2:
+        c.col = std::min(c.col + 1, map_.cols() - 1);
+        break;
+      default:
+        c.row = std::max(c.row - 1, 0);
+        break;
     }
     return map_.Index(c);
   };
   const auto entry = [&](double probability, int next) {
     const Tile tile = map_[next];
-    const int reward_index = tile == Tile::kGoal ? 0 : tile == Tile::kHole ? 1 : 2;
+    const int reward_index = tile == Tile::kGoal   ? 0
+                             : tile == Tile::kHole ? 1
+                                                   : 2;
     return Transition{probability, next, options_.reward_schedule[reward_index],
                       tile == Tile::kGoal || tile == Tile::kHole};
   };
@@ -83,15 +98,18 @@ void FrozenLake::BuildTransitions() {
 
 int FrozenLake::Reset(core::Rng& rng) {
   steps_ = 0;
-  state_ = starts_.size() == 1 ? starts_.front()
-                               : starts_[rng.UniformInt(static_cast<uint32_t>(starts_.size()))];
+  state_ = starts_.size() == 1
+               ? starts_.front()
+               : starts_[rng.UniformInt(static_cast<uint32_t>(starts_.size()))];
   return state_;
 }
 
-const FrozenLake::Transition* FrozenLake::Sample(const Transition* begin, const Transition* end,
+const FrozenLake::Transition* FrozenLake::Sample(const Transition* begin,
+                                                 const Transition* end,
                                                  core::Rng& rng) {
-  // Gymnasium's categorical_sample: the first entry whose cumulative probability exceeds u
-  // (numpy's argmax of an all-false mask is the first entry).
+  // Gymnasium's categorical_sample: the first entry whose cumulative
+  // probability exceeds u (numpy's argmax of an all-false mask is the first
+  // entry).
   const double u = rng.Uniform01();
   double cumulative = 0;
   for (const Transition* t = begin; t != end; ++t) {

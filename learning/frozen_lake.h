@@ -1,6 +1,7 @@
-// Gymnasium's FrozenLake-v1, transition for transition: actions 0 LEFT, 1 DOWN, 2 RIGHT, 3 UP;
-// moves clip at the border; goal and hole tiles are absorbing with reward 0; slippery moves go
-// to (a-1) mod 4, a, (a+1) mod 4 with (1-p)/2, p, (1-p)/2; the TimeLimit step cap truncates.
+// Gymnasium's FrozenLake-v1, transition for transition: actions 0 LEFT, 1 DOWN,
+// 2 RIGHT, 3 UP; moves clip at the border; goal and hole tiles are absorbing
+// with reward 0; slippery moves go to (a-1) mod 4, a, (a+1) mod 4 with (1-p)/2,
+// p, (1-p)/2; the TimeLimit step cap truncates.
 #pragma once
 
 #include <array>
@@ -14,10 +15,13 @@ namespace volohm::learning {
 
 struct FrozenLakeOptions {
   bool slippery = false;
-  double success_rate = 1.0 / 3.0;  // probability of the intended move when slippery
-  // Rewards for entering the goal, a hole, and any other tile (Gymnasium's reward_schedule).
+  double success_rate =
+      1.0 / 3.0;  // probability of the intended move when slippery
+  // Rewards for entering the goal, a hole, and any other tile (Gymnasium's
+  // reward_schedule).
   std::array<double, 3> reward_schedule = {1.0, 0.0, 0.0};
-  int max_episode_steps = 100;  // the TimeLimit; Gymnasium registers 100 for 4x4, 200 for 8x8
+  int max_episode_steps =
+      100;  // the TimeLimit; Gymnasium registers 100 for 4x4, 200 for 8x8
 
   void Validate() const;
 };
@@ -43,7 +47,8 @@ class FrozenLake final : public Environment {
   StepResult Step(int action, core::Rng& rng) override {
     const Transition* begin = TransitionsBegin(state_, action);
     const Transition* end = TransitionsEnd(state_, action);
-    const Transition* chosen = end - begin == 1 ? begin : Sample(begin, end, rng);
+    const Transition* chosen =
+        end - begin == 1 ? begin : Sample(begin, end, rng);
     state_ = chosen->next_state;
     ++steps_;
     return {state_, chosen->reward, chosen->terminated,
@@ -60,7 +65,8 @@ class FrozenLake final : public Environment {
     return &transitions_[offsets_[state * kNumActions + action + 1]];
   }
 
-  // Turns the given cells into holes and rebuilds the transitions (an Om event).
+  // Turns the given cells into holes and rebuilds the transitions (an Om
+  // event).
   void SetHoles(const std::vector<int>& cells);
 
   bool IsTerminalState(int state) const {
@@ -73,8 +79,8 @@ class FrozenLake final : public Environment {
 
  private:
   void BuildTransitions();
-  static const Transition* Sample(const Transition* begin, const Transition* end,
-                                  core::Rng& rng);
+  static const Transition* Sample(const Transition* begin,
+                                  const Transition* end, core::Rng& rng);
 
   core::TileMap map_;
   FrozenLakeOptions options_;

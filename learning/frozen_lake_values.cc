@@ -10,12 +10,13 @@ namespace {
 
 constexpr int kA = FrozenLake::kNumActions;
 
-// Expected value of `next` (success-so-far) after taking `action` in `state`: entering a goal
-// counts 1, anything else the successor's value.
-double Backup(const FrozenLake& env, int state, int action, const std::vector<double>& next) {
+// Expected value of `next` (success-so-far) after taking `action` in `state`:
+// entering a goal counts 1, anything else the successor's value.
+double Backup(const FrozenLake& env, int state, int action,
+              const std::vector<double>& next) {
   double value = 0;
-  for (auto* t = env.TransitionsBegin(state, action); t != env.TransitionsEnd(state, action);
-       ++t) {
+  for (auto* t = env.TransitionsBegin(state, action);
+       t != env.TransitionsEnd(state, action); ++t) {
     const bool goal = env.map()[t->next_state] == core::Tile::kGoal;
     value += t->probability * (goal ? 1.0 : next[t->next_state]);
   }
@@ -30,9 +31,10 @@ double MeanOverStarts(const FrozenLake& env, const std::vector<double>& v) {
 
 }  // namespace
 
-std::vector<double> OptimalValues(const FrozenLake& env, double gamma, double tolerance,
-                                  int max_iterations) {
-  VOLOHM_THROW_UNLESS(gamma >= 0 && gamma <= 1, "gamma = " << gamma << "; expected [0, 1]");
+std::vector<double> OptimalValues(const FrozenLake& env, double gamma,
+                                  double tolerance, int max_iterations) {
+  VOLOHM_THROW_UNLESS(gamma >= 0 && gamma <= 1,
+                      "gamma = " << gamma << "; expected [0, 1]");
   const int n = env.NumStates();
   std::vector<double> v(n, 0.0), updated(n, 0.0);
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
@@ -41,8 +43,10 @@ std::vector<double> OptimalValues(const FrozenLake& env, double gamma, double to
       double best = -INFINITY;
       for (int a = 0; a < kA; ++a) {
         double q = 0;
-        for (auto* t = env.TransitionsBegin(s, a); t != env.TransitionsEnd(s, a); ++t) {
-          q += t->probability * (t->reward + (t->terminated ? 0.0 : gamma * v[t->next_state]));
+        for (auto* t = env.TransitionsBegin(s, a);
+             t != env.TransitionsEnd(s, a); ++t) {
+          q += t->probability *
+               (t->reward + (t->terminated ? 0.0 : gamma * v[t->next_state]));
         }
         best = std::max(best, q);
       }
@@ -73,7 +77,8 @@ double OptimalSuccessProbability(const FrozenLake& env, int horizon) {
   return MeanOverStarts(env, v);
 }
 
-double GreedySuccessProbability(const FrozenLake& env, const QLearner& q, int horizon) {
+double GreedySuccessProbability(const FrozenLake& env, const QLearner& q,
+                                int horizon) {
   VOLOHM_DEMAND(q.num_states() == env.NumStates() && q.num_actions() == kA);
   const int n = env.NumStates();
   // The greedy action sets do not change over the horizon: compute them once.
@@ -88,7 +93,8 @@ double GreedySuccessProbability(const FrozenLake& env, const QLearner& q, int ho
         continue;
       }
       double total = 0;
-      for (int i = 0; i < counts[s]; ++i) total += Backup(env, s, actions[s * kA + i], v);
+      for (int i = 0; i < counts[s]; ++i)
+        total += Backup(env, s, actions[s * kA + i], v);
       updated[s] = total / counts[s];
     }
     v.swap(updated);
@@ -101,9 +107,12 @@ GreedyRouteCheck::GreedyRouteCheck(int num_states) : in_next_(num_states, 0) {
   next_.reserve(num_states);
 }
 
-bool GreedyRouteCheck::AlwaysReachesGoal(const FrozenLake& env, const QLearner& q, int horizon) {
-  VOLOHM_DEMAND(!env.options().slippery && env.NumStates() == static_cast<int>(in_next_.size()));
-  // The set of states the greedy policy can be in after k steps, layer by layer.
+bool GreedyRouteCheck::AlwaysReachesGoal(const FrozenLake& env,
+                                         const QLearner& q, int horizon) {
+  VOLOHM_DEMAND(!env.options().slippery &&
+                env.NumStates() == static_cast<int>(in_next_.size()));
+  // The set of states the greedy policy can be in after k steps, layer by
+  // layer.
   std::vector<int>& frontier = frontier_;
   std::vector<int>& next = next_;
   std::vector<char>& in_next = in_next_;

@@ -8,13 +8,16 @@
 namespace volohm::learning {
 
 void PageHinkleyOptions::Validate() const {
-  VOLOHM_THROW_UNLESS(std::isfinite(delta) && delta >= 0,
-                      "ph.delta = " << delta << " is invalid; expected a value >= 0");
-  VOLOHM_THROW_UNLESS(std::isfinite(lambda) && lambda > 0,
-                      "ph.lambda = " << lambda << " is invalid; expected a value > 0");
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(delta) && delta >= 0,
+      "ph.delta = " << delta << " is invalid; expected a value >= 0");
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(lambda) && lambda > 0,
+      "ph.lambda = " << lambda << " is invalid; expected a value > 0");
 }
 
-PageHinkley::PageHinkley(const PageHinkleyOptions& options) : options_(options) {
+PageHinkley::PageHinkley(const PageHinkleyOptions& options)
+    : options_(options) {
   options_.Validate();
 }
 

@@ -1,5 +1,6 @@
-// Page-Hinkley reset: epsilon and the learning rate decay per episode; when a Page-Hinkley test
-// on episode returns detects a drop, both are reset to their initial values. Q is kept.
+// Page-Hinkley reset: epsilon and the learning rate decay per episode; when a
+// Page-Hinkley test on episode returns detects a drop, both are reset to their
+// initial values. Q is kept.
 #pragma once
 
 #include "learning/exploration_rule.h"
@@ -11,8 +12,9 @@ struct PhResetOptions {
   double initial_epsilon = 1.0;
   double epsilon_floor = 0.1;
   double epsilon_factor = 0.95;  // per episode
-  double alpha_factor = 0.99;    // per episode, applied to the learner's base alpha
-  double alpha_floor = 0.1;      // the decayed alpha never goes below this
+  double alpha_factor =
+      0.99;                  // per episode, applied to the learner's base alpha
+  double alpha_floor = 0.1;  // the decayed alpha never goes below this
   PageHinkleyOptions test;
   void Validate() const;
 };

@@ -16,8 +16,8 @@ struct QLearnerOptions {
   double alpha = 0.5;   // learning rate, in (0, 1]
   double gamma = 0.99;  // discount, in [0, 1]
   TieBreak tie_break = TieBreak::kRandom;
-  // When true, the target of a transition into a terminal state is r alone; when false it
-  // bootstraps through Q(s', .) (the released script's defect).
+  // When true, the target of a transition into a terminal state is r alone;
+  // when false it bootstraps through Q(s', .) (the released script's defect).
   bool mask_terminals = true;
   double initial_q = 0.0;
 
@@ -28,35 +28,45 @@ class QLearner {
  public:
   QLearner(int num_states, int num_actions, const QLearnerOptions& options);
 
-  // The greedy action under the tie rule; draws from `rng` only when there is a tie.
+  // The greedy action under the tie rule; draws from `rng` only when there is a
+  // tie.
   int Greedy(int state, core::Rng& rng) const {
-    // Four actions (FrozenLake, 4-connected grids) get a loop the compiler can unroll.
+    // Four actions (FrozenLake, 4-connected grids) get a loop the compiler can
+    // unroll.
     return num_actions_ == 4 ? GreedyOver<4>(Row(state), 4, rng)
                              : GreedyOver<0>(Row(state), num_actions_, rng);
   }
 
   double MaxQ(int state) const {
-    return num_actions_ == 4 ? MaxOver<4>(Row(state), 4) : MaxOver<0>(Row(state), num_actions_);
+    return num_actions_ == 4 ? MaxOver<4>(Row(state), 4)
+                             : MaxOver<0>(Row(state), num_actions_);
   }
 
-  // One Q-learning update with learning rate `alpha`; returns the TD error (before scaling).
-  double Update(int state, int action, double reward, int next_state, bool terminated,
-                double alpha) {
+  // One Q-learning update with learning rate `alpha`; returns the TD error
+  // (before scaling).
+  double Update(int state, int action, double reward, int next_state,
+                bool terminated, double alpha) {
     const bool bootstrap = !terminated || !options_.mask_terminals;
-    const double target = reward + (bootstrap ? options_.gamma * MaxQ(next_state) : 0.0);
+    const double target =
+        reward + (bootstrap ? options_.gamma * MaxQ(next_state) : 0.0);
     double& q = q_[state * num_actions_ + action];
     const double td_error = target - q;
     q += alpha * td_error;
     return td_error;
   }
 
-  // The maximal actions of `state` under the tie rule: all of them for kRandom, the first for
-  // kFirst. Writes them to `out` (room for num_actions) and returns how many.
+  // The maximal actions of `state` under the tie rule: all of them for kRandom,
+  // the first for kFirst. Writes them to `out` (room for num_actions) and
+  // returns how many.
   int GreedyActions(int state, int* out) const;
 
   const double* Row(int state) const { return &q_[state * num_actions_]; }
-  double q(int state, int action) const { return q_[state * num_actions_ + action]; }
-  void set_q(int state, int action, double value) { q_[state * num_actions_ + action] = value; }
+  double q(int state, int action) const {
+    return q_[state * num_actions_ + action];
+  }
+  void set_q(int state, int action, double value) {
+    q_[state * num_actions_ + action] = value;
+  }
   int num_states() const { return num_states_; }
   int num_actions() const { return num_actions_; }
   const QLearnerOptions& options() const { return options_; }

@@ -12,13 +12,16 @@
 namespace volohm::learning {
 namespace {
 
-// Reads one mapping, dispatching each key to its handler; unknown keys are errors.
+// Reads one mapping, dispatching each key to its handler; unknown keys are
+// errors.
 class Section {
  public:
   Section(const YAML::Node& node, std::string source, std::string prefix)
       : node_(node), source_(std::move(source)), prefix_(std::move(prefix)) {
-    VOLOHM_THROW_UNLESS(node_.IsMap(), source_ << ": " << (prefix_.empty() ? "the document" : prefix_)
-                                               << " is not a mapping; expected key: value pairs");
+    VOLOHM_THROW_UNLESS(
+        node_.IsMap(),
+        source_ << ": " << (prefix_.empty() ? "the document" : prefix_)
+                << " is not a mapping; expected key: value pairs");
   }
 
   template <typename T>
@@ -29,7 +32,8 @@ class Section {
     return *this;
   }
 
-  Section& Custom(const std::string& key, std::function<void(const YAML::Node&)> handler) {
+  Section& Custom(const std::string& key,
+                  std::function<void(const YAML::Node&)> handler) {
     handlers_[key] = std::move(handler);
     return *this;
   }
@@ -39,8 +43,8 @@ class Section {
       const std::string key = item.first.as<std::string>();
       const auto handler = handlers_.find(key);
       VOLOHM_THROW_UNLESS(handler != handlers_.end(),
-                          source_ << ": unknown key '" << Path(key) << "'; expected one of "
-                                  << KnownKeys());
+                          source_ << ": unknown key '" << Path(key)
+                                  << "'; expected one of " << KnownKeys());
       handler->second(item.second);
     }
   }
@@ -55,8 +59,10 @@ class Section {
     try {
       return value.as<T>();
     } catch (const YAML::Exception&) {
-      VOLOHM_THROW_UNLESS(false, source_ << ": key '" << Path(key) << "' has the value '"
-                                         << YAML::Dump(value) << "'; expected " << TypeName<T>());
+      VOLOHM_THROW_UNLESS(false, source_ << ": key '" << Path(key)
+                                         << "' has the value '"
+                                         << YAML::Dump(value) << "'; expected "
+                                         << TypeName<T>());
     }
   }
 
@@ -90,8 +96,9 @@ Enum Choose(const Section& s, const std::string& key, const std::string& value,
     if (name == value) return e;
     names += (names.empty() ? "" : ", ") + name;
   }
-  VOLOHM_THROW_UNLESS(false, s.source() << ": key '" << s.Path(key) << "' has the value '"
-                                        << value << "'; expected one of " << names);
+  VOLOHM_THROW_UNLESS(false, s.source() << ": key '" << s.Path(key)
+                                        << "' has the value '" << value
+                                        << "'; expected one of " << names);
 }
 
 }  // namespace
@@ -102,8 +109,8 @@ void ApplyReplicateConfig(const std::string& text, const std::string& source,
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    VOLOHM_THROW_UNLESS(false, source << ":" << e.mark.line + 1 << ": not valid YAML or JSON: "
-                                      << e.msg);
+    VOLOHM_THROW_UNLESS(false, source << ":" << e.mark.line + 1
+                                      << ": not valid YAML or JSON: " << e.msg);
   }
   if (root.IsNull()) return;
   AgentConfig& a = o.agent;
@@ -129,26 +136,31 @@ void ApplyReplicateConfig(const std::string& text, const std::string& source,
               })
       .Custom("protocol",
               [&](const YAML::Node& v) {
-                o.protocol = Choose<Protocol>(top, "protocol", top.As<std::string>(v, "protocol"),
-                                              {{"corrected", Protocol::kCorrected},
-                                               {"released", Protocol::kReleased}});
+                o.protocol = Choose<Protocol>(
+                    top, "protocol", top.As<std::string>(v, "protocol"),
+                    {{"corrected", Protocol::kCorrected},
+                     {"released", Protocol::kReleased}});
               })
       .Custom("criterion",
               [&](const YAML::Node& v) {
-                o.criterion =
-                    Choose<Criterion>(top, "criterion", top.As<std::string>(v, "criterion"),
-                                      {{"behaviour", Criterion::kBehaviour},
-                                       {"greedy", Criterion::kGreedy}});
+                o.criterion = Choose<Criterion>(
+                    top, "criterion", top.As<std::string>(v, "criterion"),
+                    {{"behaviour", Criterion::kBehaviour},
+                     {"greedy", Criterion::kGreedy}});
               })
-      .Custom("budget", [&](const YAML::Node& v) { o.budget = top.As<int>(v, "budget"); })
-      .Custom("tie_break",
-              [&](const YAML::Node& v) {
-                o.tie_break =
-                    Choose<TieBreak>(top, "tie_break", top.As<std::string>(v, "tie_break"),
-                                     {{"random", TieBreak::kRandom}, {"first", TieBreak::kFirst}});
-              })
+      .Custom("budget",
+              [&](const YAML::Node& v) { o.budget = top.As<int>(v, "budget"); })
+      .Custom(
+          "tie_break",
+          [&](const YAML::Node& v) {
+            o.tie_break = Choose<TieBreak>(
+                top, "tie_break", top.As<std::string>(v, "tie_break"),
+                {{"random", TieBreak::kRandom}, {"first", TieBreak::kFirst}});
+          })
       .Custom("mask_terminals",
-              [&](const YAML::Node& v) { o.mask_terminals = top.As<bool>(v, "mask_terminals"); })
+              [&](const YAML::Node& v) {
+                o.mask_terminals = top.As<bool>(v, "mask_terminals");
+              })
       .Custom("event",
               [&](const YAML::Node& v) {
                 if (v.IsSequence()) {
@@ -158,9 +170,10 @@ void ApplyReplicateConfig(const std::string& text, const std::string& source,
                   o.event.automatic = true;
                   o.event.cells.clear();
                 } else {
-                  VOLOHM_THROW_UNLESS(false, source << ": key 'event' has the value '"
-                                                    << YAML::Dump(v)
-                                                    << "'; expected a list of cells or auto");
+                  VOLOHM_THROW_UNLESS(
+                      false, source << ": key 'event' has the value '"
+                                    << YAML::Dump(v)
+                                    << "'; expected a list of cells or auto");
                 }
               })
       .Custom("learner",
@@ -173,7 +186,9 @@ void ApplyReplicateConfig(const std::string& text, const std::string& source,
               })
       .Custom("fixed",
               [&](const YAML::Node& v) {
-                Section(v, source, "fixed").Field("epsilon", a.fixed.epsilon).Apply();
+                Section(v, source, "fixed")
+                    .Field("epsilon", a.fixed.epsilon)
+                    .Apply();
               })
       .Custom("random",
               [&](const YAML::Node& v) {
@@ -182,34 +197,36 @@ void ApplyReplicateConfig(const std::string& text, const std::string& source,
                     .Field("high", a.random.high)
                     .Apply();
               })
-      .Custom("volitional",
-              [&](const YAML::Node& v) {
-                Section s(v, source, "volitional");
-                s.Field("spike", a.volitional.spike)
-                    .Field("floor", a.volitional.floor)
-                    .Field("factor", a.volitional.factor)
-                    .Field("rate", a.volitional.rate)
-                    .Field("window", a.volitional.window)
-                    .Field("threshold", a.volitional.threshold)
-                    .Field("refractory_episodes", a.volitional.refractory_episodes)
-                    .Field("arm_after_mastery", a.volitional.arm_after_mastery)
-                    .Custom("decay",
-                            [&](const YAML::Node& d) {
-                              a.volitional.decay = Choose<VolitionalDecay>(
-                                  s, "decay", s.As<std::string>(d, "decay"),
-                                  {{"multiplicative", VolitionalDecay::kMultiplicative},
-                                   {"exponential", VolitionalDecay::kExponential}});
-                            })
-                    .Custom("trigger",
-                            [&](const YAML::Node& t) {
-                              a.volitional.trigger = Choose<VolitionalTrigger>(
-                                  s, "trigger", s.As<std::string>(t, "trigger"),
-                                  {{"drop", VolitionalTrigger::kDrop},
-                                   {"om-event", VolitionalTrigger::kOmEvent},
-                                   {"both", VolitionalTrigger::kBoth}});
-                            })
-                    .Apply();
-              })
+      .Custom(
+          "volitional",
+          [&](const YAML::Node& v) {
+            Section s(v, source, "volitional");
+            s.Field("spike", a.volitional.spike)
+                .Field("floor", a.volitional.floor)
+                .Field("factor", a.volitional.factor)
+                .Field("rate", a.volitional.rate)
+                .Field("window", a.volitional.window)
+                .Field("threshold", a.volitional.threshold)
+                .Field("refractory_episodes", a.volitional.refractory_episodes)
+                .Field("arm_after_mastery", a.volitional.arm_after_mastery)
+                .Custom(
+                    "decay",
+                    [&](const YAML::Node& d) {
+                      a.volitional.decay = Choose<VolitionalDecay>(
+                          s, "decay", s.As<std::string>(d, "decay"),
+                          {{"multiplicative", VolitionalDecay::kMultiplicative},
+                           {"exponential", VolitionalDecay::kExponential}});
+                    })
+                .Custom("trigger",
+                        [&](const YAML::Node& t) {
+                          a.volitional.trigger = Choose<VolitionalTrigger>(
+                              s, "trigger", s.As<std::string>(t, "trigger"),
+                              {{"drop", VolitionalTrigger::kDrop},
+                               {"om-event", VolitionalTrigger::kOmEvent},
+                               {"both", VolitionalTrigger::kBoth}});
+                        })
+                .Apply();
+          })
       .Custom("vdbe",
               [&](const YAML::Node& v) {
                 Section(v, source, "vdbe")
@@ -263,28 +280,35 @@ void ApplyReplicateConfig(const std::string& text, const std::string& source,
         Section s(v, source, "metrics");
         s.Field("mi_window", o.mi_window)
             .Field("sampen_window", o.sampen_window)
-            .Custom("sampen",
-                    [&](const YAML::Node& e) {
-                      Section t(e, source, "metrics.sampen");
-                      t.Field("m", o.sampen.m)
-                          .Field("r", o.sampen.r)
-                          .Custom("tolerance",
-                                  [&](const YAML::Node& x) {
-                                    o.sampen.tolerance = Choose<core::ToleranceRule>(
-                                        t, "tolerance", t.As<std::string>(x, "tolerance"),
-                                        {{"sd-population", core::ToleranceRule::kSdPopulation},
-                                         {"sd-sample", core::ToleranceRule::kSdSample},
-                                         {"absolute", core::ToleranceRule::kAbsolute}});
-                                  })
-                          .Custom("comparison",
-                                  [&](const YAML::Node& x) {
-                                    o.sampen.comparison = Choose<core::MatchComparison>(
-                                        t, "comparison", t.As<std::string>(x, "comparison"),
-                                        {{"strict", core::MatchComparison::kStrict},
-                                         {"inclusive", core::MatchComparison::kInclusive}});
-                                  })
-                          .Apply();
-                    })
+            .Custom(
+                "sampen",
+                [&](const YAML::Node& e) {
+                  Section t(e, source, "metrics.sampen");
+                  t.Field("m", o.sampen.m)
+                      .Field("r", o.sampen.r)
+                      .Custom(
+                          "tolerance",
+                          [&](const YAML::Node& x) {
+                            o.sampen.tolerance = Choose<core::ToleranceRule>(
+                                t, "tolerance",
+                                t.As<std::string>(x, "tolerance"),
+                                {{"sd-population",
+                                  core::ToleranceRule::kSdPopulation},
+                                 {"sd-sample", core::ToleranceRule::kSdSample},
+                                 {"absolute", core::ToleranceRule::kAbsolute}});
+                          })
+                      .Custom(
+                          "comparison",
+                          [&](const YAML::Node& x) {
+                            o.sampen.comparison = Choose<core::MatchComparison>(
+                                t, "comparison",
+                                t.As<std::string>(x, "comparison"),
+                                {{"strict", core::MatchComparison::kStrict},
+                                 {"inclusive",
+                                  core::MatchComparison::kInclusive}});
+                          })
+                      .Apply();
+                })
             .Apply();
       });
   top.Apply();
@@ -292,8 +316,9 @@ void ApplyReplicateConfig(const std::string& text, const std::string& source,
 
 void LoadReplicateConfig(const std::string& path, ReplicateOptions& options) {
   std::ifstream in(path);
-  VOLOHM_THROW_UNLESS(in.good(), path << ": cannot open the config file; expected a readable "
-                                         "YAML or JSON file");
+  VOLOHM_THROW_UNLESS(
+      in.good(), path << ": cannot open the config file; expected a readable "
+                         "YAML or JSON file");
   std::stringstream buffer;
   buffer << in.rdbuf();
   ApplyReplicateConfig(buffer.str(), path, options);

@@ -1,6 +1,7 @@
-// `--config FILE` for `volohm replicate`: YAML or JSON with the keys of ConfigToJson (the
-// `config` block of summary.json is accepted as it is). Unknown keys and wrongly typed values
-// are errors that name the file and the key.
+// `--config FILE` for `volohm replicate`: YAML or JSON with the keys of
+// ConfigToJson (the `config` block of summary.json is accepted as it is).
+// Unknown keys and wrongly typed values are errors that name the file and the
+// key.
 #pragma once
 
 #include <string>

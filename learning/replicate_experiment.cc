@@ -14,12 +14,14 @@
 namespace volohm::learning {
 namespace {
 
-// Whether the greedy policy of `agent` is optimal on the current map of `env`: on a
-// deterministic map it reaches a goal by a shortest route with probability 1; on a slippery
-// map its success probability within the step cap is within `tolerance` of the optimum.
+// Whether the greedy policy of `agent` is optimal on the current map of `env`:
+// on a deterministic map it reaches a goal by a shortest route with probability
+// 1; on a slippery map its success probability within the step cap is within
+// `tolerance` of the optimum.
 class GreedyOptimality {
  public:
-  GreedyOptimality(const FrozenLake& env, double tolerance) : route_check_(env.NumStates()) {
+  GreedyOptimality(const FrozenLake& env, double tolerance)
+      : route_check_(env.NumStates()) {
     if (env.options().slippery) {
       horizon_ = env.options().max_episode_steps;
       target_ = (1 - tolerance) * OptimalSuccessProbability(env, horizon_);
@@ -29,7 +31,8 @@ class GreedyOptimality {
   }
   bool Holds(const FrozenLake& env, const QLearner& q) {
     if (horizon_ <= 0) return false;
-    if (!env.options().slippery) return route_check_.AlwaysReachesGoal(env, q, horizon_);
+    if (!env.options().slippery)
+      return route_check_.AlwaysReachesGoal(env, q, horizon_);
     return GreedySuccessProbability(env, q, horizon_) >= target_;
   }
 
@@ -39,10 +42,11 @@ class GreedyOptimality {
   double target_ = 1;
 };
 
-// A cell on the agent's greedy route (intended moves, the learner's tie rule) whose blocking
-// keeps a goal reachable, drawn uniformly with `rng`.
-std::vector<int> DrawAutomaticEvent(const FrozenLake& env, const QLearner& q, core::Rng& rng,
-                                    const std::string& agent, int trial) {
+// A cell on the agent's greedy route (intended moves, the learner's tie rule)
+// whose blocking keeps a goal reachable, drawn uniformly with `rng`.
+std::vector<int> DrawAutomaticEvent(const FrozenLake& env, const QLearner& q,
+                                    core::Rng& rng, const std::string& agent,
+                                    int trial) {
   FrozenLakeOptions deterministic = env.options();
   deterministic.slippery = false;
   FrozenLake route_env(env.map(), deterministic);
@@ -57,30 +61,35 @@ std::vector<int> DrawAutomaticEvent(const FrozenLake& env, const QLearner& q, co
     core::TileMap changed = env.map();
     changed[state] = core::Tile::kHole;
     if (core::ShortestRouteLength(changed) >= 0 &&
-        std::find(candidates.begin(), candidates.end(), state) == candidates.end()) {
+        std::find(candidates.begin(), candidates.end(), state) ==
+            candidates.end()) {
       candidates.push_back(state);
     }
   }
   VOLOHM_THROW_UNLESS(!candidates.empty(),
-                      "event auto: the greedy route of agent " << agent << " in trial " << trial
-                                                               << " has no frozen cell whose "
-                                                               << "blocking keeps the goal "
-                                                               << "reachable");
+                      "event auto: the greedy route of agent "
+                          << agent << " in trial " << trial
+                          << " has no frozen cell whose "
+                          << "blocking keeps the goal "
+                          << "reachable");
   return {candidates[rng.UniformInt(static_cast<uint32_t>(candidates.size()))]};
 }
 
-double SampEnOf(const std::deque<int>& actions, const core::SampleEntropyOptions& options) {
+double SampEnOf(const std::deque<int>& actions,
+                const core::SampleEntropyOptions& options) {
   if (static_cast<int>(actions.size()) <= options.m + 1) {
     return std::numeric_limits<double>::quiet_NaN();
   }
   const std::vector<double> x(actions.begin(), actions.end());
   const auto result = core::SampleEntropy(x, options);
-  return result.defined() ? result.value : std::numeric_limits<double>::quiet_NaN();
+  return result.defined() ? result.value
+                          : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace
 
-TrialResult RunReplicateTrial(const ReplicateOptions& options, const core::TileMap& map,
+TrialResult RunReplicateTrial(const ReplicateOptions& options,
+                              const core::TileMap& map,
                               const std::string& agent_name, int trial) {
   TrialResult result;
   result.agent = agent_name;
@@ -91,7 +100,8 @@ TrialResult RunReplicateTrial(const ReplicateOptions& options, const core::TileM
   FrozenLake env(map, options.ResolvedEnvironment());
   AgentConfig config = options.agent;
   config.learner = options.ResolvedLearner();
-  Agent agent = MakeAgent(agent_name, env.NumStates(), env.NumActions(), config);
+  Agent agent =
+      MakeAgent(agent_name, env.NumStates(), env.NumActions(), config);
 
   // The recent actions across episodes, for the SampEn trace.
   std::deque<int> recent_actions;
@@ -114,34 +124,41 @@ TrialResult RunReplicateTrial(const ReplicateOptions& options, const core::TileM
       if (options.keep_traces && options.pre_trace_episodes > 0) {
         // episode_epsilon() is still the epsilon this episode used.
         pre_trace.push_back({0, outcome.episode_return, outcome.steps,
-                             agent.episode_epsilon(), std::numeric_limits<double>::quiet_NaN()});
-        if (static_cast<int>(pre_trace.size()) > options.pre_trace_episodes) pre_trace.pop_front();
+                             agent.episode_epsilon(),
+                             std::numeric_limits<double>::quiet_NaN()});
+        if (static_cast<int>(pre_trace.size()) > options.pre_trace_episodes)
+          pre_trace.pop_front();
       }
       streak = optimal.Holds(env, agent.learner()) ? streak + 1 : 0;
-      if (streak >= options.mastery.k && result.pretrain_episodes >= options.mastery.min_episodes) {
+      if (streak >= options.mastery.k &&
+          result.pretrain_episodes >= options.mastery.min_episodes) {
         result.mastered = true;
         break;
       }
     }
   }
   for (size_t i = 0; i < pre_trace.size(); ++i) {
-    pre_trace[i].episode = static_cast<int>(i) - static_cast<int>(pre_trace.size()) + 1;
+    pre_trace[i].episode =
+        static_cast<int>(i) - static_cast<int>(pre_trace.size()) + 1;
     result.trace.push_back(pre_trace[i]);
   }
   if (result.mastered) agent.OnMastery();
   result.triggers_before_event = agent.rule().triggers();
 
   // The Om event.
-  result.event_cells = options.event.automatic
-                           ? DrawAutomaticEvent(env, agent.learner(), rng, agent_name, trial)
-                           : options.event.cells;
+  result.event_cells =
+      options.event.automatic
+          ? DrawAutomaticEvent(env, agent.learner(), rng, agent_name, trial)
+          : options.event.cells;
   env.SetHoles(result.event_cells);
   agent.OnOmEvent();
   GreedyOptimality optimal(env, options.greedy_tolerance);
 
-  // Post-event episodes. The states and actions of each are kept for the metric window.
+  // Post-event episodes. The states and actions of each are kept for the metric
+  // window.
   const int budget = options.ResolvedBudget();
-  const int min_episodes = options.keep_traces ? std::min(budget, options.min_post_episodes) : 0;
+  const int min_episodes =
+      options.keep_traces ? std::min(budget, options.min_post_episodes) : 0;
   std::vector<int> states, actions, episode_end;
   states.reserve(4096);
   actions.reserve(4096);
@@ -150,16 +167,18 @@ TrialResult RunReplicateTrial(const ReplicateOptions& options, const core::TileM
   double window_sum = 0;
   int streak = 0;
   for (int episode = 1; episode <= budget; ++episode) {
-    const EpisodeOutcome outcome = RunEpisode(env, agent, rng, [&](int state, int action) {
-      states.push_back(state);
-      actions.push_back(action);
-      remember(state, action);
-    });
+    const EpisodeOutcome outcome =
+        RunEpisode(env, agent, rng, [&](int state, int action) {
+          states.push_back(state);
+          actions.push_back(action);
+          remember(state, action);
+        });
     episode_end.push_back(static_cast<int>(actions.size()));
     result.post_episodes = episode;
     if (options.keep_traces) {
       result.trace.push_back({episode, outcome.episode_return, outcome.steps,
-                              agent.episode_epsilon(), SampEnOf(recent_actions, options.sampen)});
+                              agent.episode_epsilon(),
+                              SampEnOf(recent_actions, options.sampen)});
     }
     window.push_back(outcome.episode_return);
     window_sum += outcome.episode_return;
@@ -167,34 +186,44 @@ TrialResult RunReplicateTrial(const ReplicateOptions& options, const core::TileM
       window_sum -= window.front();
       window.pop_front();
     }
-    if (!result.behaviour.converged && static_cast<int>(window.size()) == options.behaviour_window &&
+    if (!result.behaviour.converged &&
+        static_cast<int>(window.size()) == options.behaviour_window &&
         window_sum / options.behaviour_window >= options.behaviour_threshold) {
       result.behaviour = {true, episode};
     }
     streak = optimal.Holds(env, agent.learner()) ? streak + 1 : 0;
-    if (!result.greedy.converged && streak >= options.greedy_k) result.greedy = {true, episode};
-    if (result.greedy.converged && result.behaviour.converged && episode >= min_episodes) break;
+    if (!result.greedy.converged && streak >= options.greedy_k)
+      result.greedy = {true, episode};
+    if (result.greedy.converged && result.behaviour.converged &&
+        episode >= min_episodes)
+      break;
   }
   if (!result.greedy.converged) result.greedy.episodes = budget;
   if (!result.behaviour.converged) result.behaviour.episodes = budget;
-  result.triggers_after_event = agent.rule().triggers() - result.triggers_before_event;
+  result.triggers_after_event =
+      agent.rule().triggers() - result.triggers_before_event;
 
-  // Metrics over the window that ends at the headline convergence (or the budget).
+  // Metrics over the window that ends at the headline convergence (or the
+  // budget).
   const Convergence& headline = result.by(options.criterion);
   const int last = std::min(headline.episodes, result.post_episodes);
   const int first = std::max(1, last - options.mi_window + 1);
   const int begin = first == 1 ? 0 : episode_end[first - 2];
   const int end = episode_end[last - 1];
-  const std::vector<int> window_states(states.begin() + begin, states.begin() + end);
-  const std::vector<int> window_actions(actions.begin() + begin, actions.begin() + end);
-  result.mi_bits = core::MutualInformationBits(window_states, window_actions, env.NumStates(),
-                                               env.NumActions());
-  result.sampen = SampEnOf(std::deque<int>(window_actions.begin(), window_actions.end()),
-                           options.sampen);
+  const std::vector<int> window_states(states.begin() + begin,
+                                       states.begin() + end);
+  const std::vector<int> window_actions(actions.begin() + begin,
+                                        actions.begin() + end);
+  result.mi_bits = core::MutualInformationBits(
+      window_states, window_actions, env.NumStates(), env.NumActions());
+  result.sampen =
+      SampEnOf(std::deque<int>(window_actions.begin(), window_actions.end()),
+               options.sampen);
   return result;
 }
 
-std::vector<const TrialResult*> ReplicateResult::TrialsOf(const std::string& agent) const {
+std::vector<const TrialResult*> ReplicateResult::TrialsOf(
+    const std::string& agent) const {
   std::vector<const TrialResult*> out;
   for (const auto& t : trials) {
     if (t.agent == agent) out.push_back(&t);
@@ -211,20 +240,22 @@ ReplicateResult RunReplicate(const ReplicateOptions& options,
   if (!options.event.automatic) {
     ValidateEventCells(result.map, options.event.cells, "event");
   }
-  VOLOHM_THROW_UNLESS(core::ShortestRouteLength(result.map) >= 0,
-                      options.map << ": no goal is reachable from the start; expected a "
-                                     "solvable map");
+  VOLOHM_THROW_UNLESS(
+      core::ShortestRouteLength(result.map) >= 0,
+      options.map << ": no goal is reachable from the start; expected a "
+                     "solvable map");
   const auto start = std::chrono::steady_clock::now();
   const int total = static_cast<int>(options.agents.size()) * options.trials;
   result.trials.resize(total);
   core::ParallelFor(total, options.threads, [&](int index) {
-    result.trials[index] = RunReplicateTrial(options, result.map,
-                                             options.agents[index / options.trials],
-                                             index % options.trials);
+    result.trials[index] = RunReplicateTrial(
+        options, result.map, options.agents[index / options.trials],
+        index % options.trials);
     if (on_trial_done) on_trial_done();
   });
   result.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
   return result;
 }
 

@@ -14,13 +14,15 @@ namespace {
 
 constexpr double kAlpha = 0.05;
 
-std::vector<double> EpisodesOf(const std::vector<const TrialResult*>& trials, Criterion c) {
+std::vector<double> EpisodesOf(const std::vector<const TrialResult*>& trials,
+                               Criterion c) {
   std::vector<double> x;
   for (const auto* t : trials) x.push_back(t->by(c).episodes);
   return x;
 }
 
-core::CensoredSample CensoredOf(const std::vector<const TrialResult*>& trials, Criterion c) {
+core::CensoredSample CensoredOf(const std::vector<const TrialResult*>& trials,
+                                Criterion c) {
   core::CensoredSample sample;
   for (const auto* t : trials) {
     sample.time.push_back(t->by(c).episodes);
@@ -36,34 +38,40 @@ MeanSd SummarizeFinite(const std::vector<double>& values) {
   }
   MeanSd out;
   out.n = static_cast<int>(finite.size());
-  out.mean = finite.empty() ? std::numeric_limits<double>::quiet_NaN() : core::Mean(finite);
+  out.mean = finite.empty() ? std::numeric_limits<double>::quiet_NaN()
+                            : core::Mean(finite);
   out.sd = finite.size() < 2 ? std::numeric_limits<double>::quiet_NaN()
                              : core::StandardDeviation(finite, 1);
   return out;
 }
 
-EpisodesSummary SummarizeEpisodes(const std::vector<const TrialResult*>& trials, Criterion c,
-                                  const ReplicateOptions& options, const std::string& agent) {
+EpisodesSummary SummarizeEpisodes(const std::vector<const TrialResult*>& trials,
+                                  Criterion c, const ReplicateOptions& options,
+                                  const std::string& agent) {
   EpisodesSummary s;
   const std::vector<double> x = EpisodesOf(trials, c);
   s.n = static_cast<int>(x.size());
   for (const auto* t : trials) s.converged += t->by(c).converged ? 1 : 0;
   s.censored = s.n - s.converged;
   s.mean = core::Mean(x);
-  s.sd = x.size() > 1 ? core::StandardDeviation(x, 1) : std::numeric_limits<double>::quiet_NaN();
+  s.sd = x.size() > 1 ? core::StandardDeviation(x, 1)
+                      : std::numeric_limits<double>::quiet_NaN();
   s.median = core::Median(x);
   s.iqm = core::InterquartileMean(x);
-  core::Rng rng(core::DeriveSeed(options.seed, std::string("bootstrap-") + CriterionName(c),
-                                 agent, 0));
+  core::Rng rng(core::DeriveSeed(
+      options.seed, std::string("bootstrap-") + CriterionName(c), agent, 0));
   s.iqm_ci95 = core::BootstrapCi(
-      x, [](const std::vector<double>& sorted) { return core::InterquartileMeanOfSorted(sorted); },
+      x,
+      [](const std::vector<double>& sorted) {
+        return core::InterquartileMeanOfSorted(sorted);
+      },
       options.bootstrap_resamples, 0.95, rng);
   s.km_median = core::KaplanMeier(CensoredOf(trials, c)).median;
   return s;
 }
 
-Comparison Compare(const ReplicateResult& result, const std::string& a, const std::string& b,
-                   Criterion c) {
+Comparison Compare(const ReplicateResult& result, const std::string& a,
+                   const std::string& b, Criterion c) {
   const auto ta = result.TrialsOf(a), tb = result.TrialsOf(b);
   const auto xa = EpisodesOf(ta, c), xb = EpisodesOf(tb, c);
   Comparison cmp;
@@ -88,7 +96,9 @@ Comparison Compare(const ReplicateResult& result, const std::string& a, const st
   return cmp;
 }
 
-std::string Format(double v, int decimals = 2) { return core::Fixed(v, decimals); }
+std::string Format(double v, int decimals = 2) {
+  return core::Fixed(v, decimals);
+}
 
 std::string FormatP(double p) {
   if (std::isnan(p)) return "-";
@@ -96,9 +106,11 @@ std::string FormatP(double p) {
   return core::Fixed(p, 4);
 }
 
-std::vector<Claim> JudgeClaims(const ReplicateResult& result, const ReplicateSummary& s) {
+std::vector<Claim> JudgeClaims(const ReplicateResult& result,
+                               const ReplicateSummary& s) {
   const Criterion c = result.options.criterion;
-  const std::string label = std::string(" (") + CriterionName(c) + " criterion)";
+  const std::string label =
+      std::string(" (") + CriterionName(c) + " criterion)";
   std::vector<Claim> claims;
   const AgentSummary* vol = s.Find("volitional");
   const AgentSummary* fixed = s.Find("fixed");
@@ -106,56 +118,68 @@ std::vector<Claim> JudgeClaims(const ReplicateResult& result, const ReplicateSum
   const Comparison* vf = s.FindComparison("volitional", "fixed", c);
   const Comparison* vr = s.FindComparison("volitional", "random", c);
 
-  Claim faster{"volitional-faster-than-fixed",
-               "Volitional needs fewer post-event episodes than Fixed: 65.48 vs 110.32", "",
-               Verdict::kNotTestable};
-  Claim large{"large-effect", "The difference is large: t(98) = 15.98, p < 0.001, d = 3.18", "",
+  Claim faster{
+      "volitional-faster-than-fixed",
+      "Volitional needs fewer post-event episodes than Fixed: 65.48 vs 110.32",
+      "", Verdict::kNotTestable};
+  Claim large{"large-effect",
+              "The difference is large: t(98) = 15.98, p < 0.001, d = 3.18", "",
               Verdict::kNotTestable};
-  Claim mi{"volitional-more-coherent", "Volitional's policy is more coherent: MI 0.85 vs 0.78",
-           "", Verdict::kNotTestable};
+  Claim mi{"volitional-more-coherent",
+           "Volitional's policy is more coherent: MI 0.85 vs 0.78", "",
+           Verdict::kNotTestable};
   if (vol && fixed && vf) {
     const auto& v = vol->by(c);
     const auto& f = fixed->by(c);
     std::ostringstream m;
     m << "means " << Format(v.mean) << " vs " << Format(f.mean) << ", medians "
-      << Format(v.median, 1) << " vs " << Format(f.median, 1) << ", Welch p = "
-      << FormatP(vf->welch.p) << ", Mann-Whitney p = " << FormatP(vf->mann_whitney.p)
-      << ", P(volitional faster) = " << Format(vf->mann_whitney.prob_a_less) << label;
+      << Format(v.median, 1) << " vs " << Format(f.median, 1)
+      << ", Welch p = " << FormatP(vf->welch.p)
+      << ", Mann-Whitney p = " << FormatP(vf->mann_whitney.p)
+      << ", P(volitional faster) = " << Format(vf->mann_whitney.prob_a_less)
+      << label;
     faster.measured = m.str();
-    faster.verdict = v.mean < f.mean && vf->welch.p < kAlpha ? Verdict::kSupported
-                                                             : Verdict::kNotSupported;
+    faster.verdict = v.mean < f.mean && vf->welch.p < kAlpha
+                         ? Verdict::kSupported
+                         : Verdict::kNotSupported;
     std::ostringstream e;
-    e << "t(" << Format(vf->student.df, 0) << ") = " << Format(-vf->student.t) << ", p = "
-      << FormatP(vf->student.p) << ", d = " << Format(-vf->cohens_d)
+    e << "t(" << Format(vf->student.df, 0) << ") = " << Format(-vf->student.t)
+      << ", p = " << FormatP(vf->student.p) << ", d = " << Format(-vf->cohens_d)
       << " (positive: volitional faster)";
     large.measured = e.str();
-    large.verdict = -vf->cohens_d >= 0.8 && vf->student.p < kAlpha ? Verdict::kSupported
-                                                                    : Verdict::kNotSupported;
+    large.verdict = -vf->cohens_d >= 0.8 && vf->student.p < kAlpha
+                        ? Verdict::kSupported
+                        : Verdict::kNotSupported;
     std::ostringstream i;
-    i << "MI " << Format(vol->mi_bits.mean, 3) << " vs " << Format(fixed->mi_bits.mean, 3)
+    i << "MI " << Format(vol->mi_bits.mean, 3) << " vs "
+      << Format(fixed->mi_bits.mean, 3)
       << " bits, Welch p = " << FormatP(vf->mi_welch.p);
     mi.measured = i.str();
-    mi.verdict = vol->mi_bits.mean > fixed->mi_bits.mean && vf->mi_welch.p < kAlpha
-                     ? Verdict::kSupported
-                     : Verdict::kNotSupported;
+    mi.verdict =
+        vol->mi_bits.mean > fixed->mi_bits.mean && vf->mi_welch.p < kAlpha
+            ? Verdict::kSupported
+            : Verdict::kNotSupported;
   } else {
-    faster.measured = large.measured = mi.measured = "needs the fixed and volitional agents";
+    faster.measured = large.measured = mi.measured =
+        "needs the fixed and volitional agents";
   }
   claims.push_back(faster);
   claims.push_back(large);
 
-  Claim slow{"random-fails", "Random fails to converge consistently: mean 482.14 (SD 42.89)",
+  Claim slow{"random-fails",
+             "Random fails to converge consistently: mean 482.14 (SD 42.89)",
              "", Verdict::kNotTestable};
   if (vol && fixed && random && vr) {
     const Comparison rf = Compare(result, "random", "fixed", c);
     const auto& r = random->by(c);
     std::ostringstream m;
-    m << "Random mean " << Format(r.mean) << " with " << r.censored << "/" << r.n
-      << " censored; vs Volitional Welch p = " << FormatP(vr->welch.p) << ", vs Fixed p = "
-      << FormatP(rf.welch.p) << label;
+    m << "Random mean " << Format(r.mean) << " with " << r.censored << "/"
+      << r.n << " censored; vs Volitional Welch p = " << FormatP(vr->welch.p)
+      << ", vs Fixed p = " << FormatP(rf.welch.p) << label;
     slow.measured = m.str();
-    const bool slowest = r.mean > vol->by(c).mean && r.mean > fixed->by(c).mean &&
-                         vr->welch.p < kAlpha && rf.welch.p < kAlpha;
+    const bool slowest = r.mean > vol->by(c).mean &&
+                         r.mean > fixed->by(c).mean && vr->welch.p < kAlpha &&
+                         rf.welch.p < kAlpha;
     slow.verdict = slowest ? Verdict::kSupported : Verdict::kNotSupported;
   } else {
     slow.measured = "needs the fixed, random and volitional agents";
@@ -163,11 +187,13 @@ std::vector<Claim> JudgeClaims(const ReplicateResult& result, const ReplicateSum
   claims.push_back(slow);
   claims.push_back(mi);
 
-  Claim sampen{"faster-chaos-to-order", "Sample entropy shows a faster chaos-to-order transition",
-               "", Verdict::kNotTestable};
+  Claim sampen{"faster-chaos-to-order",
+               "Sample entropy shows a faster chaos-to-order transition", "",
+               Verdict::kNotTestable};
   std::ostringstream m;
   m << "reported only in words; SampEn at convergence:";
-  for (const auto& a : s.agents) m << " " << a.name << " " << Format(a.sampen.mean, 3);
+  for (const auto& a : s.agents)
+    m << " " << a.name << " " << Format(a.sampen.mean, 3);
   m << " (traces in episodes.csv)";
   sampen.measured = m.str();
   claims.push_back(sampen);
@@ -175,7 +201,8 @@ std::vector<Claim> JudgeClaims(const ReplicateResult& result, const ReplicateSum
 }
 
 nlohmann::json IntervalJson(const core::Interval& ci) {
-  return nlohmann::json::array({core::JsonNumber(ci.low), core::JsonNumber(ci.high)});
+  return nlohmann::json::array(
+      {core::JsonNumber(ci.low), core::JsonNumber(ci.high)});
 }
 
 nlohmann::json EpisodesJson(const EpisodesSummary& s) {
@@ -191,35 +218,41 @@ nlohmann::json EpisodesJson(const EpisodesSummary& s) {
 }
 
 nlohmann::json MeanSdJson(const MeanSd& m) {
-  return {{"n", m.n}, {"mean", core::JsonNumber(m.mean)}, {"sd", core::JsonNumber(m.sd)}};
+  return {{"n", m.n},
+          {"mean", core::JsonNumber(m.mean)},
+          {"sd", core::JsonNumber(m.sd)}};
 }
 
 nlohmann::json ComparisonJson(const Comparison& c) {
-  return {{"a", c.a},
-          {"b", c.b},
-          {"criterion", CriterionName(c.criterion)},
-          {"student_t", core::JsonNumber(c.student.t)},
-          {"student_df", core::JsonNumber(c.student.df)},
-          {"student_p", core::JsonNumber(c.student.p)},
-          {"welch_t", core::JsonNumber(c.welch.t)},
-          {"welch_df", core::JsonNumber(c.welch.df)},
-          {"welch_p", core::JsonNumber(c.welch.p)},
-          {"cohens_d", core::JsonNumber(c.cohens_d)},
-          {"mann_whitney_u", core::JsonNumber(c.mann_whitney.u)},
-          {"mann_whitney_p", core::JsonNumber(c.mann_whitney.p)},
-          {"prob_a_fewer_episodes", core::JsonNumber(c.mann_whitney.prob_a_less)},
-          {"logrank_chi2", core::JsonNumber(c.logrank.chi_squared)},
-          {"logrank_p", core::JsonNumber(c.logrank.p)},
-          {"mi_welch_p", core::JsonNumber(c.mi_welch.p)}};
+  return {
+      {"a", c.a},
+      {"b", c.b},
+      {"criterion", CriterionName(c.criterion)},
+      {"student_t", core::JsonNumber(c.student.t)},
+      {"student_df", core::JsonNumber(c.student.df)},
+      {"student_p", core::JsonNumber(c.student.p)},
+      {"welch_t", core::JsonNumber(c.welch.t)},
+      {"welch_df", core::JsonNumber(c.welch.df)},
+      {"welch_p", core::JsonNumber(c.welch.p)},
+      {"cohens_d", core::JsonNumber(c.cohens_d)},
+      {"mann_whitney_u", core::JsonNumber(c.mann_whitney.u)},
+      {"mann_whitney_p", core::JsonNumber(c.mann_whitney.p)},
+      {"prob_a_fewer_episodes", core::JsonNumber(c.mann_whitney.prob_a_less)},
+      {"logrank_chi2", core::JsonNumber(c.logrank.chi_squared)},
+      {"logrank_p", core::JsonNumber(c.logrank.p)},
+      {"mi_welch_p", core::JsonNumber(c.mi_welch.p)}};
 }
 
 }  // namespace
 
 const char* VerdictName(Verdict verdict) {
   switch (verdict) {
-    case Verdict::kSupported: return "supported";
-    case Verdict::kNotSupported: return "not supported";
-    case Verdict::kNotTestable: return "not testable";
+    case Verdict::kSupported:
+      return "supported";
+    case Verdict::kNotSupported:
+      return "not supported";
+    case Verdict::kNotTestable:
+      return "not testable";
   }
   return "?";
 }
@@ -240,7 +273,8 @@ const AgentSummary* ReplicateSummary::Find(const std::string& name) const {
   return nullptr;
 }
 
-const Comparison* ReplicateSummary::FindComparison(const std::string& a, const std::string& b,
+const Comparison* ReplicateSummary::FindComparison(const std::string& a,
+                                                   const std::string& b,
                                                    Criterion criterion) const {
   for (const auto& c : comparisons) {
     if (c.a == a && c.b == b && c.criterion == criterion) return &c;
@@ -251,8 +285,8 @@ const Comparison* ReplicateSummary::FindComparison(const std::string& a, const s
 ReplicateSummary Summarize(const ReplicateResult& result) {
   ReplicateSummary s;
   const auto& options = result.options;
-  // The bootstrap intervals dominate: compute the (agent, criterion) summaries in parallel,
-  // each with its own seed.
+  // The bootstrap intervals dominate: compute the (agent, criterion) summaries
+  // in parallel, each with its own seed.
   const int num_agents = static_cast<int>(options.agents.size());
   std::vector<EpisodesSummary> episodes(2 * num_agents);
   core::ParallelFor(2 * num_agents, options.threads, [&](int i) {
@@ -282,9 +316,10 @@ ReplicateSummary Summarize(const ReplicateResult& result) {
     s.agents.push_back(a);
   }
   const bool has_volitional = s.Find("volitional") != nullptr;
-  for (const Criterion c : {options.criterion, options.criterion == Criterion::kGreedy
-                                                   ? Criterion::kBehaviour
-                                                   : Criterion::kGreedy}) {
+  for (const Criterion c :
+       {options.criterion, options.criterion == Criterion::kGreedy
+                               ? Criterion::kBehaviour
+                               : Criterion::kGreedy}) {
     for (const auto& name : options.agents) {
       if (!has_volitional || name == "volitional") continue;
       s.comparisons.push_back(Compare(result, "volitional", name, c));
@@ -297,12 +332,16 @@ ReplicateSummary Summarize(const ReplicateResult& result) {
 nlohmann::json ConfigToJson(const ReplicateOptions& o) {
   const AgentConfig& a = o.agent;
   const QLearnerOptions learner = o.ResolvedLearner();
-  nlohmann::json event = o.event.automatic ? nlohmann::json("auto") : nlohmann::json(o.event.cells);
+  nlohmann::json event = o.event.automatic ? nlohmann::json("auto")
+                                           : nlohmann::json(o.event.cells);
   const auto tolerance_name = [](core::ToleranceRule rule) {
     switch (rule) {
-      case core::ToleranceRule::kAbsolute: return "absolute";
-      case core::ToleranceRule::kSdSample: return "sd-sample";
-      default: return "sd-population";
+      case core::ToleranceRule::kAbsolute:
+        return "absolute";
+      case core::ToleranceRule::kSdSample:
+        return "sd-sample";
+      default:
+        return "sd-population";
     }
   };
   return {
@@ -319,25 +358,30 @@ nlohmann::json ConfigToJson(const ReplicateOptions& o) {
       {"tie_break", learner.tie_break == TieBreak::kFirst ? "first" : "random"},
       {"mask_terminals", learner.mask_terminals},
       {"event", event},
-      {"learner", {{"alpha", learner.alpha}, {"gamma", learner.gamma},
-                   {"initial_q", learner.initial_q}}},
+      {"learner",
+       {{"alpha", learner.alpha},
+        {"gamma", learner.gamma},
+        {"initial_q", learner.initial_q}}},
       {"fixed", {{"epsilon", a.fixed.epsilon}}},
       {"random", {{"low", a.random.low}, {"high", a.random.high}}},
       {"volitional",
        {{"spike", a.volitional.spike},
         {"floor", a.volitional.floor},
-        {"decay", a.volitional.decay == VolitionalDecay::kExponential ? "exponential"
-                                                                       : "multiplicative"},
+        {"decay", a.volitional.decay == VolitionalDecay::kExponential
+                      ? "exponential"
+                      : "multiplicative"},
         {"factor", a.volitional.factor},
         {"rate", a.volitional.rate},
-        {"trigger", a.volitional.trigger == VolitionalTrigger::kDrop      ? "drop"
-                    : a.volitional.trigger == VolitionalTrigger::kOmEvent ? "om-event"
-                                                                          : "both"},
+        {"trigger", a.volitional.trigger == VolitionalTrigger::kDrop ? "drop"
+                    : a.volitional.trigger == VolitionalTrigger::kOmEvent
+                        ? "om-event"
+                        : "both"},
         {"window", a.volitional.window},
         {"threshold", a.volitional.threshold},
         {"refractory_episodes", a.volitional.refractory_episodes},
         {"arm_after_mastery", a.volitional.arm_after_mastery}}},
-      {"vdbe", {{"sigma", a.vdbe.sigma}, {"initial_epsilon", a.vdbe.initial_epsilon}}},
+      {"vdbe",
+       {{"sigma", a.vdbe.sigma}, {"initial_epsilon", a.vdbe.initial_epsilon}}},
       {"ph_reset",
        {{"initial_epsilon", a.ph_reset.initial_epsilon},
         {"epsilon_floor", a.ph_reset.epsilon_floor},
@@ -355,7 +399,8 @@ nlohmann::json ConfigToJson(const ReplicateOptions& o) {
         {"min_episodes", o.mastery.min_episodes},
         {"max_episodes", o.mastery.max_episodes}}},
       {"greedy", {{"k", o.greedy_k}, {"tolerance", o.greedy_tolerance}}},
-      {"behaviour", {{"window", o.behaviour_window}, {"threshold", o.behaviour_threshold}}},
+      {"behaviour",
+       {{"window", o.behaviour_window}, {"threshold", o.behaviour_threshold}}},
       {"metrics",
        {{"mi_window", o.mi_window},
         {"sampen_window", o.sampen_window},
@@ -363,20 +408,23 @@ nlohmann::json ConfigToJson(const ReplicateOptions& o) {
          {{"m", o.sampen.m},
           {"r", o.sampen.r},
           {"tolerance", tolerance_name(o.sampen.tolerance)},
-          {"comparison",
-           o.sampen.comparison == core::MatchComparison::kStrict ? "strict" : "inclusive"}}}}},
+          {"comparison", o.sampen.comparison == core::MatchComparison::kStrict
+                             ? "strict"
+                             : "inclusive"}}}}},
       {"min_post_episodes", o.min_post_episodes},
       {"pre_trace_episodes", o.pre_trace_episodes},
       {"bootstrap_resamples", o.bootstrap_resamples},
   };
 }
 
-nlohmann::json SummaryToJson(const ReplicateResult& result, const ReplicateSummary& summary) {
+nlohmann::json SummaryToJson(const ReplicateResult& result,
+                             const ReplicateSummary& summary) {
   const Criterion headline = result.options.criterion;
-  nlohmann::json paper = {{"source", "Ohm 2025, Research Square, doi 10.21203/rs.3.rs-7503326/v1"},
-                          {"student_t", PaperFigures::kStudentT},
-                          {"student_df", PaperFigures::kStudentDf},
-                          {"cohens_d", PaperFigures::kCohensD}};
+  nlohmann::json paper = {
+      {"source", "Ohm 2025, Research Square, doi 10.21203/rs.3.rs-7503326/v1"},
+      {"student_t", PaperFigures::kStudentT},
+      {"student_df", PaperFigures::kStudentDf},
+      {"cohens_d", PaperFigures::kCohensD}};
   for (const auto& row : PaperFigures::Rows()) {
     paper["agents"][row.agent] = {{"mean", row.mean},
                                   {"sd", row.sd},
@@ -421,7 +469,9 @@ nlohmann::json SummaryToJson(const ReplicateResult& result, const ReplicateSumma
           {"criteria", criteria},
           {"all_comparisons", all_comparisons},
           {"claims", claims},
-          {"timing", {{"wall_seconds", result.wall_seconds}, {"threads", result.options.threads}}}};
+          {"timing",
+           {{"wall_seconds", result.wall_seconds},
+            {"threads", result.options.threads}}}};
 }
 
 }  // namespace volohm::learning

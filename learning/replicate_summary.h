@@ -1,6 +1,7 @@
-// Statistics of a replicate run: per-agent distributions of episodes to convergence (censored
-// runs enter at the budget and are counted), the pairwise tests of the volitional agent against
-// each other agent, and the verdict on each claim of the paper.
+// Statistics of a replicate run: per-agent distributions of episodes to
+// convergence (censored runs enter at the budget and are counted), the pairwise
+// tests of the volitional agent against each other agent, and the verdict on
+// each claim of the paper.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -21,7 +22,8 @@ struct EpisodesSummary {
   double median = 0;
   double iqm = 0;
   core::Interval iqm_ci95;  // percentile bootstrap
-  double km_median = 0;     // Kaplan-Meier median (+inf when fewer than half converge)
+  double km_median =
+      0;  // Kaplan-Meier median (+inf when fewer than half converge)
 };
 
 struct MeanSd {
@@ -50,7 +52,8 @@ struct Comparison {
   Criterion criterion = Criterion::kBehaviour;
   core::TTestResult student;
   core::TTestResult welch;
-  double cohens_d = 0;  // (mean a - mean b) / pooled SD: negative when a needs fewer episodes
+  double cohens_d =
+      0;  // (mean a - mean b) / pooled SD: negative when a needs fewer episodes
   core::MannWhitneyResult mann_whitney;
   core::LogRankResult logrank;
   core::TTestResult mi_welch;  // on MI bits
@@ -81,8 +84,9 @@ struct PaperFigures {
 };
 
 struct ReplicateSummary {
-  std::vector<AgentSummary> agents;       // in the run's agent order
-  std::vector<Comparison> comparisons;    // volitional vs each other agent, both criteria
+  std::vector<AgentSummary> agents;  // in the run's agent order
+  std::vector<Comparison>
+      comparisons;  // volitional vs each other agent, both criteria
   std::vector<Claim> claims;
 
   const AgentSummary* Find(const std::string& name) const;
@@ -92,9 +96,10 @@ struct ReplicateSummary {
 
 ReplicateSummary Summarize(const ReplicateResult& result);
 
-// The `summary.json` document: config, paper, agents, comparisons (headline criterion),
-// criteria (both), claims, timing and version.
-nlohmann::json SummaryToJson(const ReplicateResult& result, const ReplicateSummary& summary);
+// The `summary.json` document: config, paper, agents, comparisons (headline
+// criterion), criteria (both), claims, timing and version.
+nlohmann::json SummaryToJson(const ReplicateResult& result,
+                             const ReplicateSummary& summary);
 
 // The resolved configuration, in the keys `--config` accepts.
 nlohmann::json ConfigToJson(const ReplicateOptions& options);

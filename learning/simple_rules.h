@@ -1,4 +1,5 @@
-// The paper's two plain rules: a fixed epsilon, and an epsilon drawn anew each episode.
+// The paper's two plain rules: a fixed epsilon, and an epsilon drawn anew each
+// episode.
 #pragma once
 
 #include "learning/exploration_rule.h"
@@ -21,7 +22,8 @@ class FixedEpsilonRule final : public ExplorationRule {
 };
 
 struct RandomEpsilonOptions {
-  double low = 0.01;  // epsilon ~ U(low, high), drawn at the start of each episode
+  double low =
+      0.01;  // epsilon ~ U(low, high), drawn at the start of each episode
   double high = 0.5;
   void Validate() const;
 };

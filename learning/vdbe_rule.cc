@@ -7,12 +7,14 @@
 namespace volohm::learning {
 
 void VdbeOptions::Validate() const {
-  VOLOHM_THROW_UNLESS(std::isfinite(sigma) && sigma > 0,
-                      "vdbe.sigma = " << sigma << " is invalid; expected a value > 0");
-  VOLOHM_THROW_UNLESS(std::isfinite(initial_epsilon) && initial_epsilon >= 0 &&
-                          initial_epsilon <= 1,
-                      "vdbe.initial_epsilon = " << initial_epsilon
-                                                << " is invalid; expected a value in [0, 1]");
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(sigma) && sigma > 0,
+      "vdbe.sigma = " << sigma << " is invalid; expected a value > 0");
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(initial_epsilon) && initial_epsilon >= 0 &&
+          initial_epsilon <= 1,
+      "vdbe.initial_epsilon = " << initial_epsilon
+                                << " is invalid; expected a value in [0, 1]");
 }
 
 VdbeRule::VdbeRule(int num_states, int num_actions, const VdbeOptions& options)
@@ -29,7 +31,8 @@ double VdbeRule::epsilon() const {
 void VdbeRule::AfterUpdate(int state, double scaled_td_error) {
   const double e = std::exp(-std::fabs(scaled_td_error) / options_.sigma);
   const double f = (1 - e) / (1 + e);
-  epsilon_[state] = inverse_actions_ * f + (1 - inverse_actions_) * epsilon_[state];
+  epsilon_[state] =
+      inverse_actions_ * f + (1 - inverse_actions_) * epsilon_[state];
 }
 
 }  // namespace volohm::learning

@@ -1,6 +1,7 @@
-// Value-Difference Based Exploration (Tokic 2010): a per-state epsilon that follows the size of
-// the learner's TD errors. With x = |alpha * delta| / sigma, f = (1 - e^-x) / (1 + e^-x) and
-// eps(s) <- f / |A| + (1 - 1/|A|) * eps(s).
+// Value-Difference Based Exploration (Tokic 2010): a per-state epsilon that
+// follows the size of the learner's TD errors. With x = |alpha * delta| /
+// sigma, f = (1 - e^-x) / (1 + e^-x) and eps(s) <- f / |A| + (1 - 1/|A|) *
+// eps(s).
 #pragma once
 
 #include <vector>

@@ -7,28 +7,38 @@
 namespace volohm::learning {
 
 void VolitionalOptions::Validate() const {
-  VOLOHM_THROW_UNLESS(std::isfinite(floor) && floor >= 0 && floor <= 1,
-                      "volitional.floor = " << floor << " is invalid; expected a value in [0, 1]");
-  VOLOHM_THROW_UNLESS(std::isfinite(spike) && spike >= floor && spike <= 1,
-                      "volitional.spike = " << spike << " is invalid; expected a value in "
-                                            << "[volitional.floor = " << floor << ", 1]");
-  VOLOHM_THROW_UNLESS(std::isfinite(factor) && factor > 0 && factor < 1,
-                      "volitional.factor = " << factor
-                                             << " is invalid; expected a value in (0, 1)");
-  VOLOHM_THROW_UNLESS(std::isfinite(rate) && rate > 0,
-                      "volitional.rate = " << rate << " is invalid; expected a value > 0");
-  VOLOHM_THROW_UNLESS(window > 0,
-                      "volitional.window = " << window << " is invalid; expected > 0 episodes");
-  VOLOHM_THROW_UNLESS(std::isfinite(threshold),
-                      "volitional.threshold = " << threshold << " is invalid; expected finite");
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(floor) && floor >= 0 && floor <= 1,
+      "volitional.floor = " << floor
+                            << " is invalid; expected a value in [0, 1]");
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(spike) && spike >= floor && spike <= 1,
+      "volitional.spike = " << spike << " is invalid; expected a value in "
+                            << "[volitional.floor = " << floor << ", 1]");
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(factor) && factor > 0 && factor < 1,
+      "volitional.factor = " << factor
+                             << " is invalid; expected a value in (0, 1)");
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(rate) && rate > 0,
+      "volitional.rate = " << rate << " is invalid; expected a value > 0");
+  VOLOHM_THROW_UNLESS(
+      window > 0,
+      "volitional.window = " << window << " is invalid; expected > 0 episodes");
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(threshold),
+      "volitional.threshold = " << threshold << " is invalid; expected finite");
   VOLOHM_THROW_UNLESS(refractory_episodes >= -1,
                       "volitional.refractory_episodes = "
-                          << refractory_episodes << " is invalid; expected -1 (until the floor) "
+                          << refractory_episodes
+                          << " is invalid; expected -1 (until the floor) "
                           << "or a count >= 0");
 }
 
 VolitionalRule::VolitionalRule(const VolitionalOptions& options)
-    : options_(options), epsilon_(options.floor), armed_(!options.arm_after_mastery) {
+    : options_(options),
+      epsilon_(options.floor),
+      armed_(!options.arm_after_mastery) {
   options_.Validate();
 }
 
@@ -77,8 +87,10 @@ void VolitionalRule::OnOmEvent() {
 void VolitionalRule::AfterUpdate(int /*state*/, double /*scaled_td_error*/) {
   if (!recovering_) return;
   ++steps_since_trigger_;
-  epsilon_ = options_.floor + (options_.spike - options_.floor) *
-                                  std::exp(-options_.rate * static_cast<double>(steps_since_trigger_));
+  epsilon_ =
+      options_.floor +
+      (options_.spike - options_.floor) *
+          std::exp(-options_.rate * static_cast<double>(steps_since_trigger_));
 }
 
 }  // namespace volohm::learning

@@ -1,5 +1,5 @@
-// The paper's volitional rule: on an Om event (a performance drop, or a map change signalled
-// from outside) epsilon spikes, then decays back to its floor.
+// The paper's volitional rule: on an Om event (a performance drop, or a map
+// change signalled from outside) epsilon spikes, then decays back to its floor.
 #pragma once
 
 #include <deque>
@@ -9,14 +9,18 @@
 namespace volohm::learning {
 
 enum class VolitionalTrigger {
-  kDrop,     // mean return of the last `window` episodes < `threshold` (the paper, the script)
-  kOmEvent,  // only an Om event signalled from outside (the map's change detector)
+  kDrop,  // mean return of the last `window` episodes < `threshold` (the paper,
+          // the script)
+  kOmEvent,  // only an Om event signalled from outside (the map's change
+             // detector)
   kBoth,
 };
 
 enum class VolitionalDecay {
-  kMultiplicative,  // epsilon <- max(floor, epsilon * factor) after every episode (the script)
-  kExponential,     // epsilon(t) = floor + (spike - floor) * exp(-rate * t), t in steps
+  kMultiplicative,  // epsilon <- max(floor, epsilon * factor) after every
+                    // episode (the script)
+  kExponential,  // epsilon(t) = floor + (spike - floor) * exp(-rate * t), t in
+                 // steps
 };
 
 struct VolitionalOptions {
@@ -28,11 +32,13 @@ struct VolitionalOptions {
   VolitionalTrigger trigger = VolitionalTrigger::kDrop;
   int window = 5;          // episodes in the drop detector's window
   double threshold = 0.2;  // mean return below which the detector fires
-  // Episodes after a trigger during which the drop detector cannot fire again. -1: until
-  // epsilon is back within 1% of the spike-to-floor range above the floor.
+  // Episodes after a trigger during which the drop detector cannot fire again.
+  // -1: until epsilon is back within 1% of the spike-to-floor range above the
+  // floor.
   int refractory_episodes = -1;
-  // When true, the drop detector arms only once the learner has mastered its task: before
-  // mastery there is no performance to drop from. When false it is armed from the start.
+  // When true, the drop detector arms only once the learner has mastered its
+  // task: before mastery there is no performance to drop from. When false it is
+  // armed from the start.
   bool arm_after_mastery = true;
 
   void Validate() const;
@@ -47,7 +53,9 @@ class VolitionalRule final : public ExplorationRule {
   void EndEpisode(const EpisodeOutcome& outcome) override;
   void OnOmEvent() override;
   void OnMastery() override { armed_ = true; }
-  bool per_step() const override { return options_.decay == VolitionalDecay::kExponential; }
+  bool per_step() const override {
+    return options_.decay == VolitionalDecay::kExponential;
+  }
   double StepEpsilon(int /*state*/) const override { return epsilon_; }
   void AfterUpdate(int state, double scaled_td_error) override;
   int triggers() const override { return triggers_; }

@@ -27,13 +27,15 @@ CommandRun Volohm(const std::string& args) {
   std::string output;
   std::array<char, 4096> buffer;
   size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) output.append(buffer.data(), n);
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    output.append(buffer.data(), n);
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
 }
 
 std::string FreshDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("volohm_e2e_" + name);
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("volohm_e2e_" + name);
   std::filesystem::remove_all(dir);
   return dir.string();
 }
@@ -46,7 +48,8 @@ std::string Read(const std::string& path) {
 }
 
 std::string WriteFile(const std::string& name, const std::string& contents) {
-  // The pid keeps parallel test processes (ctest -j) from writing the same file.
+  // The pid keeps parallel test processes (ctest -j) from writing the same
+  // file.
   const auto path = std::filesystem::temp_directory_path() /
                     ("volohm_e2e_" + std::to_string(getpid()) + "_" + name);
   std::ofstream(path) << contents;
@@ -59,9 +62,9 @@ TEST(VolohmCli, VersionAndHelp) {
   EXPECT_FALSE(version.output.empty());
   const CommandRun help = Volohm("replicate --help");
   EXPECT_EQ(help.exit_code, 0);
-  for (const char* flag : {"--map", "--slippery", "--agents", "--trials", "--seed", "--threads",
-                           "--protocol", "--criterion", "--budget", "--config", "--out",
-                           "--quiet"}) {
+  for (const char* flag : {"--map", "--slippery", "--agents", "--trials",
+                           "--seed", "--threads", "--protocol", "--criterion",
+                           "--budget", "--config", "--out", "--quiet"}) {
     EXPECT_THAT(help.output, HasSubstr(flag));
   }
 }
@@ -69,36 +72,48 @@ TEST(VolohmCli, VersionAndHelp) {
 TEST(VolohmCli, ReplicatePrintsThePaperBesideTheMeasurements) {
   const CommandRun run = Volohm("replicate --trials 4 --quiet");
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  for (const char* text : {"paper mean", "110.32", "65.48", "IQM [95% CI]", "Student t(df)",
-                           "log-rank p", "Paper claims", "volitional", "random", "fixed"}) {
+  for (const char* text :
+       {"paper mean", "110.32", "65.48", "IQM [95% CI]", "Student t(df)",
+        "log-rank p", "Paper claims", "volitional", "random", "fixed"}) {
     EXPECT_THAT(run.output, HasSubstr(text));
   }
 }
 
 TEST(VolohmCli, ReplicateOutWritesEveryFile) {
   const std::string dir = FreshDir("out");
-  const CommandRun run = Volohm("replicate --trials 3 --quiet --threads 2 --out " + dir);
+  const CommandRun run =
+      Volohm("replicate --trials 3 --quiet --threads 2 --out " + dir);
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  for (const char* file : {"summary.json", "trials.csv", "episodes.csv", "report.md",
-                           "learning_curve.gp", "kaplan_meier.gp", "sampen.gp"}) {
+  for (const char* file :
+       {"summary.json", "trials.csv", "episodes.csv", "report.md",
+        "learning_curve.gp", "kaplan_meier.gp", "sampen.gp"}) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + file)) << file;
   }
   const auto summary = nlohmann::json::parse(Read(dir + "/summary.json"));
   EXPECT_EQ(summary["agents"]["fixed"]["n"], 3);
   EXPECT_EQ(summary["comparisons"].size(), 2u);
   const std::string trials = Read(dir + "/trials.csv");
-  EXPECT_EQ(trials.rfind("agent,trial,seed,mastered,converged,episodes,mi_bits,sampen", 0), 0u);
+  EXPECT_EQ(
+      trials.rfind(
+          "agent,trial,seed,mastered,converged,episodes,mi_bits,sampen", 0),
+      0u);
   const std::string episodes = Read(dir + "/episodes.csv");
-  EXPECT_EQ(episodes.rfind("agent,trial,episode,return,steps,epsilon,sampen", 0), 0u);
+  EXPECT_EQ(
+      episodes.rfind("agent,trial,episode,return,steps,epsilon,sampen", 0), 0u);
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
+    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos)
+        << entry.path();
   }
 }
 
 TEST(VolohmCli, SameSeedSameSummaryOnOneOrTwoThreads) {
   const std::string a = FreshDir("det1"), b = FreshDir("det2");
-  ASSERT_EQ(Volohm("replicate --trials 5 --quiet --threads 1 --out " + a).exit_code, 0);
-  ASSERT_EQ(Volohm("replicate --trials 5 --quiet --threads 2 --out " + b).exit_code, 0);
+  ASSERT_EQ(
+      Volohm("replicate --trials 5 --quiet --threads 1 --out " + a).exit_code,
+      0);
+  ASSERT_EQ(
+      Volohm("replicate --trials 5 --quiet --threads 2 --out " + b).exit_code,
+      0);
   auto sa = nlohmann::json::parse(Read(a + "/summary.json"));
   auto sb = nlohmann::json::parse(Read(b + "/summary.json"));
   sa.erase("timing");
@@ -109,10 +124,15 @@ TEST(VolohmCli, SameSeedSameSummaryOnOneOrTwoThreads) {
 
 TEST(VolohmCli, ConfigFromASummaryReproducesIt) {
   const std::string a = FreshDir("cfg1"), b = FreshDir("cfg2");
-  ASSERT_EQ(Volohm("replicate --trials 3 --quiet --protocol released --out " + a).exit_code, 0);
+  ASSERT_EQ(
+      Volohm("replicate --trials 3 --quiet --protocol released --out " + a)
+          .exit_code,
+      0);
   auto sa = nlohmann::json::parse(Read(a + "/summary.json"));
   const std::string config = WriteFile("config.json", sa["config"].dump());
-  ASSERT_EQ(Volohm("replicate --quiet --config " + config + " --out " + b).exit_code, 0);
+  ASSERT_EQ(
+      Volohm("replicate --quiet --config " + config + " --out " + b).exit_code,
+      0);
   auto sb = nlohmann::json::parse(Read(b + "/summary.json"));
   sa.erase("timing");
   sb.erase("timing");
@@ -125,7 +145,9 @@ struct BadInput {
   const char* message;
 };
 
-void PrintTo(const BadInput& b, std::ostream* os) { *os << b.name << ": " << b.args; }
+void PrintTo(const BadInput& b, std::ostream* os) {
+  *os << b.name << ": " << b.args;
+}
 
 class VolohmBadInput : public ::testing::TestWithParam<BadInput> {};
 
@@ -134,32 +156,44 @@ TEST_P(VolohmBadInput, ExitsTwoWithOneClearMessageAndWritesNothing) {
   const CommandRun run = Volohm(GetParam().args + " --quiet --out " + dir);
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_THAT(run.output, HasSubstr(GetParam().message));
-  EXPECT_FALSE(std::filesystem::exists(dir)) << "bad input must not create " << dir;
+  EXPECT_FALSE(std::filesystem::exists(dir))
+      << "bad input must not create " << dir;
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Replicate, VolohmBadInput,
     ::testing::Values(
-        BadInput{"agent", "replicate --agents fixed,wizard", "unknown agent 'wizard'"},
+        BadInput{"agent", "replicate --agents fixed,wizard",
+                 "unknown agent 'wizard'"},
         BadInput{"flag", "replicate --trails 5", "--trails"},
-        BadInput{"zero_trials", "replicate --trials 0", "trials = 0 is invalid"},
-        BadInput{"negative_budget", "replicate --budget -5", "budget = -5 is invalid"},
-        BadInput{"protocol", "replicate --protocol sloppy", "protocol 'sloppy' is unknown"},
-        BadInput{"event_outside", "replicate --event 99", "event cell 99 lies outside"},
-        BadInput{"event_cuts_goal", "replicate --event 14", "disconnects the goal"},
+        BadInput{"zero_trials", "replicate --trials 0",
+                 "trials = 0 is invalid"},
+        BadInput{"negative_budget", "replicate --budget -5",
+                 "budget = -5 is invalid"},
+        BadInput{"protocol", "replicate --protocol sloppy",
+                 "protocol 'sloppy' is unknown"},
+        BadInput{"event_outside", "replicate --event 99",
+                 "event cell 99 lies outside"},
+        BadInput{"event_cuts_goal", "replicate --event 14",
+                 "disconnects the goal"},
         BadInput{"missing_map", "replicate --map /nonexistent/lake.txt",
                  "/nonexistent/lake.txt: cannot open"},
-        BadInput{"ragged_map", "replicate --map " + WriteFile("ragged.txt", "SFF\nFG\n"),
+        BadInput{"ragged_map",
+                 "replicate --map " + WriteFile("ragged.txt", "SFF\nFG\n"),
                  "row has 2 tiles but the first row has 3"},
-        BadInput{"no_goal", "replicate --map " + WriteFile("nogoal.txt", "SFF\nFFF\n"),
+        BadInput{"no_goal",
+                 "replicate --map " + WriteFile("nogoal.txt", "SFF\nFFF\n"),
                  "no goal tile"},
-        BadInput{"bad_char", "replicate --map " + WriteFile("badchar.txt", "SFQ\nFFG\n"),
+        BadInput{"bad_char",
+                 "replicate --map " + WriteFile("badchar.txt", "SFQ\nFFG\n"),
                  "unknown map character 'Q'"},
         BadInput{"nan_config",
-                 "replicate --config " + WriteFile("nan.yaml", "volitional: {factor: .nan}\n"),
+                 "replicate --config " +
+                     WriteFile("nan.yaml", "volitional: {factor: .nan}\n"),
                  "volitional.factor = nan is invalid"},
         BadInput{"zero_alpha",
-                 "replicate --config " + WriteFile("alpha.yaml", "learner: {alpha: 0}\n"),
+                 "replicate --config " +
+                     WriteFile("alpha.yaml", "learner: {alpha: 0}\n"),
                  "learner.alpha = 0 is invalid"}),
     [](const auto& info) { return std::string(info.param.name); });
 

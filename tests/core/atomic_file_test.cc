@@ -12,7 +12,8 @@ namespace volohm::core {
 namespace {
 
 std::string TempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("volohm_test_" + name);
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("volohm_test_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
@@ -43,13 +44,15 @@ TEST(AtomicFile, UnwritableDirectoryIsNamed) {
     WriteFileAtomically("/nonexistent_dir/x.txt", "x");
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent_dir/x.txt"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("/nonexistent_dir/x.txt"),
+              std::string::npos);
   }
 }
 
 TEST(JsonFile, NonFiniteNumbersBecomeNull) {
   const std::string dir = TempDir("json");
-  WriteJsonAtomically(dir + "/s.json", {{"a", JsonNumber(NAN)}, {"b", JsonNumber(1.5)}});
+  WriteJsonAtomically(dir + "/s.json",
+                      {{"a", JsonNumber(NAN)}, {"b", JsonNumber(1.5)}});
   const auto parsed = nlohmann::json::parse(Read(dir + "/s.json"));
   EXPECT_TRUE(parsed["a"].is_null());
   EXPECT_DOUBLE_EQ(parsed["b"].get<double>(), 1.5);

@@ -38,14 +38,15 @@ TEST(FrozenLakeMap, ParsingIgnoresBlankLinesAndSpaces) {
 
 TEST(FrozenLakeMap, RejectsNonRectangularMapNamingTheLine) {
   EXPECT_THAT([] { ParseFrozenLakeMap("SFF\nFG\n", "lake.txt"); },
-              ThrowsMessage<InputError>(
-                  HasSubstr("lake.txt:2: row has 2 tiles but the first row has 3")));
+              ThrowsMessage<InputError>(HasSubstr(
+                  "lake.txt:2: row has 2 tiles but the first row has 3")));
 }
 
 TEST(FrozenLakeMap, RejectsUnknownCharacter) {
   EXPECT_THAT([] { ParseFrozenLakeMap("SFX\nFFG\n", "lake.txt"); },
-              ThrowsMessage<InputError>(HasSubstr(
-                  "lake.txt:1: unknown map character 'X' at column 3; expected one of S, F, H, G")));
+              ThrowsMessage<InputError>(
+                  HasSubstr("lake.txt:1: unknown map character 'X' at column "
+                            "3; expected one of S, F, H, G")));
 }
 
 TEST(FrozenLakeMap, RejectsMapWithoutStartOrGoal) {
@@ -64,7 +65,8 @@ TEST(FrozenLakeMap, RejectsUnknownName) {
 
 TEST(FrozenLakeMap, MissingFileIsNamed) {
   EXPECT_THAT([] { LoadFrozenLakeMap("/nonexistent/lake.txt"); },
-              ThrowsMessage<InputError>(HasSubstr("/nonexistent/lake.txt: cannot open")));
+              ThrowsMessage<InputError>(
+                  HasSubstr("/nonexistent/lake.txt: cannot open")));
 }
 
 }  // namespace

@@ -22,7 +22,11 @@ TEST(Entropy, UniformOverFourIsTwoBits) {
 }
 
 TEST(Entropy, RejectsNegativeCounts) {
-  EXPECT_THAT([] { EntropyBits({1, -1}); }, ThrowsMessage<InputError>(HasSubstr("count -1")));
+  EXPECT_THAT(
+      [] {
+        EntropyBits({1, -1});
+      },
+      ThrowsMessage<InputError>(HasSubstr("count -1")));
 }
 
 TEST(MutualInformation, IndependentVariablesShareNothing) {
@@ -37,35 +41,47 @@ TEST(MutualInformation, DeterminedVariableSharesItsEntropy) {
 
 TEST(MutualInformation, PlugInValueOfASmallTable) {
   // p = [[0.4, 0.1], [0.1, 0.4]]: I = 1 - H(0.2) = 0.278071905...
-  EXPECT_NEAR(MutualInformationBits({4, 1, 1, 4}, 2, 2), 1 - 0.721928094887, 1e-12);
+  EXPECT_NEAR(MutualInformationBits({4, 1, 1, 4}, 2, 2), 1 - 0.721928094887,
+              1e-12);
 }
 
 TEST(MutualInformation, RejectsOutOfRangeObservation) {
-  EXPECT_THAT([] { MutualInformationBits(std::vector<int>{0, 5}, std::vector<int>{0, 1}, 2, 2); },
-              ThrowsMessage<InputError>(HasSubstr("(5, 1) lies outside")));
+  EXPECT_THAT(
+      [] {
+        MutualInformationBits(std::vector<int>{0, 5}, std::vector<int>{0, 1}, 2,
+                              2);
+      },
+      ThrowsMessage<InputError>(HasSubstr("(5, 1) lies outside")));
 }
 
-TEST(SampleEntropyOptions, DefaultIsValid) { EXPECT_NO_THROW(SampleEntropyOptions{}.Validate()); }
+TEST(SampleEntropyOptions, DefaultIsValid) {
+  EXPECT_NO_THROW(SampleEntropyOptions{}.Validate());
+}
 
 TEST(SampleEntropyOptions, RejectsNonPositiveTolerance) {
   SampleEntropyOptions o;
   o.r = 0;
-  EXPECT_THAT([&] { o.Validate(); }, ThrowsMessage<InputError>(HasSubstr("sampen r = 0")));
+  EXPECT_THAT([&] { o.Validate(); },
+              ThrowsMessage<InputError>(HasSubstr("sampen r = 0")));
   o.r = NAN;
-  EXPECT_THAT([&] { o.Validate(); }, ThrowsMessage<InputError>(HasSubstr("expected a finite r > 0")));
+  EXPECT_THAT([&] { o.Validate(); },
+              ThrowsMessage<InputError>(HasSubstr("expected a finite r > 0")));
   o = {};
   o.m = -1;
-  EXPECT_THAT([&] { o.Validate(); }, ThrowsMessage<InputError>(HasSubstr("sampen m = -1")));
+  EXPECT_THAT([&] { o.Validate(); },
+              ThrowsMessage<InputError>(HasSubstr("sampen m = -1")));
 }
 
-// The exact-match path (integer data, tolerance < 1) must count what the pair count counts.
+// The exact-match path (integer data, tolerance < 1) must count what the pair
+// count counts.
 TEST(SampleEntropy, FastPathAgreesWithPairCount) {
   Rng rng(5);
   for (int trial = 0; trial < 20; ++trial) {
     std::vector<double> ints(300), shifted(300);
     for (int i = 0; i < 300; ++i) {
       ints[i] = rng.UniformInt(3 + trial % 4);
-      shifted[i] = ints[i] * 1.0000001;  // not integers: forces the O(N^2) count
+      shifted[i] =
+          ints[i] * 1.0000001;  // not integers: forces the O(N^2) count
     }
     for (int m = 0; m <= 3; ++m) {
       SampleEntropyOptions o;

@@ -58,7 +58,8 @@ TEST(DeriveSeed, DependsOnEveryPart) {
   seeds.insert(DeriveSeed(1, "replicate", "random", 0));
   seeds.insert(DeriveSeed(1, "replicate", "fixed", 1));
   EXPECT_EQ(seeds.size(), 5u);
-  EXPECT_EQ(DeriveSeed(1, "replicate", "fixed", 3), DeriveSeed(1, "replicate", "fixed", 3));
+  EXPECT_EQ(DeriveSeed(1, "replicate", "fixed", 3),
+            DeriveSeed(1, "replicate", "fixed", 3));
 }
 
 }  // namespace

@@ -29,14 +29,23 @@ TEST(Statistics, InterquartileMeanMatchesScipyTrimMean) {
   EXPECT_DOUBLE_EQ(InterquartileMean({1, 2, 3, 4, 5, 6, 7, 8, 9, 100}), 5.5);
   EXPECT_DOUBLE_EQ(InterquartileMean({5, 1, 9, 3, 7}), 5.0);
   EXPECT_DOUBLE_EQ(InterquartileMean({7}), 7.0);
-  EXPECT_DOUBLE_EQ(InterquartileMeanOfSorted({1, 2, 3, 4, 5, 6, 7, 8, 9, 100}), 5.5);
+  EXPECT_DOUBLE_EQ(InterquartileMeanOfSorted({1, 2, 3, 4, 5, 6, 7, 8, 9, 100}),
+                   5.5);
 }
 
 TEST(Statistics, RejectsEmptyAndNonFinite) {
-  EXPECT_THAT([] { Mean({}); }, ThrowsMessage<InputError>(HasSubstr("needs at least 1 value")));
-  EXPECT_THAT([] { Mean({1, NAN}); }, ThrowsMessage<InputError>(HasSubstr("non-finite")));
-  EXPECT_THAT([] { StudentTTest({1}, {1, 2}); },
-              ThrowsMessage<InputError>(HasSubstr("needs at least 2 values")));
+  EXPECT_THAT([] { Mean({}); },
+              ThrowsMessage<InputError>(HasSubstr("needs at least 1 value")));
+  EXPECT_THAT(
+      [] {
+        Mean({1, NAN});
+      },
+      ThrowsMessage<InputError>(HasSubstr("non-finite")));
+  EXPECT_THAT(
+      [] {
+        StudentTTest({1}, {1, 2});
+      },
+      ThrowsMessage<InputError>(HasSubstr("needs at least 2 values")));
 }
 
 // Reference values: scipy 1.10 stats.ttest_ind(kA, kB) and equal_var=False.
@@ -56,7 +65,8 @@ TEST(Statistics, CohensDUsesPooledSd) {
   EXPECT_NEAR(CohensD({1, 2, 3}, {3, 4, 5}), -2.0, 1e-15);
 }
 
-// Reference values: scipy.stats.mannwhitneyu(method="asymptotic", use_continuity=True).
+// Reference values: scipy.stats.mannwhitneyu(method="asymptotic",
+// use_continuity=True).
 TEST(Statistics, MannWhitneyMatchesScipy) {
   MannWhitneyResult r = MannWhitneyU(kA, kB);
   EXPECT_DOUBLE_EQ(r.u, 20.0);
@@ -85,22 +95,26 @@ TEST(Statistics, BootstrapIsSeededAndCoversTheMean) {
   EXPECT_EQ(a.high, b.high);
   EXPECT_LT(a.low, Mean(x));
   EXPECT_GT(a.high, Mean(x));
-  // The standard error of the mean of 200 unit normals is 0.0707: the 95% interval spans
-  // about 2 x 1.96 x 0.0707 = 0.277.
+  // The standard error of the mean of 200 unit normals is 0.0707: the 95%
+  // interval spans about 2 x 1.96 x 0.0707 = 0.277.
   EXPECT_NEAR(a.high - a.low, 0.277, 0.05);
 }
 
 TEST(Statistics, BootstrapHandsTheStatisticSortedResamples) {
   Rng rng(1);
-  BootstrapCi({5, 3, 9, 1, 7}, [](const std::vector<double>& s) {
-    EXPECT_TRUE(std::is_sorted(s.begin(), s.end()));
-    return s.front();
-  }, 50, 0.9, rng);
+  BootstrapCi(
+      {5, 3, 9, 1, 7},
+      [](const std::vector<double>& s) {
+        EXPECT_TRUE(std::is_sorted(s.begin(), s.end()));
+        return s.front();
+      },
+      50, 0.9, rng);
 }
 
 // Hand-computed: times 1 2 2 3 4 5, the 2nd 2 and the 4 censored.
 TEST(KaplanMeier, StepsAndMedian) {
-  const CensoredSample s{{1, 2, 2, 3, 4, 5}, {true, true, false, true, false, true}};
+  const CensoredSample s{{1, 2, 2, 3, 4, 5},
+                         {true, true, false, true, false, true}};
   const KaplanMeierCurve curve = KaplanMeier(s);
   ASSERT_EQ(curve.steps.size(), 5u);
   EXPECT_NEAR(curve.steps[0].survival, 5.0 / 6, 1e-15);
@@ -118,8 +132,9 @@ TEST(KaplanMeier, MedianIsInfiniteWhenMostAreCensored) {
   EXPECT_TRUE(std::isinf(KaplanMeier(s).median));
 }
 
-// Hand-computed: a = {1, 2, 3+}, b = {2, 4}. Events at 1 (n 3/2), 2 (n 2/2, one each), 4 (n 0/1):
-// O_a = 2, E_a = 0.6 + 1 = 1.6, V = 0.24 + 1/3 = 0.57333; chi2 = 0.16 / V; p from scipy chi2.sf.
+// Hand-computed: a = {1, 2, 3+}, b = {2, 4}. Events at 1 (n 3/2), 2 (n 2/2, one
+// each), 4 (n 0/1): O_a = 2, E_a = 0.6 + 1 = 1.6, V = 0.24 + 1/3 = 0.57333;
+// chi2 = 0.16 / V; p from scipy chi2.sf.
 TEST(LogRank, HandComputedExample) {
   const CensoredSample a{{1, 2, 3}, {true, true, false}};
   const CensoredSample b{{2, 4}, {true, true}};
@@ -139,7 +154,8 @@ TEST(LogRank, IdenticalSamplesDoNotDiffer) {
 
 TEST(CensoredSample, RejectsMismatchedSizes) {
   const CensoredSample s{{1, 2}, {true}};
-  EXPECT_THAT([&] { s.Validate(); }, ThrowsMessage<InputError>(HasSubstr("2 times but 1")));
+  EXPECT_THAT([&] { s.Validate(); },
+              ThrowsMessage<InputError>(HasSubstr("2 times but 1")));
 }
 
 }  // namespace

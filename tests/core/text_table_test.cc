@@ -11,7 +11,8 @@ TEST(TextTable, PadsColumnsAndAlignsNumbersRight) {
   TextTable t({"name", "value"});
   t.AddRow({"alpha", "1.5"});
   t.AddRow({"b", "10.25"});
-  EXPECT_EQ(t.Render(), "name   value\n------------\nalpha    1.5\nb      10.25\n");
+  EXPECT_EQ(t.Render(),
+            "name   value\n------------\nalpha    1.5\nb      10.25\n");
 }
 
 TEST(TextTable, FixedFormatsSpecialValues) {

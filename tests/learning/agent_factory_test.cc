@@ -15,7 +15,8 @@ using ::testing::ThrowsMessage;
 
 TEST(AgentConfig, DefaultIsValid) { EXPECT_NO_THROW(AgentConfig{}.Validate()); }
 
-int GreedyRouteLength(FrozenLake& env, const Agent& agent, core::Rng& rng, int* end_state) {
+int GreedyRouteLength(FrozenLake& env, const Agent& agent, core::Rng& rng,
+                      int* end_state) {
   int s = env.Reset(rng), steps = 0;
   while (!env.IsTerminalState(s) && steps < 20) {
     s = env.Step(agent.learner().Greedy(s, rng), rng).state;
@@ -25,8 +26,8 @@ int GreedyRouteLength(FrozenLake& env, const Agent& agent, core::Rng& rng, int* 
   return steps;
 }
 
-// A contract every agent but Dyna-Q+ meets: after 2000 episodes on the deterministic 4x4 map
-// its greedy route is a shortest one.
+// A contract every agent but Dyna-Q+ meets: after 2000 episodes on the
+// deterministic 4x4 map its greedy route is a shortest one.
 class EveryAgent : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryAgent, LearnsTheDeterministicMap) {
@@ -41,12 +42,13 @@ TEST_P(EveryAgent, LearnsTheDeterministicMap) {
 }
 
 INSTANTIATE_TEST_SUITE_P(KnownAgents, EveryAgent,
-                         ::testing::Values("fixed", "random", "volitional", "vdbe", "ph-reset",
-                                           "dyna-q"));
+                         ::testing::Values("fixed", "random", "volitional",
+                                           "vdbe", "ph-reset", "dyna-q"));
 
-// A property of Dyna-Q+ itself, not of this code: its planning bonus kappa * sqrt(tau) also
-// rewards bumping into a wall (a self-loop), whose value then grows to bonus / (1 - gamma).
-// With gamma 0.99 that outweighs the goal, and the greedy route circles.
+// A property of Dyna-Q+ itself, not of this code: its planning bonus kappa *
+// sqrt(tau) also rewards bumping into a wall (a self-loop), whose value then
+// grows to bonus / (1 - gamma). With gamma 0.99 that outweighs the goal, and
+// the greedy route circles.
 TEST(DynaQPlus, BonusOnSelfLoopsOutweighsTheGoalWithGammaNearOne) {
   FrozenLake env(core::NamedFrozenLakeMap("4x4"), {});
   Agent agent = MakeAgent("dyna-q-plus", 16, 4, {});
@@ -59,8 +61,9 @@ TEST(DynaQPlus, BonusOnSelfLoopsOutweighsTheGoalWithGammaNearOne) {
 
 TEST(MakeAgent, UnknownNameListsTheKnownOnes) {
   EXPECT_THAT([] { MakeAgent("greedy", 16, 4, {}); },
-              ThrowsMessage<core::InputError>(HasSubstr(
-                  "unknown agent 'greedy'; expected one of fixed, random, volitional")));
+              ThrowsMessage<core::InputError>(
+                  HasSubstr("unknown agent 'greedy'; expected one of fixed, "
+                            "random, volitional")));
 }
 
 }  // namespace

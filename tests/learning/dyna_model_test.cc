@@ -30,8 +30,9 @@ TEST(DynaModel, PlusAddsABonusForLongUntriedPairs) {
   model.Record(0, 0, 0.0, 0, false, 1);
   core::Rng rng(2);
   model.Plan(q, 0.5, 101, rng);
-  // Action 1 of state 0 was never tried: it is modelled as staying put with reward
-  // kappa * sqrt(101), so planning pushes its value above the tried action's bonus.
+  // Action 1 of state 0 was never tried: it is modelled as staying put with
+  // reward kappa * sqrt(101), so planning pushes its value above the tried
+  // action's bonus.
   EXPECT_GT(q.q(0, 1), 0.0);
   EXPECT_GT(q.q(0, 0), 0.0);  // tried 100 steps ago: bonus kappa * sqrt(100)
 }

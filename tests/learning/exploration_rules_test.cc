@@ -21,8 +21,9 @@ TEST(FixedEpsilonRule, KeepsItsEpsilon) {
     EXPECT_DOUBLE_EQ(rule.BeginEpisode(rng, 0.5).epsilon, 0.25);
     rule.EndEpisode({0.0, 3});
   }
-  EXPECT_THAT([] { FixedEpsilonRule({1.5}); },
-              ThrowsMessage<core::InputError>(HasSubstr("fixed.epsilon = 1.5")));
+  EXPECT_THAT(
+      [] { FixedEpsilonRule({1.5}); },
+      ThrowsMessage<core::InputError>(HasSubstr("fixed.epsilon = 1.5")));
 }
 
 TEST(RandomEpsilonRule, DrawsUniformlyEachEpisode) {
@@ -39,8 +40,12 @@ TEST(RandomEpsilonRule, DrawsUniformlyEachEpisode) {
   EXPECT_NEAR(sum / 20000, (0.01 + 0.5) / 2, 0.005);
   EXPECT_GE(low, 0.01);
   EXPECT_LT(high, 0.5);
-  EXPECT_THAT([] { RandomEpsilonRule({0.6, 0.5}); },
-              ThrowsMessage<core::InputError>(HasSubstr("random.high = 0.5 is invalid")));
+  EXPECT_THAT(
+      [] {
+        RandomEpsilonRule({0.6, 0.5});
+      },
+      ThrowsMessage<core::InputError>(
+          HasSubstr("random.high = 0.5 is invalid")));
 }
 
 TEST(VdbeRule, FollowsTokicsUpdate) {
@@ -61,7 +66,8 @@ TEST(VdbeOptions, DefaultIsValidAndSigmaMustBePositive) {
   EXPECT_NO_THROW(VdbeOptions{}.Validate());
   VdbeOptions o;
   o.sigma = 0;
-  EXPECT_THAT([&] { o.Validate(); }, ThrowsMessage<core::InputError>(HasSubstr("vdbe.sigma = 0")));
+  EXPECT_THAT([&] { o.Validate(); },
+              ThrowsMessage<core::InputError>(HasSubstr("vdbe.sigma = 0")));
 }
 
 TEST(PhResetRule, DecaysThenResetsOnADrop) {
@@ -72,13 +78,16 @@ TEST(PhResetRule, DecaysThenResetsOnADrop) {
   EXPECT_DOUBLE_EQ(rule.epsilon(), 0.1);
   const EpisodeSettings decayed = rule.BeginEpisode(rng, 0.5);
   EXPECT_NEAR(decayed.alpha, std::max(0.1, 0.5 * std::pow(0.99, 100)), 1e-12);
-  for (int i = 0; i < 10 && rule.triggers() == 0; ++i) rule.EndEpisode({0.0, 6});
+  for (int i = 0; i < 10 && rule.triggers() == 0; ++i)
+    rule.EndEpisode({0.0, 6});
   EXPECT_EQ(rule.triggers(), 1);
   EXPECT_DOUBLE_EQ(rule.epsilon(), 1.0);
   EXPECT_DOUBLE_EQ(rule.BeginEpisode(rng, 0.5).alpha, 0.5);
 }
 
-TEST(PhResetOptions, DefaultIsValid) { EXPECT_NO_THROW(PhResetOptions{}.Validate()); }
+TEST(PhResetOptions, DefaultIsValid) {
+  EXPECT_NO_THROW(PhResetOptions{}.Validate());
+}
 
 }  // namespace
 }  // namespace volohm::learning

@@ -20,7 +20,8 @@ nlohmann::json ReadJson(const std::string& name) {
   return nlohmann::json::parse(in);
 }
 
-// Every entry of Gymnasium's P[s][a], in order and bit for bit, for both maps and both modes.
+// Every entry of Gymnasium's P[s][a], in order and bit for bit, for both maps
+// and both modes.
 class GymnasiumTables : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GymnasiumTables, EveryTransitionMatches) {
@@ -35,20 +36,27 @@ TEST_P(GymnasiumTables, EveryTransitionMatches) {
       const auto& expected = table["P"][std::to_string(s)][std::to_string(a)];
       const auto* begin = env.TransitionsBegin(s, a);
       const auto* end = env.TransitionsEnd(s, a);
-      ASSERT_EQ(static_cast<size_t>(end - begin), expected.size()) << "s " << s << " a " << a;
+      ASSERT_EQ(static_cast<size_t>(end - begin), expected.size())
+          << "s " << s << " a " << a;
       for (size_t i = 0; i < expected.size(); ++i) {
-        EXPECT_EQ(begin[i].probability, expected[i][0].get<double>()) << "s " << s << " a " << a;
-        EXPECT_EQ(begin[i].next_state, expected[i][1].get<int>()) << "s " << s << " a " << a;
-        EXPECT_EQ(begin[i].reward, expected[i][2].get<double>()) << "s " << s << " a " << a;
-        EXPECT_EQ(begin[i].terminated, expected[i][3].get<bool>()) << "s " << s << " a " << a;
+        EXPECT_EQ(begin[i].probability, expected[i][0].get<double>())
+            << "s " << s << " a " << a;
+        EXPECT_EQ(begin[i].next_state, expected[i][1].get<int>())
+            << "s " << s << " a " << a;
+        EXPECT_EQ(begin[i].reward, expected[i][2].get<double>())
+            << "s " << s << " a " << a;
+        EXPECT_EQ(begin[i].terminated, expected[i][3].get<bool>())
+            << "s " << s << " a " << a;
       }
     }
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllTables, GymnasiumTables,
-                         ::testing::Values("P_4x4_deterministic.json", "P_4x4_slippery.json",
-                                           "P_8x8_deterministic.json", "P_8x8_slippery.json"));
+                         ::testing::Values("P_4x4_deterministic.json",
+                                           "P_4x4_slippery.json",
+                                           "P_8x8_deterministic.json",
+                                           "P_8x8_slippery.json"));
 
 TEST(FrozenLake, DeterministicShortestRouteReachesTheGoal) {
   FrozenLake env(core::NamedFrozenLakeMap("4x4"), {});
@@ -90,7 +98,8 @@ TEST(FrozenLake, SlipperyMovesFollowTheSuccessRate) {
   int counts[16] = {};
   for (int i = 0; i < 30000; ++i) {
     env.Reset(rng);
-    ++counts[env.Step(1, rng).state];  // DOWN from 0: to 0 (LEFT), 4 (DOWN) or 1 (RIGHT)
+    ++counts[env.Step(1, rng).state];  // DOWN from 0: to 0 (LEFT), 4 (DOWN) or
+                                       // 1 (RIGHT)
   }
   EXPECT_NEAR(counts[0], 10000, 400);
   EXPECT_NEAR(counts[4], 10000, 400);
@@ -109,7 +118,8 @@ TEST(FrozenLake, SetHolesMakesCellsAbsorbingHazards) {
   EXPECT_EQ(from->next_state, 9);
   EXPECT_TRUE(from->terminated);
   EXPECT_THAT([&] { env.SetHoles({16}); },
-              ThrowsMessage<core::InputError>(HasSubstr("hole cell 16 lies outside the 4x4 map")));
+              ThrowsMessage<core::InputError>(
+                  HasSubstr("hole cell 16 lies outside the 4x4 map")));
 }
 
 TEST(FrozenLake, RewardScheduleIsApplied) {
@@ -119,20 +129,23 @@ TEST(FrozenLake, RewardScheduleIsApplied) {
   EXPECT_EQ(env.TransitionsBegin(14, 2)->reward, 10.0);
   EXPECT_EQ(env.TransitionsBegin(4, 2)->reward, -1.0);
   EXPECT_EQ(env.TransitionsBegin(0, 2)->reward, -0.01);
-  EXPECT_EQ(env.TransitionsBegin(5, 2)->reward, 0.0);  // absorbing entries stay 0
+  EXPECT_EQ(env.TransitionsBegin(5, 2)->reward,
+            0.0);  // absorbing entries stay 0
 }
 
-TEST(FrozenLakeOptions, DefaultIsValid) { EXPECT_NO_THROW(FrozenLakeOptions{}.Validate()); }
+TEST(FrozenLakeOptions, DefaultIsValid) {
+  EXPECT_NO_THROW(FrozenLakeOptions{}.Validate());
+}
 
 TEST(FrozenLakeOptions, RejectsBadValues) {
   FrozenLakeOptions o;
   o.success_rate = 1.5;
-  EXPECT_THAT([&] { o.Validate(); },
-              ThrowsMessage<core::InputError>(HasSubstr("frozen_lake.success_rate = 1.5")));
+  EXPECT_THAT([&] { o.Validate(); }, ThrowsMessage<core::InputError>(HasSubstr(
+                                         "frozen_lake.success_rate = 1.5")));
   o = {};
   o.max_episode_steps = 0;
-  EXPECT_THAT([&] { o.Validate(); },
-              ThrowsMessage<core::InputError>(HasSubstr("max_episode_steps = 0")));
+  EXPECT_THAT([&] { o.Validate(); }, ThrowsMessage<core::InputError>(
+                                         HasSubstr("max_episode_steps = 0")));
 }
 
 }  // namespace

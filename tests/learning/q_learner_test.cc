@@ -11,17 +11,19 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-TEST(QLearnerOptions, DefaultIsValid) { EXPECT_NO_THROW(QLearnerOptions{}.Validate()); }
+TEST(QLearnerOptions, DefaultIsValid) {
+  EXPECT_NO_THROW(QLearnerOptions{}.Validate());
+}
 
 TEST(QLearnerOptions, RejectsOutOfRangeRates) {
   QLearnerOptions o;
   o.alpha = 0;
-  EXPECT_THAT([&] { o.Validate(); },
-              ThrowsMessage<core::InputError>(HasSubstr("learner.alpha = 0 is invalid")));
+  EXPECT_THAT([&] { o.Validate(); }, ThrowsMessage<core::InputError>(HasSubstr(
+                                         "learner.alpha = 0 is invalid")));
   o = {};
   o.gamma = NAN;
-  EXPECT_THAT([&] { o.Validate(); },
-              ThrowsMessage<core::InputError>(HasSubstr("learner.gamma = nan is invalid")));
+  EXPECT_THAT([&] { o.Validate(); }, ThrowsMessage<core::InputError>(HasSubstr(
+                                         "learner.gamma = nan is invalid")));
 }
 
 TEST(QLearner, UpdateFollowsTheQLearningRule) {

@@ -15,8 +15,10 @@ using ::testing::ThrowsMessage;
 TEST(ReplicateConfig, YamlSetsNestedOptions) {
   ReplicateOptions o;
   ApplyReplicateConfig(
-      "map: 8x8\ntrials: 7\nagents: [volitional, vdbe]\nprotocol: released\nbudget: 80\n"
-      "volitional: {factor: 0.9, trigger: both, decay: exponential}\nevent: auto\n"
+      "map: 8x8\ntrials: 7\nagents: [volitional, vdbe]\nprotocol: "
+      "released\nbudget: 80\n"
+      "volitional: {factor: 0.9, trigger: both, decay: exponential}\nevent: "
+      "auto\n"
       "metrics: {sampen: {comparison: inclusive}}\n",
       "cfg.yaml", o);
   EXPECT_EQ(o.map, "8x8");
@@ -31,7 +33,8 @@ TEST(ReplicateConfig, YamlSetsNestedOptions) {
   EXPECT_EQ(o.sampen.comparison, core::MatchComparison::kInclusive);
 }
 
-// The `config` block of summary.json is accepted as it is and reproduces the options.
+// The `config` block of summary.json is accepted as it is and reproduces the
+// options.
 TEST(ReplicateConfig, SummaryConfigRoundTrips) {
   ReplicateOptions original;
   original.map = "8x8";
@@ -46,30 +49,38 @@ TEST(ReplicateConfig, SummaryConfigRoundTrips) {
 
 TEST(ReplicateConfig, UnknownKeyIsNamedWithTheKnownOnes) {
   ReplicateOptions o;
-  EXPECT_THAT([&] { ApplyReplicateConfig("volitional: {spkie: 1}\n", "cfg.yaml", o); },
-              ThrowsMessage<core::InputError>(
-                  HasSubstr("cfg.yaml: unknown key 'volitional.spkie'; expected one of")));
+  EXPECT_THAT(
+      [&] { ApplyReplicateConfig("volitional: {spkie: 1}\n", "cfg.yaml", o); },
+      ThrowsMessage<core::InputError>(HasSubstr(
+          "cfg.yaml: unknown key 'volitional.spkie'; expected one of")));
 }
 
 TEST(ReplicateConfig, WrongTypeIsNamed) {
   ReplicateOptions o;
-  EXPECT_THAT([&] { ApplyReplicateConfig("trials: many\n", "cfg.yaml", o); },
-              ThrowsMessage<core::InputError>(
-                  HasSubstr("cfg.yaml: key 'trials' has the value 'many'; expected an integer")));
-  EXPECT_THAT([&] { ApplyReplicateConfig("protocol: sloppy\n", "cfg.yaml", o); },
-              ThrowsMessage<core::InputError>(HasSubstr("expected one of corrected, released")));
+  EXPECT_THAT(
+      [&] { ApplyReplicateConfig("trials: many\n", "cfg.yaml", o); },
+      ThrowsMessage<core::InputError>(HasSubstr(
+          "cfg.yaml: key 'trials' has the value 'many'; expected an integer")));
+  EXPECT_THAT(
+      [&] { ApplyReplicateConfig("protocol: sloppy\n", "cfg.yaml", o); },
+      ThrowsMessage<core::InputError>(
+          HasSubstr("expected one of corrected, released")));
 }
 
 TEST(ReplicateConfig, MalformedYamlGivesTheLine) {
   ReplicateOptions o;
-  EXPECT_THAT([&] { ApplyReplicateConfig("trials: 5\nagents: [fixed\n", "cfg.yaml", o); },
-              ThrowsMessage<core::InputError>(HasSubstr("cfg.yaml:")));
+  EXPECT_THAT(
+      [&] {
+        ApplyReplicateConfig("trials: 5\nagents: [fixed\n", "cfg.yaml", o);
+      },
+      ThrowsMessage<core::InputError>(HasSubstr("cfg.yaml:")));
 }
 
 TEST(ReplicateConfig, MissingFileIsNamed) {
   ReplicateOptions o;
   EXPECT_THAT([&] { LoadReplicateConfig("/nonexistent.yaml", o); },
-              ThrowsMessage<core::InputError>(HasSubstr("/nonexistent.yaml: cannot open")));
+              ThrowsMessage<core::InputError>(
+                  HasSubstr("/nonexistent.yaml: cannot open")));
 }
 
 }  // namespace

@@ -49,7 +49,8 @@ TEST(Replicate, DifferentSeedsDiffer) {
 
 TEST(Replicate, TrialMastersAppliesTheEventAndConverges) {
   const ReplicateOptions o = Small();
-  const TrialResult t = RunReplicateTrial(o, core::NamedFrozenLakeMap("4x4"), "fixed", 0);
+  const TrialResult t =
+      RunReplicateTrial(o, core::NamedFrozenLakeMap("4x4"), "fixed", 0);
   EXPECT_TRUE(t.mastered);
   EXPECT_GE(t.pretrain_episodes, o.mastery.k);
   EXPECT_EQ(t.event_cells, (std::vector<int>{9}));
@@ -121,8 +122,8 @@ TEST(Replicate, SlipperyMapRuns) {
 TEST(Replicate, RejectsAnEventThatDisconnectsTheGoal) {
   ReplicateOptions o = Small();
   o.event.cells = {14};
-  EXPECT_THAT([&] { RunReplicate(o); },
-              ThrowsMessage<core::InputError>(HasSubstr("disconnects the goal")));
+  EXPECT_THAT([&] { RunReplicate(o); }, ThrowsMessage<core::InputError>(
+                                            HasSubstr("disconnects the goal")));
 }
 
 TEST(Replicate, ProgressCallbackSeesEveryTrial) {

@@ -11,7 +11,9 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-TEST(ReplicateOptions, DefaultIsValid) { EXPECT_NO_THROW(ReplicateOptions{}.Validate()); }
+TEST(ReplicateOptions, DefaultIsValid) {
+  EXPECT_NO_THROW(ReplicateOptions{}.Validate());
+}
 
 TEST(ReplicateOptions, ProtocolsSetTiesMaskingAndBudget) {
   ReplicateOptions o;
@@ -38,22 +40,24 @@ TEST(ReplicateOptions, StepCapFollowsTheMap) {
 TEST(ReplicateOptions, RejectsBadValuesNamingThem) {
   ReplicateOptions o;
   o.trials = 0;
-  EXPECT_THAT([&] { o.Validate(); }, ThrowsMessage<core::InputError>(HasSubstr("trials = 0")));
+  EXPECT_THAT([&] { o.Validate(); },
+              ThrowsMessage<core::InputError>(HasSubstr("trials = 0")));
   o = {};
   o.agents = {"fixed", "wizard"};
-  EXPECT_THAT([&] { o.Validate(); },
-              ThrowsMessage<core::InputError>(HasSubstr("unknown agent 'wizard'")));
+  EXPECT_THAT([&] { o.Validate(); }, ThrowsMessage<core::InputError>(
+                                         HasSubstr("unknown agent 'wizard'")));
   o = {};
   o.agents = {"fixed", "fixed"};
-  EXPECT_THAT([&] { o.Validate(); },
-              ThrowsMessage<core::InputError>(HasSubstr("'fixed' is listed twice")));
+  EXPECT_THAT([&] { o.Validate(); }, ThrowsMessage<core::InputError>(
+                                         HasSubstr("'fixed' is listed twice")));
   o = {};
   o.budget = -3;
-  EXPECT_THAT([&] { o.Validate(); }, ThrowsMessage<core::InputError>(HasSubstr("budget = -3")));
+  EXPECT_THAT([&] { o.Validate(); },
+              ThrowsMessage<core::InputError>(HasSubstr("budget = -3")));
   o = {};
   o.agent.learner.alpha = NAN;
-  EXPECT_THAT([&] { o.Validate(); },
-              ThrowsMessage<core::InputError>(HasSubstr("learner.alpha = nan")));
+  EXPECT_THAT([&] { o.Validate(); }, ThrowsMessage<core::InputError>(
+                                         HasSubstr("learner.alpha = nan")));
 }
 
 TEST(EventSpec, ParsesIndicesRowColumnAndAuto) {
@@ -64,19 +68,23 @@ TEST(EventSpec, ParsesIndicesRowColumnAndAuto) {
   EXPECT_THAT([&] { ParseEventSpec("x9", map); },
               ThrowsMessage<core::InputError>(HasSubstr("'x9' is not a cell")));
   EXPECT_THAT([&] { ParseEventSpec("4:0", map); },
-              ThrowsMessage<core::InputError>(HasSubstr("cell 4:0 lies outside the 4x4 map")));
+              ThrowsMessage<core::InputError>(
+                  HasSubstr("cell 4:0 lies outside the 4x4 map")));
 }
 
 TEST(EventSpec, RejectsCellsOutsideTheMapOrDisconnectingTheGoal) {
   const auto map = core::NamedFrozenLakeMap("4x4");
   EXPECT_NO_THROW(ValidateEventCells(map, {9}, "event"));
   EXPECT_THAT([&] { ValidateEventCells(map, {16}, "event"); },
-              ThrowsMessage<core::InputError>(HasSubstr("event cell 16 lies outside the 4x4 map")));
+              ThrowsMessage<core::InputError>(
+                  HasSubstr("event cell 16 lies outside the 4x4 map")));
   EXPECT_THAT([&] { ValidateEventCells(map, {0}, "event"); },
               ThrowsMessage<core::InputError>(HasSubstr("is the start")));
-  // 14 is the goal's only free neighbour (11 is a hole): blocking it cuts the goal off.
-  EXPECT_THAT([&] { ValidateEventCells(map, {14}, "event"); },
-              ThrowsMessage<core::InputError>(HasSubstr("disconnects the goal")));
+  // 14 is the goal's only free neighbour (11 is a hole): blocking it cuts the
+  // goal off.
+  EXPECT_THAT(
+      [&] { ValidateEventCells(map, {14}, "event"); },
+      ThrowsMessage<core::InputError>(HasSubstr("disconnects the goal")));
 }
 
 }  // namespace

@@ -17,25 +17,29 @@ void Episodes(VolitionalRule& rule, int count, double episode_return) {
   for (int i = 0; i < count; ++i) rule.EndEpisode({episode_return, 6});
 }
 
-TEST(VolitionalOptions, DefaultIsValid) { EXPECT_NO_THROW(VolitionalOptions{}.Validate()); }
+TEST(VolitionalOptions, DefaultIsValid) {
+  EXPECT_NO_THROW(VolitionalOptions{}.Validate());
+}
 
 TEST(VolitionalOptions, RejectsBadValues) {
   VolitionalOptions o;
   o.factor = 1.0;
-  EXPECT_THAT([&] { o.Validate(); },
-              ThrowsMessage<core::InputError>(HasSubstr("volitional.factor = 1 is invalid")));
+  EXPECT_THAT([&] { o.Validate(); }, ThrowsMessage<core::InputError>(HasSubstr(
+                                         "volitional.factor = 1 is invalid")));
   o = {};
   o.spike = 0.05;
   EXPECT_THAT([&] { o.Validate(); },
-              ThrowsMessage<core::InputError>(HasSubstr("volitional.spike = 0.05 is invalid")));
+              ThrowsMessage<core::InputError>(
+                  HasSubstr("volitional.spike = 0.05 is invalid")));
   o = {};
   o.window = 0;
-  EXPECT_THAT([&] { o.Validate(); },
-              ThrowsMessage<core::InputError>(HasSubstr("volitional.window = 0")));
+  EXPECT_THAT([&] { o.Validate(); }, ThrowsMessage<core::InputError>(
+                                         HasSubstr("volitional.window = 0")));
   o = {};
   o.refractory_episodes = -2;
-  EXPECT_THAT([&] { o.Validate(); },
-              ThrowsMessage<core::InputError>(HasSubstr("refractory_episodes = -2")));
+  EXPECT_THAT(
+      [&] { o.Validate(); },
+      ThrowsMessage<core::InputError>(HasSubstr("refractory_episodes = -2")));
 }
 
 TEST(VolitionalRule, StartsAtTheFloor) {
@@ -80,7 +84,8 @@ TEST(VolitionalRule, NoRetriggerUntilBackAtTheFloor) {
   VolitionalRule rule({});
   rule.OnMastery();
   Episodes(rule, 5, 0.0);
-  // 1.0 * 0.95^k reaches 0.1 + 0.009 after 43 decays; until then low returns do not re-spike.
+  // 1.0 * 0.95^k reaches 0.1 + 0.009 after 43 decays; until then low returns do
+  // not re-spike.
   Episodes(rule, 40, 0.0);
   EXPECT_EQ(rule.triggers(), 1);
   EXPECT_LT(rule.epsilon(), 0.2);
@@ -133,7 +138,8 @@ TEST(VolitionalRule, ExponentialDecayInSteps) {
   for (int t = 0; t < 100; ++t) rule.AfterUpdate(0, 0.0);
   EXPECT_NEAR(rule.StepEpsilon(0), 0.1 + 0.9 * std::exp(-1.0), 1e-12);
   rule.EndEpisode({1.0, 100});
-  EXPECT_NEAR(rule.epsilon(), 0.1 + 0.9 * std::exp(-1.0), 1e-12);  // episodes do not decay it
+  EXPECT_NEAR(rule.epsilon(), 0.1 + 0.9 * std::exp(-1.0),
+              1e-12);  // episodes do not decay it
 }
 
 }  // namespace
