@@ -20,12 +20,6 @@ using learning::ReplicateSummary;
 
 std::string F(double v, int d = 2) { return core::Fixed(v, d); }
 
-std::string P(double p) {
-  if (std::isnan(p)) return "-";
-  if (p < 1e-4) return "<1e-4";
-  return core::Fixed(p, 4);
-}
-
 const learning::PaperFigures::Row* PaperRow(const std::string& agent) {
   for (const auto& row : learning::PaperFigures::Rows()) {
     if (agent == row.agent) return &row;
@@ -98,10 +92,12 @@ std::string ComparisonTable(const ReplicateSummary& s, Criterion c) {
   for (const auto& cmp : s.comparisons) {
     if (cmp.criterion != c) continue;
     table.AddRow({cmp.b, F(cmp.student.t) + " (" + F(cmp.student.df, 0) + ")",
-                  P(cmp.student.p),
+                  core::FormatPValue(cmp.student.p),
                   F(cmp.welch.t) + " (" + F(cmp.welch.df, 1) + ")",
-                  P(cmp.welch.p), F(cmp.cohens_d), P(cmp.mann_whitney.p),
-                  F(cmp.mann_whitney.prob_a_less), P(cmp.logrank.p)});
+                  core::FormatPValue(cmp.welch.p), F(cmp.cohens_d),
+                  core::FormatPValue(cmp.mann_whitney.p),
+                  F(cmp.mann_whitney.prob_a_less),
+                  core::FormatPValue(cmp.logrank.p)});
   }
   return table.Render();
 }
@@ -141,8 +137,12 @@ std::string FormatReplicateReport(const ReplicateResult& r,
   out << "This run supports " << supported
       << " of the paper's claims and does not support " << refuted << "; "
       << s.claims.size() - supported - refuted << " cannot be tested.\n";
-  out << "Ran " << r.trials.size() << " trials in " << F(r.wall_seconds, 3)
-      << " s on " << r.options.threads << " thread(s).\n";
+  const double steps = static_cast<double>(r.TotalSteps());
+  out << "Ran " << r.trials.size() << " trials (" << F(steps / 1e6, 2)
+      << " M environment steps) in " << F(r.wall_seconds, 3) << " s on "
+      << r.options.threads << " thread(s), "
+      << F(steps / r.wall_seconds / 1e6, 1)
+      << " M steps/s with every check and metric.\n";
   return out.str();
 }
 

@@ -64,4 +64,10 @@ std::string Fixed(double value, int decimals) {
   return buffer;
 }
 
+std::string FormatPValue(double p) {
+  if (std::isnan(p)) return "-";
+  if (p < 1e-4) return "<1e-4";
+  return Fixed(p, 4);
+}
+
 }  // namespace volohm::core

@@ -26,4 +26,7 @@ class TextTable {
 // infinity.
 std::string Fixed(double value, int decimals);
 
+// A p-value with 4 decimals, "<1e-4" below that, "-" for NaN.
+std::string FormatPValue(double p);
+
 }  // namespace volohm::core

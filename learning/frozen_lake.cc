@@ -107,6 +107,7 @@ int FrozenLake::Reset(core::Rng& rng) {
 const FrozenLake::Transition* FrozenLake::Sample(const Transition* begin,
                                                  const Transition* end,
                                                  core::Rng& rng) {
+  if (end - begin == 1) return begin;  // absorbing entries
   // Gymnasium's categorical_sample: the first entry whose cumulative
   // probability exceeds u (numpy's argmax of an all-false mask is the first
   // entry).

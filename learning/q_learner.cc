@@ -29,17 +29,4 @@ QLearner::QLearner(int num_states, int num_actions,
   q_.assign(static_cast<size_t>(num_states) * num_actions, options_.initial_q);
 }
 
-int QLearner::GreedyActions(int state, int* out) const {
-  const double best = MaxQ(state);
-  const double* row = Row(state);
-  int count = 0;
-  for (int a = 0; a < num_actions_; ++a) {
-    if (row[a] == best) {
-      out[count++] = a;
-      if (options_.tie_break == TieBreak::kFirst) break;
-    }
-  }
-  return count;
-}
-
 }  // namespace volohm::learning

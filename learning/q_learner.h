@@ -58,7 +58,18 @@ class QLearner {
   // The maximal actions of `state` under the tie rule: all of them for kRandom,
   // the first for kFirst. Writes them to `out` (room for num_actions) and
   // returns how many.
-  int GreedyActions(int state, int* out) const;
+  int GreedyActions(int state, int* out) const {
+    const double best = MaxQ(state);
+    const double* row = Row(state);
+    int count = 0;
+    for (int a = 0; a < num_actions_; ++a) {
+      if (row[a] == best) {
+        out[count++] = a;
+        if (options_.tie_break == TieBreak::kFirst) break;
+      }
+    }
+    return count;
+  }
 
   const double* Row(int state) const { return &q_[state * num_actions_]; }
   double q(int state, int action) const {
@@ -78,18 +89,21 @@ class QLearner {
     const int count = kN > 0 ? kN : n;
     int best = 0;
     int ties = 1;
+    double best_value = row[0];
     for (int a = 1; a < count; ++a) {
-      if (row[a] > row[best]) {
+      const double value = row[a];
+      if (value > best_value) {
+        best_value = value;
         best = a;
         ties = 1;
-      } else if (row[a] == row[best]) {
+      } else if (value == best_value) {
         ++ties;
       }
     }
     if (ties == 1 || options_.tie_break == TieBreak::kFirst) return best;
     int pick = static_cast<int>(rng.UniformInt(static_cast<uint32_t>(ties)));
     for (int a = best;; ++a) {
-      if (row[a] == row[best] && pick-- == 0) return a;
+      if (row[a] == best_value && pick-- == 0) return a;
     }
   }
 

@@ -75,12 +75,14 @@ std::vector<int> DrawAutomaticEvent(const FrozenLake& env, const QLearner& q,
   return {candidates[rng.UniformInt(static_cast<uint32_t>(candidates.size()))]};
 }
 
-double SampEnOf(const std::deque<int>& actions,
+// SampEn of the actions in [begin, end); NaN when undefined or too short.
+template <typename Iterator>
+double SampEnOf(Iterator begin, Iterator end,
                 const core::SampleEntropyOptions& options) {
-  if (static_cast<int>(actions.size()) <= options.m + 1) {
+  const std::vector<double> x(begin, end);
+  if (static_cast<int>(x.size()) <= options.m + 1) {
     return std::numeric_limits<double>::quiet_NaN();
   }
-  const std::vector<double> x(actions.begin(), actions.end());
   const auto result = core::SampleEntropy(x, options);
   return result.defined() ? result.value
                           : std::numeric_limits<double>::quiet_NaN();
@@ -121,6 +123,7 @@ TrialResult RunReplicateTrial(const ReplicateOptions& options,
     while (result.pretrain_episodes < options.mastery.max_episodes) {
       const EpisodeOutcome outcome = RunEpisode(env, agent, rng, remember);
       ++result.pretrain_episodes;
+      result.steps += outcome.steps;
       if (options.keep_traces && options.pre_trace_episodes > 0) {
         // episode_epsilon() is still the epsilon this episode used.
         pre_trace.push_back({0, outcome.episode_return, outcome.steps,
@@ -175,10 +178,12 @@ TrialResult RunReplicateTrial(const ReplicateOptions& options,
         });
     episode_end.push_back(static_cast<int>(actions.size()));
     result.post_episodes = episode;
+    result.steps += outcome.steps;
     if (options.keep_traces) {
       result.trace.push_back({episode, outcome.episode_return, outcome.steps,
                               agent.episode_epsilon(),
-                              SampEnOf(recent_actions, options.sampen)});
+                              SampEnOf(recent_actions.begin(),
+                                       recent_actions.end(), options.sampen)});
     }
     window.push_back(outcome.episode_return);
     window_sum += outcome.episode_return;
@@ -217,9 +222,14 @@ TrialResult RunReplicateTrial(const ReplicateOptions& options,
   result.mi_bits = core::MutualInformationBits(
       window_states, window_actions, env.NumStates(), env.NumActions());
   result.sampen =
-      SampEnOf(std::deque<int>(window_actions.begin(), window_actions.end()),
-               options.sampen);
+      SampEnOf(window_actions.begin(), window_actions.end(), options.sampen);
   return result;
+}
+
+long ReplicateResult::TotalSteps() const {
+  long total = 0;
+  for (const auto& t : trials) total += t.steps;
+  return total;
 }
 
 std::vector<const TrialResult*> ReplicateResult::TrialsOf(
@@ -237,13 +247,14 @@ ReplicateResult RunReplicate(const ReplicateOptions& options,
   ReplicateResult result;
   result.options = options;
   result.map = LoadReplicateMap(options.map);
-  if (!options.event.automatic) {
-    ValidateEventCells(result.map, options.event.cells, "event");
-  }
+  // The map must be solvable before an event can be judged to disconnect it.
   VOLOHM_THROW_UNLESS(
       core::ShortestRouteLength(result.map) >= 0,
       options.map << ": no goal is reachable from the start; expected a "
                      "solvable map");
+  if (!options.event.automatic) {
+    ValidateEventCells(result.map, options.event.cells, "event");
+  }
   const auto start = std::chrono::steady_clock::now();
   const int total = static_cast<int>(options.agents.size()) * options.trials;
   result.trials.resize(total);

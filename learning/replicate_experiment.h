@@ -34,6 +34,7 @@ struct TrialResult {
   uint64_t seed = 0;
   bool mastered = false;
   int pretrain_episodes = 0;
+  long steps = 0;  // environment steps of the whole trial, before and after the event
   std::vector<int> event_cells;
   Convergence greedy;
   Convergence behaviour;
@@ -62,6 +63,8 @@ struct ReplicateResult {
   std::vector<TrialResult>
       trials;  // agent-major: all trials of options.agents[0] first
   double wall_seconds = 0;
+
+  long TotalSteps() const;
 
   std::vector<const TrialResult*> TrialsOf(const std::string& agent) const;
 };

@@ -100,12 +100,6 @@ std::string Format(double v, int decimals = 2) {
   return core::Fixed(v, decimals);
 }
 
-std::string FormatP(double p) {
-  if (std::isnan(p)) return "-";
-  if (p < 1e-4) return "<1e-4";
-  return core::Fixed(p, 4);
-}
-
 std::vector<Claim> JudgeClaims(const ReplicateResult& result,
                                const ReplicateSummary& s) {
   const Criterion c = result.options.criterion;
@@ -134,8 +128,8 @@ std::vector<Claim> JudgeClaims(const ReplicateResult& result,
     std::ostringstream m;
     m << "means " << Format(v.mean) << " vs " << Format(f.mean) << ", medians "
       << Format(v.median, 1) << " vs " << Format(f.median, 1)
-      << ", Welch p = " << FormatP(vf->welch.p)
-      << ", Mann-Whitney p = " << FormatP(vf->mann_whitney.p)
+      << ", Welch p = " << core::FormatPValue(vf->welch.p)
+      << ", Mann-Whitney p = " << core::FormatPValue(vf->mann_whitney.p)
       << ", P(volitional faster) = " << Format(vf->mann_whitney.prob_a_less)
       << label;
     faster.measured = m.str();
@@ -144,8 +138,8 @@ std::vector<Claim> JudgeClaims(const ReplicateResult& result,
                          : Verdict::kNotSupported;
     std::ostringstream e;
     e << "t(" << Format(vf->student.df, 0) << ") = " << Format(-vf->student.t)
-      << ", p = " << FormatP(vf->student.p) << ", d = " << Format(-vf->cohens_d)
-      << " (positive: volitional faster)";
+      << ", p = " << core::FormatPValue(vf->student.p)
+      << ", d = " << Format(-vf->cohens_d) << " (positive: volitional faster)";
     large.measured = e.str();
     large.verdict = -vf->cohens_d >= 0.8 && vf->student.p < kAlpha
                         ? Verdict::kSupported
@@ -153,7 +147,7 @@ std::vector<Claim> JudgeClaims(const ReplicateResult& result,
     std::ostringstream i;
     i << "MI " << Format(vol->mi_bits.mean, 3) << " vs "
       << Format(fixed->mi_bits.mean, 3)
-      << " bits, Welch p = " << FormatP(vf->mi_welch.p);
+      << " bits, Welch p = " << core::FormatPValue(vf->mi_welch.p);
     mi.measured = i.str();
     mi.verdict =
         vol->mi_bits.mean > fixed->mi_bits.mean && vf->mi_welch.p < kAlpha
@@ -174,8 +168,9 @@ std::vector<Claim> JudgeClaims(const ReplicateResult& result,
     const auto& r = random->by(c);
     std::ostringstream m;
     m << "Random mean " << Format(r.mean) << " with " << r.censored << "/"
-      << r.n << " censored; vs Volitional Welch p = " << FormatP(vr->welch.p)
-      << ", vs Fixed p = " << FormatP(rf.welch.p) << label;
+      << r.n << " censored; vs Volitional Welch p = "
+      << core::FormatPValue(vr->welch.p)
+      << ", vs Fixed p = " << core::FormatPValue(rf.welch.p) << label;
     slow.measured = m.str();
     const bool slowest = r.mean > vol->by(c).mean &&
                          r.mean > fixed->by(c).mean && vr->welch.p < kAlpha &&
@@ -471,6 +466,7 @@ nlohmann::json SummaryToJson(const ReplicateResult& result,
           {"claims", claims},
           {"timing",
            {{"wall_seconds", result.wall_seconds},
+            {"environment_steps", result.TotalSteps()},
             {"threads", result.options.threads}}}};
 }
 
