@@ -107,8 +107,16 @@ std::function<int()> AddReplicateCommand(CLI::App& app) {
                   "vdbe, ph-reset, "
                   "dyna-q, dyna-q-plus (default: fixed,random,volitional)");
   cmd->add_option("--trials", flags->trials, "trials per agent (default 50)");
-  cmd->add_option("--seed", flags->seed,
-                  "base seed; trial seeds derive from it (default 20250831)");
+  cmd->add_option(
+         "--seed", flags->seed,
+         "base seed, >= 0; trial seeds derive from it (default 20250831)")
+      ->check(CLI::Validator(
+          [](std::string& value) {
+            return !value.empty() && value[0] == '-'
+                       ? "expected a seed >= 0, got " + value
+                       : std::string();
+          },
+          "SEED >= 0"));
   cmd->add_option("--threads", flags->threads,
                   "worker threads; results do not depend on it")
       ->capture_default_str();
