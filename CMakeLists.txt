@@ -33,6 +33,7 @@ include(cmake/version.cmake)
 set(VOLOHM_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_subdirectory(core)
+add_subdirectory(mapping)
 add_subdirectory(learning)
 add_subdirectory(apps)
 

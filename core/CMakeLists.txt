@@ -9,6 +9,7 @@ add_library(volohm_core
   parallel.cc
   progress.cc
   rng.cc
+  text_file.cc
   statistics.cc
   text_table.cc
   ${VOLOHM_VERSION_CC})

@@ -1,8 +1,8 @@
 #include "core/frozen_lake_map.h"
 
 #include <deque>
-#include <fstream>
-#include <sstream>
+
+#include "core/text_file.h"
 
 namespace volohm::core {
 namespace {
@@ -67,13 +67,9 @@ TileMap ParseFrozenLakeMap(std::string_view text, std::string_view source) {
 }
 
 TileMap LoadFrozenLakeMap(const std::string& path) {
-  std::ifstream in(path);
-  VOLOHM_THROW_UNLESS(in.good(),
-                      path << ": cannot open the map file; expected a readable "
-                              "file of S/F/H/G rows, or the name 4x4 or 8x8");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return ParseFrozenLakeMap(buffer.str(), path);
+  return ParseFrozenLakeMap(
+      ReadTextFile(path, "map file (rows of S/F/H/G, or the name 4x4 or 8x8)"),
+      path);
 }
 
 TileMap NamedFrozenLakeMap(std::string_view name) {

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <ostream>
+#include <type_traits>
 #include <vector>
 
 #include "core/check.h"
@@ -24,6 +25,9 @@ struct Cell {
 
 template <typename T>
 class Grid {
+  static_assert(!std::is_same_v<T, bool>,
+                "std::vector<bool> has no references; use Grid<uint8_t>");
+
  public:
   Grid() = default;
   Grid(int rows, int cols, T fill)

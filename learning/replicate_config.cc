@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/check.h"
+#include "core/text_file.h"
 
 namespace volohm::learning {
 namespace {
@@ -315,13 +316,8 @@ void ApplyReplicateConfig(const std::string& text, const std::string& source,
 }
 
 void LoadReplicateConfig(const std::string& path, ReplicateOptions& options) {
-  std::ifstream in(path);
-  VOLOHM_THROW_UNLESS(
-      in.good(), path << ": cannot open the config file; expected a readable "
-                         "YAML or JSON file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  ApplyReplicateConfig(buffer.str(), path, options);
+  ApplyReplicateConfig(core::ReadTextFile(path, "config file (YAML or JSON)"), path,
+                       options);
 }
 
 }  // namespace volohm::learning

@@ -7,7 +7,8 @@ set(VOLOHM_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 function(volohm_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE volohm_learning volohm_core GTest::gtest GTest::gtest_main
+  target_link_libraries(${name} PRIVATE volohm_learning volohm_mapping volohm_core
+                        GTest::gtest GTest::gtest_main
                         GTest::gmock)
   target_compile_definitions(${name} PRIVATE
     VOLOHM_SHARED_DATA="${VOLOHM_SHARED_DATA}"
@@ -26,6 +27,13 @@ volohm_test(core_tests
   core/sample_entropy_cases_test.cc
   core/statistics_test.cc
   core/text_table_test.cc)
+
+volohm_test(mapping_tests
+  mapping/change_detector_test.cc
+  mapping/ground_truth_world_test.cc
+  mapping/movingai_test.cc
+  mapping/range_sensor_test.cc
+  mapping/world_model_test.cc)
 
 volohm_test(learning_tests
   learning/agent_factory_test.cc

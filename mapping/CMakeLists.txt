@@ -1,0 +1,10 @@
+find_package(octomap REQUIRED)
+add_library(volohm_mapping
+  change_detector.cc
+  ground_truth_world.cc
+  movingai.cc
+  range_sensor.cc
+  world_model.cc)
+target_link_libraries(volohm_mapping
+  PUBLIC volohm_core
+  PRIVATE octomap octomath)

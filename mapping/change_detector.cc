@@ -1,0 +1,147 @@
+#include "mapping/change_detector.h"
+
+#include <algorithm>
+#include <set>
+
+#include "core/check.h"
+
+namespace volohm::mapping {
+
+void CellFrame::Validate() const {
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(cell_size) && cell_size > 0,
+      "cell_size = " << cell_size << " is invalid; expected metres > 0");
+  VOLOHM_THROW_UNLESS(rows > 0 && cols > 0, "cell grid "
+                                                << rows << "x" << cols
+                                                << " is invalid; expected > 0");
+  VOLOHM_THROW_UNLESS(z_min < z_max,
+                      "height band [" << z_min << ", " << z_max
+                                      << "] is empty; expected z_min < z_max");
+}
+
+std::optional<core::Cell> CellFrame::CellAt(double x, double y) const {
+  const int col = static_cast<int>(std::floor((x - origin_x) / cell_size));
+  const int row = static_cast<int>(std::floor((y - origin_y) / cell_size));
+  if (row < 0 || row >= rows || col < 0 || col >= cols) return std::nullopt;
+  return core::Cell{row, col};
+}
+
+void ChangeDetectorOptions::Validate() const {
+  VOLOHM_THROW_UNLESS(
+      min_voxels >= 1,
+      "min_voxels = " << min_voxels << " is invalid; expected >= 1");
+  VOLOHM_THROW_UNLESS(
+      max_free_voxels >= 0 && max_free_voxels < min_voxels,
+      "max_free_voxels = " << max_free_voxels
+                           << " is invalid; expected 0 <= it < min_voxels = "
+                           << min_voxels);
+  VOLOHM_THROW_UNLESS(settle >= 0,
+                      "settle = " << settle << " is invalid; expected >= 0");
+  VOLOHM_THROW_UNLESS(
+      persistence >= 1,
+      "persistence = " << persistence << " is invalid; expected >= 1");
+}
+
+bool OmEvent::Intersects(const std::vector<core::Cell>& route) const {
+  return std::any_of(cells.begin(), cells.end(), [&](const CellChange& c) {
+    return std::find(route.begin(), route.end(), c.cell) != route.end();
+  });
+}
+
+ChangeDetector::ChangeDetector(const CellFrame& frame,
+                               const ChangeDetectorOptions& options)
+    : frame_(frame), options_(options) {
+  frame_.Validate();
+  options_.Validate();
+  reported_ =
+      core::Grid<CellState>(frame_.rows, frame_.cols, CellState::kUnknown);
+  known_since_ = core::Grid<long>(frame_.rows, frame_.cols, 0);
+}
+
+CellState ChangeDetector::Measure(const WorldModel& model, core::Cell cell,
+                                  CellState current) const {
+  // The footprint stops just short of the next cell, so that a voxel on a
+  // boundary counts once.
+  const double s = frame_.cell_size, edge = 1e-6;
+  const Eigen::Vector3d lo(frame_.origin_x + cell.col * s + edge,
+                           frame_.origin_y + cell.row * s + edge, frame_.z_min);
+  const Eigen::Vector3d hi(frame_.origin_x + (cell.col + 1) * s - edge,
+                           frame_.origin_y + (cell.row + 1) * s - edge,
+                           frame_.z_max);
+  const VoxelCounts counts = model.CountVoxels(lo, hi);
+  if (counts.free + counts.occupied == 0) return CellState::kUnknown;
+  if (counts.occupied >= options_.min_voxels) return CellState::kBlocked;
+  if (current == CellState::kBlocked &&
+      counts.occupied > options_.max_free_voxels) {
+    return CellState::kBlocked;
+  }
+  return CellState::kFree;
+}
+
+std::optional<OmEvent> ChangeDetector::Observe(const WorldModel& model,
+                                               const VoxelChanges& changes,
+                                               double time) {
+  // Per cell under a voxel of the height band: how many of its voxels turned
+  // occupied, and how many turned free. Cells that only learnt something new
+  // get zero counts.
+  struct Evidence {
+    int occupied = 0;
+    int freed = 0;
+  };
+  std::map<int, Evidence> touched;
+  const auto touch = [&](const std::vector<Eigen::Vector3d>& voxels,
+                         int Evidence::*count) {
+    for (const auto& v : voxels) {
+      if (v.z() < frame_.z_min || v.z() > frame_.z_max) continue;
+      const auto cell = frame_.CellAt(v.x(), v.y());
+      if (!cell) continue;
+      Evidence& e = touched[reported_.Index(*cell)];
+      if (count != nullptr) ++(e.*count);
+    }
+  };
+  touch(changes.occupied, &Evidence::occupied);
+  touch(changes.freed, &Evidence::freed);
+  touch(changes.discovered, nullptr);
+  touch(changes.newly_free, nullptr);
+  for (const auto& entry : pending_) touched.emplace(entry.first, Evidence{});
+
+  ++insertions_;
+  OmEvent event;
+  for (const auto& [index, evidence] : touched) {
+    const CellState before = reported_[index];
+    const CellState now = Measure(model, reported_.CellOf(index), before);
+    const auto pending = pending_.find(index);
+    if (now == before || now == CellState::kUnknown) {
+      if (pending != pending_.end()) pending_.erase(pending);
+      continue;
+    }
+    const int supporting =
+        now == CellState::kBlocked ? evidence.occupied : evidence.freed;
+    if (before == CellState::kUnknown) known_since_[index] = insertions_;
+    const bool settled = insertions_ - known_since_[index] >= options_.settle;
+    if (pending == pending_.end() || pending->second.state != now) {
+      if (before == CellState::kUnknown || supporting == 0 || !settled) {
+        reported_[index] = now;  // learning the map, not a change of it
+        if (pending != pending_.end()) pending_.erase(pending);
+        continue;
+      }
+      pending_[index] = {now, 0, 0};
+    }
+    Pending& p = pending_[index];
+    p.streak += 1;
+    p.voxels += supporting;
+    if (p.streak >= options_.persistence) {
+      reported_[index] = now;
+      event.cells.push_back(
+          {reported_.CellOf(index), now == CellState::kBlocked});
+      event.voxels += p.voxels;
+      pending_.erase(index);
+    }
+  }
+  if (event.cells.empty()) return std::nullopt;
+  event.detected_time = time;
+  event.true_change_time = true_change_time_;
+  return event;
+}
+
+}  // namespace volohm::mapping

@@ -1,0 +1,111 @@
+// Turns the voxel changes of the world model into Om events over abstract grid
+// cells. A cell turns blocked when at least `min_voxels` occupied voxels lie in
+// its column (within the height band), and turns free again only when at most
+// `max_free_voxels` remain (hysteresis: noise that flickers a few boundary
+// voxels does not flip it); a cell with no known voxel is unknown. Newly
+// observed space only teaches the detector the map: a cell's state may then
+// change silently. A flip is an Om event only when voxels of the cell really
+// changed the same way (free -> occupied for blocked, occupied -> free for
+// free), and only once the new state has held for `persistence` consecutive
+// insertions, and only in a cell known for at least `settle` insertions (the
+// first scans of a place refine it), so that sensor noise on a static world
+// produces no events.
+//
+// Resolution limit: an obstacle face that lies exactly on a cell boundary,
+// which is also a voxel boundary, smears by range noise into the neighbour's
+// boundary voxels, so the neighbour can be reported too; a face inset by two
+// noise SDs is not.
+#pragma once
+
+#include <cmath>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "core/grid.h"
+#include "mapping/world_model.h"
+
+namespace volohm::mapping {
+
+// Where the abstract cells lie: cell (row, col) covers x in [x0 + col s, x0 +
+// (col + 1) s) and y in [y0 + row s, y0 + (row + 1) s), for z in [z_min,
+// z_max].
+struct CellFrame {
+  double origin_x = 0;
+  double origin_y = 0;
+  double cell_size = 1.0;
+  int rows = 1;
+  int cols = 1;
+  double z_min = 0.05;
+  double z_max = 2.0;
+  void Validate() const;
+
+  std::optional<core::Cell> CellAt(double x, double y) const;
+};
+
+struct ChangeDetectorOptions {
+  int min_voxels = 2;  // occupied voxels that make a cell blocked, >= 1
+  int max_free_voxels =
+      0;  // occupied voxels at most, for a blocked cell to turn free
+  int persistence =
+      2;  // consecutive insertions a flipped state must hold, >= 1
+  int settle =
+      5;  // insertions a cell must have been known before it can flip, >= 0
+  void Validate() const;
+};
+
+struct CellChange {
+  core::Cell cell;
+  bool blocked = false;  // true: the cell became blocked; false: it became free
+};
+
+struct OmEvent {
+  std::vector<CellChange> cells;
+  int voxels = 0;            // changed voxels behind the event
+  double detected_time = 0;  // when the insertion that confirmed it happened
+  double true_change_time = NAN;  // when the world really changed, when known
+  double latency() const { return detected_time - true_change_time; }
+  // Whether any changed cell lies on `route`.
+  bool Intersects(const std::vector<core::Cell>& route) const;
+};
+
+enum class CellState : char { kUnknown, kFree, kBlocked };
+
+class ChangeDetector {
+ public:
+  ChangeDetector(const CellFrame& frame,
+                 const ChangeDetectorOptions& options = {});
+
+  // Considers one insertion's changes at simulated time `time`; returns the
+  // event when cells are confirmed. Only cells under changed voxels, and cells
+  // awaiting confirmation, are looked at.
+  std::optional<OmEvent> Observe(const WorldModel& model,
+                                 const VoxelChanges& changes, double time);
+
+  // Records when the world truly changed (the simulator knows; a robot would
+  // not), so that events carry their detection latency.
+  void NoteTrueChange(double time) { true_change_time_ = time; }
+
+  CellState state(core::Cell cell) const { return reported_.at(cell); }
+  const CellFrame& frame() const { return frame_; }
+
+ private:
+  CellState Measure(const WorldModel& model, core::Cell cell,
+                    CellState current) const;
+
+  CellFrame frame_;
+  ChangeDetectorOptions options_;
+  core::Grid<CellState> reported_;
+  core::Grid<long>
+      known_since_;  // the insertion at which each cell became known
+  long insertions_ = 0;
+  struct Pending {
+    CellState state = CellState::kUnknown;
+    int streak = 0;
+    int voxels = 0;  // changed voxels seen for it so far
+  };
+  std::map<int, Pending> pending_;  // by cell index
+  double true_change_time_ = NAN;
+};
+
+}  // namespace volohm::mapping

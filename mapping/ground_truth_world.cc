@@ -1,0 +1,146 @@
+#include "mapping/ground_truth_world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/check.h"
+
+namespace volohm::mapping {
+
+void GridWorldOptions::Validate() const {
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(cell_size) && cell_size > 0,
+      "cell_size = " << cell_size << " is invalid; expected metres > 0");
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(obstacle_height) && obstacle_height > 0,
+      "obstacle_height = " << obstacle_height
+                           << " is invalid; expected metres > 0");
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(floor_z),
+      "floor_z = " << floor_z << " is invalid; expected finite metres");
+}
+
+Box CellBox(core::Cell cell, const GridWorldOptions& o) {
+  return {Eigen::Vector3d(cell.col * o.cell_size, cell.row * o.cell_size,
+                          o.floor_z),
+          Eigen::Vector3d((cell.col + 1) * o.cell_size,
+                          (cell.row + 1) * o.cell_size,
+                          o.floor_z + o.obstacle_height)};
+}
+
+GroundTruthWorld GroundTruthWorld::FromGrid(const core::Grid<uint8_t>& blocked,
+                                            const GridWorldOptions& options) {
+  options.Validate();
+  GroundTruthWorld world;
+  world.SetFloor(options.floor_z);
+  for (int r = 0; r < blocked.rows(); ++r) {
+    int c = 0;
+    while (c < blocked.cols()) {
+      if (!blocked.at({r, c})) {
+        ++c;
+        continue;
+      }
+      const int first = c;
+      while (c < blocked.cols() && blocked.at({r, c})) ++c;
+      Box box = CellBox({r, first}, options);
+      box.max.x() = c * options.cell_size;
+      world.AddBox(box);
+    }
+  }
+  return world;
+}
+
+int GroundTruthWorld::AddBox(const Box& box) {
+  VOLOHM_THROW_UNLESS(
+      (box.min.array() < box.max.array()).all(),
+      "box [" << box.min.transpose() << "] to [" << box.max.transpose()
+              << "] is empty; expected min < max on every axis");
+  boxes_.push_back({box, true});
+  return static_cast<int>(boxes_.size()) - 1;
+}
+
+void GroundTruthWorld::RemoveBox(int id) {
+  VOLOHM_THROW_UNLESS(
+      id >= 0 && id < static_cast<int>(boxes_.size()) && boxes_[id].present,
+      "box " << id << " does not exist; expected the id of a present box");
+  boxes_[id].present = false;
+}
+
+int GroundTruthWorld::num_boxes() const {
+  return static_cast<int>(std::count_if(
+      boxes_.begin(), boxes_.end(), [](const Entry& e) { return e.present; }));
+}
+
+std::optional<double> GroundTruthWorld::CastRay(
+    const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+    double max_range) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Entry& e : boxes_) {
+    if (!e.present) continue;
+    // Slab test: the entry distance is the largest of the per-axis entries.
+    double t_near = 0, t_far = max_range;
+    bool hit = true;
+    for (int axis = 0; axis < 3 && hit; ++axis) {
+      const double d = direction[axis];
+      if (std::fabs(d) < 1e-15) {
+        hit =
+            origin[axis] >= e.box.min[axis] && origin[axis] <= e.box.max[axis];
+        continue;
+      }
+      double t0 = (e.box.min[axis] - origin[axis]) / d;
+      double t1 = (e.box.max[axis] - origin[axis]) / d;
+      if (t0 > t1) std::swap(t0, t1);
+      t_near = std::max(t_near, t0);
+      t_far = std::min(t_far, t1);
+      hit = t_near <= t_far;
+    }
+    if (hit) best = std::min(best, t_near);
+  }
+  if (floor_z_ && direction.z() < -1e-15) {
+    const double t = (*floor_z_ - origin.z()) / direction.z();
+    if (t >= 0) best = std::min(best, t);
+  }
+  if (best <= max_range) return best;
+  return std::nullopt;
+}
+
+bool GroundTruthWorld::Occupied(const Eigen::Vector3d& point) const {
+  return std::any_of(boxes_.begin(), boxes_.end(), [&](const Entry& e) {
+    return e.present && e.box.Contains(point);
+  });
+}
+
+void GroundTruthWorld::Schedule(const WorldChange& change) {
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(change.time),
+      "change time " << change.time << " is invalid; expected finite seconds");
+  const auto at = std::upper_bound(
+      pending_.begin(), pending_.end(), change.time,
+      [](double t, const WorldChange& c) { return t < c.time; });
+  pending_.insert(at, change);
+}
+
+std::vector<WorldChange> GroundTruthWorld::AdvanceTo(double time) {
+  std::vector<WorldChange> applied;
+  size_t i = 0;
+  for (; i < pending_.size() && pending_[i].time <= time; ++i) {
+    WorldChange change = pending_[i];
+    switch (change.kind) {
+      case WorldChange::Kind::kAddBox:
+        change.box_id = AddBox(change.box);
+        break;
+      case WorldChange::Kind::kRemoveBox:
+        RemoveBox(change.box_id);
+        break;
+      case WorldChange::Kind::kMoveGoal:
+        SetGoal(change.goal);
+        break;
+    }
+    applied.push_back(change);
+  }
+  pending_.erase(pending_.begin(), pending_.begin() + static_cast<long>(i));
+  return applied;
+}
+
+}  // namespace volohm::mapping

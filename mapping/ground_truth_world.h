@@ -1,0 +1,84 @@
+// The world as it really is, which the robot never reads directly: axis-aligned
+// boxes and an optional floor plane, with changes scheduled at given times.
+// Frame: metres, z up; a grid cell (row, col) of size s covers x in [col s,
+// (col + 1) s) and y in [row s, (row + 1) s).
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "core/grid.h"
+
+namespace volohm::mapping {
+
+struct Box {
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();
+  Eigen::Vector3d max = Eigen::Vector3d::Zero();
+  bool Contains(const Eigen::Vector3d& p) const {
+    return (p.array() >= min.array()).all() && (p.array() <= max.array()).all();
+  }
+};
+
+struct GridWorldOptions {
+  double cell_size = 1.0;        // metres per grid cell, > 0
+  double obstacle_height = 1.0;  // metres, > 0
+  double floor_z = 0.0;  // the floor plane and the base of every obstacle
+  void Validate() const;
+};
+
+// The box of grid cell (row, col) under `options`.
+Box CellBox(core::Cell cell, const GridWorldOptions& options);
+
+struct WorldChange {
+  enum class Kind { kAddBox, kRemoveBox, kMoveGoal };
+  double time = 0;  // seconds of simulated time
+  Kind kind = Kind::kAddBox;
+  Box box;          // kAddBox
+  int box_id = -1;  // kRemoveBox; for kAddBox, the id once applied
+  Eigen::Vector2d goal = Eigen::Vector2d::Zero();  // kMoveGoal
+};
+
+class GroundTruthWorld {
+ public:
+  GroundTruthWorld() = default;
+
+  // One box per horizontal run of blocked cells in each row (fewer boxes, same
+  // shape).
+  static GroundTruthWorld FromGrid(const core::Grid<uint8_t>& blocked,
+                                   const GridWorldOptions& options);
+
+  int AddBox(const Box& box);  // returns the box's id
+  void RemoveBox(int id);      // throws InputError for an unknown or removed id
+  void SetFloor(std::optional<double> z) { floor_z_ = z; }
+  void SetGoal(const Eigen::Vector2d& goal) { goal_ = goal; }
+  const Eigen::Vector2d& goal() const { return goal_; }
+
+  // Distance along the unit direction `direction` from `origin` to the nearest
+  // surface within `max_range` (slab test against every box, and the floor), or
+  // nothing.
+  std::optional<double> CastRay(const Eigen::Vector3d& origin,
+                                const Eigen::Vector3d& direction,
+                                double max_range) const;
+  bool Occupied(const Eigen::Vector3d& point) const;
+
+  // Schedules a change; changes apply in time order.
+  void Schedule(const WorldChange& change);
+  // Applies every scheduled change with time <= `time` and returns them as
+  // applied.
+  std::vector<WorldChange> AdvanceTo(double time);
+
+  int num_boxes() const;  // present boxes
+
+ private:
+  struct Entry {
+    Box box;
+    bool present = true;
+  };
+  std::vector<Entry> boxes_;
+  std::optional<double> floor_z_;
+  Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();
+  std::vector<WorldChange> pending_;  // sorted by time
+};
+
+}  // namespace volohm::mapping

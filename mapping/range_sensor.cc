@@ -1,0 +1,110 @@
+#include "mapping/range_sensor.h"
+
+#include <cmath>
+
+#include "core/check.h"
+
+namespace volohm::mapping {
+namespace {
+
+void ValidateCommon(const char* name, double max_range, double noise,
+                    double dropout) {
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(max_range) && max_range > 0,
+      name << ".max_range = " << max_range << " is invalid; expected > 0");
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(noise) && noise >= 0,
+      name << ".range_noise_sd = " << noise << " is invalid; expected >= 0");
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(dropout) && dropout >= 0 && dropout < 1,
+      name << ".dropout = " << dropout << " is invalid; expected [0, 1)");
+}
+
+// Casts one beam and files its result in `scan`.
+void Beam(const GroundTruthWorld& world, const Eigen::Vector3d& direction,
+          double noise_sd, double dropout, core::Rng& rng, Scan& scan) {
+  if (dropout > 0 && rng.Bernoulli(dropout)) return;
+  const auto range = world.CastRay(scan.origin, direction, scan.max_range);
+  if (!range) {
+    scan.misses.push_back(scan.origin + scan.max_range * direction);
+    return;
+  }
+  double measured = *range + (noise_sd > 0 ? noise_sd * rng.Normal() : 0.0);
+  measured = std::max(0.0, measured);
+  if (measured > scan.max_range) {
+    scan.misses.push_back(scan.origin + scan.max_range * direction);
+  } else {
+    scan.hits.push_back(scan.origin + measured * direction);
+  }
+}
+
+}  // namespace
+
+void LidarOptions::Validate() const {
+  VOLOHM_THROW_UNLESS(beams > 0,
+                      "lidar.beams = " << beams << " is invalid; expected > 0");
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(field_of_view) && field_of_view > 0 &&
+          field_of_view <= 2 * M_PI,
+      "lidar.field_of_view = " << field_of_view
+                               << " is invalid; expected (0, 2 pi] radians");
+  ValidateCommon("lidar", max_range, range_noise_sd, dropout);
+}
+
+void DepthCameraOptions::Validate() const {
+  VOLOHM_THROW_UNLESS(
+      rows > 0 && cols > 0,
+      "depth.rows x cols = " << rows << " x " << cols << " is invalid");
+  VOLOHM_THROW_UNLESS(vertical_fov > 0 && vertical_fov < M_PI &&
+                          horizontal_fov > 0 && horizontal_fov < M_PI,
+                      "depth fields of view "
+                          << vertical_fov << " x " << horizontal_fov
+                          << " are invalid; expected (0, pi) radians");
+  ValidateCommon("depth", max_range, range_noise_sd, dropout);
+}
+
+Scan ScanLidar(const GroundTruthWorld& world, const Pose2& pose, double floor_z,
+               const LidarOptions& options, core::Rng& rng) {
+  options.Validate();
+  Scan scan;
+  scan.origin = Eigen::Vector3d(pose.x, pose.y, floor_z + options.mount_height);
+  scan.max_range = options.max_range;
+  const bool full_circle = options.field_of_view >= 2 * M_PI - 1e-12;
+  const double step =
+      full_circle ? options.field_of_view / options.beams
+                  : options.field_of_view / std::max(1, options.beams - 1);
+  const double first =
+      pose.yaw - (full_circle ? 0.0 : options.field_of_view / 2);
+  for (int i = 0; i < options.beams; ++i) {
+    const double angle = first + i * step;
+    Beam(world, Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0),
+         options.range_noise_sd, options.dropout, rng, scan);
+  }
+  return scan;
+}
+
+Scan ScanDepthCamera(const GroundTruthWorld& world, const Pose2& pose,
+                     double floor_z, const DepthCameraOptions& options,
+                     core::Rng& rng) {
+  options.Validate();
+  Scan scan;
+  scan.origin = Eigen::Vector3d(pose.x, pose.y, floor_z + options.mount_height);
+  scan.max_range = options.max_range;
+  for (int r = 0; r < options.rows; ++r) {
+    const double elevation =
+        -options.pitch +
+        options.vertical_fov * (0.5 - (r + 0.5) / options.rows);
+    for (int c = 0; c < options.cols; ++c) {
+      const double azimuth =
+          pose.yaw + options.horizontal_fov * (0.5 - (c + 0.5) / options.cols);
+      const Eigen::Vector3d direction(std::cos(elevation) * std::cos(azimuth),
+                                      std::cos(elevation) * std::sin(azimuth),
+                                      std::sin(elevation));
+      Beam(world, direction, options.range_noise_sd, options.dropout, rng,
+           scan);
+    }
+  }
+  return scan;
+}
+
+}  // namespace volohm::mapping

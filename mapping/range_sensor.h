@@ -1,0 +1,63 @@
+// Simulated range sensors: rays cast against the ground truth, with seeded
+// Gaussian range noise and dropout. A beam that hits nothing within max range
+// is kept as a max-range miss, which clears free space along it but marks
+// nothing occupied (as octomap does).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/rng.h"
+#include "mapping/ground_truth_world.h"
+
+namespace volohm::mapping {
+
+// A planar pose: position in metres, heading in radians from the x axis.
+struct Pose2 {
+  double x = 0;
+  double y = 0;
+  double yaw = 0;
+};
+
+struct Scan {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // the sensor, world frame
+  std::vector<Eigen::Vector3d> hits;  // surface points, world frame
+  std::vector<Eigen::Vector3d>
+      misses;  // ends of beams that saw nothing, at max_range
+  double max_range = 0;
+};
+
+struct LidarOptions {
+  int beams = 180;
+  double field_of_view = 2 * M_PI;  // radians, centred on the heading
+  double max_range = 8.0;           // metres
+  double mount_height =
+      0.3;  // metres above the pose (z = floor + mount height)
+  double range_noise_sd = 0.0;  // metres
+  double dropout = 0.0;  // probability that a beam returns nothing at all
+  void Validate() const;
+};
+
+struct DepthCameraOptions {
+  int rows = 24;
+  int cols = 32;
+  double vertical_fov = 0.8;    // radians
+  double horizontal_fov = 1.2;  // radians
+  double max_range = 6.0;
+  double mount_height = 0.5;
+  double pitch = 0.0;  // radians, positive looks down
+  double range_noise_sd = 0.0;
+  double dropout = 0.0;
+  void Validate() const;
+};
+
+// One planar sweep from `pose` at height floor_z + mount_height.
+Scan ScanLidar(const GroundTruthWorld& world, const Pose2& pose, double floor_z,
+               const LidarOptions& options, core::Rng& rng);
+
+// One depth image from `pose`; rays fan out over both fields of view.
+Scan ScanDepthCamera(const GroundTruthWorld& world, const Pose2& pose,
+                     double floor_z, const DepthCameraOptions& options,
+                     core::Rng& rng);
+
+}  // namespace volohm::mapping

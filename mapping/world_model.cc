@@ -1,0 +1,205 @@
+#include "mapping/world_model.h"
+
+#include <octomap/AbstractOcTree.h>
+#include <octomap/OcTree.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "core/check.h"
+
+namespace volohm::mapping {
+
+void WorldModelOptions::Validate() const {
+  VOLOHM_THROW_UNLESS(std::isfinite(resolution) && resolution > 0,
+                      "world_model.resolution = "
+                          << resolution << " is invalid; expected metres > 0");
+  VOLOHM_THROW_UNLESS(prob_hit > 0.5 && prob_hit < 1,
+                      "world_model.prob_hit = "
+                          << prob_hit << " is invalid; expected (0.5, 1)");
+  VOLOHM_THROW_UNLESS(prob_miss > 0 && prob_miss < 0.5,
+                      "world_model.prob_miss = "
+                          << prob_miss << " is invalid; expected (0, 0.5)");
+  VOLOHM_THROW_UNLESS(
+      clamp_min > 0 && clamp_min < 0.5 && clamp_max > 0.5 && clamp_max < 1,
+      "world_model clamping [" << clamp_min << ", " << clamp_max
+                               << "] is invalid; expected 0 < min < 0.5 < "
+                                  "max < 1");
+}
+
+struct WorldModel::Impl {
+  explicit Impl(std::unique_ptr<octomap::OcTree> t) : tree(std::move(t)) {
+    tree->enableChangeDetection(true);
+  }
+  std::unique_ptr<octomap::OcTree> tree;
+};
+
+namespace {
+
+Eigen::Vector3d ToEigen(const octomap::point3d& p) {
+  return {p.x(), p.y(), p.z()};
+}
+octomap::point3d ToOctomap(const Eigen::Vector3d& p) {
+  return octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                          static_cast<float>(p.z()));
+}
+
+}  // namespace
+
+WorldModel::WorldModel(const WorldModelOptions& options) {
+  options.Validate();
+  auto tree = std::make_unique<octomap::OcTree>(options.resolution);
+  tree->setProbHit(options.prob_hit);
+  tree->setProbMiss(options.prob_miss);
+  tree->setClampingThresMin(options.clamp_min);
+  tree->setClampingThresMax(options.clamp_max);
+  impl_ = std::make_unique<Impl>(std::move(tree));
+}
+
+WorldModel::~WorldModel() = default;
+WorldModel::WorldModel(WorldModel&&) noexcept = default;
+WorldModel& WorldModel::operator=(WorldModel&&) noexcept = default;
+
+VoxelChanges WorldModel::Insert(const Scan& scan) {
+  octomap::OcTree& tree = *impl_->tree;
+  octomap::Pointcloud cloud;
+  cloud.reserve(scan.hits.size() + scan.misses.size());
+  for (const auto& p : scan.hits) cloud.push_back(ToOctomap(p));
+  // Misses lie just beyond max range: octomap then clears the ray up to max
+  // range and marks no endpoint.
+  const Eigen::Vector3d origin = scan.origin;
+  for (const auto& p : scan.misses) {
+    cloud.push_back(ToOctomap(origin + (p - origin) * (1.0 + 1e-3)));
+  }
+  tree.insertPointCloud(cloud, ToOctomap(origin), scan.max_range);
+  VoxelChanges changes;
+  for (auto it = tree.changedKeysBegin(); it != tree.changedKeysEnd(); ++it) {
+    const octomap::OcTreeNode* node = tree.search(it->first);
+    if (node == nullptr) continue;
+    const bool occupied = tree.isNodeOccupied(node);
+    const bool was_unknown = it->second;
+    const Eigen::Vector3d center = ToEigen(tree.keyToCoord(it->first));
+    if (was_unknown) {
+      (occupied ? changes.discovered : changes.newly_free).push_back(center);
+    } else {
+      (occupied ? changes.occupied : changes.freed).push_back(center);
+    }
+  }
+  tree.resetChangeDetection();
+  return changes;
+}
+
+Occupancy WorldModel::At(const Eigen::Vector3d& point) const {
+  const octomap::OcTreeNode* node = impl_->tree->search(ToOctomap(point));
+  if (node == nullptr) return Occupancy::kUnknown;
+  return impl_->tree->isNodeOccupied(node) ? Occupancy::kOccupied
+                                           : Occupancy::kFree;
+}
+
+VoxelCounts WorldModel::CountVoxels(const Eigen::Vector3d& min,
+                                    const Eigen::Vector3d& max) const {
+  const octomap::OcTree& tree = *impl_->tree;
+  VoxelCounts counts;
+  const double res = tree.getResolution();
+  for (auto it = tree.begin_leafs_bbx(ToOctomap(min), ToOctomap(max)),
+            end = tree.end_leafs_bbx();
+       it != end; ++it) {
+    // A pruned leaf stands for (size / resolution)^3 voxels; count those inside
+    // the box.
+    const double size = it.getSize();
+    const Eigen::Vector3d c = ToEigen(it.getCoordinate());
+    long n = 1;
+    if (size > res * 1.5) {
+      const Eigen::Vector3d lo = (c.array() - size / 2).max(min.array());
+      const Eigen::Vector3d hi = (c.array() + size / 2).min(max.array());
+      const Eigen::Vector3d extent = ((hi - lo) / res).array().round().max(0.0);
+      n = static_cast<long>(extent.x() * extent.y() * extent.z());
+    }
+    (tree.isNodeOccupied(*it) ? counts.occupied : counts.free) += n;
+  }
+  return counts;
+}
+
+void WorldModel::Save(const std::string& path) const {
+  const bool binary =
+      path.size() >= 3 && path.compare(path.size() - 3, 3, ".bt") == 0;
+  const bool full =
+      path.size() >= 3 && path.compare(path.size() - 3, 3, ".ot") == 0;
+  VOLOHM_THROW_UNLESS(
+      binary || full,
+      path << ": unknown octree extension; expected .bt or .ot");
+  const std::string temporary = path + ".tmp";
+  const bool ok = binary ? impl_->tree->writeBinaryConst(temporary)
+                         : impl_->tree->write(temporary);
+  if (!ok || std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    throw std::runtime_error(path + ": cannot write the octree");
+  }
+}
+
+WorldModel WorldModel::Load(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  VOLOHM_THROW_UNLESS(
+      in.good(), path << ": cannot open the octree file; expected a readable "
+                         ".bt or .ot file");
+  std::string first_line;
+  std::getline(in, first_line);
+  in.seekg(0);
+  std::unique_ptr<octomap::OcTree> tree;
+  if (first_line.rfind("# Octomap OcTree binary file", 0) == 0) {
+    tree = std::make_unique<octomap::OcTree>(0.1);
+    VOLOHM_THROW_UNLESS(
+        tree->readBinary(in) && tree->size() > 0,
+        path << ": corrupt binary octree; expected a .bt file written by "
+                "OctoMap (header, id OcTree, size, res, data)");
+  } else if (first_line.rfind("# Octomap OcTree file", 0) == 0) {
+    std::unique_ptr<octomap::AbstractOcTree> abstract(
+        octomap::AbstractOcTree::read(in));
+    auto* octree = dynamic_cast<octomap::OcTree*>(abstract.get());
+    VOLOHM_THROW_UNLESS(
+        octree != nullptr,
+        path << ": corrupt or non-OcTree .ot file; expected an OcTree written "
+                "by OctoMap");
+    abstract.release();
+    tree.reset(octree);
+  } else {
+    VOLOHM_THROW_UNLESS(
+        false, path << ":1: '" << first_line.substr(0, 60)
+                    << "' is not an OctoMap header; expected '# Octomap "
+                       "OcTree binary file' (.bt) or '# Octomap OcTree file' "
+                       "(.ot)");
+  }
+  WorldModel model;
+  model.impl_ = std::make_unique<Impl>(std::move(tree));
+  return model;
+}
+
+double WorldModel::resolution() const { return impl_->tree->getResolution(); }
+size_t WorldModel::num_nodes() const { return impl_->tree->size(); }
+size_t WorldModel::num_leaf_nodes() const {
+  return impl_->tree->getNumLeafNodes();
+}
+
+size_t WorldModel::num_occupied_leaves() const {
+  size_t n = 0;
+  for (auto it = impl_->tree->begin_leafs(), end = impl_->tree->end_leafs();
+       it != end; ++it) {
+    n += impl_->tree->isNodeOccupied(*it) ? 1 : 0;
+  }
+  return n;
+}
+
+void WorldModel::Bounds(Eigen::Vector3d& min, Eigen::Vector3d& max) const {
+  double x0 = 0, y0 = 0, z0 = 0, x1 = 0, y1 = 0, z1 = 0;
+  if (impl_->tree->size() > 0) {
+    impl_->tree->getMetricMin(x0, y0, z0);
+    impl_->tree->getMetricMax(x1, y1, z1);
+  }
+  min = {x0, y0, z0};
+  max = {x1, y1, z1};
+}
+
+const octomap::OcTree& WorldModel::octree() const { return *impl_->tree; }
+
+}  // namespace volohm::mapping

@@ -1,0 +1,84 @@
+// The robot's belief: an OctoMap occupancy octree built from scans, with change
+// detection. OctoMap stays behind a pimpl; `octree()` is the one accessor that
+// hands it to `planning`.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mapping/range_sensor.h"
+
+namespace octomap {
+class OcTree;
+}
+
+namespace volohm::mapping {
+
+// OctoMap's defaults.
+struct WorldModelOptions {
+  double resolution = 0.1;  // metres per voxel
+  double prob_hit = 0.7;
+  double prob_miss = 0.4;
+  double clamp_min = 0.1192;
+  double clamp_max = 0.971;
+  void Validate() const;
+};
+
+// The voxels whose state changed in one insertion (voxel centres, metres).
+// Space that was unknown before is new knowledge, not a change: it is kept
+// apart, as `discovered` (now occupied) and `newly_free`, so that consumers can
+// learn the map without calling it a change.
+struct VoxelChanges {
+  std::vector<Eigen::Vector3d> occupied;    // free -> occupied
+  std::vector<Eigen::Vector3d> freed;       // occupied -> free
+  std::vector<Eigen::Vector3d> discovered;  // unknown -> occupied
+  std::vector<Eigen::Vector3d> newly_free;  // unknown -> free
+  bool HasChanges() const { return !occupied.empty() || !freed.empty(); }
+};
+
+enum class Occupancy { kUnknown, kFree, kOccupied };
+
+struct VoxelCounts {
+  long occupied = 0;
+  long free = 0;
+};
+
+class WorldModel {
+ public:
+  explicit WorldModel(const WorldModelOptions& options = {});
+  ~WorldModel();
+  WorldModel(WorldModel&&) noexcept;
+  WorldModel& operator=(WorldModel&&) noexcept;
+
+  // Inserts a scan through OcTree::insertPointCloud with change detection on,
+  // and returns the changes; the change set is reset afterwards.
+  VoxelChanges Insert(const Scan& scan);
+
+  Occupancy At(const Eigen::Vector3d& point) const;
+  // Leaf voxels (at full resolution) with centres inside [min, max], by state.
+  VoxelCounts CountVoxels(const Eigen::Vector3d& min,
+                          const Eigen::Vector3d& max) const;
+
+  // `.bt` (maximum-likelihood binary) or `.ot` (full), by extension.
+  void Save(const std::string& path) const;
+  // Throws InputError naming the file when it is missing, corrupt or not an
+  // OcTree.
+  static WorldModel Load(const std::string& path);
+
+  double resolution() const;
+  size_t num_nodes() const;
+  size_t num_leaf_nodes() const;
+  size_t num_occupied_leaves() const;
+  // The axis-aligned bounds of the known space; zero when empty.
+  void Bounds(Eigen::Vector3d& min, Eigen::Vector3d& max) const;
+
+  const octomap::OcTree& octree() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace volohm::mapping

@@ -1,0 +1,134 @@
+#include "mapping/change_detector.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "core/check.h"
+#include "mapping/ground_truth_world.h"
+#include "mapping/range_sensor.h"
+
+namespace volohm::mapping {
+namespace {
+
+// A 10 m x 10 m room of 1 m cells with walls around it, a robot in it and a
+// noisy lidar.
+struct Room {
+  Room() {
+    core::Grid<uint8_t> blocked(10, 10, 0);
+    for (int i = 0; i < 10; ++i) {
+      blocked.at({0, i}) = blocked.at({9, i}) = blocked.at({i, 0}) =
+          blocked.at({i, 9}) = 1;
+    }
+    world = GroundTruthWorld::FromGrid(blocked, {});
+    lidar.beams = 360;
+    lidar.range_noise_sd = 0.02;
+    frame.rows = frame.cols = 10;
+  }
+  Scan Take() { return ScanLidar(world, pose, 0.0, lidar, rng); }
+
+  GroundTruthWorld world;
+  Pose2 pose{2.5, 5.5, 0.0};
+  LidarOptions lidar;
+  CellFrame frame;
+  core::Rng rng{11};
+};
+
+TEST(ChangeDetectorOptions, DefaultIsValid) {
+  EXPECT_NO_THROW(ChangeDetectorOptions{}.Validate());
+  EXPECT_NO_THROW(CellFrame{}.Validate());
+  ChangeDetectorOptions o;
+  o.max_free_voxels = 2;
+  EXPECT_THROW(o.Validate(), core::InputError);
+}
+
+// The documented resolution limit: a face exactly on a cell (and voxel)
+// boundary smears into the neighbour, which is then reported with the cell
+// itself, never anything farther.
+TEST(ChangeDetector, BoundaryAlignedBoxMayAlsoReportItsNeighbour) {
+  Room room;
+  WorldModel model;
+  ChangeDetector detector(room.frame);
+  for (int i = 0; i < 20; ++i)
+    detector.Observe(model, model.Insert(room.Take()), i);
+  room.world.AddBox(CellBox({5, 6}, {}));
+  std::vector<core::Cell> reported;
+  for (int i = 20; i < 60; ++i) {
+    if (auto e = detector.Observe(model, model.Insert(room.Take()), i)) {
+      for (const auto& c : e->cells) reported.push_back(c.cell);
+    }
+  }
+  EXPECT_NE(std::find(reported.begin(), reported.end(), core::Cell{5, 6}),
+            reported.end());
+  for (const auto& c : reported) {
+    EXPECT_TRUE(c == (core::Cell{5, 6}) || c == (core::Cell{5, 5})) << c;
+  }
+}
+
+TEST(ChangeDetector, NoisyScansOfAStaticWorldGiveNoEvent) {
+  Room room;
+  WorldModel model;
+  ChangeDetector detector(room.frame);
+  int events = 0;
+  for (int i = 0; i < 1000; ++i) {
+    room.pose.x =
+        2.5 +
+        0.3 * (i % 3);  // three viewpoints: the geometry of the noise varies
+    events += detector.Observe(model, model.Insert(room.Take()), i).has_value();
+  }
+  EXPECT_EQ(events, 0);
+  EXPECT_EQ(detector.state({5, 0}), CellState::kBlocked);  // the wall it sees
+  EXPECT_EQ(detector.state({5, 5}), CellState::kFree);
+}
+
+TEST(ChangeDetector, AddedBoxGivesOneBlockedEventAndItsRemovalAnUnblockedOne) {
+  Room room;
+  WorldModel model;
+  ChangeDetector detector(room.frame);
+  for (int i = 0; i < 20; ++i)
+    detector.Observe(model, model.Insert(room.Take()), i);
+
+  // A pallet 2 cm inside the cell on every side, so its faces are not voxel
+  // boundaries.
+  const int box = room.world.AddBox({{6.02, 5.02, 0.0}, {6.98, 5.98, 1.0}});
+  detector.NoteTrueChange(20);
+  std::vector<OmEvent> events;
+  for (int i = 20; i < 60; ++i) {
+    if (auto e = detector.Observe(model, model.Insert(room.Take()), i))
+      events.push_back(*e);
+  }
+  ASSERT_EQ(events.size(), 1u);
+  ASSERT_EQ(events[0].cells.size(), 1u);
+  EXPECT_EQ(events[0].cells[0].cell, (core::Cell{5, 6}));
+  EXPECT_TRUE(events[0].cells[0].blocked);
+  EXPECT_EQ(events[0].true_change_time, 20);
+  EXPECT_GE(events[0].latency(), 1);  // the persistence rule: two insertions
+  EXPECT_LE(events[0].latency(), 3);
+  EXPECT_TRUE(events[0].Intersects({{5, 4}, {5, 5}, {5, 6}, {5, 7}}));
+  EXPECT_FALSE(events[0].Intersects({{4, 4}, {4, 5}}));
+
+  room.world.RemoveBox(box);
+  detector.NoteTrueChange(60);
+  events.clear();
+  for (int i = 60; i < 120; ++i) {
+    if (auto e = detector.Observe(model, model.Insert(room.Take()), i))
+      events.push_back(*e);
+  }
+  ASSERT_EQ(events.size(), 1u);
+  ASSERT_EQ(events[0].cells.size(), 1u);
+  EXPECT_EQ(events[0].cells[0].cell, (core::Cell{5, 6}));
+  EXPECT_FALSE(events[0].cells[0].blocked);
+}
+
+TEST(CellFrame, MapsPointsToCells) {
+  CellFrame frame;
+  frame.rows = 3;
+  frame.cols = 4;
+  frame.cell_size = 0.5;
+  EXPECT_EQ(frame.CellAt(1.74, 0.26), (core::Cell{0, 3}));
+  EXPECT_FALSE(frame.CellAt(2.01, 0.2).has_value());
+  EXPECT_FALSE(frame.CellAt(-0.01, 0.2).has_value());
+}
+
+}  // namespace
+}  // namespace volohm::mapping

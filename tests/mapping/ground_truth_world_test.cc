@@ -1,0 +1,90 @@
+#include "mapping/ground_truth_world.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/check.h"
+
+namespace volohm::mapping {
+namespace {
+
+TEST(GroundTruthWorld, RayHitsTheNearestBoxFace) {
+  GroundTruthWorld world;
+  world.AddBox({{2, -1, 0}, {3, 1, 1}});
+  world.AddBox({{5, -1, 0}, {6, 1, 1}});
+  const auto hit = world.CastRay({0, 0, 0.5}, {1, 0, 0}, 10);
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_DOUBLE_EQ(*hit, 2.0);
+  EXPECT_FALSE(world.CastRay({0, 0, 0.5}, {-1, 0, 0}, 10).has_value());
+  EXPECT_FALSE(world.CastRay({0, 0, 0.5}, {1, 0, 0}, 1.5).has_value());
+  EXPECT_FALSE(
+      world.CastRay({0, 0, 1.5}, {1, 0, 0}, 10).has_value());  // over the boxes
+}
+
+TEST(GroundTruthWorld, DiagonalRayAndFloor) {
+  GroundTruthWorld world;
+  world.SetFloor(0.0);
+  world.AddBox({{1, 1, 0}, {2, 2, 1}});
+  const Eigen::Vector3d d = Eigen::Vector3d(1, 1, 0).normalized();
+  EXPECT_NEAR(*world.CastRay({0, 0, 0.5}, d, 10), std::sqrt(2.0), 1e-12);
+  const Eigen::Vector3d down = Eigen::Vector3d(1, 0, -1).normalized();
+  EXPECT_NEAR(*world.CastRay({0, 0, 0.5}, down, 10), 0.5 * std::sqrt(2.0),
+              1e-12);
+}
+
+TEST(GroundTruthWorld, FromGridMergesRunsAndKeepsTheShape) {
+  core::Grid<uint8_t> blocked(2, 4, 0);
+  blocked.at({0, 1}) = blocked.at({0, 2}) = blocked.at({1, 3}) = 1;
+  const GroundTruthWorld world = GroundTruthWorld::FromGrid(blocked, {});
+  EXPECT_EQ(world.num_boxes(), 2);
+  EXPECT_TRUE(world.Occupied({1.5, 0.5, 0.5}));
+  EXPECT_TRUE(world.Occupied({2.5, 0.5, 0.5}));
+  EXPECT_FALSE(world.Occupied({0.5, 0.5, 0.5}));
+  EXPECT_TRUE(world.Occupied({3.5, 1.5, 0.5}));
+  EXPECT_FALSE(world.Occupied({1.5, 0.5, 1.5}));  // above the obstacle height
+}
+
+TEST(GroundTruthWorld, ScheduledChangesApplyInTimeOrder) {
+  GroundTruthWorld world;
+  const int first = world.AddBox({{0, 0, 0}, {1, 1, 1}});
+  WorldChange add;
+  add.time = 5;
+  add.box = {{3, 3, 0}, {4, 4, 1}};
+  WorldChange remove;
+  remove.time = 2;
+  remove.kind = WorldChange::Kind::kRemoveBox;
+  remove.box_id = first;
+  WorldChange goal;
+  goal.time = 7;
+  goal.kind = WorldChange::Kind::kMoveGoal;
+  goal.goal = {9, 9};
+  world.Schedule(add);
+  world.Schedule(goal);
+  world.Schedule(remove);
+  EXPECT_TRUE(world.AdvanceTo(1).empty());
+  auto applied = world.AdvanceTo(6);
+  ASSERT_EQ(applied.size(), 2u);
+  EXPECT_EQ(applied[0].kind, WorldChange::Kind::kRemoveBox);
+  EXPECT_EQ(applied[1].box_id, 1);
+  EXPECT_FALSE(world.Occupied({0.5, 0.5, 0.5}));
+  EXPECT_TRUE(world.Occupied({3.5, 3.5, 0.5}));
+  applied = world.AdvanceTo(10);
+  ASSERT_EQ(applied.size(), 1u);
+  EXPECT_EQ(world.goal(), Eigen::Vector2d(9, 9));
+}
+
+TEST(GroundTruthWorld, RejectsEmptyBoxesAndUnknownIds) {
+  GroundTruthWorld world;
+  EXPECT_THROW(world.AddBox({{0, 0, 0}, {0, 1, 1}}), core::InputError);
+  EXPECT_THAT([&] { world.RemoveBox(3); },
+              ::testing::ThrowsMessage<core::InputError>(
+                  ::testing::HasSubstr("box 3 does not "
+                                       "exist")));
+}
+
+TEST(GridWorldOptions, DefaultIsValid) {
+  EXPECT_NO_THROW(GridWorldOptions{}.Validate());
+}
+
+}  // namespace
+}  // namespace volohm::mapping

@@ -1,0 +1,74 @@
+#include "mapping/range_sensor.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/check.h"
+
+namespace volohm::mapping {
+namespace {
+
+GroundTruthWorld Wall() {
+  GroundTruthWorld world;
+  world.AddBox({{3, -10, 0}, {4, 10, 1}});
+  return world;
+}
+
+TEST(RangeSensor, LidarSeesTheWallAndMissesElsewhere) {
+  LidarOptions o;
+  o.beams = 4;  // 0, 90, 180, 270 degrees
+  o.max_range = 8;
+  core::Rng rng(1);
+  const Scan scan = ScanLidar(Wall(), {0, 0, 0}, 0.0, o, rng);
+  EXPECT_DOUBLE_EQ(scan.origin.z(), 0.3);
+  ASSERT_EQ(scan.hits.size(), 1u);
+  EXPECT_NEAR(scan.hits[0].x(), 3.0, 1e-12);
+  ASSERT_EQ(scan.misses.size(), 3u);
+  EXPECT_NEAR((scan.misses[0] - scan.origin).norm(), 8.0, 1e-12);
+}
+
+TEST(RangeSensor, NoiseAndDropoutAreSeeded) {
+  LidarOptions o;
+  o.beams = 90;
+  o.field_of_view = M_PI / 2;
+  o.range_noise_sd = 0.05;
+  o.dropout = 0.2;
+  core::Rng a(5), b(5);
+  const Scan sa = ScanLidar(Wall(), {0, 0, 0}, 0.0, o, a);
+  const Scan sb = ScanLidar(Wall(), {0, 0, 0}, 0.0, o, b);
+  ASSERT_EQ(sa.hits.size(), sb.hits.size());
+  for (size_t i = 0; i < sa.hits.size(); ++i) EXPECT_EQ(sa.hits[i], sb.hits[i]);
+  EXPECT_LT(sa.hits.size() + sa.misses.size(), 90u);  // some beams dropped
+  double mean_error = 0;
+  for (const auto& h : sa.hits)
+    mean_error += std::fabs(h.x() - 3.0) / sa.hits.size();
+  EXPECT_GT(mean_error, 0.005);
+  EXPECT_LT(mean_error, 0.2);
+}
+
+TEST(RangeSensor, DepthCameraLooksDownAtTheFloor) {
+  GroundTruthWorld world;
+  world.SetFloor(0.0);
+  DepthCameraOptions o;
+  o.rows = 4;
+  o.cols = 4;
+  o.pitch = 0.6;
+  core::Rng rng(2);
+  const Scan scan = ScanDepthCamera(world, {0, 0, 0}, 0.0, o, rng);
+  EXPECT_EQ(scan.hits.size() + scan.misses.size(), 16u);
+  ASSERT_FALSE(scan.hits.empty());
+  for (const auto& h : scan.hits) EXPECT_NEAR(h.z(), 0.0, 1e-9);
+}
+
+TEST(RangeSensor, OptionsValidate) {
+  EXPECT_NO_THROW(LidarOptions{}.Validate());
+  EXPECT_NO_THROW(DepthCameraOptions{}.Validate());
+  LidarOptions o;
+  o.dropout = 1.0;
+  EXPECT_THAT([&] { o.Validate(); },
+              ::testing::ThrowsMessage<core::InputError>(
+                  ::testing::HasSubstr("lidar.dropout = 1 is invalid")));
+}
+
+}  // namespace
+}  // namespace volohm::mapping

@@ -1,0 +1,108 @@
+#include "mapping/world_model.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/check.h"
+
+namespace volohm::mapping {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+std::string TempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("volohm_wm_" + std::to_string(getpid()) + "_" + name))
+      .string();
+}
+
+Scan WallScan(core::Rng& rng) {
+  GroundTruthWorld world;
+  world.AddBox({{3, -10, 0}, {4, 10, 1}});
+  LidarOptions o;
+  o.beams = 60;
+  o.field_of_view = M_PI / 3;
+  return ScanLidar(world, {0, 0, 0}, 0.0, o, rng);
+}
+
+TEST(WorldModelOptions, DefaultIsValid) {
+  EXPECT_NO_THROW(WorldModelOptions{}.Validate());
+}
+
+TEST(WorldModel, FirstScanDiscoversButChangesNothing) {
+  WorldModel model;
+  core::Rng rng(1);
+  const VoxelChanges changes = model.Insert(WallScan(rng));
+  EXPECT_FALSE(changes.discovered.empty());
+  EXPECT_TRUE(changes.occupied.empty());
+  EXPECT_TRUE(changes.freed.empty());  // unknown -> free is not a change
+  EXPECT_EQ(model.At({3.05, 0.05, 0.35}), Occupancy::kOccupied);
+  EXPECT_EQ(model.At({1.55, 0.05, 0.35}), Occupancy::kFree);
+  EXPECT_EQ(model.At({-5, -5, 5}), Occupancy::kUnknown);
+}
+
+TEST(WorldModel, RemovedWallIsReportedFreed) {
+  WorldModel model;
+  core::Rng rng(1);
+  for (int i = 0; i < 3; ++i) model.Insert(WallScan(rng));
+  LidarOptions o;
+  o.beams = 60;
+  o.field_of_view = M_PI / 3;
+  size_t freed = 0;
+  for (int i = 0; i < 20; ++i) {
+    freed += model.Insert(ScanLidar(GroundTruthWorld(), {0, 0, 0}, 0.0, o, rng))
+                 .freed.size();
+  }
+  EXPECT_GT(freed, 0u);
+  EXPECT_EQ(model.At({3.05, 0.05, 0.35}), Occupancy::kFree);
+}
+
+TEST(WorldModel, SavesAndLoadsBothFormats) {
+  WorldModel model;
+  core::Rng rng(3);
+  model.Insert(WallScan(rng));
+  for (const char* ext : {".bt", ".ot"}) {
+    const std::string path = TempPath(std::string("tree") + ext);
+    model.Save(path);
+    const WorldModel loaded = WorldModel::Load(path);
+    EXPECT_EQ(loaded.num_occupied_leaves(), model.num_occupied_leaves()) << ext;
+    EXPECT_DOUBLE_EQ(loaded.resolution(), 0.1);
+  }
+}
+
+// OctoMap's own sample: a scanned building floor at 0.08 m.
+TEST(WorldModel, LoadsGeb079) {
+  const WorldModel model =
+      WorldModel::Load(std::string(VOLOHM_SHARED_DATA) + "/octomap/geb079.bt");
+  EXPECT_EQ(model.num_nodes(), 532566u);
+  EXPECT_EQ(model.num_occupied_leaves(), 143729u);
+  EXPECT_NEAR(model.resolution(), 0.08, 1e-9);
+}
+
+TEST(WorldModel, RejectsCorruptFilesNamingThem) {
+  const std::string bad_header = TempPath("bad.bt");
+  std::ofstream(bad_header) << "hello\n";
+  EXPECT_THAT(
+      [&] { WorldModel::Load(bad_header); },
+      ThrowsMessage<core::InputError>(HasSubstr("is not an OctoMap header")));
+  const std::string truncated = TempPath("truncated.bt");
+  std::ofstream(truncated)
+      << "# Octomap OcTree binary file\nid OcTree\nsize 1000\nres 0.1\ndata\n";
+  EXPECT_THAT(
+      [&] { WorldModel::Load(truncated); },
+      ThrowsMessage<core::InputError>(HasSubstr("corrupt binary octree")));
+  EXPECT_THAT([&] { WorldModel::Load("/nonexistent.bt"); },
+              ThrowsMessage<core::InputError>(
+                  HasSubstr("/nonexistent.bt: cannot open")));
+  WorldModel model;
+  EXPECT_THAT(
+      [&] { model.Save(TempPath("x.png")); },
+      ThrowsMessage<core::InputError>(HasSubstr("expected .bt or .ot")));
+}
+
+}  // namespace
+}  // namespace volohm::mapping
