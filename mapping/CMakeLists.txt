@@ -1,6 +1,7 @@
 find_package(octomap REQUIRED)
 add_library(volohm_mapping
   change_detector.cc
+  grid_abstraction.cc
   ground_truth_world.cc
   movingai.cc
   range_sensor.cc

@@ -97,18 +97,23 @@ Occupancy WorldModel::At(const Eigen::Vector3d& point) const {
                                            : Occupancy::kFree;
 }
 
-VoxelCounts WorldModel::CountVoxels(const Eigen::Vector3d& min,
-                                    const Eigen::Vector3d& max) const {
+void WorldModel::ForEachLeaf(
+    const Eigen::Vector3d& min, const Eigen::Vector3d& max,
+    const std::function<void(const Eigen::Vector3d&, double, bool)>& visit) const {
   const octomap::OcTree& tree = *impl_->tree;
-  VoxelCounts counts;
-  const double res = tree.getResolution();
   for (auto it = tree.begin_leafs_bbx(ToOctomap(min), ToOctomap(max)),
             end = tree.end_leafs_bbx();
        it != end; ++it) {
-    // A pruned leaf stands for (size / resolution)^3 voxels; count those inside
-    // the box.
-    const double size = it.getSize();
-    const Eigen::Vector3d c = ToEigen(it.getCoordinate());
+    visit(ToEigen(it.getCoordinate()), it.getSize(), tree.isNodeOccupied(*it));
+  }
+}
+
+VoxelCounts WorldModel::CountVoxels(const Eigen::Vector3d& min,
+                                    const Eigen::Vector3d& max) const {
+  VoxelCounts counts;
+  const double res = resolution();
+  ForEachLeaf(min, max, [&](const Eigen::Vector3d& c, double size, bool occupied) {
+    // A pruned leaf stands for (size / resolution)^3 voxels; count those inside the box.
     long n = 1;
     if (size > res * 1.5) {
       const Eigen::Vector3d lo = (c.array() - size / 2).max(min.array());
@@ -116,8 +121,8 @@ VoxelCounts WorldModel::CountVoxels(const Eigen::Vector3d& min,
       const Eigen::Vector3d extent = ((hi - lo) / res).array().round().max(0.0);
       n = static_cast<long>(extent.x() * extent.y() * extent.z());
     }
-    (tree.isNodeOccupied(*it) ? counts.occupied : counts.free) += n;
-  }
+    (occupied ? counts.occupied : counts.free) += n;
+  });
   return counts;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -60,6 +61,12 @@ class WorldModel {
   // Leaf voxels (at full resolution) with centres inside [min, max], by state.
   VoxelCounts CountVoxels(const Eigen::Vector3d& min,
                           const Eigen::Vector3d& max) const;
+
+  // Calls visit(centre, edge length, occupied) for every known leaf that overlaps
+  // [min, max]; a pruned leaf is one call for its whole cube.
+  void ForEachLeaf(
+      const Eigen::Vector3d& min, const Eigen::Vector3d& max,
+      const std::function<void(const Eigen::Vector3d&, double, bool)>& visit) const;
 
   // `.bt` (maximum-likelihood binary) or `.ot` (full), by extension.
   void Save(const std::string& path) const;

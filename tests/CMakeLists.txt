@@ -30,6 +30,7 @@ volohm_test(core_tests
 
 volohm_test(mapping_tests
   mapping/change_detector_test.cc
+  mapping/grid_abstraction_test.cc
   mapping/ground_truth_world_test.cc
   mapping/movingai_test.cc
   mapping/range_sensor_test.cc
