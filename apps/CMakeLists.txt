@@ -1,6 +1,7 @@
 add_executable(volohm
   main.cc
+  map_command.cc
   replicate_command.cc
   replicate_report.cc)
-target_link_libraries(volohm PRIVATE volohm_learning volohm_core CLI11::CLI11)
+target_link_libraries(volohm PRIVATE volohm_learning volohm_mapping volohm_core CLI11::CLI11)
 set_target_properties(volohm PROPERTIES OUTPUT_NAME volohm)

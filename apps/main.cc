@@ -4,6 +4,7 @@
 #include <exception>
 #include <iostream>
 
+#include "apps/map_command.h"
 #include "apps/replicate_command.h"
 #include "core/check.h"
 #include "core/version.h"
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(volohm::core::Version()));
   app.require_subcommand(1);
   const auto replicate = volohm::apps::AddReplicateCommand(app);
+  const auto map = volohm::apps::AddMapCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -31,6 +33,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (app.got_subcommand("replicate")) return replicate();
+    if (app.got_subcommand("map")) return map();
   } catch (const volohm::core::InputError& e) {
     std::cerr << "volohm: " << e.what() << "\n";
     return 2;

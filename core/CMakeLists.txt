@@ -7,6 +7,7 @@ add_library(volohm_core
   info_metrics.cc
   json_file.cc
   parallel.cc
+  png_file.cc
   progress.cc
   rng.cc
   text_file.cc
@@ -18,4 +19,4 @@ set_source_files_properties(${VOLOHM_VERSION_CC} PROPERTIES GENERATED TRUE)
 target_include_directories(volohm_core PUBLIC ${VOLOHM_ROOT})
 target_link_libraries(volohm_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE Boost::boost Threads::Threads)
+  PRIVATE Boost::boost Threads::Threads z)

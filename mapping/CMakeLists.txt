@@ -2,6 +2,7 @@ find_package(octomap REQUIRED)
 add_library(volohm_mapping
   change_detector.cc
   grid_abstraction.cc
+  map_files.cc
   ground_truth_world.cc
   movingai.cc
   range_sensor.cc

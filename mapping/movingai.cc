@@ -70,6 +70,17 @@ core::Grid<uint8_t> MovingAiMap::Blocked(const MovingAiOptions& options) const {
   return blocked;
 }
 
+std::string FormatMovingAiMap(const MovingAiMap& map) {
+  std::string out = "type " + (map.type.empty() ? std::string("octile") : map.type) +
+                    "\nheight " + std::to_string(map.height()) + "\nwidth " +
+                    std::to_string(map.width()) + "\nmap\n";
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) out += map.cells.at({y, x});
+    out += '\n';
+  }
+  return out;
+}
+
 MovingAiMap ParseMovingAiMap(std::string_view text, const std::string& source) {
   const auto lines = Lines(text);
   VOLOHM_THROW_UNLESS(lines.size() >= 4,

@@ -28,6 +28,9 @@ struct MovingAiMap {
   core::Grid<uint8_t> Blocked(const MovingAiOptions& options = {}) const;
 };
 
+// The file text of `map` ("type octile", height, width, "map", the rows).
+std::string FormatMovingAiMap(const MovingAiMap& map);
+
 // Parses the header (type, height, width, map) and the rows. `source` names the
 // input in errors, which give the line and what was expected.
 MovingAiMap ParseMovingAiMap(std::string_view text, const std::string& source);

@@ -90,6 +90,23 @@ VoxelChanges WorldModel::Insert(const Scan& scan) {
   return changes;
 }
 
+void WorldModel::FillBox(const Box& box, bool occupied) {
+  octomap::OcTree& tree = *impl_->tree;
+  const double res = tree.getResolution();
+  const float value = occupied ? tree.getClampingThresMaxLog() : tree.getClampingThresMinLog();
+  // Voxel centres sit at (k + 0.5) * res.
+  const auto first = [&](double lo) { return std::ceil(lo / res - 0.5); };
+  for (double i = first(box.min.x()); (i + 0.5) * res <= box.max.x(); ++i) {
+    for (double j = first(box.min.y()); (j + 0.5) * res <= box.max.y(); ++j) {
+      for (double k = first(box.min.z()); (k + 0.5) * res <= box.max.z(); ++k) {
+        tree.setNodeValue((i + 0.5) * res, (j + 0.5) * res, (k + 0.5) * res, value, true);
+      }
+    }
+  }
+  tree.updateInnerOccupancy();
+  tree.resetChangeDetection();
+}
+
 Occupancy WorldModel::At(const Eigen::Vector3d& point) const {
   const octomap::OcTreeNode* node = impl_->tree->search(ToOctomap(point));
   if (node == nullptr) return Occupancy::kUnknown;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "mapping/ground_truth_world.h"
 #include "mapping/range_sensor.h"
 
 namespace octomap {
@@ -56,6 +57,10 @@ class WorldModel {
   // Inserts a scan through OcTree::insertPointCloud with change detection on,
   // and returns the changes; the change set is reset afterwards.
   VoxelChanges Insert(const Scan& scan);
+
+  // Sets every voxel whose centre lies in `box` to the clamped occupied or free value, as a
+  // ground truth would be (used to turn grids into octrees). No change is reported.
+  void FillBox(const Box& box, bool occupied);
 
   Occupancy At(const Eigen::Vector3d& point) const;
   // Leaf voxels (at full resolution) with centres inside [min, max], by state.

@@ -1,0 +1,194 @@
+#include "mapping/map_files.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/check.h"
+#include "core/frozen_lake_map.h"
+#include "core/png_file.h"
+#include "mapping/grid_abstraction.h"
+#include "mapping/movingai.h"
+#include "mapping/world_model.h"
+
+namespace volohm::mapping {
+namespace {
+
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+core::Grid<uint8_t> BlockedGrid(const std::string& path, MapFormat format) {
+  if (format == MapFormat::kMovingAi) return LoadMovingAiMap(path).Blocked();
+  const core::TileMap tiles = path == "4x4" || path == "8x8" ? core::NamedFrozenLakeMap(path)
+                                                              : core::LoadFrozenLakeMap(path);
+  core::Grid<uint8_t> blocked(tiles.rows(), tiles.cols(), 0);
+  for (int i = 0; i < tiles.size(); ++i) blocked[i] = tiles[i] == core::Tile::kHole ? 1 : 0;
+  return blocked;
+}
+
+// The octree's projection over its own bounds, at its resolution.
+TopDownMap OctreeTopDown(const WorldModel& model, const SliceOptions& slice) {
+  Eigen::Vector3d lo, hi;
+  model.Bounds(lo, hi);
+  const double res = model.resolution();
+  GridAbstractionOptions options;
+  options.frame.origin_x = std::floor(lo.x() / res) * res;
+  options.frame.origin_y = std::floor(lo.y() / res) * res;
+  options.frame.cell_size = res;
+  options.frame.cols = std::max(1, static_cast<int>(std::ceil((hi.x() - options.frame.origin_x) / res - 1e-6)));
+  options.frame.rows = std::max(1, static_cast<int>(std::ceil((hi.y() - options.frame.origin_y) / res - 1e-6)));
+  options.frame.z_min = slice.z_min;
+  options.frame.z_max = slice.z_max;
+  const GridAbstraction abstraction(model, options);
+  TopDownMap map;
+  map.format = MapFormat::kOctree;
+  map.cells = abstraction.projection();
+  map.cell_size = res;
+  map.origin = {options.frame.origin_x, options.frame.origin_y};
+  return map;
+}
+
+}  // namespace
+
+const char* MapFormatName(MapFormat format) {
+  switch (format) {
+    case MapFormat::kMovingAi: return "Moving AI map";
+    case MapFormat::kOctree: return "OctoMap octree";
+    default: return "FrozenLake map";
+  }
+}
+
+MapFormat DetectMapFormat(const std::string& path) {
+  if (EndsWith(path, ".bt") || EndsWith(path, ".ot")) return MapFormat::kOctree;
+  if (EndsWith(path, ".map")) return MapFormat::kMovingAi;
+  return MapFormat::kFrozenLake;
+}
+
+void SliceOptions::Validate() const {
+  VOLOHM_THROW_UNLESS(std::isfinite(z_min) && std::isfinite(z_max) && z_min < z_max,
+                      "height band [" << z_min << ", " << z_max
+                                      << "] is invalid; expected z_min < z_max");
+}
+
+TopDownMap LoadTopDown(const std::string& path, const SliceOptions& slice) {
+  slice.Validate();
+  const MapFormat format = DetectMapFormat(path);
+  if (format == MapFormat::kOctree) return OctreeTopDown(WorldModel::Load(path), slice);
+  const core::Grid<uint8_t> blocked = BlockedGrid(path, format);
+  TopDownMap map;
+  map.format = format;
+  map.cells = core::Grid<CellState>(blocked.rows(), blocked.cols(), CellState::kFree);
+  for (int i = 0; i < blocked.size(); ++i) {
+    if (blocked[i]) map.cells[i] = CellState::kBlocked;
+  }
+  return map;
+}
+
+MapInfo DescribeMap(const std::string& path, const SliceOptions& slice) {
+  MapInfo info;
+  info.format = DetectMapFormat(path);
+  TopDownMap top;
+  if (info.format == MapFormat::kOctree) {
+    const WorldModel model = WorldModel::Load(path);
+    info.octree_nodes = model.num_nodes();
+    info.octree_leaves = model.num_leaf_nodes();
+    info.octree_occupied_leaves = model.num_occupied_leaves();
+    model.Bounds(info.min, info.max);
+    top = OctreeTopDown(model, slice);
+  } else {
+    top = LoadTopDown(path, slice);
+    info.max = Eigen::Vector3d(top.cells.cols(), top.cells.rows(), 0) * top.cell_size;
+  }
+  info.resolution = top.cell_size;
+  info.width = top.cells.cols();
+  info.height = top.cells.rows();
+  for (int i = 0; i < top.cells.size(); ++i) {
+    switch (top.cells[i]) {
+      case CellState::kBlocked: ++info.occupied; break;
+      case CellState::kFree: ++info.free; break;
+      default: ++info.unknown; break;
+    }
+  }
+  return info;
+}
+
+std::string FormatMapInfo(const std::string& path, const MapInfo& info) {
+  std::ostringstream out;
+  out << path << ": " << MapFormatName(info.format) << "\n"
+      << "  size        " << info.width << " x " << info.height
+      << (info.format == MapFormat::kOctree ? " columns" : " cells") << "\n"
+      << "  resolution  " << info.resolution << " m\n"
+      << "  occupied    " << info.occupied << "\n"
+      << "  free        " << info.free << "\n"
+      << "  unknown     " << info.unknown << "\n"
+      << "  bounds      [" << info.min.transpose() << "] to [" << info.max.transpose()
+      << "] m\n";
+  if (info.format == MapFormat::kOctree) {
+    out << "  octree      " << info.octree_nodes << " nodes, " << info.octree_leaves
+        << " leaves, " << info.octree_occupied_leaves << " occupied leaves\n";
+  }
+  return out.str();
+}
+
+void RenderTopDown(const TopDownMap& map, const std::string& png_path, int max_side) {
+  const int rows = map.cells.rows(), cols = map.cells.cols();
+  const int longer = std::max(rows, cols);
+  // Whole pixels per cell when the map is small; cells sampled when it is large.
+  const double scale = longer >= max_side ? static_cast<double>(max_side) / longer
+                                          : std::floor(static_cast<double>(max_side) / longer);
+  const int width = std::max(1, static_cast<int>(cols * scale));
+  const int height = std::max(1, static_cast<int>(rows * scale));
+  std::vector<core::Rgb> pixels(static_cast<size_t>(width) * height);
+  for (int y = 0; y < height; ++y) {
+    // Row 0 of an octree projection is its lowest y: draw north up.
+    const int r = map.format == MapFormat::kOctree
+                      ? rows - 1 - std::min(rows - 1, static_cast<int>(y / scale))
+                      : std::min(rows - 1, static_cast<int>(y / scale));
+    for (int x = 0; x < width; ++x) {
+      const int c = std::min(cols - 1, static_cast<int>(x / scale));
+      core::Rgb colour{160, 160, 160};
+      if (map.cells.at({r, c}) == CellState::kBlocked) colour = {20, 20, 20};
+      if (map.cells.at({r, c}) == CellState::kFree) colour = {250, 250, 250};
+      pixels[static_cast<size_t>(y) * width + x] = colour;
+    }
+  }
+  core::WritePngAtomically(png_path, width, height, pixels);
+}
+
+void ConvertMap(const std::string& in, const std::string& out, const SliceOptions& slice,
+                const GridWorldOptions& world, double resolution) {
+  const MapFormat from = DetectMapFormat(in);
+  const MapFormat to = DetectMapFormat(out);
+  if (from != MapFormat::kOctree && to == MapFormat::kOctree) {
+    world.Validate();
+    const core::Grid<uint8_t> blocked = BlockedGrid(in, from);
+    WorldModelOptions options;
+    options.resolution = resolution;
+    WorldModel model(options);
+    for (int i = 0; i < blocked.size(); ++i) {
+      model.FillBox(CellBox(blocked.CellOf(i), world), blocked[i] != 0);
+    }
+    model.Save(out);
+    return;
+  }
+  VOLOHM_THROW_UNLESS(from == MapFormat::kOctree && to == MapFormat::kMovingAi,
+                      "cannot convert " << in << " (" << MapFormatName(from) << ") to " << out
+                                        << " (" << MapFormatName(to)
+                                        << "); expected a grid to .bt/.ot, or .bt/.ot to .map");
+  const TopDownMap top = LoadTopDown(in, slice);
+  MovingAiMap map;
+  map.type = "octile";
+  map.cells = core::Grid<char>(top.cells.rows(), top.cells.cols(), '@');
+  for (int r = 0; r < top.cells.rows(); ++r) {
+    for (int c = 0; c < top.cells.cols(); ++c) {
+      // Moving AI row 0 is the top: the octree's highest y.
+      const CellState s = top.cells.at({top.cells.rows() - 1 - r, c});
+      map.cells.at({r, c}) = s == CellState::kFree ? '.' : s == CellState::kBlocked ? '@' : 'O';
+    }
+  }
+  core::WriteFileAtomically(out, FormatMovingAiMap(map));
+}
+
+}  // namespace volohm::mapping
