@@ -23,56 +23,73 @@ struct MapFlags {
 
 std::function<int()> AddMapCommand(CLI::App& app) {
   auto flags = std::make_shared<MapFlags>();
-  CLI::App* cmd = app.add_subcommand(
-      "map", "Look at and convert maps: FrozenLake (4x4, 8x8 or a file), Moving AI .map, and "
-             "OctoMap .bt/.ot.");
+  CLI::App* cmd =
+      app.add_subcommand("map",
+                         "Look at and convert maps: FrozenLake (4x4, 8x8 or a "
+                         "file), Moving AI .map, and "
+                         "OctoMap .bt/.ot.");
   cmd->require_subcommand(1);
   const auto add_slice = [&](CLI::App* sub) {
-    sub->add_option("--z-min", flags->slice.z_min,
-                    "lower edge of the height band an octree is projected from, metres")
+    sub->add_option(
+           "--z-min", flags->slice.z_min,
+           "lower edge of the height band an octree is projected from, metres")
         ->capture_default_str();
-    sub->add_option("--z-max", flags->slice.z_max, "upper edge of the height band, metres")
+    sub->add_option("--z-max", flags->slice.z_max,
+                    "upper edge of the height band, metres")
         ->capture_default_str();
   };
   CLI::App* info = cmd->add_subcommand(
-      "info", "Size, resolution, occupied/free/unknown cells and bounds of a map.");
+      "info",
+      "Size, resolution, occupied/free/unknown cells and bounds of a map.");
   info->add_option("FILE", flags->file, "the map")->required();
   add_slice(info);
   CLI::App* render = cmd->add_subcommand(
-      "render", "A top-down PNG: blocked black, free white, unknown grey (octrees: the "
-                "occupancy slice of the height band, north up).");
+      "render",
+      "A top-down PNG: blocked black, free white, unknown grey (octrees: the "
+      "occupancy slice of the height band, north up).");
   render->add_option("FILE", flags->file, "the map")->required();
   render->add_option("--out", flags->out, "the PNG to write")->required();
-  render->add_option("--max-side", flags->max_side, "pixels on the longer side, at most")
+  render
+      ->add_option("--max-side", flags->max_side,
+                   "pixels on the longer side, at most")
       ->capture_default_str()
       ->check(CLI::Range(16, 16384));
   add_slice(render);
-  CLI::App* convert = cmd->add_subcommand(
-      "convert", "A grid into a .bt/.ot ground-truth octree, or a .bt/.ot into a Moving AI "
-                 ".map slice (blocked @, unknown O, free .).");
+  CLI::App* convert =
+      cmd->add_subcommand("convert",
+                          "A grid into a .bt/.ot ground-truth octree, or a "
+                          ".bt/.ot into a Moving AI "
+                          ".map slice (blocked @, unknown O, free .).");
   convert->add_option("IN", flags->convert_in, "the map to read")->required();
-  convert->add_option("OUT", flags->convert_out, "the map to write (.bt, .ot or .map)")
+  convert
+      ->add_option("OUT", flags->convert_out,
+                   "the map to write (.bt, .ot or .map)")
       ->required();
-  convert->add_option("--cell-size", flags->world.cell_size, "grid to octree: metres per cell")
+  convert
+      ->add_option("--cell-size", flags->world.cell_size,
+                   "grid to octree: metres per cell")
       ->capture_default_str();
-  convert->add_option("--obstacle-height", flags->world.obstacle_height,
-                      "grid to octree: obstacle height, metres")
+  convert
+      ->add_option("--obstacle-height", flags->world.obstacle_height,
+                   "grid to octree: obstacle height, metres")
       ->capture_default_str();
-  convert->add_option("--resolution", flags->resolution, "grid to octree: voxel size, metres")
+  convert
+      ->add_option("--resolution", flags->resolution,
+                   "grid to octree: voxel size, metres")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   add_slice(convert);
   return [=] {
     if (info->parsed()) {
-      std::cout << mapping::FormatMapInfo(flags->file,
-                                          mapping::DescribeMap(flags->file, flags->slice));
+      std::cout << mapping::FormatMapInfo(
+          flags->file, mapping::DescribeMap(flags->file, flags->slice));
     } else if (render->parsed()) {
-      mapping::RenderTopDown(mapping::LoadTopDown(flags->file, flags->slice), flags->out,
-                             flags->max_side);
+      mapping::RenderTopDown(mapping::LoadTopDown(flags->file, flags->slice),
+                             flags->out, flags->max_side);
       std::cout << "Wrote " << flags->out << "\n";
     } else {
-      mapping::ConvertMap(flags->convert_in, flags->convert_out, flags->slice, flags->world,
-                          flags->resolution);
+      mapping::ConvertMap(flags->convert_in, flags->convert_out, flags->slice,
+                          flags->world, flags->resolution);
       std::cout << "Wrote " << flags->convert_out << "\n";
     }
     return 0;

@@ -1,4 +1,5 @@
-// `volohm map info|render|convert`: look at and convert grids, Moving AI maps and octrees.
+// `volohm map info|render|convert`: look at and convert grids, Moving AI maps
+// and octrees.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -6,7 +7,8 @@
 
 namespace volohm::apps {
 
-// Registers the subcommand on `app`; the returned callable runs it after parsing.
+// Registers the subcommand on `app`; the returned callable runs it after
+// parsing.
 std::function<int()> AddMapCommand(CLI::App& app);
 
 }  // namespace volohm::apps

@@ -11,24 +11,27 @@ namespace volohm::core {
 namespace {
 
 void PutU32(std::string& out, uint32_t v) {
-  for (int shift = 24; shift >= 0; shift -= 8) out += static_cast<char>((v >> shift) & 0xff);
+  for (int shift = 24; shift >= 0; shift -= 8)
+    out += static_cast<char>((v >> shift) & 0xff);
 }
 
 void Chunk(std::string& out, const char* type, const std::string& data) {
   PutU32(out, static_cast<uint32_t>(data.size()));
   const std::string body = std::string(type, 4) + data;
   out += body;
-  PutU32(out, static_cast<uint32_t>(
-                  crc32(0, reinterpret_cast<const Bytef*>(body.data()), body.size())));
+  PutU32(out,
+         static_cast<uint32_t>(crc32(
+             0, reinterpret_cast<const Bytef*>(body.data()), body.size())));
 }
 
 }  // namespace
 
 void WritePngAtomically(const std::string& path, int width, int height,
                         const std::vector<Rgb>& pixels) {
-  VOLOHM_THROW_UNLESS(width > 0 && height > 0 && width <= 65535 && height <= 65535,
-                      path << ": image size " << width << "x" << height
-                           << " is invalid; expected 1 to 65535 per side");
+  VOLOHM_THROW_UNLESS(
+      width > 0 && height > 0 && width <= 65535 && height <= 65535,
+      path << ": image size " << width << "x" << height
+           << " is invalid; expected 1 to 65535 per side");
   VOLOHM_DEMAND(pixels.size() == static_cast<size_t>(width) * height);
   // Each row: filter byte 0 (none), then RGB triples.
   std::string raw;
@@ -45,14 +48,16 @@ void WritePngAtomically(const std::string& path, int width, int height,
   uLongf size = compressBound(raw.size());
   std::string compressed(size, '\0');
   if (compress2(reinterpret_cast<Bytef*>(&compressed[0]), &size,
-                reinterpret_cast<const Bytef*>(raw.data()), raw.size(), 6) != Z_OK) {
+                reinterpret_cast<const Bytef*>(raw.data()), raw.size(),
+                6) != Z_OK) {
     throw std::runtime_error(path + ": PNG compression failed");
   }
   compressed.resize(size);
   std::string header;
   PutU32(header, static_cast<uint32_t>(width));
   PutU32(header, static_cast<uint32_t>(height));
-  header += std::string("\x08\x02\x00\x00\x00", 5);  // 8-bit, RGB, deflate, adaptive, none
+  header += std::string("\x08\x02\x00\x00\x00",
+                        5);  // 8-bit, RGB, deflate, adaptive, none
   std::string png = "\x89PNG\r\n\x1a\n";
   Chunk(png, "IHDR", header);
   Chunk(png, "IDAT", compressed);

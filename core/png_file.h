@@ -1,4 +1,5 @@
-// A minimal PNG writer (8-bit RGB, zlib-compressed, one IDAT chunk), written atomically.
+// A minimal PNG writer (8-bit RGB, zlib-compressed, one IDAT chunk), written
+// atomically.
 #pragma once
 
 #include <cstdint>

@@ -1,11 +1,12 @@
-// The 2D picture of the octree that the learner plans over. The height band is projected onto
-// a grid at the octree's resolution the way octomap_server does it: a column with any
-// occupied voxel is occupied (occupied wins), one with only free voxels is free, one with no
-// known voxel stays unknown. The projection is then coarsened into abstract cells, with the
-// robot radius inflated: a cell is blocked when an occupied column lies within the radius of
-// its footprint, free when at least half its columns are known and free, unknown otherwise.
-// Updates are incremental: only the columns under changed voxels, and the abstract cells
-// within reach of them, are recomputed.
+// The 2D picture of the octree that the learner plans over. The height band is
+// projected onto a grid at the octree's resolution the way octomap_server does
+// it: a column with any occupied voxel is occupied (occupied wins), one with
+// only free voxels is free, one with no known voxel stays unknown. The
+// projection is then coarsened into abstract cells, with the robot radius
+// inflated: a cell is blocked when an occupied column lies within the radius of
+// its footprint, free when at least half its columns are known and free,
+// unknown otherwise. Updates are incremental: only the columns under changed
+// voxels, and the abstract cells within reach of them, are recomputed.
 #pragma once
 
 #include <vector>
@@ -24,12 +25,15 @@ struct GridAbstractionOptions {
 
 class GridAbstraction {
  public:
-  // Builds both grids from the whole octree in one pass over its leaves in the band.
-  GridAbstraction(const WorldModel& model, const GridAbstractionOptions& options);
+  // Builds both grids from the whole octree in one pass over its leaves in the
+  // band.
+  GridAbstraction(const WorldModel& model,
+                  const GridAbstractionOptions& options);
 
-  // Recomputes the columns under `changes` and the abstract cells they reach. Returns the
-  // abstract cells whose state changed.
-  std::vector<core::Cell> Update(const WorldModel& model, const VoxelChanges& changes);
+  // Recomputes the columns under `changes` and the abstract cells they reach.
+  // Returns the abstract cells whose state changed.
+  std::vector<core::Cell> Update(const WorldModel& model,
+                                 const VoxelChanges& changes);
 
   const core::Grid<CellState>& projection() const { return projection_; }
   const core::Grid<CellState>& cells() const { return cells_; }
@@ -41,10 +45,14 @@ class GridAbstraction {
  private:
   CellState ProjectColumn(const WorldModel& model, int row, int col) const;
   CellState Coarsen(core::Cell cell) const;
-  // Whether occupied column (r, c) on the boundary of `cell` is the smear of a face across it.
-  bool IsBoundarySmear(core::Cell cell, int r, int c, int r0, int r1, int c0, int c1) const;
-  // The projection columns a cell's inflated footprint covers, clipped to the grid.
-  void ColumnRange(core::Cell cell, double pad, int& r0, int& r1, int& c0, int& c1) const;
+  // Whether occupied column (r, c) on the boundary of `cell` is the smear of a
+  // face across it.
+  bool IsBoundarySmear(core::Cell cell, int r, int c, int r0, int r1, int c0,
+                       int c1) const;
+  // The projection columns a cell's inflated footprint covers, clipped to the
+  // grid.
+  void ColumnRange(core::Cell cell, double pad, int& r0, int& r1, int& c0,
+                   int& c1) const;
 
   GridAbstractionOptions options_;
   double column_size_;

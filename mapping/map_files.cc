@@ -16,15 +16,18 @@ namespace volohm::mapping {
 namespace {
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 core::Grid<uint8_t> BlockedGrid(const std::string& path, MapFormat format) {
   if (format == MapFormat::kMovingAi) return LoadMovingAiMap(path).Blocked();
-  const core::TileMap tiles = path == "4x4" || path == "8x8" ? core::NamedFrozenLakeMap(path)
-                                                              : core::LoadFrozenLakeMap(path);
+  const core::TileMap tiles = path == "4x4" || path == "8x8"
+                                  ? core::NamedFrozenLakeMap(path)
+                                  : core::LoadFrozenLakeMap(path);
   core::Grid<uint8_t> blocked(tiles.rows(), tiles.cols(), 0);
-  for (int i = 0; i < tiles.size(); ++i) blocked[i] = tiles[i] == core::Tile::kHole ? 1 : 0;
+  for (int i = 0; i < tiles.size(); ++i)
+    blocked[i] = tiles[i] == core::Tile::kHole ? 1 : 0;
   return blocked;
 }
 
@@ -37,8 +40,12 @@ TopDownMap OctreeTopDown(const WorldModel& model, const SliceOptions& slice) {
   options.frame.origin_x = std::floor(lo.x() / res) * res;
   options.frame.origin_y = std::floor(lo.y() / res) * res;
   options.frame.cell_size = res;
-  options.frame.cols = std::max(1, static_cast<int>(std::ceil((hi.x() - options.frame.origin_x) / res - 1e-6)));
-  options.frame.rows = std::max(1, static_cast<int>(std::ceil((hi.y() - options.frame.origin_y) / res - 1e-6)));
+  options.frame.cols = std::max(
+      1, static_cast<int>(
+             std::ceil((hi.x() - options.frame.origin_x) / res - 1e-6)));
+  options.frame.rows = std::max(
+      1, static_cast<int>(
+             std::ceil((hi.y() - options.frame.origin_y) / res - 1e-6)));
   options.frame.z_min = slice.z_min;
   options.frame.z_max = slice.z_max;
   const GridAbstraction abstraction(model, options);
@@ -54,9 +61,12 @@ TopDownMap OctreeTopDown(const WorldModel& model, const SliceOptions& slice) {
 
 const char* MapFormatName(MapFormat format) {
   switch (format) {
-    case MapFormat::kMovingAi: return "Moving AI map";
-    case MapFormat::kOctree: return "OctoMap octree";
-    default: return "FrozenLake map";
+    case MapFormat::kMovingAi:
+      return "Moving AI map";
+    case MapFormat::kOctree:
+      return "OctoMap octree";
+    default:
+      return "FrozenLake map";
   }
 }
 
@@ -67,19 +77,22 @@ MapFormat DetectMapFormat(const std::string& path) {
 }
 
 void SliceOptions::Validate() const {
-  VOLOHM_THROW_UNLESS(std::isfinite(z_min) && std::isfinite(z_max) && z_min < z_max,
-                      "height band [" << z_min << ", " << z_max
-                                      << "] is invalid; expected z_min < z_max");
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(z_min) && std::isfinite(z_max) && z_min < z_max,
+      "height band [" << z_min << ", " << z_max
+                      << "] is invalid; expected z_min < z_max");
 }
 
 TopDownMap LoadTopDown(const std::string& path, const SliceOptions& slice) {
   slice.Validate();
   const MapFormat format = DetectMapFormat(path);
-  if (format == MapFormat::kOctree) return OctreeTopDown(WorldModel::Load(path), slice);
+  if (format == MapFormat::kOctree)
+    return OctreeTopDown(WorldModel::Load(path), slice);
   const core::Grid<uint8_t> blocked = BlockedGrid(path, format);
   TopDownMap map;
   map.format = format;
-  map.cells = core::Grid<CellState>(blocked.rows(), blocked.cols(), CellState::kFree);
+  map.cells =
+      core::Grid<CellState>(blocked.rows(), blocked.cols(), CellState::kFree);
   for (int i = 0; i < blocked.size(); ++i) {
     if (blocked[i]) map.cells[i] = CellState::kBlocked;
   }
@@ -99,16 +112,23 @@ MapInfo DescribeMap(const std::string& path, const SliceOptions& slice) {
     top = OctreeTopDown(model, slice);
   } else {
     top = LoadTopDown(path, slice);
-    info.max = Eigen::Vector3d(top.cells.cols(), top.cells.rows(), 0) * top.cell_size;
+    info.max =
+        Eigen::Vector3d(top.cells.cols(), top.cells.rows(), 0) * top.cell_size;
   }
   info.resolution = top.cell_size;
   info.width = top.cells.cols();
   info.height = top.cells.rows();
   for (int i = 0; i < top.cells.size(); ++i) {
     switch (top.cells[i]) {
-      case CellState::kBlocked: ++info.occupied; break;
-      case CellState::kFree: ++info.free; break;
-      default: ++info.unknown; break;
+      case CellState::kBlocked:
+        ++info.occupied;
+        break;
+      case CellState::kFree:
+        ++info.free;
+        break;
+      default:
+        ++info.unknown;
+        break;
     }
   }
   return info;
@@ -123,29 +143,34 @@ std::string FormatMapInfo(const std::string& path, const MapInfo& info) {
       << "  occupied    " << info.occupied << "\n"
       << "  free        " << info.free << "\n"
       << "  unknown     " << info.unknown << "\n"
-      << "  bounds      [" << info.min.transpose() << "] to [" << info.max.transpose()
-      << "] m\n";
+      << "  bounds      [" << info.min.transpose() << "] to ["
+      << info.max.transpose() << "] m\n";
   if (info.format == MapFormat::kOctree) {
-    out << "  octree      " << info.octree_nodes << " nodes, " << info.octree_leaves
-        << " leaves, " << info.octree_occupied_leaves << " occupied leaves\n";
+    out << "  octree      " << info.octree_nodes << " nodes, "
+        << info.octree_leaves << " leaves, " << info.octree_occupied_leaves
+        << " occupied leaves\n";
   }
   return out.str();
 }
 
-void RenderTopDown(const TopDownMap& map, const std::string& png_path, int max_side) {
+void RenderTopDown(const TopDownMap& map, const std::string& png_path,
+                   int max_side) {
   const int rows = map.cells.rows(), cols = map.cells.cols();
   const int longer = std::max(rows, cols);
-  // Whole pixels per cell when the map is small; cells sampled when it is large.
-  const double scale = longer >= max_side ? static_cast<double>(max_side) / longer
-                                          : std::floor(static_cast<double>(max_side) / longer);
+  // Whole pixels per cell when the map is small; cells sampled when it is
+  // large.
+  const double scale = longer >= max_side
+                           ? static_cast<double>(max_side) / longer
+                           : std::floor(static_cast<double>(max_side) / longer);
   const int width = std::max(1, static_cast<int>(cols * scale));
   const int height = std::max(1, static_cast<int>(rows * scale));
   std::vector<core::Rgb> pixels(static_cast<size_t>(width) * height);
   for (int y = 0; y < height; ++y) {
     // Row 0 of an octree projection is its lowest y: draw north up.
-    const int r = map.format == MapFormat::kOctree
-                      ? rows - 1 - std::min(rows - 1, static_cast<int>(y / scale))
-                      : std::min(rows - 1, static_cast<int>(y / scale));
+    const int r =
+        map.format == MapFormat::kOctree
+            ? rows - 1 - std::min(rows - 1, static_cast<int>(y / scale))
+            : std::min(rows - 1, static_cast<int>(y / scale));
     for (int x = 0; x < width; ++x) {
       const int c = std::min(cols - 1, static_cast<int>(x / scale));
       core::Rgb colour{160, 160, 160};
@@ -157,8 +182,9 @@ void RenderTopDown(const TopDownMap& map, const std::string& png_path, int max_s
   core::WritePngAtomically(png_path, width, height, pixels);
 }
 
-void ConvertMap(const std::string& in, const std::string& out, const SliceOptions& slice,
-                const GridWorldOptions& world, double resolution) {
+void ConvertMap(const std::string& in, const std::string& out,
+                const SliceOptions& slice, const GridWorldOptions& world,
+                double resolution) {
   const MapFormat from = DetectMapFormat(in);
   const MapFormat to = DetectMapFormat(out);
   if (from != MapFormat::kOctree && to == MapFormat::kOctree) {
@@ -173,10 +199,11 @@ void ConvertMap(const std::string& in, const std::string& out, const SliceOption
     model.Save(out);
     return;
   }
-  VOLOHM_THROW_UNLESS(from == MapFormat::kOctree && to == MapFormat::kMovingAi,
-                      "cannot convert " << in << " (" << MapFormatName(from) << ") to " << out
-                                        << " (" << MapFormatName(to)
-                                        << "); expected a grid to .bt/.ot, or .bt/.ot to .map");
+  VOLOHM_THROW_UNLESS(
+      from == MapFormat::kOctree && to == MapFormat::kMovingAi,
+      "cannot convert " << in << " (" << MapFormatName(from) << ") to " << out
+                        << " (" << MapFormatName(to)
+                        << "); expected a grid to .bt/.ot, or .bt/.ot to .map");
   const TopDownMap top = LoadTopDown(in, slice);
   MovingAiMap map;
   map.type = "octile";
@@ -185,7 +212,9 @@ void ConvertMap(const std::string& in, const std::string& out, const SliceOption
     for (int c = 0; c < top.cells.cols(); ++c) {
       // Moving AI row 0 is the top: the octree's highest y.
       const CellState s = top.cells.at({top.cells.rows() - 1 - r, c});
-      map.cells.at({r, c}) = s == CellState::kFree ? '.' : s == CellState::kBlocked ? '@' : 'O';
+      map.cells.at({r, c}) = s == CellState::kFree      ? '.'
+                             : s == CellState::kBlocked ? '@'
+                                                        : 'O';
     }
   }
   core::WriteFileAtomically(out, FormatMovingAiMap(map));

@@ -1,5 +1,7 @@
-// Any map the project reads, seen from above: FrozenLake maps (named or files), Moving AI
-// `.map` files and OctoMap `.bt`/`.ot` files. Backs `volohm map info|render|convert`.
+// Any map the project reads, seen from above: FrozenLake maps (named or files),
+// Moving AI
+// `.map` files and OctoMap `.bt`/`.ot` files. Backs `volohm map
+// info|render|convert`.
 #pragma once
 
 #include <Eigen/Core>
@@ -14,8 +16,8 @@ namespace volohm::mapping {
 enum class MapFormat { kFrozenLake, kMovingAi, kOctree };
 const char* MapFormatName(MapFormat format);
 
-// By name and extension: "4x4"/"8x8" and other text files are FrozenLake, `.map` is Moving
-// AI, `.bt`/`.ot` are octrees.
+// By name and extension: "4x4"/"8x8" and other text files are FrozenLake,
+// `.map` is Moving AI, `.bt`/`.ot` are octrees.
 MapFormat DetectMapFormat(const std::string& path);
 
 struct SliceOptions {
@@ -28,11 +30,13 @@ struct SliceOptions {
 struct TopDownMap {
   MapFormat format = MapFormat::kFrozenLake;
   core::Grid<CellState> cells;
-  double cell_size = 1.0;                            // metres per cell
-  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // world x, y of cell (0, 0)'s corner
+  double cell_size = 1.0;  // metres per cell
+  Eigen::Vector2d origin =
+      Eigen::Vector2d::Zero();  // world x, y of cell (0, 0)'s corner
 };
 
-// Grids: blocked cells (FrozenLake holes, Moving AI obstacles) are blocked, the rest free.
+// Grids: blocked cells (FrozenLake holes, Moving AI obstacles) are blocked, the
+// rest free.
 TopDownMap LoadTopDown(const std::string& path, const SliceOptions& slice = {});
 
 struct MapInfo {
@@ -53,14 +57,18 @@ struct MapInfo {
 MapInfo DescribeMap(const std::string& path, const SliceOptions& slice = {});
 std::string FormatMapInfo(const std::string& path, const MapInfo& info);
 
-// A PNG of the top-down map: blocked black, free white, unknown grey; at most `max_side`
-// pixels on the longer side, at least one pixel per cell when it fits.
-void RenderTopDown(const TopDownMap& map, const std::string& png_path, int max_side = 1024);
+// A PNG of the top-down map: blocked black, free white, unknown grey; at most
+// `max_side` pixels on the longer side, at least one pixel per cell when it
+// fits.
+void RenderTopDown(const TopDownMap& map, const std::string& png_path,
+                   int max_side = 1024);
 
-// A grid (FrozenLake or Moving AI) into a `.bt`/`.ot` ground-truth octree (obstacles of
-// `world.obstacle_height`, free space known up to that height; resolution `resolution`), or
-// an octree into a Moving AI `.map` slice (blocked '@', unknown 'O', free '.').
-void ConvertMap(const std::string& in, const std::string& out, const SliceOptions& slice,
-                const GridWorldOptions& world, double resolution);
+// A grid (FrozenLake or Moving AI) into a `.bt`/`.ot` ground-truth octree
+// (obstacles of `world.obstacle_height`, free space known up to that height;
+// resolution `resolution`), or an octree into a Moving AI `.map` slice (blocked
+// '@', unknown 'O', free '.').
+void ConvertMap(const std::string& in, const std::string& out,
+                const SliceOptions& slice, const GridWorldOptions& world,
+                double resolution);
 
 }  // namespace volohm::mapping

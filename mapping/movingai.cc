@@ -71,7 +71,8 @@ core::Grid<uint8_t> MovingAiMap::Blocked(const MovingAiOptions& options) const {
 }
 
 std::string FormatMovingAiMap(const MovingAiMap& map) {
-  std::string out = "type " + (map.type.empty() ? std::string("octile") : map.type) +
+  std::string out = "type " +
+                    (map.type.empty() ? std::string("octile") : map.type) +
                     "\nheight " + std::to_string(map.height()) + "\nwidth " +
                     std::to_string(map.width()) + "\nmap\n";
   for (int y = 0; y < map.height(); ++y) {

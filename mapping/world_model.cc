@@ -93,13 +93,15 @@ VoxelChanges WorldModel::Insert(const Scan& scan) {
 void WorldModel::FillBox(const Box& box, bool occupied) {
   octomap::OcTree& tree = *impl_->tree;
   const double res = tree.getResolution();
-  const float value = occupied ? tree.getClampingThresMaxLog() : tree.getClampingThresMinLog();
+  const float value =
+      occupied ? tree.getClampingThresMaxLog() : tree.getClampingThresMinLog();
   // Voxel centres sit at (k + 0.5) * res.
   const auto first = [&](double lo) { return std::ceil(lo / res - 0.5); };
   for (double i = first(box.min.x()); (i + 0.5) * res <= box.max.x(); ++i) {
     for (double j = first(box.min.y()); (j + 0.5) * res <= box.max.y(); ++j) {
       for (double k = first(box.min.z()); (k + 0.5) * res <= box.max.z(); ++k) {
-        tree.setNodeValue((i + 0.5) * res, (j + 0.5) * res, (k + 0.5) * res, value, true);
+        tree.setNodeValue((i + 0.5) * res, (j + 0.5) * res, (k + 0.5) * res,
+                          value, true);
       }
     }
   }
@@ -116,7 +118,8 @@ Occupancy WorldModel::At(const Eigen::Vector3d& point) const {
 
 void WorldModel::ForEachLeaf(
     const Eigen::Vector3d& min, const Eigen::Vector3d& max,
-    const std::function<void(const Eigen::Vector3d&, double, bool)>& visit) const {
+    const std::function<void(const Eigen::Vector3d&, double, bool)>& visit)
+    const {
   const octomap::OcTree& tree = *impl_->tree;
   for (auto it = tree.begin_leafs_bbx(ToOctomap(min), ToOctomap(max)),
             end = tree.end_leafs_bbx();
@@ -129,17 +132,20 @@ VoxelCounts WorldModel::CountVoxels(const Eigen::Vector3d& min,
                                     const Eigen::Vector3d& max) const {
   VoxelCounts counts;
   const double res = resolution();
-  ForEachLeaf(min, max, [&](const Eigen::Vector3d& c, double size, bool occupied) {
-    // A pruned leaf stands for (size / resolution)^3 voxels; count those inside the box.
-    long n = 1;
-    if (size > res * 1.5) {
-      const Eigen::Vector3d lo = (c.array() - size / 2).max(min.array());
-      const Eigen::Vector3d hi = (c.array() + size / 2).min(max.array());
-      const Eigen::Vector3d extent = ((hi - lo) / res).array().round().max(0.0);
-      n = static_cast<long>(extent.x() * extent.y() * extent.z());
-    }
-    (occupied ? counts.occupied : counts.free) += n;
-  });
+  ForEachLeaf(
+      min, max, [&](const Eigen::Vector3d& c, double size, bool occupied) {
+        // A pruned leaf stands for (size / resolution)^3 voxels; count those
+        // inside the box.
+        long n = 1;
+        if (size > res * 1.5) {
+          const Eigen::Vector3d lo = (c.array() - size / 2).max(min.array());
+          const Eigen::Vector3d hi = (c.array() + size / 2).min(max.array());
+          const Eigen::Vector3d extent =
+              ((hi - lo) / res).array().round().max(0.0);
+          n = static_cast<long>(extent.x() * extent.y() * extent.z());
+        }
+        (occupied ? counts.occupied : counts.free) += n;
+      });
   return counts;
 }
 

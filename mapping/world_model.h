@@ -58,8 +58,9 @@ class WorldModel {
   // and returns the changes; the change set is reset afterwards.
   VoxelChanges Insert(const Scan& scan);
 
-  // Sets every voxel whose centre lies in `box` to the clamped occupied or free value, as a
-  // ground truth would be (used to turn grids into octrees). No change is reported.
+  // Sets every voxel whose centre lies in `box` to the clamped occupied or free
+  // value, as a ground truth would be (used to turn grids into octrees). No
+  // change is reported.
   void FillBox(const Box& box, bool occupied);
 
   Occupancy At(const Eigen::Vector3d& point) const;
@@ -67,11 +68,11 @@ class WorldModel {
   VoxelCounts CountVoxels(const Eigen::Vector3d& min,
                           const Eigen::Vector3d& max) const;
 
-  // Calls visit(centre, edge length, occupied) for every known leaf that overlaps
-  // [min, max]; a pruned leaf is one call for its whole cube.
-  void ForEachLeaf(
-      const Eigen::Vector3d& min, const Eigen::Vector3d& max,
-      const std::function<void(const Eigen::Vector3d&, double, bool)>& visit) const;
+  // Calls visit(centre, edge length, occupied) for every known leaf that
+  // overlaps [min, max]; a pruned leaf is one call for its whole cube.
+  void ForEachLeaf(const Eigen::Vector3d& min, const Eigen::Vector3d& max,
+                   const std::function<void(const Eigen::Vector3d&, double,
+                                            bool)>& visit) const;
 
   // `.bt` (maximum-likelihood binary) or `.ot` (full), by extension.
   void Save(const std::string& path) const;

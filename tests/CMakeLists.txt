@@ -31,6 +31,7 @@ volohm_test(core_tests
 volohm_test(mapping_tests
   mapping/change_detector_test.cc
   mapping/grid_abstraction_test.cc
+  mapping/map_files_test.cc
   mapping/ground_truth_world_test.cc
   mapping/movingai_test.cc
   mapping/range_sensor_test.cc
@@ -51,5 +52,6 @@ volohm_test(learning_tests
   learning/volitional_rule_test.cc)
 
 volohm_test(apps_tests
+  apps/map_cli_test.cc
   apps/replicate_cli_test.cc)
 add_dependencies(apps_tests volohm)

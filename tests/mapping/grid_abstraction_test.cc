@@ -8,12 +8,14 @@
 namespace volohm::mapping {
 namespace {
 
-// The walled 10 m x 10 m room of 1 m cells, mapped by a noisy lidar from three viewpoints.
+// The walled 10 m x 10 m room of 1 m cells, mapped by a noisy lidar from three
+// viewpoints.
 struct MappedRoom {
   MappedRoom() {
     core::Grid<uint8_t> blocked(10, 10, 0);
     for (int i = 0; i < 10; ++i) {
-      blocked.at({0, i}) = blocked.at({9, i}) = blocked.at({i, 0}) = blocked.at({i, 9}) = 1;
+      blocked.at({0, i}) = blocked.at({9, i}) = blocked.at({i, 0}) =
+          blocked.at({i, 9}) = 1;
     }
     blocked.at({4, 4}) = 1;  // a pillar
     world = GroundTruthWorld::FromGrid(blocked, {});
@@ -58,22 +60,25 @@ TEST(GridAbstraction, WallsAndPillarBlockAndTheRestOfTheRoomIsFree) {
 
 TEST(GridAbstraction, LargeRobotBlocksCellsNextToObstacles) {
   MappedRoom room;
-  room.options.robot_radius = 0.6;  // more than the 0.5 m from a centre to the next cell
+  room.options.robot_radius =
+      0.6;  // more than the 0.5 m from a centre to the next cell
   const GridAbstraction abstraction(room.model, room.options);
   EXPECT_EQ(abstraction.cells().at({4, 5}), CellState::kBlocked);
-  EXPECT_EQ(abstraction.cells().at({5, 5}), CellState::kFree);  // diagonal: 0.71 m away
+  EXPECT_EQ(abstraction.cells().at({5, 5}),
+            CellState::kFree);  // diagonal: 0.71 m away
 }
 
 TEST(GridAbstraction, UnseenSpaceStaysUnknown) {
   MappedRoom room;
-  room.options.frame.rows = room.options.frame.cols = 12;  // two rows beyond the walls
+  room.options.frame.rows = room.options.frame.cols =
+      12;  // two rows beyond the walls
   const GridAbstraction abstraction(room.model, room.options);
   EXPECT_EQ(abstraction.cells().at({11, 11}), CellState::kUnknown);
   EXPECT_EQ(abstraction.cells().at({10, 5}), CellState::kUnknown);
 }
 
-// After a change, the incremental update must agree with a rebuild from scratch, having
-// recomputed only what the change reached.
+// After a change, the incremental update must agree with a rebuild from
+// scratch, having recomputed only what the change reached.
 TEST(GridAbstraction, IncrementalUpdateMatchesARebuild) {
   MappedRoom room;
   GridAbstraction incremental(room.model, room.options);
@@ -89,7 +94,8 @@ TEST(GridAbstraction, IncrementalUpdateMatchesARebuild) {
   EXPECT_EQ(incremental.projection(), rebuilt.projection());
   EXPECT_EQ(incremental.cells(), rebuilt.cells());
   EXPECT_EQ(incremental.cells().at({2, 6}), CellState::kBlocked);
-  EXPECT_NE(std::find(changed.begin(), changed.end(), core::Cell{2, 6}), changed.end());
+  EXPECT_NE(std::find(changed.begin(), changed.end(), core::Cell{2, 6}),
+            changed.end());
   EXPECT_LT(max_columns, 2000);  // of 10,000 columns
 }
 

@@ -1,0 +1,94 @@
+// End-to-end: `volohm map` on every supported format, and its messages on bad
+// input.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+using ::testing::HasSubstr;
+
+struct CommandRun {
+  int exit_code;
+  std::string output;
+};
+
+CommandRun Volohm(const std::string& args) {
+  const std::string command = std::string(VOLOHM_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buffer;
+  size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+std::string Temp(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("volohm_map_e2e_" + std::to_string(getpid()) + "_" + name))
+      .string();
+}
+
+const std::string kData = VOLOHM_SHARED_DATA;
+
+TEST(VolohmMapCli, InfoOnEveryFormat) {
+  const CommandRun geb = Volohm("map info " + kData + "/octomap/geb079.bt");
+  ASSERT_EQ(geb.exit_code, 0) << geb.output;
+  EXPECT_THAT(geb.output, HasSubstr("532566 nodes"));
+  EXPECT_THAT(geb.output, HasSubstr("143729 occupied leaves"));
+  EXPECT_THAT(geb.output, HasSubstr("resolution  0.08 m"));
+  const CommandRun maze =
+      Volohm("map info " + kData + "/movingai/maze/maze512-1-0.map");
+  ASSERT_EQ(maze.exit_code, 0) << maze.output;
+  EXPECT_THAT(maze.output, HasSubstr("512 x 512 cells"));
+  const CommandRun lake = Volohm("map info 8x8");
+  EXPECT_THAT(lake.output, HasSubstr("occupied    10"));
+}
+
+TEST(VolohmMapCli, RenderAndConvert) {
+  const std::string png = Temp("geb.png");
+  ASSERT_EQ(Volohm("map render " + kData + "/octomap/geb079.bt --out " + png)
+                .exit_code,
+            0);
+  EXPECT_TRUE(std::filesystem::exists(png));
+  const std::string tree = Temp("arena.bt"), slice = Temp("arena.map");
+  const CommandRun to_tree =
+      Volohm("map convert " + kData + "/movingai/dao/arena.map " + tree +
+             " --resolution 0.5");
+  ASSERT_EQ(to_tree.exit_code, 0) << to_tree.output;
+  const CommandRun to_slice = Volohm("map convert " + tree + " " + slice);
+  ASSERT_EQ(to_slice.exit_code, 0) << to_slice.output;
+  EXPECT_THAT(Volohm("map info " + slice).output, HasSubstr("98 x 98 cells"));
+}
+
+TEST(VolohmMapCli, BadInputExitsTwoNamingTheFile) {
+  const std::string bad = Temp("bad.bt");
+  std::ofstream(bad) << "not an octree\n";
+  CommandRun run = Volohm("map info " + bad);
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.output,
+              HasSubstr(bad + ":1: 'not an octree' is not an OctoMap header"));
+  const std::string ragged = Temp("ragged.map");
+  std::ofstream(ragged) << "type octile\nheight 2\nwidth 3\nmap\n...\n..\n";
+  run = Volohm("map info " + ragged);
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.output,
+              HasSubstr(ragged + ":6: row has 2 cells; expected width 3"));
+  run = Volohm("map convert 4x4 " + Temp("x.map"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.output, HasSubstr("cannot convert 4x4"));
+  run = Volohm("map render 4x4");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.output, HasSubstr("--out"));
+}
+
+}  // namespace

@@ -1,0 +1,87 @@
+#include "mapping/map_files.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "core/atomic_file.h"
+#include "core/check.h"
+#include "core/text_file.h"
+#include "mapping/movingai.h"
+#include "mapping/world_model.h"
+
+namespace volohm::mapping {
+namespace {
+
+std::string TempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("volohm_mf_" + std::to_string(getpid()) + "_" + name))
+      .string();
+}
+
+TEST(MapFiles, FormatsByNameAndExtension) {
+  EXPECT_EQ(DetectMapFormat("4x4"), MapFormat::kFrozenLake);
+  EXPECT_EQ(DetectMapFormat("a/b.map"), MapFormat::kMovingAi);
+  EXPECT_EQ(DetectMapFormat("x.bt"), MapFormat::kOctree);
+  EXPECT_EQ(DetectMapFormat("x.ot"), MapFormat::kOctree);
+}
+
+TEST(MapFiles, DescribesGridsAndGeb079) {
+  const MapInfo lake = DescribeMap("4x4");
+  EXPECT_EQ(lake.width, 4);
+  EXPECT_EQ(lake.occupied, 4);  // the holes
+  EXPECT_EQ(lake.free, 12);
+  const MapInfo arena =
+      DescribeMap(std::string(VOLOHM_SHARED_DATA) + "/movingai/dao/arena.map");
+  EXPECT_EQ(arena.width, 49);
+  EXPECT_EQ(arena.occupied + arena.free, 49 * 49);
+  const MapInfo geb =
+      DescribeMap(std::string(VOLOHM_SHARED_DATA) + "/octomap/geb079.bt");
+  EXPECT_EQ(geb.octree_nodes, 532566u);
+  EXPECT_EQ(geb.octree_occupied_leaves, 143729u);
+  EXPECT_NEAR(geb.resolution, 0.08, 1e-9);
+  EXPECT_GT(geb.occupied, 1000);
+  EXPECT_GT(geb.free, 1000);
+  EXPECT_GT(geb.unknown, 0);
+}
+
+// A grid goes to an octree and back to a Moving AI slice with the same
+// obstacles.
+TEST(MapFiles, GridToOctreeToMovingAiRoundTrip) {
+  const std::string lake = TempPath("lake.txt");
+  core::WriteFileAtomically(lake, "SFFH\nFHFF\nFFFG\n");
+  const std::string tree = TempPath("lake.bt");
+  const std::string slice = TempPath("lake.map");
+  ConvertMap(lake, tree, {}, {}, 0.25);
+  const WorldModel model = WorldModel::Load(tree);
+  EXPECT_EQ(model.At({3.5, 0.5, 0.5}),
+            Occupancy::kOccupied);  // the hole at row 0, col 3
+  EXPECT_EQ(model.At({0.5, 0.5, 0.5}), Occupancy::kFree);
+  ConvertMap(tree, slice, {}, {}, 0.25);
+  const MovingAiMap map = LoadMovingAiMap(slice);
+  EXPECT_EQ(map.width(), 16);  // 4 cells of 4 voxels
+  EXPECT_EQ(map.height(), 12);
+  // Moving AI row 0 is the top of the slice: the grid's last row (largest y).
+  EXPECT_FALSE(map.Passable(13, 11));  // grid row 0, col 3 (a hole)
+  EXPECT_TRUE(map.Passable(1, 11));
+  EXPECT_FALSE(map.Passable(5, 7));  // grid row 1, col 1
+}
+
+TEST(MapFiles, RenderWritesAPng) {
+  const std::string png = TempPath("lake.png");
+  RenderTopDown(LoadTopDown("8x8"), png, 64);
+  const std::string bytes = core::ReadTextFile(png, "png");
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  EXPECT_GT(bytes.size(), 50u);
+}
+
+TEST(MapFiles, RejectsImpossibleConversions) {
+  EXPECT_THAT([] { ConvertMap("4x4", TempPath("x.map"), {}, {}, 0.1); },
+              ::testing::ThrowsMessage<core::InputError>(::testing::HasSubstr(
+                  "expected a grid to .bt/.ot, or .bt/.ot to .map")));
+}
+
+}  // namespace
+}  // namespace volohm::mapping
