@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/check.h"
+#include "mapping/world_model.h"
 
 namespace volohm::mapping {
 
@@ -100,6 +101,12 @@ std::optional<double> GroundTruthWorld::CastRay(
   if (floor_z_ && direction.z() < -1e-15) {
     const double t = (*floor_z_ - origin.z()) / direction.z();
     if (t >= 0) best = std::min(best, t);
+  }
+  if (octree_) {
+    if (const auto hit =
+            octree_->CastRay(origin, direction, std::min(best, max_range))) {
+      best = std::min(best, *hit);
+    }
   }
   if (best <= max_range) return best;
   return std::nullopt;

@@ -5,12 +5,15 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "core/grid.h"
 
 namespace volohm::mapping {
+
+class WorldModel;
 
 struct Box {
   Eigen::Vector3d min = Eigen::Vector3d::Zero();
@@ -48,6 +51,13 @@ class GroundTruthWorld {
   static GroundTruthWorld FromGrid(const core::Grid<uint8_t>& blocked,
                                    const GridWorldOptions& options);
 
+  // A scanned world as static geometry (an octree loaded from .bt/.ot, say);
+  // boxes and scheduled changes come on top of it. Rays stop at its occupied
+  // voxels.
+  void SetStaticOctree(std::shared_ptr<const WorldModel> octree) {
+    octree_ = std::move(octree);
+  }
+
   int AddBox(const Box& box);  // returns the box's id
   void RemoveBox(int id);      // throws InputError for an unknown or removed id
   void SetFloor(std::optional<double> z) { floor_z_ = z; }
@@ -60,7 +70,7 @@ class GroundTruthWorld {
   std::optional<double> CastRay(const Eigen::Vector3d& origin,
                                 const Eigen::Vector3d& direction,
                                 double max_range) const;
-  bool Occupied(const Eigen::Vector3d& point) const;
+  bool Occupied(const Eigen::Vector3d& point) const;  // boxes only
 
   // Schedules a change; changes apply in time order.
   void Schedule(const WorldChange& change);
@@ -77,6 +87,7 @@ class GroundTruthWorld {
   };
   std::vector<Entry> boxes_;
   std::optional<double> floor_z_;
+  std::shared_ptr<const WorldModel> octree_;
   Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();
   std::vector<WorldChange> pending_;  // sorted by time
 };

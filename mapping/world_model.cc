@@ -109,6 +109,22 @@ void WorldModel::FillBox(const Box& box, bool occupied) {
   tree.resetChangeDetection();
 }
 
+std::optional<double> WorldModel::CastRay(const Eigen::Vector3d& origin,
+                                          const Eigen::Vector3d& direction,
+                                          double max_range) const {
+  octomap::point3d end;
+  if (!impl_->tree->castRay(ToOctomap(origin), ToOctomap(direction), end,
+                            /*ignoreUnknownCells=*/true, max_range)) {
+    return std::nullopt;
+  }
+  // castRay returns the hit voxel's centre: the surface is about half a voxel
+  // nearer.
+  const double distance = std::max(
+      0.0, (ToEigen(end) - origin).norm() - impl_->tree->getResolution() / 2);
+  if (distance > max_range) return std::nullopt;
+  return distance;
+}
+
 Occupancy WorldModel::At(const Eigen::Vector3d& point) const {
   const octomap::OcTreeNode* node = impl_->tree->search(ToOctomap(point));
   if (node == nullptr) return Occupancy::kUnknown;

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,13 @@ class WorldModel {
   // value, as a ground truth would be (used to turn grids into octrees). No
   // change is reported.
   void FillBox(const Box& box, bool occupied);
+
+  // Distance from `origin` along the unit `direction` to the first occupied
+  // voxel within `max_range` (OctoMap's castRay; unknown space counts as free),
+  // or nothing.
+  std::optional<double> CastRay(const Eigen::Vector3d& origin,
+                                const Eigen::Vector3d& direction,
+                                double max_range) const;
 
   Occupancy At(const Eigen::Vector3d& point) const;
   // Leaf voxels (at full resolution) with centres inside [min, max], by state.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <memory>
 
 #include "core/check.h"
 #include "mapping/ground_truth_world.h"
@@ -128,6 +129,60 @@ TEST(CellFrame, MapsPointsToCells) {
   EXPECT_EQ(frame.CellAt(1.74, 0.26), (core::Cell{0, 3}));
   EXPECT_FALSE(frame.CellAt(2.01, 0.2).has_value());
   EXPECT_FALSE(frame.CellAt(-0.01, 0.2).has_value());
+}
+
+}  // namespace
+}  // namespace volohm::mapping
+
+namespace volohm::mapping {
+namespace {
+
+// OctoMap's scanned building floor as ground truth: a pallet put in its
+// corridor is detected from lidar scans of a robot that mapped the corridor
+// first.
+TEST(ChangeDetector, DetectsABoxAddedToTheGeb079Corridor) {
+  GroundTruthWorld world;
+  world.SetStaticOctree(std::make_shared<const WorldModel>(WorldModel::Load(
+      std::string(VOLOHM_SHARED_DATA) + "/octomap/geb079.bt")));
+  LidarOptions lidar;
+  lidar.beams = 720;
+  lidar.mount_height = 0.5;
+  lidar.range_noise_sd = 0.02;
+  CellFrame frame;
+  frame.origin_x = -8;
+  frame.origin_y = -8;
+  frame.rows = 16;
+  frame.cols = 39;
+  frame.z_min = 0.2;
+  frame.z_max = 1.5;
+  WorldModel model;
+  ChangeDetector detector(frame);
+  core::Rng rng(8);
+  int warmup_events = 0;
+  // From (4.5, -0.2) the corridor is clear to beyond x = 20 for y in [-0.4,
+  // 0.3].
+  const Pose2 pose{4.5, -0.2, 0.0};
+  for (int i = 0; i < 20; ++i) {
+    warmup_events +=
+        detector
+            .Observe(model,
+                     model.Insert(ScanLidar(world, pose, 0.0, lidar, rng)), i)
+            .has_value();
+  }
+  EXPECT_EQ(warmup_events, 0);
+  world.AddBox({{8.02, -0.98, -0.3}, {8.98, -0.02, 1.5}});
+  detector.NoteTrueChange(20);
+  std::optional<OmEvent> event;
+  for (int i = 20; i < 40 && !event; ++i) {
+    event = detector.Observe(
+        model, model.Insert(ScanLidar(world, pose, 0.0, lidar, rng)), i);
+  }
+  ASSERT_TRUE(event.has_value());
+  EXPECT_EQ(event->cells.size(), 1u);
+  EXPECT_EQ(event->cells[0].cell,
+            (core::Cell{7, 16}));  // x 8..9, y -1..0 from (-8, -8)
+  EXPECT_TRUE(event->cells[0].blocked);
+  EXPECT_LE(event->latency(), 6);
 }
 
 }  // namespace
