@@ -4,8 +4,10 @@
 #include <octomap/OcTree.h>
 
 #include <chrono>
+#include <memory>
 
 #include "mapping/change_detector.h"
+#include "mapping/grid_abstraction.h"
 #include "mapping/range_sensor.h"
 #include "mapping/world_model.h"
 
@@ -126,6 +128,100 @@ void BM_ChangeToEvent(benchmark::State& state) {
 BENCHMARK(BM_ChangeToEvent)
     ->UseManualTime()
     ->Iterations(20)
+    ->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace volohm
+
+namespace volohm {
+namespace {
+
+// A known side x side metre world (1 m cells, a wall every 5 cells with gaps)
+// at 0.2 m, and the changes of one scan that sees a new box near (5.5, 2.5).
+struct AbstractionSetup {
+  explicit AbstractionSetup(int side) {
+    mapping::WorldModelOptions model_options;
+    model_options.resolution = 0.2;
+    model = std::make_unique<mapping::WorldModel>(model_options);
+    core::Grid<uint8_t> blocked(side, side, 0);
+    for (int r = 0; r < side; ++r) {
+      for (int c = 0; c < side; ++c)
+        blocked.at({r, c}) = (c % 5 == 0 && r % 7 != 3) ? 1 : 0;
+    }
+    mapping::GridWorldOptions grid;
+    grid.obstacle_height = 0.4;
+    for (int i = 0; i < blocked.size(); ++i) {
+      model->FillBox(mapping::CellBox(blocked.CellOf(i), grid),
+                     blocked[i] != 0);
+    }
+    world = mapping::GroundTruthWorld::FromGrid(blocked, grid);
+    options.frame.rows = options.frame.cols = side;
+    options.frame.z_min = 0.05;
+    options.frame.z_max = 0.4;
+    options.robot_radius = 0.3;
+  }
+  std::unique_ptr<mapping::WorldModel> model;
+  mapping::GroundTruthWorld world;
+  mapping::GridAbstractionOptions options;
+};
+
+// Incremental update after a one-box change: its cost follows the change, not
+// the map. The changes of the scans that see the box are merged and applied to
+// a copy of the abstraction built before them.
+void BM_AbstractionUpdateOneBox(benchmark::State& state) {
+  AbstractionSetup setup(static_cast<int>(state.range(0)));
+  const mapping::GridAbstraction before(*setup.model, setup.options);
+  setup.world.AddBox({{6.1, 2.1, 0}, {6.9, 2.9, 0.4}});
+  mapping::LidarOptions lidar;
+  lidar.beams = 360;
+  lidar.mount_height = 0.2;
+  lidar.max_range = 4;
+  core::Rng rng(2);
+  mapping::VoxelChanges merged;
+  for (int i = 0; i < 6; ++i) {
+    const auto c = setup.model->Insert(
+        mapping::ScanLidar(setup.world, {8.5, 2.5, 0}, 0.0, lidar, rng));
+    using List = std::vector<Eigen::Vector3d> mapping::VoxelChanges::*;
+    for (const List list :
+         {&mapping::VoxelChanges::occupied, &mapping::VoxelChanges::freed,
+          &mapping::VoxelChanges::discovered,
+          &mapping::VoxelChanges::newly_free}) {
+      (merged.*list)
+          .insert((merged.*list).end(), (c.*list).begin(), (c.*list).end());
+    }
+  }
+  int changed_cells = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    mapping::GridAbstraction abstraction = before;
+    state.ResumeTiming();
+    changed_cells =
+        static_cast<int>(abstraction.Update(*setup.model, merged).size());
+    state.counters["columns_recomputed"] = abstraction.columns_recomputed();
+    state.counters["cells_recomputed"] = abstraction.cells_recomputed();
+  }
+  state.counters["cells_changed"] = changed_cells;
+  state.counters["map_cells"] = state.range(0) * state.range(0);
+}
+BENCHMARK(BM_AbstractionUpdateOneBox)
+    ->Arg(20)
+    ->Arg(80)
+    ->ArgName("side_m")
+    ->Unit(benchmark::kMicrosecond);
+
+// For contrast: the same abstraction rebuilt from the whole octree.
+void BM_AbstractionRebuild(benchmark::State& state) {
+  AbstractionSetup setup(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        mapping::GridAbstraction(*setup.model, setup.options));
+  }
+  state.counters["map_cells"] = state.range(0) * state.range(0);
+}
+BENCHMARK(BM_AbstractionRebuild)
+    ->Arg(20)
+    ->Arg(80)
+    ->ArgName("side_m")
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -48,6 +48,24 @@ bool OmEvent::Intersects(const std::vector<core::Cell>& route) const {
   });
 }
 
+bool OmEvent::IntersectsPath(const std::vector<Eigen::Vector2d>& path,
+                             const CellFrame& frame) const {
+  std::vector<core::Cell> route;
+  const auto add = [&](const Eigen::Vector2d& p) {
+    if (const auto cell = frame.CellAt(p.x(), p.y())) route.push_back(*cell);
+  };
+  for (size_t i = 0; i < path.size(); ++i) {
+    add(path[i]);
+    if (i + 1 == path.size()) break;
+    const double length = (path[i + 1] - path[i]).norm();
+    const int steps =
+        static_cast<int>(std::ceil(length / (frame.cell_size / 4)));
+    for (int k = 1; k < steps; ++k)
+      add(path[i] + (path[i + 1] - path[i]) * k / steps);
+  }
+  return Intersects(route);
+}
+
 ChangeDetector::ChangeDetector(const CellFrame& frame,
                                const ChangeDetectorOptions& options)
     : frame_(frame), options_(options) {

@@ -67,6 +67,10 @@ struct OmEvent {
   double latency() const { return detected_time - true_change_time; }
   // Whether any changed cell lies on `route`.
   bool Intersects(const std::vector<core::Cell>& route) const;
+  // Whether any changed cell lies under the polyline `path` (world x, y in
+  // metres), which is sampled every quarter cell.
+  bool IntersectsPath(const std::vector<Eigen::Vector2d>& path,
+                      const CellFrame& frame) const;
 };
 
 enum class CellState : char { kUnknown, kFree, kBlocked };

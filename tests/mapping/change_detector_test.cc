@@ -107,6 +107,9 @@ TEST(ChangeDetector, AddedBoxGivesOneBlockedEventAndItsRemovalAnUnblockedOne) {
   EXPECT_LE(events[0].latency(), 3);
   EXPECT_TRUE(events[0].Intersects({{5, 4}, {5, 5}, {5, 6}, {5, 7}}));
   EXPECT_FALSE(events[0].Intersects({{4, 4}, {4, 5}}));
+  EXPECT_TRUE(events[0].IntersectsPath({{2.5, 5.5}, {8.5, 5.5}}, room.frame));
+  EXPECT_FALSE(events[0].IntersectsPath({{2.5, 4.5}, {8.5, 4.5}, {8.5, 3.5}},
+                                        room.frame));
 
   room.world.RemoveBox(box);
   detector.NoteTrueChange(60);

@@ -99,5 +99,31 @@ TEST(GridAbstraction, IncrementalUpdateMatchesARebuild) {
   EXPECT_LT(max_columns, 2000);  // of 10,000 columns
 }
 
+// The real scanned floor abstracts into 1 m cells: its corridor is free along
+// its length.
+TEST(GridAbstraction, AbstractsGeb079) {
+  const WorldModel model =
+      WorldModel::Load(std::string(VOLOHM_SHARED_DATA) + "/octomap/geb079.bt");
+  GridAbstractionOptions options;
+  options.frame.origin_x = -8;
+  options.frame.origin_y = -8;
+  options.frame.rows = 16;
+  options.frame.cols = 39;
+  options.frame.z_min = 0.2;
+  options.frame.z_max = 1.5;
+  options.robot_radius = 0.2;
+  const GridAbstraction abstraction(model, options);
+  int free_in_corridor = 0, counts[3] = {0, 0, 0};
+  for (int c = 0; c < 39; ++c)
+    free_in_corridor += abstraction.cells().at({7, c}) == CellState::kFree;
+  for (int i = 0; i < abstraction.cells().size(); ++i) {
+    ++counts[static_cast<int>(abstraction.cells()[i])];
+  }
+  EXPECT_GT(free_in_corridor, 15);  // the corridor row y in [-1, 0]
+  EXPECT_GT(counts[0], 0);          // unknown beyond the scan
+  EXPECT_GT(counts[1], 0);          // free
+  EXPECT_GT(counts[2], 0);          // blocked
+}
+
 }  // namespace
 }  // namespace volohm::mapping
