@@ -12,26 +12,14 @@
 #include <sstream>
 #include <string>
 
+#include "tests/apps/volohm_process.h"
+
 namespace {
 
 using ::testing::HasSubstr;
 
-struct CommandRun {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
-
-CommandRun Volohm(const std::string& args) {
-  const std::string command = std::string(VOLOHM_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using volohm::testing::CommandRun;
+using volohm::testing::Volohm;
 
 std::string FreshDir(const std::string& name) {
   const auto dir =
