@@ -31,24 +31,23 @@ GridAbstraction::GridAbstraction(const WorldModel& model,
                            f.origin_y + rows * column_size_, f.z_max);
   model.ForEachLeaf(
       lo, hi, [&](const Eigen::Vector3d& center, double size, bool occupied) {
-        const int c0 = std::max(
-            0,
-            static_cast<int>(std::floor(
-                (center.x() - size / 2 - f.origin_x) / column_size_ + 1e-6)));
-        const int c1 = std::min(
-            cols - 1,
-            static_cast<int>(std::ceil(
-                (center.x() + size / 2 - f.origin_x) / column_size_ - 1e-6)) -
-                1);
-        const int r0 = std::max(
-            0,
-            static_cast<int>(std::floor(
-                (center.y() - size / 2 - f.origin_y) / column_size_ + 1e-6)));
-        const int r1 = std::min(
-            rows - 1,
-            static_cast<int>(std::ceil(
-                (center.y() + size / 2 - f.origin_y) / column_size_ - 1e-6)) -
-                1);
+        // The columns whose centres lie in the leaf's cube. Leaf centres come
+        // from floats, so they are off by ~1e-6 columns: rounding at half a
+        // column absorbs that.
+        const auto first = [&](double lo, double origin) {
+          return static_cast<int>(
+              std::ceil((lo - origin) / column_size_ - 0.5));
+        };
+        const auto last = [&](double hi, double origin) {
+          return static_cast<int>(
+              std::floor((hi - origin) / column_size_ - 0.5));
+        };
+        const int c0 = std::max(0, first(center.x() - size / 2, f.origin_x));
+        const int c1 =
+            std::min(cols - 1, last(center.x() + size / 2, f.origin_x));
+        const int r0 = std::max(0, first(center.y() - size / 2, f.origin_y));
+        const int r1 =
+            std::min(rows - 1, last(center.y() + size / 2, f.origin_y));
         for (int r = r0; r <= r1; ++r) {
           for (int c = c0; c <= c1; ++c) {
             CellState& s = projection_.at({r, c});

@@ -23,6 +23,8 @@ struct Benchmark {
   int problems;
 };
 
+void PrintTo(const Benchmark& b, std::ostream* os) { *os << b.map; }
+
 class MovingAiBenchmarks : public ::testing::TestWithParam<Benchmark> {};
 
 TEST_P(MovingAiBenchmarks, LoadWithTheirSizesAndEveryScenarioLine) {
