@@ -192,6 +192,19 @@ WorldModel WorldModel::Load(const std::string& path) {
   in.seekg(0);
   std::unique_ptr<octomap::OcTree> tree;
   if (first_line.rfind("# Octomap OcTree binary file", 0) == 0) {
+    // OctoMap reads any tree id into an OcTree: check it is one.
+    std::string line;
+    int line_number = 1;
+    while (std::getline(in, line) && line != "data") {
+      ++line_number;
+      VOLOHM_THROW_UNLESS(
+          line.rfind("id ", 0) != 0 || line == "id OcTree",
+          path << ":" << line_number << ": '" << line
+               << "'; expected 'id OcTree' (other octree types are not "
+                  "supported)");
+    }
+    in.clear();
+    in.seekg(0);
     tree = std::make_unique<octomap::OcTree>(0.1);
     VOLOHM_THROW_UNLESS(
         tree->readBinary(in) && tree->size() > 0,

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "core/check.h"
 
@@ -95,6 +96,33 @@ TEST(WorldModel, RejectsCorruptFilesNamingThem) {
   EXPECT_THAT(
       [&] { WorldModel::Load(truncated); },
       ThrowsMessage<core::InputError>(HasSubstr("corrupt binary octree")));
+  // A real tree whose header lies about its size, and one of another octree
+  // type.
+  WorldModel model_to_corrupt;
+  core::Rng rng(2);
+  model_to_corrupt.Insert(WallScan(rng));
+  const std::string good = TempPath("good.bt");
+  model_to_corrupt.Save(good);
+  std::string text;
+  {
+    std::ifstream in(good, std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const size_t size_at = text.find("size ");
+  const size_t size_end = text.find('\n', size_at);
+  const std::string wrong_size = TempPath("size.bt");
+  std::ofstream(wrong_size, std::ios::binary)
+      << text.substr(0, size_at) << "size 99999999" << text.substr(size_end);
+  EXPECT_THAT(
+      [&] { WorldModel::Load(wrong_size); },
+      ThrowsMessage<core::InputError>(HasSubstr("corrupt binary octree")));
+  const size_t id_at = text.find("id OcTree");
+  const std::string other_type = TempPath("type.bt");
+  std::ofstream(other_type, std::ios::binary)
+      << text.substr(0, id_at) << "id ColorOcTree" << text.substr(id_at + 9);
+  EXPECT_THAT([&] { WorldModel::Load(other_type); },
+              ThrowsMessage<core::InputError>(
+                  HasSubstr("'id ColorOcTree'; expected 'id OcTree'")));
   EXPECT_THAT([&] { WorldModel::Load("/nonexistent.bt"); },
               ThrowsMessage<core::InputError>(
                   HasSubstr("/nonexistent.bt: cannot open")));
