@@ -35,6 +35,9 @@ void ChangeDetectorOptions::Validate() const {
       "max_free_voxels = " << max_free_voxels
                            << " is invalid; expected 0 <= it < min_voxels = "
                            << min_voxels);
+  VOLOHM_THROW_UNLESS(min_changed_voxels >= 1,
+                      "min_changed_voxels = " << min_changed_voxels
+                                              << " is invalid; expected >= 1");
   VOLOHM_THROW_UNLESS(settle >= 0,
                       "settle = " << settle << " is invalid; expected >= 0");
   VOLOHM_THROW_UNLESS(
@@ -74,6 +77,8 @@ ChangeDetector::ChangeDetector(const CellFrame& frame,
   reported_ =
       core::Grid<CellState>(frame_.rows, frame_.cols, CellState::kUnknown);
   known_since_ = core::Grid<long>(frame_.rows, frame_.cols, 0);
+  occupied_since_ = core::Grid<int>(frame_.rows, frame_.cols, 0);
+  freed_since_ = core::Grid<int>(frame_.rows, frame_.cols, 0);
 }
 
 CellState ChangeDetector::Measure(const WorldModel& model, core::Cell cell,
@@ -94,6 +99,13 @@ CellState ChangeDetector::Measure(const WorldModel& model, core::Cell cell,
     return CellState::kBlocked;
   }
   return CellState::kFree;
+}
+
+void ChangeDetector::Settle(int index, CellState state) {
+  reported_[index] = state;
+  occupied_since_[index] = 0;
+  freed_since_[index] = 0;
+  pending_.erase(index);
 }
 
 std::optional<OmEvent> ChangeDetector::Observe(const WorldModel& model,
@@ -126,6 +138,8 @@ std::optional<OmEvent> ChangeDetector::Observe(const WorldModel& model,
   ++insertions_;
   OmEvent event;
   for (const auto& [index, evidence] : touched) {
+    occupied_since_[index] += evidence.occupied;
+    freed_since_[index] += evidence.freed;
     const CellState before = reported_[index];
     const CellState now = Measure(model, reported_.CellOf(index), before);
     const auto pending = pending_.find(index);
@@ -133,27 +147,27 @@ std::optional<OmEvent> ChangeDetector::Observe(const WorldModel& model,
       if (pending != pending_.end()) pending_.erase(pending);
       continue;
     }
-    const int supporting =
-        now == CellState::kBlocked ? evidence.occupied : evidence.freed;
+    const int supporting = now == CellState::kBlocked ? occupied_since_[index]
+                                                      : freed_since_[index];
     if (before == CellState::kUnknown) known_since_[index] = insertions_;
     const bool settled = insertions_ - known_since_[index] >= options_.settle;
+    if (before == CellState::kUnknown || !settled) {
+      Settle(index, now);  // learning the map, not a change of it
+      continue;
+    }
     if (pending == pending_.end() || pending->second.state != now) {
-      if (before == CellState::kUnknown || supporting == 0 || !settled) {
-        reported_[index] = now;  // learning the map, not a change of it
-        if (pending != pending_.end()) pending_.erase(pending);
-        continue;
-      }
-      pending_[index] = {now, 0, 0};
+      pending_[index] = {now, 0};
     }
     Pending& p = pending_[index];
     p.streak += 1;
-    p.voxels += supporting;
     if (p.streak >= options_.persistence) {
-      reported_[index] = now;
-      event.cells.push_back(
-          {reported_.CellOf(index), now == CellState::kBlocked});
-      event.voxels += p.voxels;
-      pending_.erase(index);
+      if (supporting >= options_.min_changed_voxels) {
+        event.cells.push_back(
+            {reported_.CellOf(index), now == CellState::kBlocked});
+        event.voxels += supporting;
+      }
+      Settle(index,
+             now);  // too little evidence: the map was refined, nothing changed
     }
   }
   if (event.cells.empty()) return std::nullopt;

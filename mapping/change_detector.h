@@ -44,13 +44,18 @@ struct CellFrame {
 };
 
 struct ChangeDetectorOptions {
-  int min_voxels = 2;  // occupied voxels that make a cell blocked, >= 1
-  int max_free_voxels =
-      0;  // occupied voxels at most, for a blocked cell to turn free
-  int persistence =
-      2;  // consecutive insertions a flipped state must hold, >= 1
-  int settle =
-      5;  // insertions a cell must have been known before it can flip, >= 0
+  // Occupied voxels that make a cell blocked, >= 1.
+  int min_voxels = 2;
+  // Occupied voxels at most, for a blocked cell to turn free (hysteresis).
+  int max_free_voxels = 0;
+  // Consecutive insertions a flipped state must hold, >= 1.
+  int persistence = 2;
+  // Insertions a cell must have been known before it can flip, >= 0.
+  int settle = 5;
+  // Voxels of the cell that must have changed the same way since its state was
+  // last set, before a flip is an event, >= 1. Glancing rays and new viewpoints
+  // flip a voxel or two in cluttered scans; an obstacle's face flips many.
+  int min_changed_voxels = 5;
   void Validate() const;
 };
 
@@ -100,14 +105,19 @@ class ChangeDetector {
   CellFrame frame_;
   ChangeDetectorOptions options_;
   core::Grid<CellState> reported_;
-  core::Grid<long>
-      known_since_;  // the insertion at which each cell became known
+  // The insertion at which each cell became known.
+  core::Grid<long> known_since_;
+  // Voxels of each cell that turned occupied, and free, since its state was
+  // last set.
+  core::Grid<int> occupied_since_;
+  core::Grid<int> freed_since_;
   long insertions_ = 0;
   struct Pending {
     CellState state = CellState::kUnknown;
     int streak = 0;
-    int voxels = 0;  // changed voxels seen for it so far
   };
+  // Sets a cell's state, silently or as an event, and forgets its evidence.
+  void Settle(int index, CellState state);
   std::map<int, Pending> pending_;  // by cell index
   double true_change_time_ = NAN;
 };

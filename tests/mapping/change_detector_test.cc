@@ -190,3 +190,42 @@ TEST(ChangeDetector, DetectsABoxAddedToTheGeb079Corridor) {
 
 }  // namespace
 }  // namespace volohm::mapping
+
+namespace volohm::mapping {
+namespace {
+
+// A robot that drives 12 m along the real corridor keeps refining cells it has
+// seen from elsewhere (glancing rays, new viewpoints on clutter): that is
+// mapping, and raises no event.
+TEST(ChangeDetector, ExploringTheGeb079CorridorRaisesNoEvent) {
+  GroundTruthWorld world;
+  world.SetStaticOctree(std::make_shared<const WorldModel>(WorldModel::Load(
+      std::string(VOLOHM_SHARED_DATA) + "/octomap/geb079.bt")));
+  LidarOptions lidar;
+  lidar.beams = 720;
+  lidar.mount_height = 0.5;
+  lidar.range_noise_sd = 0.02;
+  CellFrame frame;
+  frame.origin_x = -8;
+  frame.origin_y = -8;
+  frame.rows = 16;
+  frame.cols = 39;
+  frame.z_min = 0.2;
+  frame.z_max = 1.5;
+  WorldModel model;
+  ChangeDetector detector(frame);
+  core::Rng rng(8);
+  int events = 0;
+  for (int i = 0; i < 150; ++i) {
+    const Pose2 pose{4.0 + 0.5 * (i % 3) + 3.0 * ((i / 3) % 5), 0.0, 0.0};
+    events +=
+        detector
+            .Observe(model,
+                     model.Insert(ScanLidar(world, pose, 0.0, lidar, rng)), i)
+            .has_value();
+  }
+  EXPECT_EQ(events, 0);
+}
+
+}  // namespace
+}  // namespace volohm::mapping
