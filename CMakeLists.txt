@@ -34,6 +34,7 @@ set(VOLOHM_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_subdirectory(core)
 add_subdirectory(mapping)
+add_subdirectory(planning)
 add_subdirectory(learning)
 add_subdirectory(apps)
 

@@ -7,7 +7,7 @@ set(VOLOHM_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 function(volohm_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE volohm_learning volohm_mapping volohm_core
+  target_link_libraries(${name} PRIVATE volohm_learning volohm_planning volohm_mapping volohm_core
                         GTest::gtest GTest::gtest_main
                         GTest::gmock)
   target_compile_definitions(${name} PRIVATE
@@ -36,6 +36,9 @@ volohm_test(mapping_tests
   mapping/movingai_test.cc
   mapping/range_sensor_test.cc
   mapping/world_model_test.cc)
+
+volohm_test(planning_tests
+  planning/grid_astar_test.cc)
 
 volohm_test(learning_tests
   learning/agent_factory_test.cc
