@@ -134,52 +134,54 @@ TEST(CellFrame, MapsPointsToCells) {
   EXPECT_FALSE(frame.CellAt(-0.01, 0.2).has_value());
 }
 
-}  // namespace
-}  // namespace volohm::mapping
+// OctoMap's scanned building floor as ground truth, a noisy lidar, and 1 m
+// cells from
+// (-8, -8) over its height band.
+struct Geb079Corridor {
+  Geb079Corridor() {
+    world.SetStaticOctree(std::make_shared<const WorldModel>(WorldModel::Load(
+        std::string(VOLOHM_SHARED_DATA) + "/octomap/geb079.bt")));
+    lidar.beams = 720;
+    lidar.mount_height = 0.5;
+    lidar.range_noise_sd = 0.02;
+    frame.origin_x = -8;
+    frame.origin_y = -8;
+    frame.rows = 16;
+    frame.cols = 39;
+    frame.z_min = 0.2;
+    frame.z_max = 1.5;
+  }
+  // Scans from `pose`, inserts the scan and shows its changes to `detector`.
+  std::optional<OmEvent> ScanAt(const Pose2& pose, ChangeDetector& detector,
+                                double time) {
+    return detector.Observe(
+        model, model.Insert(ScanLidar(world, pose, 0.0, lidar, rng)), time);
+  }
 
-namespace volohm::mapping {
-namespace {
-
-// OctoMap's scanned building floor as ground truth: a pallet put in its
-// corridor is detected from lidar scans of a robot that mapped the corridor
-// first.
-TEST(ChangeDetector, DetectsABoxAddedToTheGeb079Corridor) {
   GroundTruthWorld world;
-  world.SetStaticOctree(std::make_shared<const WorldModel>(WorldModel::Load(
-      std::string(VOLOHM_SHARED_DATA) + "/octomap/geb079.bt")));
   LidarOptions lidar;
-  lidar.beams = 720;
-  lidar.mount_height = 0.5;
-  lidar.range_noise_sd = 0.02;
   CellFrame frame;
-  frame.origin_x = -8;
-  frame.origin_y = -8;
-  frame.rows = 16;
-  frame.cols = 39;
-  frame.z_min = 0.2;
-  frame.z_max = 1.5;
   WorldModel model;
-  ChangeDetector detector(frame);
-  core::Rng rng(8);
-  int warmup_events = 0;
+  core::Rng rng{8};
+};
+
+// A pallet put in the corridor is detected from lidar scans of a robot that
+// mapped the corridor first.
+TEST(ChangeDetector, DetectsABoxAddedToTheGeb079Corridor) {
+  Geb079Corridor corridor;
+  ChangeDetector detector(corridor.frame);
   // From (4.5, -0.2) the corridor is clear to beyond x = 20 for y in [-0.4,
   // 0.3].
   const Pose2 pose{4.5, -0.2, 0.0};
-  for (int i = 0; i < 20; ++i) {
-    warmup_events +=
-        detector
-            .Observe(model,
-                     model.Insert(ScanLidar(world, pose, 0.0, lidar, rng)), i)
-            .has_value();
-  }
+  int warmup_events = 0;
+  for (int i = 0; i < 20; ++i)
+    warmup_events += corridor.ScanAt(pose, detector, i).has_value();
   EXPECT_EQ(warmup_events, 0);
-  world.AddBox({{8.02, -0.98, -0.3}, {8.98, -0.02, 1.5}});
+  corridor.world.AddBox({{8.02, -0.98, -0.3}, {8.98, -0.02, 1.5}});
   detector.NoteTrueChange(20);
   std::optional<OmEvent> event;
-  for (int i = 20; i < 40 && !event; ++i) {
-    event = detector.Observe(
-        model, model.Insert(ScanLidar(world, pose, 0.0, lidar, rng)), i);
-  }
+  for (int i = 20; i < 40 && !event; ++i)
+    event = corridor.ScanAt(pose, detector, i);
   ASSERT_TRUE(event.has_value());
   EXPECT_EQ(event->cells.size(), 1u);
   EXPECT_EQ(event->cells[0].cell,
@@ -188,41 +190,16 @@ TEST(ChangeDetector, DetectsABoxAddedToTheGeb079Corridor) {
   EXPECT_LE(event->latency(), 6);
 }
 
-}  // namespace
-}  // namespace volohm::mapping
-
-namespace volohm::mapping {
-namespace {
-
 // A robot that drives 12 m along the real corridor keeps refining cells it has
 // seen from elsewhere (glancing rays, new viewpoints on clutter): that is
 // mapping, and raises no event.
 TEST(ChangeDetector, ExploringTheGeb079CorridorRaisesNoEvent) {
-  GroundTruthWorld world;
-  world.SetStaticOctree(std::make_shared<const WorldModel>(WorldModel::Load(
-      std::string(VOLOHM_SHARED_DATA) + "/octomap/geb079.bt")));
-  LidarOptions lidar;
-  lidar.beams = 720;
-  lidar.mount_height = 0.5;
-  lidar.range_noise_sd = 0.02;
-  CellFrame frame;
-  frame.origin_x = -8;
-  frame.origin_y = -8;
-  frame.rows = 16;
-  frame.cols = 39;
-  frame.z_min = 0.2;
-  frame.z_max = 1.5;
-  WorldModel model;
-  ChangeDetector detector(frame);
-  core::Rng rng(8);
+  Geb079Corridor corridor;
+  ChangeDetector detector(corridor.frame);
   int events = 0;
   for (int i = 0; i < 150; ++i) {
     const Pose2 pose{4.0 + 0.5 * (i % 3) + 3.0 * ((i / 3) % 5), 0.0, 0.0};
-    events +=
-        detector
-            .Observe(model,
-                     model.Insert(ScanLidar(world, pose, 0.0, lidar, rng)), i)
-            .has_value();
+    events += corridor.ScanAt(pose, detector, i).has_value();
   }
   EXPECT_EQ(events, 0);
 }
