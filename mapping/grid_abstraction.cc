@@ -86,13 +86,12 @@ void GridAbstraction::ColumnRange(core::Cell cell, double pad, int& r0, int& r1,
   r1 = std::min(projection_.rows() - 1, index((cell.row + 1) * s + pad - 1e-9));
 }
 
-bool GridAbstraction::IsBoundarySmear(core::Cell cell, int r, int c, int r0,
-                                      int r1, int c0, int c1) const {
+bool GridAbstraction::IsBoundarySmear(int r, int c, int r0, int r1, int c0,
+                                      int c1) const {
   const auto state = [&](int rr, int cc) {
     return projection_.Contains({rr, cc}) ? projection_.at({rr, cc})
                                           : CellState::kUnknown;
   };
-  (void)cell;
   // (outward step, inward step) for each side of the footprint this column lies
   // on.
   const int sides[4][3] = {
@@ -120,7 +119,7 @@ CellState GridAbstraction::Coarsen(core::Cell cell) const {
       ++total;
       known += state != CellState::kUnknown;
       if (state == CellState::kBlocked &&
-          !IsBoundarySmear(cell, r, c, r0, r1, c0, c1)) {
+          !IsBoundarySmear(r, c, r0, r1, c0, c1)) {
         return CellState::kBlocked;
       }
     }

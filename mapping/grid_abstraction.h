@@ -45,10 +45,9 @@ class GridAbstraction {
  private:
   CellState ProjectColumn(const WorldModel& model, int row, int col) const;
   CellState Coarsen(core::Cell cell) const;
-  // Whether occupied column (r, c) on the boundary of `cell` is the smear of a
-  // face across it.
-  bool IsBoundarySmear(core::Cell cell, int r, int c, int r0, int r1, int c0,
-                       int c1) const;
+  // Whether occupied column (r, c), on the boundary of the footprint
+  // [r0, r1] x [c0, c1], is the smear of a face across that boundary.
+  bool IsBoundarySmear(int r, int c, int r0, int r1, int c0, int c1) const;
   // The projection columns a cell's inflated footprint covers, clipped to the
   // grid.
   void ColumnRange(core::Cell cell, double pad, int& r0, int& r1, int& c0,
