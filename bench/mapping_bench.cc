@@ -8,6 +8,7 @@
 
 #include "mapping/change_detector.h"
 #include "mapping/grid_abstraction.h"
+#include "mapping/map_files.h"
 #include "mapping/range_sensor.h"
 #include "mapping/world_model.h"
 
@@ -140,9 +141,7 @@ namespace {
 // at 0.2 m, and the changes of one scan that sees a new box near (5.5, 2.5).
 struct AbstractionSetup {
   explicit AbstractionSetup(int side) {
-    mapping::WorldModelOptions model_options;
-    model_options.resolution = 0.2;
-    model = std::make_unique<mapping::WorldModel>(model_options);
+    const double resolution = 0.2;
     core::Grid<uint8_t> blocked(side, side, 0);
     for (int r = 0; r < side; ++r) {
       for (int c = 0; c < side; ++c)
@@ -150,10 +149,8 @@ struct AbstractionSetup {
     }
     mapping::GridWorldOptions grid;
     grid.obstacle_height = 0.4;
-    for (int i = 0; i < blocked.size(); ++i) {
-      model->FillBox(mapping::CellBox(blocked.CellOf(i), grid),
-                     blocked[i] != 0);
-    }
+    model = std::make_unique<mapping::WorldModel>(
+        mapping::GridToOctree(blocked, grid, resolution));
     world = mapping::GroundTruthWorld::FromGrid(blocked, grid);
     options.frame.rows = options.frame.cols = side;
     options.frame.z_min = 0.05;

@@ -182,6 +182,21 @@ void RenderTopDown(const TopDownMap& map, const std::string& png_path,
   core::WritePngAtomically(png_path, width, height, pixels);
 }
 
+WorldModel GridToOctree(const core::Grid<uint8_t>& blocked,
+                        const GridWorldOptions& world, double resolution) {
+  world.Validate();
+  WorldModelOptions options;
+  options.resolution = resolution;
+  WorldModel model(options);
+  std::vector<Box> boxes[2];  // free, blocked
+  for (int i = 0; i < blocked.size(); ++i) {
+    boxes[blocked[i] != 0].push_back(CellBox(blocked.CellOf(i), world));
+  }
+  model.FillBoxes(boxes[0], false);
+  model.FillBoxes(boxes[1], true);
+  return model;
+}
+
 void ConvertMap(const std::string& in, const std::string& out,
                 const SliceOptions& slice, const GridWorldOptions& world,
                 double resolution) {
@@ -189,14 +204,7 @@ void ConvertMap(const std::string& in, const std::string& out,
   const MapFormat to = DetectMapFormat(out);
   if (from != MapFormat::kOctree && to == MapFormat::kOctree) {
     world.Validate();
-    const core::Grid<uint8_t> blocked = BlockedGrid(in, from);
-    WorldModelOptions options;
-    options.resolution = resolution;
-    WorldModel model(options);
-    for (int i = 0; i < blocked.size(); ++i) {
-      model.FillBox(CellBox(blocked.CellOf(i), world), blocked[i] != 0);
-    }
-    model.Save(out);
+    GridToOctree(BlockedGrid(in, from), world, resolution).Save(out);
     return;
   }
   VOLOHM_THROW_UNLESS(

@@ -10,6 +10,7 @@
 #include "core/grid.h"
 #include "mapping/change_detector.h"
 #include "mapping/ground_truth_world.h"
+#include "mapping/world_model.h"
 
 namespace volohm::mapping {
 
@@ -62,6 +63,12 @@ std::string FormatMapInfo(const std::string& path, const MapInfo& info);
 // fits.
 void RenderTopDown(const TopDownMap& map, const std::string& png_path,
                    int max_side = 1024);
+
+// The ground-truth octree of a grid: obstacles of `world.obstacle_height`
+// from `world.floor_z`, and the free cells known free up to that height, at
+// voxel size `resolution`.
+WorldModel GridToOctree(const core::Grid<uint8_t>& blocked,
+                        const GridWorldOptions& world, double resolution);
 
 // A grid (FrozenLake or Moving AI) into a `.bt`/`.ot` ground-truth octree
 // (obstacles of `world.obstacle_height`, free space known up to that height;

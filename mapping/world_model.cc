@@ -91,20 +91,29 @@ VoxelChanges WorldModel::Insert(const Scan& scan) {
 }
 
 void WorldModel::FillBox(const Box& box, bool occupied) {
+  FillBoxes({box}, occupied);
+}
+
+void WorldModel::FillBoxes(const std::vector<Box>& boxes, bool occupied) {
   octomap::OcTree& tree = *impl_->tree;
   const double res = tree.getResolution();
   const float value =
       occupied ? tree.getClampingThresMaxLog() : tree.getClampingThresMinLog();
   // Voxel centres sit at (k + 0.5) * res.
   const auto first = [&](double lo) { return std::ceil(lo / res - 0.5); };
-  for (double i = first(box.min.x()); (i + 0.5) * res <= box.max.x(); ++i) {
-    for (double j = first(box.min.y()); (j + 0.5) * res <= box.max.y(); ++j) {
-      for (double k = first(box.min.z()); (k + 0.5) * res <= box.max.z(); ++k) {
-        tree.setNodeValue((i + 0.5) * res, (j + 0.5) * res, (k + 0.5) * res,
-                          value, true);
+  for (const Box& box : boxes) {
+    for (double i = first(box.min.x()); (i + 0.5) * res <= box.max.x(); ++i) {
+      for (double j = first(box.min.y()); (j + 0.5) * res <= box.max.y();
+           ++j) {
+        for (double k = first(box.min.z()); (k + 0.5) * res <= box.max.z();
+             ++k) {
+          tree.setNodeValue((i + 0.5) * res, (j + 0.5) * res, (k + 0.5) * res,
+                            value, /*lazy_eval=*/true);
+        }
       }
     }
   }
+  // Inner nodes once, after every voxel is set.
   tree.updateInnerOccupancy();
   tree.resetChangeDetection();
 }

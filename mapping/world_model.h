@@ -63,6 +63,8 @@ class WorldModel {
   // value, as a ground truth would be (used to turn grids into octrees). No
   // change is reported.
   void FillBox(const Box& box, bool occupied);
+  // The same for many boxes, with one pass over the inner nodes at the end.
+  void FillBoxes(const std::vector<Box>& boxes, bool occupied);
 
   // Distance from `origin` along the unit `direction` to the first occupied
   // voxel within `max_range` (OctoMap's castRay; unknown space counts as free),

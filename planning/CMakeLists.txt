@@ -1,3 +1,15 @@
+find_package(ompl REQUIRED)
+find_package(fcl REQUIRED)
+find_package(octomap REQUIRED)
 add_library(volohm_planning
-  grid_astar.cc)
-target_link_libraries(volohm_planning PUBLIC volohm_mapping volohm_core)
+  grid_astar.cc
+  grid_planner.cc
+  ompl_planner.cc
+  path_check.cc
+  planner.cc
+  replanner.cc
+  state_validity.cc)
+target_link_libraries(volohm_planning
+  PUBLIC volohm_mapping volohm_core
+  PRIVATE fcl octomap octomath ${OMPL_LIBRARIES})
+target_include_directories(volohm_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -5,8 +5,10 @@ include(GoogleTest)
 get_filename_component(VOLOHM_SHARED_DATA "${VOLOHM_ROOT}/../shared/data" ABSOLUTE)
 set(VOLOHM_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+# volohm_test(name [LABEL label] sources...)
 function(volohm_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL" "" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE volohm_learning volohm_planning volohm_mapping volohm_core
                         GTest::gtest GTest::gtest_main
                         GTest::gmock)
@@ -14,7 +16,11 @@ function(volohm_test name)
     VOLOHM_SHARED_DATA="${VOLOHM_SHARED_DATA}"
     VOLOHM_TEST_DATA="${VOLOHM_TEST_DATA}"
     VOLOHM_BINARY="$<TARGET_FILE:volohm>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(ARG_LABEL)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${ARG_LABEL})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 volohm_test(core_tests
@@ -38,7 +44,17 @@ volohm_test(mapping_tests
   mapping/world_model_test.cc)
 
 volohm_test(planning_tests
-  planning/grid_astar_test.cc)
+  planning/grid_astar_movingai_test.cc
+  planning/grid_astar_test.cc
+  planning/planner_contract_test.cc
+  planning/replanner_test.cc
+  planning/state_validity_test.cc)
+
+# Every Moving AI problem (about 2 minutes on one core): label `slow`, left
+# out of the sanitizer run.
+volohm_test(planning_slow_tests LABEL slow
+  planning/grid_astar_movingai_test.cc)
+target_compile_definitions(planning_slow_tests PRIVATE VOLOHM_EVERY_PROBLEM)
 
 volohm_test(learning_tests
   learning/agent_factory_test.cc

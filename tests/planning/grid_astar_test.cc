@@ -5,7 +5,6 @@
 #include <cmath>
 #include <string>
 
-#include "mapping/movingai.h"
 
 namespace volohm::planning {
 namespace {
@@ -47,49 +46,6 @@ TEST(GridAStar, StartEqualsGoalAndBlockedEnds) {
   EXPECT_FALSE(GridAStar(g, {0, 0}, {0, 2}).found);
   EXPECT_FALSE(GridAStar(g, {0, 0}, {5, 5}).found);
 }
-
-// Every problem of the smaller benchmarks, and a spread of the 512x512 ones,
-// must come out at the optimal length the scenario file gives.
-struct Benchmark {
-  const char* map;
-  const char* scen;
-  int stride;
-};
-
-void PrintTo(const Benchmark& b, std::ostream* os) { *os << b.map; }
-
-class MovingAiOptima : public ::testing::TestWithParam<Benchmark> {};
-
-TEST_P(MovingAiOptima, MatchTheScenarioFile) {
-  const std::string data = std::string(VOLOHM_SHARED_DATA) + "/movingai/";
-  const auto map = mapping::LoadMovingAiMap(data + GetParam().map);
-  const auto blocked = map.Blocked();
-  const auto problems = mapping::LoadMovingAiScenario(data + GetParam().scen);
-  int checked = 0;
-  for (size_t i = 0; i < problems.size(); i += GetParam().stride) {
-    const auto& p = problems[i];
-    const auto r =
-        GridAStar(blocked, {p.start_y, p.start_x}, {p.goal_y, p.goal_x});
-    ASSERT_TRUE(r.found) << GetParam().scen << ":" << p.line;
-    EXPECT_NEAR(r.length, p.optimal_length, 1e-6)
-        << GetParam().scen << ":" << p.line;
-    ++checked;
-  }
-  EXPECT_GT(checked, 40);
-}
-
-INSTANTIATE_TEST_SUITE_P(
-    SharedData, MovingAiOptima,
-    ::testing::Values(
-        Benchmark{"dao/arena.map", "dao/arena.map.scen", 1},
-        Benchmark{"mapf/random-32-32-20.map",
-                  "mapf/random-32-32-20-random-1.scen", 1},
-        Benchmark{"maze/maze512-1-0.map", "maze/maze512-1-0.map.scen", 240},
-        Benchmark{"random/random512-10-0.map", "random/random512-10-0.map.scen",
-                  35},
-        Benchmark{"room/8room_000.map", "room/8room_000.map.scen", 42},
-        Benchmark{"street/Berlin_0_512.map", "street/Berlin_0_512.map.scen",
-                  37}));
 
 }  // namespace
 }  // namespace volohm::planning

@@ -1,0 +1,36 @@
+#include "planning/path_check.h"
+
+#include <cmath>
+
+#include "core/check.h"
+
+namespace volohm::planning {
+
+bool IsMotionValid(const StateValidityChecker& checker,
+                   const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                   double resolution) {
+  VOLOHM_THROW_UNLESS(resolution > 0, "motion resolution = "
+                                          << resolution << ", expected > 0");
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil((b - a).norm() / resolution)));
+  for (int i = 0; i <= steps; ++i) {
+    if (!checker.IsValid(a + (b - a) * (static_cast<double>(i) / steps))) {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::optional<size_t> FirstInvalidWaypoint(
+    const StateValidityChecker& checker,
+    const std::vector<Eigen::Vector2d>& path, size_t next_waypoint,
+    const Eigen::Vector2d& position, double resolution) {
+  Eigen::Vector2d from = position;
+  for (size_t i = next_waypoint; i < path.size(); ++i) {
+    if (!IsMotionValid(checker, from, path[i], resolution)) return i;
+    from = path[i];
+  }
+  return std::nullopt;
+}
+
+}  // namespace volohm::planning

@@ -1,0 +1,63 @@
+#include "planning/state_validity.h"
+
+#include <fcl/geometry/octree/octree.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <octomap/OcTree.h>
+
+#include "core/check.h"
+#include "mapping/world_model.h"
+
+namespace volohm::planning {
+
+void RobotShape::Validate() const {
+  VOLOHM_THROW_UNLESS(radius > 0 && std::isfinite(radius),
+                      "robot radius = " << radius << ", expected > 0 metres");
+  VOLOHM_THROW_UNLESS(std::isfinite(z_min) && std::isfinite(z_max) &&
+                          z_max > z_min,
+                      "robot height band [" << z_min << ", " << z_max
+                                            << "], expected z_min < z_max");
+}
+
+struct OctreeCollisionChecker::Impl {
+  explicit Impl(const mapping::WorldModel& model, const RobotShape& robot)
+      // The world model owns the octree and outlives the checker: an aliasing
+      // pointer that does not own it.
+      : octree(std::make_shared<fcl::OcTreed>(
+            std::shared_ptr<const octomap::OcTree>(
+                std::shared_ptr<const octomap::OcTree>(), &model.octree()))),
+        octree_object(octree),
+        robot_object(std::make_shared<fcl::Cylinderd>(
+            robot.radius, robot.z_max - robot.z_min)),
+        z_centre(0.5 * (robot.z_min + robot.z_max)) {}
+
+  std::shared_ptr<fcl::OcTreed> octree;
+  fcl::CollisionObjectd octree_object;
+  fcl::CollisionObjectd robot_object;
+  double z_centre;
+};
+
+OctreeCollisionChecker::OctreeCollisionChecker(const mapping::WorldModel& model,
+                                               const RobotShape& robot)
+    : robot_(robot), model_(model) {
+  robot.Validate();
+  impl_ = std::make_unique<Impl>(model, robot);
+}
+
+OctreeCollisionChecker::~OctreeCollisionChecker() = default;
+
+bool OctreeCollisionChecker::IsValid(const Eigen::Vector2d& xy) const {
+  if (!xy.allFinite()) return false;
+  if (impl_->octree->getRoot() == nullptr) return true;
+  ++queries_;
+  impl_->robot_object.setTranslation(
+      fcl::Vector3d(xy.x(), xy.y(), impl_->z_centre));
+  impl_->robot_object.computeAABB();
+  fcl::CollisionRequestd request;  // one contact is enough: yes or no
+  fcl::CollisionResultd result;
+  fcl::collide(&impl_->robot_object, &impl_->octree_object, request, result);
+  return !result.isCollision();
+}
+
+}  // namespace volohm::planning

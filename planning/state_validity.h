@@ -1,0 +1,59 @@
+// What a planner asks of the world: is the robot, standing at a point of the
+// plane, clear of obstacles? The robot is a vertical cylinder; planning is in
+// the plane (x, y in metres, the world frame of mapping/).
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+
+namespace volohm::mapping {
+class WorldModel;
+}
+
+namespace volohm::planning {
+
+struct RobotShape {
+  double radius = 0.25;  // metres, > 0
+  // The height band the body occupies, metres; obstacles outside it (the
+  // floor, a ceiling, an overhang above the robot) do not collide.
+  double z_min = 0.05;
+  double z_max = 1.0;
+  void Validate() const;
+};
+
+// The house interface for validity (OMPL's StateValidityChecker): one call.
+class StateValidityChecker {
+ public:
+  virtual ~StateValidityChecker() = default;
+  virtual bool IsValid(const Eigen::Vector2d& xy) const = 0;
+};
+
+// The robot's cylinder against the world model's octree, in FCL. The FCL octree
+// reads the world model's octree in place, so an insertion is seen by the next
+// check with no rebuild. Unknown space is free (FCL's default with cost off:
+// the planner is optimistic about what it has not seen). An empty octree is
+// never queried (FCL crashes on one): every point is then valid. Not
+// thread-safe: one checker per thread.
+class OctreeCollisionChecker : public StateValidityChecker {
+ public:
+  // Borrows `model`, which must outlive the checker.
+  OctreeCollisionChecker(const mapping::WorldModel& model,
+                         const RobotShape& robot);
+  ~OctreeCollisionChecker() override;
+
+  bool IsValid(const Eigen::Vector2d& xy) const override;
+
+  const RobotShape& robot() const { return robot_; }
+  // FCL queries made so far (points skipped on an empty octree are not
+  // counted).
+  long queries() const { return queries_; }
+
+ private:
+  struct Impl;
+  RobotShape robot_;
+  const mapping::WorldModel& model_;
+  std::unique_ptr<Impl> impl_;
+  mutable long queries_ = 0;
+};
+
+}  // namespace volohm::planning
