@@ -7,6 +7,7 @@ add_library(volohm_core
   info_metrics.cc
   json_file.cc
   parallel.cc
+  image.cc
   png_file.cc
   progress.cc
   rng.cc

@@ -20,7 +20,7 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-core::Grid<uint8_t> BlockedGrid(const std::string& path, MapFormat format) {
+core::Grid<uint8_t> BlockedGridOf(const std::string& path, MapFormat format) {
   if (format == MapFormat::kMovingAi) return LoadMovingAiMap(path).Blocked();
   const core::TileMap tiles = path == "4x4" || path == "8x8"
                                   ? core::NamedFrozenLakeMap(path)
@@ -33,21 +33,9 @@ core::Grid<uint8_t> BlockedGrid(const std::string& path, MapFormat format) {
 
 // The octree's projection over its own bounds, at its resolution.
 TopDownMap OctreeTopDown(const WorldModel& model, const SliceOptions& slice) {
-  Eigen::Vector3d lo, hi;
-  model.Bounds(lo, hi);
-  const double res = model.resolution();
   GridAbstractionOptions options;
-  options.frame.origin_x = std::floor(lo.x() / res) * res;
-  options.frame.origin_y = std::floor(lo.y() / res) * res;
-  options.frame.cell_size = res;
-  options.frame.cols = std::max(
-      1, static_cast<int>(
-             std::ceil((hi.x() - options.frame.origin_x) / res - 1e-6)));
-  options.frame.rows = std::max(
-      1, static_cast<int>(
-             std::ceil((hi.y() - options.frame.origin_y) / res - 1e-6)));
-  options.frame.z_min = slice.z_min;
-  options.frame.z_max = slice.z_max;
+  options.frame = OctreeColumnFrame(model, slice);
+  const double res = model.resolution();
   const GridAbstraction abstraction(model, options);
   TopDownMap map;
   map.format = MapFormat::kOctree;
@@ -58,6 +46,31 @@ TopDownMap OctreeTopDown(const WorldModel& model, const SliceOptions& slice) {
 }
 
 }  // namespace
+
+CellFrame OctreeColumnFrame(const WorldModel& model, const SliceOptions& slice) {
+  Eigen::Vector3d lo, hi;
+  model.Bounds(lo, hi);
+  const double res = model.resolution();
+  CellFrame frame;
+  frame.origin_x = std::floor(lo.x() / res) * res;
+  frame.origin_y = std::floor(lo.y() / res) * res;
+  frame.cell_size = res;
+  frame.cols = std::max(
+      1, static_cast<int>(std::ceil((hi.x() - frame.origin_x) / res - 1e-6)));
+  frame.rows = std::max(
+      1, static_cast<int>(std::ceil((hi.y() - frame.origin_y) / res - 1e-6)));
+  frame.z_min = slice.z_min;
+  frame.z_max = slice.z_max;
+  return frame;
+}
+
+core::Grid<uint8_t> LoadBlockedGrid(const std::string& path) {
+  const MapFormat format = DetectMapFormat(path);
+  VOLOHM_THROW_UNLESS(format != MapFormat::kOctree,
+                      path << ": expected a grid map (FrozenLake or Moving AI "
+                              "'.map'), not an octree");
+  return BlockedGridOf(path, format);
+}
 
 const char* MapFormatName(MapFormat format) {
   switch (format) {
@@ -88,7 +101,7 @@ TopDownMap LoadTopDown(const std::string& path, const SliceOptions& slice) {
   const MapFormat format = DetectMapFormat(path);
   if (format == MapFormat::kOctree)
     return OctreeTopDown(WorldModel::Load(path), slice);
-  const core::Grid<uint8_t> blocked = BlockedGrid(path, format);
+  const core::Grid<uint8_t> blocked = BlockedGridOf(path, format);
   TopDownMap map;
   map.format = format;
   map.cells =
@@ -153,33 +166,47 @@ std::string FormatMapInfo(const std::string& path, const MapInfo& info) {
   return out.str();
 }
 
-void RenderTopDown(const TopDownMap& map, const std::string& png_path,
-                   int max_side) {
+TopDownPicture DrawTopDown(const TopDownMap& map, int max_side) {
   const int rows = map.cells.rows(), cols = map.cells.cols();
   const int longer = std::max(rows, cols);
   // Whole pixels per cell when the map is small; cells sampled when it is
   // large.
-  const double scale = longer >= max_side
-                           ? static_cast<double>(max_side) / longer
-                           : std::floor(static_cast<double>(max_side) / longer);
-  const int width = std::max(1, static_cast<int>(cols * scale));
-  const int height = std::max(1, static_cast<int>(rows * scale));
-  std::vector<core::Rgb> pixels(static_cast<size_t>(width) * height);
-  for (int y = 0; y < height; ++y) {
+  TopDownPicture picture{
+      core::Image(1, 1), map,
+      longer >= max_side ? static_cast<double>(max_side) / longer
+                         : std::floor(static_cast<double>(max_side) / longer)};
+  const double scale = picture.scale;
+  core::Image image(std::max(1, static_cast<int>(cols * scale)),
+                    std::max(1, static_cast<int>(rows * scale)));
+  for (int y = 0; y < image.height(); ++y) {
     // Row 0 of an octree projection is its lowest y: draw north up.
     const int r =
         map.format == MapFormat::kOctree
             ? rows - 1 - std::min(rows - 1, static_cast<int>(y / scale))
             : std::min(rows - 1, static_cast<int>(y / scale));
-    for (int x = 0; x < width; ++x) {
+    for (int x = 0; x < image.width(); ++x) {
       const int c = std::min(cols - 1, static_cast<int>(x / scale));
       core::Rgb colour{160, 160, 160};
       if (map.cells.at({r, c}) == CellState::kBlocked) colour = {20, 20, 20};
       if (map.cells.at({r, c}) == CellState::kFree) colour = {250, 250, 250};
-      pixels[static_cast<size_t>(y) * width + x] = colour;
+      image.at(x, y) = colour;
     }
   }
-  core::WritePngAtomically(png_path, width, height, pixels);
+  picture.image = std::move(image);
+  return picture;
+}
+
+Eigen::Vector2d TopDownPicture::PixelOf(const Eigen::Vector2d& xy) const {
+  const double col = (xy.x() - map.origin.x()) / map.cell_size;
+  const double row = (xy.y() - map.origin.y()) / map.cell_size;
+  const double y =
+      map.format == MapFormat::kOctree ? map.cells.rows() - row : row;
+  return {col * scale, y * scale};
+}
+
+void RenderTopDown(const TopDownMap& map, const std::string& png_path,
+                   int max_side) {
+  DrawTopDown(map, max_side).image.WritePng(png_path);
 }
 
 WorldModel GridToOctree(const core::Grid<uint8_t>& blocked,
@@ -204,7 +231,7 @@ void ConvertMap(const std::string& in, const std::string& out,
   const MapFormat to = DetectMapFormat(out);
   if (from != MapFormat::kOctree && to == MapFormat::kOctree) {
     world.Validate();
-    GridToOctree(BlockedGrid(in, from), world, resolution).Save(out);
+    GridToOctree(BlockedGridOf(in, from), world, resolution).Save(out);
     return;
   }
   VOLOHM_THROW_UNLESS(

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/grid.h"
+#include "core/image.h"
 #include "mapping/change_detector.h"
 #include "mapping/ground_truth_world.h"
 #include "mapping/world_model.h"
@@ -40,6 +41,14 @@ struct TopDownMap {
 // rest free.
 TopDownMap LoadTopDown(const std::string& path, const SliceOptions& slice = {});
 
+// A grid map's blocked cells (FrozenLake holes, Moving AI obstacles), row 0
+// first.
+core::Grid<uint8_t> LoadBlockedGrid(const std::string& path);
+
+// Columns of the octree's resolution over its known bounds, with the band of
+// `slice`: the frame of its top-down projection.
+CellFrame OctreeColumnFrame(const WorldModel& model, const SliceOptions& slice);
+
 struct MapInfo {
   MapFormat format = MapFormat::kFrozenLake;
   int width = 0;  // cells or columns
@@ -58,9 +67,19 @@ struct MapInfo {
 MapInfo DescribeMap(const std::string& path, const SliceOptions& slice = {});
 std::string FormatMapInfo(const std::string& path, const MapInfo& info);
 
-// A PNG of the top-down map: blocked black, free white, unknown grey; at most
-// `max_side` pixels on the longer side, at least one pixel per cell when it
-// fits.
+// A picture of the top-down map: blocked black, free white, unknown grey; at
+// most `max_side` pixels on the longer side, at least one pixel per cell when
+// it fits. Octree projections are drawn north up.
+struct TopDownPicture {
+  core::Image image;
+  TopDownMap map;
+  double scale = 1;  // pixels per cell
+  // The pixel of world point `xy` (metres), for drawing on the picture.
+  Eigen::Vector2d PixelOf(const Eigen::Vector2d& xy) const;
+};
+TopDownPicture DrawTopDown(const TopDownMap& map, int max_side = 1024);
+
+// The same, written as a PNG.
 void RenderTopDown(const TopDownMap& map, const std::string& png_path,
                    int max_side = 1024);
 

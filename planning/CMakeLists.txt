@@ -7,6 +7,7 @@ add_library(volohm_planning
   ompl_planner.cc
   path_check.cc
   planner.cc
+  planning_world.cc
   replanner.cc
   state_validity.cc)
 target_link_libraries(volohm_planning

@@ -40,8 +40,9 @@ TEST_P(MovingAiOptima, MatchTheScenarioFile) {
     const auto r =
         GridAStar(blocked, {p.start_y, p.start_x}, {p.goal_y, p.goal_x});
     ASSERT_TRUE(r.found) << GetParam().scen << ":" << p.line;
-    // The files print 8 decimals.
-    EXPECT_NEAR(r.length, p.optimal_length, 5e-9)
+    // The files print 8 decimals, some rounded (7.65685425 for 7.656854249)
+    // and some not (9.89949493 for 9.899494937): one unit of the 8th.
+    EXPECT_NEAR(r.length, p.optimal_length, 1e-8)
         << GetParam().scen << ":" << p.line;
     ++checked;
   }
