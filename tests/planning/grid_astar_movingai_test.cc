@@ -40,9 +40,16 @@ TEST_P(MovingAiOptima, MatchTheScenarioFile) {
     const auto r =
         GridAStar(blocked, {p.start_y, p.start_x}, {p.goal_y, p.goal_x});
     ASSERT_TRUE(r.found) << GetParam().scen << ":" << p.line;
-    // The files print 8 decimals, some rounded (7.65685425 for 7.656854249)
-    // and some not (9.89949493 for 9.899494937): one unit of the 8th.
-    EXPECT_NEAR(r.length, p.optimal_length, 1e-8)
+    // The files print 8 decimals, and their generator's diagonal cost falls
+    // short of sqrt(2) by about 6e-10 (a path of 17 diagonals and 4 straight
+    // moves is printed 28.04163055; exactly, it is 28.0416305603): one unit of
+    // the 8th decimal, plus 1e-9 per diagonal.
+    int diagonals = 0;
+    for (size_t k = 1; k < r.path.size(); ++k) {
+      diagonals += r.path[k].row != r.path[k - 1].row &&
+                   r.path[k].col != r.path[k - 1].col;
+    }
+    EXPECT_NEAR(r.length, p.optimal_length, 1e-8 + 1e-9 * diagonals)
         << GetParam().scen << ":" << p.line;
     ++checked;
   }
