@@ -1,7 +1,9 @@
 add_executable(volohm
   main.cc
   map_command.cc
+  plan_command.cc
+  plan_report.cc
   replicate_command.cc
   replicate_report.cc)
-target_link_libraries(volohm PRIVATE volohm_learning volohm_mapping volohm_core CLI11::CLI11)
+target_link_libraries(volohm PRIVATE volohm_learning volohm_planning volohm_mapping volohm_core CLI11::CLI11)
 set_target_properties(volohm PROPERTIES OUTPUT_NAME volohm)

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "apps/map_command.h"
+#include "apps/plan_command.h"
 #include "apps/replicate_command.h"
 #include "core/check.h"
 #include "core/version.h"
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const auto replicate = volohm::apps::AddReplicateCommand(app);
   const auto map = volohm::apps::AddMapCommand(app);
+  const auto plan = volohm::apps::AddPlanCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -34,6 +36,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("replicate")) return replicate();
     if (app.got_subcommand("map")) return map();
+    if (app.got_subcommand("plan")) return plan();
   } catch (const volohm::core::InputError& e) {
     std::cerr << "volohm: " << e.what() << "\n";
     return 2;

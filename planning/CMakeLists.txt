@@ -4,8 +4,10 @@ find_package(octomap REQUIRED)
 add_library(volohm_planning
   grid_astar.cc
   grid_planner.cc
+  ompl_benchmark.cc
   ompl_planner.cc
   path_check.cc
+  plan_job.cc
   planner.cc
   planning_world.cc
   replanner.cc

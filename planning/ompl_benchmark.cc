@@ -1,0 +1,81 @@
+#include "planning/ompl_benchmark.h"
+
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/check.h"
+#include "planning/internal/ompl_setup.h"
+
+namespace volohm::planning {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+void OmplBenchmarkOptions::Validate() const {
+  VOLOHM_THROW_UNLESS(runs >= 1,
+                      "benchmark runs = " << runs << ", expected >= 1");
+}
+
+void RunOmplBenchmark(const StateValidityChecker& checker,
+                      const OmplPlannerOptions& base,
+                      const std::vector<PlannerKind>& planners,
+                      const PlanRequest& request,
+                      const OmplBenchmarkOptions& options,
+                      const std::string& log_path) {
+  base.Validate();
+  options.Validate();
+  VOLOHM_THROW_UNLESS(!planners.empty(), "benchmark: no planner chosen");
+  for (PlannerKind kind : planners) {
+    VOLOHM_THROW_UNLESS(kind != PlannerKind::kAStar,
+                        "benchmark: astar is not an OMPL planner; choose "
+                        "among the OMPL planners");
+  }
+  internal::QuietOmplOnce();
+  auto seeds = std::make_shared<internal::SeedStream>(base.seed);
+  const StateSpaceKind kind = base.space;
+  og::SimpleSetup setup(internal::MakeSpace(base, seeds));
+  const ob::SpaceInformationPtr si = setup.getSpaceInformation();
+  auto inside = [&](const Eigen::Vector2d& p) {
+    return (p.array() >= base.bounds_min.array()).all() &&
+           (p.array() <= base.bounds_max.array()).all();
+  };
+  setup.setStateValidityChecker([&](const ob::State* s) {
+    const Eigen::Vector2d p = internal::XyOf(s, kind);
+    return inside(p) && checker.IsValid(p);
+  });
+  si->setStateValidityCheckingResolution(
+      base.motion_resolution / si->getStateSpace()->getMaximumExtent());
+  const Eigen::Vector2d heading = request.goal - request.start;
+  const double yaw = std::atan2(heading.y(), heading.x());
+  ob::ScopedState<> start(si->getStateSpace()), goal(si->getStateSpace());
+  internal::SetXy(start.get(), kind, request.start, yaw);
+  internal::SetXy(goal.get(), kind, request.goal, yaw);
+  setup.setStartAndGoalStates(start, goal, 1e-9);
+  setup.setOptimizationObjective(
+      std::make_shared<ob::PathLengthOptimizationObjective>(si));
+  setup.setup();
+
+  ompl::tools::Benchmark benchmark(setup, options.experiment);
+  for (PlannerKind planner : planners) {
+    benchmark.addPlanner(
+        internal::MakePlanner(planner, si, *seeds, base.range));
+  }
+  ompl::tools::Benchmark::Request run;
+  run.maxTime = base.time_limit;
+  run.runCount = static_cast<unsigned int>(options.runs);
+  run.displayProgress = options.display_progress;
+  run.saveConsoleOutput = false;
+  run.simplify = base.simplify;
+  benchmark.benchmark(run);
+  const std::string temporary = log_path + ".tmp";
+  VOLOHM_THROW_UNLESS(benchmark.saveResultsToFile(temporary.c_str()),
+                      "cannot write the benchmark log " << temporary);
+  VOLOHM_THROW_UNLESS(std::rename(temporary.c_str(), log_path.c_str()) == 0,
+                      "cannot rename " << temporary << " to " << log_path);
+}
+
+}  // namespace volohm::planning
