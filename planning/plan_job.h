@@ -28,6 +28,7 @@ std::vector<PlanProblem> ProblemsFromScenario(
     const std::vector<mapping::ScenarioProblem>& scenario, int count = 0);
 
 struct PlanJobOptions {
+  PlanJobOptions() { ompl.motion_resolution = 0; }  // automatic by default
   std::vector<PlannerKind> planners = {PlannerKind::kRrtConnect};
   // The OMPL settings; the bounds come from the world. A motion resolution of
   // 0 means half the smaller of the voxel size and the robot radius.

@@ -27,6 +27,7 @@ volohm_test(core_tests
   core/atomic_file_test.cc
   core/csv_table_test.cc
   core/frozen_lake_map_test.cc
+  core/image_test.cc
   core/info_metrics_test.cc
   core/parallel_test.cc
   core/rng_test.cc
@@ -46,6 +47,7 @@ volohm_test(mapping_tests
 volohm_test(planning_tests
   planning/grid_astar_movingai_test.cc
   planning/grid_astar_test.cc
+  planning/plan_job_test.cc
   planning/planner_contract_test.cc
   planning/replanner_test.cc
   planning/state_validity_test.cc)
@@ -72,5 +74,6 @@ volohm_test(learning_tests
 
 volohm_test(apps_tests
   apps/map_cli_test.cc
+  apps/plan_cli_test.cc
   apps/replicate_cli_test.cc)
 add_dependencies(apps_tests volohm)
