@@ -27,7 +27,7 @@ struct PlanFlags {
   long iterations = 0;
   uint64_t seed = 1;
   double motion_resolution = 0;
-  double range = 0;
+  double range = planning::OmplPlannerOptions{}.range;
   bool no_simplify = false;
   planning::PlanningWorldOptions world;
   int benchmark_runs = 0;
@@ -227,8 +227,9 @@ std::function<int()> AddPlanCommand(CLI::App& app) {
                   "grids: metres per cell")
       ->capture_default_str();
   cmd->add_option("--motion-resolution", flags->motion_resolution,
-                  "metres between checked states along a motion; 0: half the "
-                  "smaller of voxel and robot radius")
+                  "metres between checked states along a motion; 0: at most a "
+                  "voxel, and 0.398 robot radii (the swept disc then misses "
+                  "nothing deeper than 2% of the radius)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--range", flags->range,

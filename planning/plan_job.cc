@@ -38,7 +38,12 @@ void PlanJobOptions::Validate() const {
 double MotionResolution(const PlanJobOptions& options,
                         const PlanningWorld& world) {
   if (options.ompl.motion_resolution > 0) return options.ompl.motion_resolution;
-  return 0.5 * std::min(world.resolution(), options.world.robot.radius);
+  return AutomaticMotionResolution(world.resolution(),
+                                   options.world.robot.radius);
+}
+
+double AutomaticMotionResolution(double voxel, double robot_radius) {
+  return std::min(voxel, 2 * robot_radius * std::sqrt(1 - 0.98 * 0.98));
 }
 
 std::vector<PlanRow> RunPlanJob(

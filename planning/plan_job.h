@@ -31,11 +31,16 @@ struct PlanJobOptions {
   PlanJobOptions() { ompl.motion_resolution = 0; }  // automatic by default
   std::vector<PlannerKind> planners = {PlannerKind::kRrtConnect};
   // The OMPL settings; the bounds come from the world. A motion resolution of
-  // 0 means half the smaller of the voxel size and the robot radius.
+  // 0 is automatic: AutomaticMotionResolution().
   OmplPlannerOptions ompl;
   PlanningWorldOptions world;
   void Validate() const;
 };
+
+// At most a voxel, and close enough that the robot's disc, swept between two
+// checked states, misses nothing deeper than 2% of its radius: spacing d
+// with r - sqrt(r^2 - d^2 / 4) = 0.02 r, so d = 2 r sqrt(1 - 0.98^2) = 0.398 r.
+double AutomaticMotionResolution(double voxel, double robot_radius);
 
 // The motion resolution `options` ask for on `world`, metres.
 double MotionResolution(const PlanJobOptions& options,

@@ -57,7 +57,9 @@ TEST(PlanJobOptions, DefaultIsValidAndAutomaticResolutionFollowsTheRobot) {
   PlanJobOptions options;
   EXPECT_NO_THROW(options.Validate());
   const PlanningWorld world = PlanningWorld::Load("8x8", options.world);
-  EXPECT_DOUBLE_EQ(MotionResolution(options, world), 0.125);
+  // The robot's 0.25 m radius decides on 1 m voxels.
+  EXPECT_NEAR(MotionResolution(options, world), 0.0995, 1e-4);
+  EXPECT_DOUBLE_EQ(AutomaticMotionResolution(0.08, 0.25), 0.08);
   options.ompl.motion_resolution = 0.3;
   EXPECT_DOUBLE_EQ(MotionResolution(options, world), 0.3);
   options.planners.clear();

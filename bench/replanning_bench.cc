@@ -1,0 +1,149 @@
+// FCL validity checks against the octree, and RRTConnect replanning after an
+// obstacle lands on the route.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/rng.h"
+#include "core/statistics.h"
+#include "planning/grid_planner.h"
+#include "planning/ompl_planner.h"
+#include "planning/plan_job.h"
+#include "planning/planning_world.h"
+
+namespace volohm {
+namespace {
+
+const std::string kData = VOLOHM_SHARED_DATA;
+
+planning::PlanningWorldOptions Geb079Band() {
+  planning::PlanningWorldOptions options;
+  options.robot.z_min = 0.2;
+  options.robot.z_max = 1.5;
+  return options;
+}
+
+// Uniform points over the map's bounds, valid or not; items are checks.
+void BM_FclValidityCheckGeb079(benchmark::State& state) {
+  const auto options = Geb079Band();
+  const auto world =
+      planning::PlanningWorld::Load(kData + "/octomap/geb079.bt", options);
+  const planning::OctreeCollisionChecker checker(world.model(), options.robot);
+  core::Rng rng(3);
+  std::vector<Eigen::Vector2d> points(4096);
+  for (auto& p : points) {
+    const double u = rng.Uniform01();
+    const double v = rng.Uniform01();
+    p = world.bounds_min() + (world.bounds_max() - world.bounds_min())
+                                 .cwiseProduct(Eigen::Vector2d(u, v));
+  }
+  size_t i = 0;
+  long valid = 0;
+  for (auto _ : state) {
+    valid += checker.IsValid(points[i]);
+    i = (i + 1) % points.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["valid_share"] =
+      static_cast<double>(valid) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_FclValidityCheckGeb079)->Unit(benchmark::kMicrosecond);
+
+// A robot on its way, a box dropped on its route into the belief, and the
+// replan from the robot to the goal. Scenarios:
+//   0: Gymnasium's 8x8 lake lifted to 1 m cells, holes as pillars; the box
+//      blocks the cell below the goal;
+//   1: geb079's corridor, a 0.8 m pallet at x = 13 against the south wall,
+//      on the route from
+//      (4.5, -0.2) to (20, 0);
+//   2: Moving AI's arena (49 x 49 cells), a box on the first problem's route.
+struct ReplanScenario {
+  std::string label;
+  std::string map;
+  planning::PlanningWorldOptions world;
+  Eigen::Vector2d robot;  // problem units
+  Eigen::Vector2d goal;
+  mapping::Box box;  // metres
+};
+
+ReplanScenario Scenario(int index) {
+  switch (index) {
+    case 0: {
+      mapping::Box box{{7, 6, 0}, {8, 7, 1}};
+      return {"frozenlake8x8", "8x8", {}, {2, 0}, {7, 7}, box};
+    }
+    case 1: {
+      mapping::Box box{{13, -1.0, 0}, {13.8, -0.1, 1.6}};
+      return {"geb079", kData + "/octomap/geb079.bt", Geb079Band(),
+              {6, -0.2}, {20, 0}, box};
+    }
+    default: {
+      mapping::Box box{{30, 20, 0}, {32, 22, 2}};
+      return {"arena", kData + "/movingai/dao/arena.map", {}, {20, 18},
+              {45, 22}, box};
+    }
+  }
+}
+
+// Items are replans; counters give the median path length over the A*
+// optimum on the changed belief, over the seeds the benchmark ran.
+void BM_RrtConnectReplan(benchmark::State& state) {
+  ReplanScenario s = Scenario(static_cast<int>(state.range(0)));
+  state.SetLabel(s.label);
+  auto world = planning::PlanningWorld::Load(s.map, s.world);
+  // The box in the belief, as the world model would hold it after the scans
+  // that saw it.
+  auto& model = const_cast<mapping::WorldModel&>(world.model());
+  model.FillBox(s.box, true);
+  const planning::OctreeCollisionChecker checker(model, s.world.robot);
+  planning::PlanJobOptions job;
+  job.world = s.world;
+  planning::OmplPlannerOptions options;
+  options.bounds_min = world.bounds_min();
+  options.bounds_max = world.bounds_max();
+  options.motion_resolution = planning::MotionResolution(job, world);
+  options.time_limit = 1.0;
+  planning::OmplPlanner planner(checker, options);
+  const planning::PlanRequest request{world.ToWorld(s.robot),
+                                      world.ToWorld(s.goal)};
+  // A* on the belief with the box, inflated as the planner sees it.
+  core::Grid<uint8_t> blocked = world.astar_grid();
+  const mapping::CellFrame& frame = world.astar_frame();
+  const double pad = world.grid_units() ? 0 : s.world.robot.radius;
+  for (int r = 0; r < frame.rows; ++r) {
+    for (int c = 0; c < frame.cols; ++c) {
+      const double x = frame.origin_x + (c + 0.5) * frame.cell_size;
+      const double y = frame.origin_y + (r + 0.5) * frame.cell_size;
+      if (x >= s.box.min.x() - pad && x <= s.box.max.x() + pad &&
+          y >= s.box.min.y() - pad && y <= s.box.max.y() + pad) {
+        blocked.at({r, c}) = 1;
+      }
+    }
+  }
+  planning::GridPlanner reference(blocked, frame);
+  const double optimum = reference.Plan(request).length;
+  std::vector<double> ratios;
+  long failures = 0, checks = 0;
+  for (auto _ : state) {
+    const planning::PlanResult result = planner.Plan(request);
+    checks += result.stats.validity_checks;
+    if (result.solved()) {
+      ratios.push_back(result.length / optimum);
+    } else {
+      ++failures;
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["median_ratio_to_astar"] =
+      ratios.empty() ? 0 : core::Median(ratios);
+  state.counters["failures"] = static_cast<double>(failures);
+  state.counters["checks_per_replan"] =
+      static_cast<double>(checks) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_RrtConnectReplan)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace volohm
