@@ -10,6 +10,7 @@
 #include "core/rng.h"
 #include "core/statistics.h"
 #include "planning/grid_planner.h"
+#include "planning/path_check.h"
 #include "planning/ompl_planner.h"
 #include "planning/plan_job.h"
 #include "planning/planning_world.h"
@@ -88,17 +89,17 @@ ReplanScenario Scenario(int index) {
   }
 }
 
-// Items are replans; counters give the median path length over the A*
-// optimum on the changed belief, over the seeds the benchmark ran.
+// Items are replans, each with the next seed of the planner's stream;
+// counters give the median replan time and the median path length over the
+// A* optimum on the changed belief, over those seeds.
 void BM_RrtConnectReplan(benchmark::State& state) {
   ReplanScenario s = Scenario(static_cast<int>(state.range(0)));
   state.SetLabel(s.label);
   auto world = planning::PlanningWorld::Load(s.map, s.world);
   // The box in the belief, as the world model would hold it after the scans
   // that saw it.
-  auto& model = const_cast<mapping::WorldModel&>(world.model());
-  model.FillBox(s.box, true);
-  const planning::OctreeCollisionChecker checker(model, s.world.robot);
+  world.mutable_model().FillBox(s.box, true);
+  const planning::OctreeCollisionChecker checker(world.model(), s.world.robot);
   planning::PlanJobOptions job;
   job.world = s.world;
   planning::OmplPlannerOptions options;
@@ -125,10 +126,11 @@ void BM_RrtConnectReplan(benchmark::State& state) {
   }
   planning::GridPlanner reference(blocked, frame);
   const double optimum = reference.Plan(request).length;
-  std::vector<double> ratios;
+  std::vector<double> ratios, times_ms;
   long failures = 0, checks = 0;
   for (auto _ : state) {
     const planning::PlanResult result = planner.Plan(request);
+    times_ms.push_back(result.stats.plan_ms);
     checks += result.stats.validity_checks;
     if (result.solved()) {
       ratios.push_back(result.length / optimum);
@@ -140,10 +142,40 @@ void BM_RrtConnectReplan(benchmark::State& state) {
   state.counters["median_ratio_to_astar"] =
       ratios.empty() ? 0 : core::Median(ratios);
   state.counters["failures"] = static_cast<double>(failures);
+  state.counters["median_replan_ms"] = core::Median(times_ms);
   state.counters["checks_per_replan"] =
       static_cast<double>(checks) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_RrtConnectReplan)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+// The other half of detection-to-new-path: re-checking the remaining path
+// after an update. geb079's corridor, the path planned before the pallet
+// landed, checked against the belief with the pallet in it (it fails at the
+// pallet); items are path checks.
+void BM_RemainingPathCheckGeb079(benchmark::State& state) {
+  ReplanScenario s = Scenario(1);
+  auto world = planning::PlanningWorld::Load(s.map, s.world);
+  const planning::OctreeCollisionChecker checker(world.model(), s.world.robot);
+  planning::PlanJobOptions job;
+  job.world = s.world;
+  planning::OmplPlannerOptions options;
+  options.bounds_min = world.bounds_min();
+  options.bounds_max = world.bounds_max();
+  options.motion_resolution = planning::MotionResolution(job, world);
+  planning::OmplPlanner planner(checker, options);
+  const auto path = planner.Plan({s.robot, s.goal}).path;
+  world.mutable_model().FillBox(s.box, true);
+  long invalid = 0;
+  for (auto _ : state) {
+    invalid += planning::FirstInvalidWaypoint(checker, path, 1, s.robot,
+                                              options.motion_resolution)
+                   .has_value();
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["found_invalid"] =
+      static_cast<double>(invalid) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_RemainingPathCheckGeb079)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace volohm

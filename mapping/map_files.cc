@@ -31,20 +31,6 @@ core::Grid<uint8_t> BlockedGridOf(const std::string& path, MapFormat format) {
   return blocked;
 }
 
-// The octree's projection over its own bounds, at its resolution.
-TopDownMap OctreeTopDown(const WorldModel& model, const SliceOptions& slice) {
-  GridAbstractionOptions options;
-  options.frame = OctreeColumnFrame(model, slice);
-  const double res = model.resolution();
-  const GridAbstraction abstraction(model, options);
-  TopDownMap map;
-  map.format = MapFormat::kOctree;
-  map.cells = abstraction.projection();
-  map.cell_size = res;
-  map.origin = {options.frame.origin_x, options.frame.origin_y};
-  return map;
-}
-
 }  // namespace
 
 CellFrame OctreeColumnFrame(const WorldModel& model, const SliceOptions& slice) {
@@ -62,6 +48,19 @@ CellFrame OctreeColumnFrame(const WorldModel& model, const SliceOptions& slice) 
   frame.z_min = slice.z_min;
   frame.z_max = slice.z_max;
   return frame;
+}
+
+TopDownMap OctreeTopDown(const WorldModel& model, const SliceOptions& slice) {
+  GridAbstractionOptions options;
+  options.frame = OctreeColumnFrame(model, slice);
+  const double res = model.resolution();
+  const GridAbstraction abstraction(model, options);
+  TopDownMap map;
+  map.format = MapFormat::kOctree;
+  map.cells = abstraction.projection();
+  map.cell_size = res;
+  map.origin = {options.frame.origin_x, options.frame.origin_y};
+  return map;
 }
 
 core::Grid<uint8_t> LoadBlockedGrid(const std::string& path) {

@@ -45,6 +45,10 @@ TopDownMap LoadTopDown(const std::string& path, const SliceOptions& slice = {});
 // first.
 core::Grid<uint8_t> LoadBlockedGrid(const std::string& path);
 
+// The projection of an octree already loaded, over its own bounds at its
+// resolution.
+TopDownMap OctreeTopDown(const WorldModel& model, const SliceOptions& slice);
+
 // Columns of the octree's resolution over its known bounds, with the band of
 // `slice`: the frame of its top-down projection.
 CellFrame OctreeColumnFrame(const WorldModel& model, const SliceOptions& slice);

@@ -39,22 +39,16 @@ void RunOmplBenchmark(const StateValidityChecker& checker,
   const StateSpaceKind kind = base.space;
   og::SimpleSetup setup(internal::MakeSpace(base, seeds));
   const ob::SpaceInformationPtr si = setup.getSpaceInformation();
-  auto inside = [&](const Eigen::Vector2d& p) {
-    return (p.array() >= base.bounds_min.array()).all() &&
-           (p.array() <= base.bounds_max.array()).all();
-  };
   setup.setStateValidityChecker([&](const ob::State* s) {
     const Eigen::Vector2d p = internal::XyOf(s, kind);
-    return inside(p) && checker.IsValid(p);
+    return internal::InsideBounds(base, p) && checker.IsValid(p);
   });
   si->setStateValidityCheckingResolution(
       base.motion_resolution / si->getStateSpace()->getMaximumExtent());
-  const Eigen::Vector2d heading = request.goal - request.start;
-  const double yaw = std::atan2(heading.y(), heading.x());
-  ob::ScopedState<> start(si->getStateSpace()), goal(si->getStateSpace());
-  internal::SetXy(start.get(), kind, request.start, yaw);
-  internal::SetXy(goal.get(), kind, request.goal, yaw);
-  setup.setStartAndGoalStates(start, goal, 1e-9);
+  const internal::StartGoal states =
+      internal::StatesOf(si->getStateSpace(), kind, request);
+  setup.setStartAndGoalStates(states.start, states.goal,
+                              internal::kGoalThreshold);
   setup.setOptimizationObjective(
       std::make_shared<ob::PathLengthOptimizationObjective>(si));
   setup.setup();

@@ -21,7 +21,6 @@ using internal::MakeSpace;
 using internal::QuietOmplOnce;
 using internal::SeededSimplifier;
 using internal::SeedStream;
-using internal::SetXy;
 using internal::XyOf;
 
 // See the class comment.
@@ -120,13 +119,9 @@ PlanResult OmplPlanner::Plan(const PlanRequest& request) {
     return result;
   };
   std::atomic<long> checks{0};
-  auto inside = [&](const Eigen::Vector2d& p) {
-    return (p.array() >= options_.bounds_min.array()).all() &&
-           (p.array() <= options_.bounds_max.array()).all();
-  };
   auto valid = [&](const Eigen::Vector2d& p) {
     ++checks;
-    return inside(p) && checker_.IsValid(p);
+    return internal::InsideBounds(options_, p) && checker_.IsValid(p);
   };
   if (!valid(request.start)) {
     result.status = PlanStatus::kInvalidStart;
@@ -150,13 +145,10 @@ PlanResult OmplPlanner::Plan(const PlanRequest& request) {
                                          space->getMaximumExtent());
   si->setup();
 
-  const Eigen::Vector2d heading = request.goal - request.start;
-  const double yaw = std::atan2(heading.y(), heading.x());
-  ob::ScopedState<> start(space), goal(space);
-  SetXy(start.get(), kind, request.start, yaw);
-  SetXy(goal.get(), kind, request.goal, yaw);
+  const internal::StartGoal states = internal::StatesOf(space, kind, request);
   auto problem = std::make_shared<ob::ProblemDefinition>(si);
-  problem->setStartAndGoalStates(start, goal, 1e-9);
+  problem->setStartAndGoalStates(states.start, states.goal,
+                                 internal::kGoalThreshold);
   problem->setOptimizationObjective(
       std::make_shared<ob::PathLengthOptimizationObjective>(si));
 

@@ -27,7 +27,7 @@ PlanningWorld PlanningWorld::Load(const std::string& path,
     world.unit_ = 1.0;
     world.model_ = std::make_unique<mapping::WorldModel>(
         mapping::WorldModel::Load(path));
-    world.top_down_ = mapping::LoadTopDown(path, band);
+    world.top_down_ = mapping::OctreeTopDown(*world.model_, band);
     mapping::GridAbstractionOptions abstraction;
     abstraction.frame = mapping::OctreeColumnFrame(*world.model_, band);
     abstraction.robot_radius = options.robot.radius;

@@ -42,6 +42,9 @@ class PlanningWorld {
   double ToUnits(double metres) const { return metres / unit_; }
 
   const mapping::WorldModel& model() const { return *model_; }
+  // For changing the belief in place (a box the sensor would have seen); the
+  // A* grid and the picture do not follow.
+  mapping::WorldModel& mutable_model() { return *model_; }
   const mapping::TopDownMap& top_down() const { return top_down_; }
   // Blocked cells for A*, in `astar_frame()`.
   const core::Grid<uint8_t>& astar_grid() const { return astar_grid_; }

@@ -16,6 +16,7 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 
+#include <cmath>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -156,5 +157,31 @@ inline ob::PlannerPtr MakePlanner(PlannerKind kind, const ob::SpaceInformationPt
   VOLOHM_DEMAND(false);
   return nullptr;
 }
+
+inline bool InsideBounds(const OmplPlannerOptions& options,
+                         const Eigen::Vector2d& p) {
+  return (p.array() >= options.bounds_min.array()).all() &&
+         (p.array() <= options.bounds_max.array()).all();
+}
+
+// The request's start and goal as OMPL states; in SE2 both face from start to
+// goal (the robot is a cylinder: its heading does not matter).
+struct StartGoal {
+  ob::ScopedState<> start;
+  ob::ScopedState<> goal;
+};
+
+inline StartGoal StatesOf(const ob::StateSpacePtr& space, StateSpaceKind kind,
+                          const PlanRequest& request) {
+  const Eigen::Vector2d heading = request.goal - request.start;
+  const double yaw = std::atan2(heading.y(), heading.x());
+  StartGoal states{ob::ScopedState<>(space), ob::ScopedState<>(space)};
+  SetXy(states.start.get(), kind, request.start, yaw);
+  SetXy(states.goal.get(), kind, request.goal, yaw);
+  return states;
+}
+
+// The distance within which a state counts as the goal, in OMPL units.
+constexpr double kGoalThreshold = 1e-9;
 
 }  // namespace volohm::planning::internal
