@@ -169,7 +169,7 @@ int RunPlan(const PlanFlags& flags) {
   if (!flags.out.empty()) {
     WritePlanOutputs(flags.out, world, run);
     std::cout << "Wrote " << flags.out
-              << "/results.csv, summary.json, report.md, paths.png"
+              << "/results.csv, paths.csv, summary.json, report.md, paths.png"
               << (run.benchmark_log.empty() ? "" : ", " + run.benchmark_log)
               << "\n";
   }
@@ -244,8 +244,8 @@ std::function<int()> AddPlanCommand(CLI::App& app) {
                   "DIR/benchmark.log")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--out", flags->out,
-                  "directory for results.csv, summary.json, report.md and "
-                  "paths.png");
+                  "directory for results.csv, paths.csv, summary.json, report.md "
+                  "and paths.png");
   cmd->add_flag("--quiet", flags->quiet, "no progress line");
   return [flags] { return RunPlan(*flags); };
 }

@@ -152,6 +152,15 @@ void WritePlanOutputs(const std::string& dir,
     csv.AddRow(fields);
   }
   csv.WriteAtomically(dir + "/results.csv");
+  core::CsvTable paths({"id", "planner", "waypoint", "x", "y"});
+  for (const planning::PlanRow& row : run.rows) {
+    for (size_t i = 0; i < row.result.path.size(); ++i) {
+      paths.AddRow({std::to_string(row.problem.id), PlannerKindName(row.planner),
+                    std::to_string(i), Exact(row.result.path[i].x()),
+                    Exact(row.result.path[i].y())});
+    }
+  }
+  paths.WriteAtomically(dir + "/paths.csv");
   core::WriteJsonAtomically(dir + "/summary.json", PlanSummaryJson(world, run));
 
   mapping::TopDownPicture picture = mapping::DrawTopDown(world.top_down());
@@ -184,6 +193,7 @@ void WritePlanOutputs(const std::string& dir,
   md << "# volohm plan\n\nversion " << core::Version() << "\n\n```\n"
      << FormatPlanReport(world, run) << "```\n\n"
      << "Files: `results.csv` (one row per problem and planner), "
+        "`paths.csv` (their waypoints, world metres), "
         "`summary.json` (the configuration and the figures above), "
         "`paths.png` (the map, the paths, starts green and goals magenta)"
      << (run.benchmark_log.empty()
