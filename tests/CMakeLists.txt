@@ -17,7 +17,8 @@ function(volohm_test name)
     VOLOHM_TEST_DATA="${VOLOHM_TEST_DATA}"
     VOLOHM_BINARY="$<TARGET_FILE:volohm>")
   if(ARG_LABEL)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${ARG_LABEL})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${ARG_LABEL}:"
+                         PROPERTIES LABELS ${ARG_LABEL})
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
   endif()
