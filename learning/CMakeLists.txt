@@ -4,6 +4,7 @@ add_library(volohm_learning
   dyna_model.cc
   frozen_lake.cc
   frozen_lake_values.cc
+  nav_scenario.cc
   page_hinkley.cc
   ph_reset_rule.cc
   q_learner.cc
@@ -15,5 +16,5 @@ add_library(volohm_learning
   vdbe_rule.cc
   volitional_rule.cc)
 target_link_libraries(volohm_learning
-  PUBLIC volohm_core
+  PUBLIC volohm_planning volohm_mapping volohm_core
   PRIVATE yaml-cpp Threads::Threads)

@@ -9,110 +9,16 @@
 
 #include "core/check.h"
 #include "core/text_file.h"
+#include "learning/internal/yaml_section.h"
 
 namespace volohm::learning {
-namespace {
 
-// Reads one mapping, dispatching each key to its handler; unknown keys are
-// errors.
-class Section {
- public:
-  Section(const YAML::Node& node, std::string source, std::string prefix)
-      : node_(node), source_(std::move(source)), prefix_(std::move(prefix)) {
-    VOLOHM_THROW_UNLESS(
-        node_.IsMap(),
-        source_ << ": " << (prefix_.empty() ? "the document" : prefix_)
-                << " is not a mapping; expected key: value pairs");
-  }
-
-  template <typename T>
-  Section& Field(const std::string& key, T& target) {
-    handlers_[key] = [this, key, &target](const YAML::Node& value) {
-      target = As<T>(value, key);
-    };
-    return *this;
-  }
-
-  Section& Custom(const std::string& key,
-                  std::function<void(const YAML::Node&)> handler) {
-    handlers_[key] = std::move(handler);
-    return *this;
-  }
-
-  void Apply() {
-    for (const auto& item : node_) {
-      const std::string key = item.first.as<std::string>();
-      const auto handler = handlers_.find(key);
-      VOLOHM_THROW_UNLESS(handler != handlers_.end(),
-                          source_ << ": unknown key '" << Path(key)
-                                  << "'; expected one of " << KnownKeys());
-      handler->second(item.second);
-    }
-  }
-
-  std::string Path(const std::string& key) const {
-    return prefix_.empty() ? key : prefix_ + "." + key;
-  }
-  const std::string& source() const { return source_; }
-
-  template <typename T>
-  T As(const YAML::Node& value, const std::string& key) const {
-    try {
-      return value.as<T>();
-    } catch (const YAML::Exception&) {
-      VOLOHM_THROW_UNLESS(false, source_ << ": key '" << Path(key)
-                                         << "' has the value '"
-                                         << YAML::Dump(value) << "'; expected "
-                                         << TypeName<T>());
-    }
-  }
-
- private:
-  template <typename T>
-  static const char* TypeName() {
-    if constexpr (std::is_same_v<T, bool>) return "true or false";
-    if constexpr (std::is_integral_v<T>) return "an integer";
-    if constexpr (std::is_floating_point_v<T>) return "a number";
-    if constexpr (std::is_same_v<T, std::string>) return "a string";
-    return "a list of strings";
-  }
-
-  std::string KnownKeys() const {
-    std::string out;
-    for (const auto& [k, h] : handlers_) out += (out.empty() ? "" : ", ") + k;
-    return out;
-  }
-
-  const YAML::Node& node_;
-  std::string source_;
-  std::string prefix_;
-  std::map<std::string, std::function<void(const YAML::Node&)>> handlers_;
-};
-
-template <typename Enum>
-Enum Choose(const Section& s, const std::string& key, const std::string& value,
-            const std::vector<std::pair<std::string, Enum>>& choices) {
-  std::string names;
-  for (const auto& [name, e] : choices) {
-    if (name == value) return e;
-    names += (names.empty() ? "" : ", ") + name;
-  }
-  VOLOHM_THROW_UNLESS(false, s.source() << ": key '" << s.Path(key)
-                                        << "' has the value '" << value
-                                        << "'; expected one of " << names);
-}
-
-}  // namespace
+using internal::Choose;
+using internal::Section;
 
 void ApplyReplicateConfig(const std::string& text, const std::string& source,
                           ReplicateOptions& o) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    VOLOHM_THROW_UNLESS(false, source << ":" << e.mark.line + 1
-                                      << ": not valid YAML or JSON: " << e.msg);
-  }
+  const YAML::Node root = internal::ParseYaml(text, source);
   if (root.IsNull()) return;
   AgentConfig& a = o.agent;
   Section top(root, source, "");

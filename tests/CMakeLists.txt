@@ -65,6 +65,7 @@ volohm_test(learning_tests
   learning/exploration_rules_test.cc
   learning/frozen_lake_test.cc
   learning/frozen_lake_values_test.cc
+  learning/nav_scenario_test.cc
   learning/page_hinkley_test.cc
   learning/q_learner_test.cc
   learning/replicate_config_test.cc

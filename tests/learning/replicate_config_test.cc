@@ -50,9 +50,12 @@ TEST(ReplicateConfig, SummaryConfigRoundTrips) {
 TEST(ReplicateConfig, UnknownKeyIsNamedWithTheKnownOnes) {
   ReplicateOptions o;
   EXPECT_THAT(
-      [&] { ApplyReplicateConfig("volitional: {spkie: 1}\n", "cfg.yaml", o); },
+      [&] {
+        ApplyReplicateConfig("trials: 3\nvolitional:\n  spkie: 1\n", "cfg.yaml",
+                             o);
+      },
       ThrowsMessage<core::InputError>(HasSubstr(
-          "cfg.yaml: unknown key 'volitional.spkie'; expected one of")));
+          "cfg.yaml:3: unknown key 'volitional.spkie'; expected one of")));
 }
 
 TEST(ReplicateConfig, WrongTypeIsNamed) {
@@ -60,7 +63,8 @@ TEST(ReplicateConfig, WrongTypeIsNamed) {
   EXPECT_THAT(
       [&] { ApplyReplicateConfig("trials: many\n", "cfg.yaml", o); },
       ThrowsMessage<core::InputError>(HasSubstr(
-          "cfg.yaml: key 'trials' has the value 'many'; expected an integer")));
+          "cfg.yaml:1: key 'trials' has the value 'many'; expected an "
+          "integer")));
   EXPECT_THAT(
       [&] { ApplyReplicateConfig("protocol: sloppy\n", "cfg.yaml", o); },
       ThrowsMessage<core::InputError>(
