@@ -5,6 +5,7 @@ add_library(volohm_learning
   frozen_lake.cc
   frozen_lake_values.cc
   nav_scenario.cc
+  nav_world.cc
   page_hinkley.cc
   ph_reset_rule.cc
   q_learner.cc

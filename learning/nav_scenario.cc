@@ -29,6 +29,10 @@ NavScenario GridScenario(std::string name, std::string description,
   s.lidar.beams = 360;
   s.lidar.max_range = 8.0;
   s.lidar.mount_height = 0.3;
+  // Noise-free hits on a face that lies on a voxel boundary all land on one
+  // side of it, where the abstraction cannot tell them from an obstacle in
+  // the neighbouring cell; a real lidar's 2 cm spreads them.
+  s.lidar.range_noise_sd = 0.02;
   return s;
 }
 

@@ -118,6 +118,41 @@ bool GroundTruthWorld::Occupied(const Eigen::Vector3d& point) const {
   });
 }
 
+namespace {
+
+// Distance in the plane from `p` to the rectangle [lo, hi].
+double DistanceToRectangle(const Eigen::Vector2d& p, const Eigen::Vector2d& lo,
+                           const Eigen::Vector2d& hi) {
+  const Eigen::Vector2d outside =
+      (lo - p).cwiseMax(p - hi).cwiseMax(Eigen::Vector2d::Zero());
+  return outside.norm();
+}
+
+}  // namespace
+
+bool GroundTruthWorld::Collides(const Eigen::Vector2d& xy, double radius,
+                                double z_min, double z_max) const {
+  for (const Entry& e : boxes_) {
+    if (!e.present || e.box.max.z() < z_min || e.box.min.z() > z_max) continue;
+    if (DistanceToRectangle(xy, e.box.min.head<2>(), e.box.max.head<2>()) <
+        radius) {
+      return true;
+    }
+  }
+  if (!octree_) return false;
+  bool hit = false;
+  const Eigen::Vector3d lo(xy.x() - radius, xy.y() - radius, z_min);
+  const Eigen::Vector3d hi(xy.x() + radius, xy.y() + radius, z_max);
+  octree_->ForEachLeaf(lo, hi, [&](const Eigen::Vector3d& centre, double size,
+                                   bool occupied) {
+    if (!occupied || hit) return;
+    const Eigen::Vector2d half = Eigen::Vector2d::Constant(size / 2);
+    hit = DistanceToRectangle(xy, centre.head<2>() - half,
+                              centre.head<2>() + half) < radius;
+  });
+  return hit;
+}
+
 void GroundTruthWorld::Schedule(const WorldChange& change) {
   VOLOHM_THROW_UNLESS(
       std::isfinite(change.time),

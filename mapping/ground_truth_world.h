@@ -72,6 +72,12 @@ class GroundTruthWorld {
                                 double max_range) const;
   bool Occupied(const Eigen::Vector3d& point) const;  // boxes only
 
+  // Whether a vertical cylinder of `radius` at `xy`, spanning [z_min, z_max],
+  // touches a present box or an occupied voxel of the static octree: the
+  // robot's true collision, which the executor counts.
+  bool Collides(const Eigen::Vector2d& xy, double radius, double z_min,
+                double z_max) const;
+
   // Schedules a change; changes apply in time order.
   void Schedule(const WorldChange& change);
   // Applies every scheduled change with time <= `time` and returns them as

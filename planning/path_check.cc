@@ -1,10 +1,15 @@
 #include "planning/path_check.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/check.h"
 
 namespace volohm::planning {
+
+double AutomaticMotionResolution(double voxel, double robot_radius) {
+  return std::min(voxel, 2 * robot_radius * std::sqrt(1 - 0.98 * 0.98));
+}
 
 bool IsMotionValid(const StateValidityChecker& checker,
                    const Eigen::Vector2d& a, const Eigen::Vector2d& b,

@@ -10,6 +10,11 @@
 
 namespace volohm::planning {
 
+// At most a voxel, and close enough that the robot's disc, swept between two
+// checked states, misses nothing deeper than 2% of its radius: spacing d
+// with r - sqrt(r^2 - d^2 / 4) = 0.02 r, so d = 2 r sqrt(1 - 0.98^2) = 0.398 r.
+double AutomaticMotionResolution(double voxel, double robot_radius);
+
 // Whether the straight motion a -> b is valid: both ends and points at most
 // `resolution` metres apart along it.
 bool IsMotionValid(const StateValidityChecker& checker,

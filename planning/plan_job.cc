@@ -42,9 +42,6 @@ double MotionResolution(const PlanJobOptions& options,
                                    options.world.robot.radius);
 }
 
-double AutomaticMotionResolution(double voxel, double robot_radius) {
-  return std::min(voxel, 2 * robot_radius * std::sqrt(1 - 0.98 * 0.98));
-}
 
 std::vector<PlanRow> RunPlanJob(
     const PlanningWorld& world, const PlanJobOptions& options,

@@ -9,6 +9,7 @@
 
 #include "mapping/movingai.h"
 #include "planning/ompl_planner.h"
+#include "planning/path_check.h"
 #include "planning/planner.h"
 #include "planning/planning_world.h"
 
@@ -36,11 +37,6 @@ struct PlanJobOptions {
   PlanningWorldOptions world;
   void Validate() const;
 };
-
-// At most a voxel, and close enough that the robot's disc, swept between two
-// checked states, misses nothing deeper than 2% of its radius: spacing d
-// with r - sqrt(r^2 - d^2 / 4) = 0.02 r, so d = 2 r sqrt(1 - 0.98^2) = 0.398 r.
-double AutomaticMotionResolution(double voxel, double robot_radius);
 
 // The motion resolution `options` ask for on `world`, metres.
 double MotionResolution(const PlanJobOptions& options,

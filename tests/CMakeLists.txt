@@ -66,6 +66,7 @@ volohm_test(learning_tests
   learning/frozen_lake_test.cc
   learning/frozen_lake_values_test.cc
   learning/nav_scenario_test.cc
+  learning/nav_world_test.cc
   learning/page_hinkley_test.cc
   learning/q_learner_test.cc
   learning/replicate_config_test.cc

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/check.h"
+#include "mapping/world_model.h"
 
 namespace volohm::mapping {
 namespace {
@@ -84,6 +85,31 @@ TEST(GroundTruthWorld, RejectsEmptyBoxesAndUnknownIds) {
 
 TEST(GridWorldOptions, DefaultIsValid) {
   EXPECT_NO_THROW(GridWorldOptions{}.Validate());
+}
+
+}  // namespace
+}  // namespace volohm::mapping
+
+namespace volohm::mapping {
+namespace {
+
+TEST(GroundTruthWorld, CylinderCollidesWithBoxesInItsBandOnly) {
+  GroundTruthWorld world;
+  world.AddBox({{1, 1, 0}, {2, 2, 1}});
+  EXPECT_TRUE(world.Collides({1.5, 1.5}, 0.2, 0.1, 0.9));
+  EXPECT_TRUE(world.Collides({0.85, 1.5}, 0.2, 0.1, 0.9));   // 0.15 from a face
+  EXPECT_FALSE(world.Collides({0.75, 1.5}, 0.2, 0.1, 0.9));  // 0.25 away
+  EXPECT_FALSE(world.Collides({0.85, 0.85}, 0.2, 0.1, 0.9));  // off the corner
+  EXPECT_FALSE(world.Collides({1.5, 1.5}, 0.2, 1.1, 2.0));   // passes above
+}
+
+TEST(GroundTruthWorld, CylinderCollidesWithTheStaticOctree) {
+  auto octree = std::make_shared<WorldModel>();
+  octree->FillBox({{3, 0, 0}, {3.3, 1, 1}}, true);
+  GroundTruthWorld world;
+  world.SetStaticOctree(octree);
+  EXPECT_TRUE(world.Collides({2.9, 0.5}, 0.2, 0.1, 0.9));
+  EXPECT_FALSE(world.Collides({2.6, 0.5}, 0.2, 0.1, 0.9));
 }
 
 }  // namespace

@@ -1,0 +1,201 @@
+#include "learning/nav_world.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/check.h"
+#include "planning/path_check.h"
+
+namespace volohm::learning {
+namespace {
+
+mapping::CellFrame FrameOf(const NavScenario& s) {
+  mapping::CellFrame frame;
+  frame.origin_x = s.origin.x();
+  frame.origin_y = s.origin.y();
+  frame.cell_size = s.cell_size;
+  frame.rows = s.rows;
+  frame.cols = s.cols;
+  frame.z_min = s.z_min;
+  frame.z_max = s.z_max;
+  return frame;
+}
+
+bool IsUnblocked(const NavScenario& s, core::Cell cell) {
+  for (const NavEvent& e : s.events) {
+    if (e.kind != NavEvent::Kind::kUnblock) continue;
+    if (std::find(e.cells.begin(), e.cells.end(), cell) != e.cells.end()) {
+      return true;
+    }
+  }
+  return false;
+}
+
+mapping::WorldModelOptions BeliefOptions(const NavScenario& s) {
+  mapping::WorldModelOptions options;
+  options.resolution = s.voxel_size;
+  return options;
+}
+
+}  // namespace
+
+NavWorld::NavWorld(const NavScenario& scenario, uint64_t seed)
+    : scenario_(scenario),
+      frame_(FrameOf(scenario)),
+      rng_(seed),
+      belief_(BeliefOptions(scenario)),
+      detector_(frame_),
+      goal_(scenario.goal) {
+  scenario_.Validate();
+  // One box per obstacle cell, so that unblock events can remove theirs.
+  if (!scenario_.grid.empty()) {
+    const core::Grid<uint8_t> blocked = TrueBlockedCells();
+    for (int r = 0; r < scenario_.rows; ++r) {
+      for (int c = 0; c < scenario_.cols; ++c) {
+        if (!blocked.at({r, c})) continue;
+        const int id = truth_.AddBox(CellObstacle({r, c}, blocked));
+        if (IsUnblocked(scenario_, {r, c})) cell_boxes_.push_back({{r, c}, id});
+      }
+    }
+  }
+  if (!scenario_.octree.empty()) {
+    static_octree_ = std::make_shared<const mapping::WorldModel>(
+        mapping::WorldModel::Load(scenario_.octree));
+    truth_.SetStaticOctree(static_octree_);
+  }
+  mapping::GridAbstractionOptions abstraction;
+  abstraction.frame = frame_;
+  abstraction.robot_radius = scenario_.robot_radius;
+  abstraction_ =
+      std::make_unique<mapping::GridAbstraction>(belief_, abstraction);
+  planning::RobotShape robot;
+  robot.radius = scenario_.robot_radius;
+  robot.z_min = scenario_.z_min;
+  robot.z_max = scenario_.z_max;
+  checker_ = std::make_unique<planning::OctreeCollisionChecker>(belief_, robot);
+  motion_resolution_ = planning::AutomaticMotionResolution(
+      scenario_.voxel_size, scenario_.robot_radius);
+  position_ = Centre(scenario_.start);
+}
+
+NavWorld::~NavWorld() = default;
+
+Eigen::Vector2d NavWorld::Centre(core::Cell cell) const {
+  return {frame_.origin_x + (cell.col + 0.5) * frame_.cell_size,
+          frame_.origin_y + (cell.row + 0.5) * frame_.cell_size};
+}
+
+std::optional<core::Cell> NavWorld::CellAt(const Eigen::Vector2d& xy) const {
+  return frame_.CellAt(xy.x(), xy.y());
+}
+
+mapping::Box NavWorld::CellObstacle(core::Cell cell,
+                                    const core::Grid<uint8_t>& blocked) const {
+  const double s = frame_.cell_size;
+  mapping::Box box;
+  box.min = {frame_.origin_x + cell.col * s, frame_.origin_y + cell.row * s,
+             0.0};
+  box.max = box.min + Eigen::Vector3d(s, s, scenario_.obstacle_height);
+  // Faces towards free cells stand kObstacleInset inside the cell.
+  const auto free = [&](int dr, int dc) {
+    const core::Cell n{cell.row + dr, cell.col + dc};
+    return blocked.Contains(n) && !blocked.at(n);
+  };
+  if (free(0, -1)) box.min.x() += kObstacleInset;
+  if (free(0, 1)) box.max.x() -= kObstacleInset;
+  if (free(-1, 0)) box.min.y() += kObstacleInset;
+  if (free(1, 0)) box.max.y() -= kObstacleInset;
+  return box;
+}
+
+std::optional<mapping::OmEvent> NavWorld::Scan() {
+  ++scans_;
+  const mapping::Scan scan =
+      mapping::ScanLidar(truth_, {position_.x(), position_.y(), 0.0}, 0.0,
+                         scenario_.lidar, rng_);
+  const mapping::VoxelChanges changes = belief_.Insert(scan);
+  abstraction_->Update(belief_, changes);
+  return detector_.Observe(belief_, changes, time_);
+}
+
+MoveResult NavWorld::MoveTo(const Eigen::Vector2d& target) {
+  MoveResult result;
+  if (!planning::IsMotionValid(*checker_, position_, target,
+                               motion_resolution_)) {
+    result.outcome = MoveResult::Outcome::kInfeasible;
+    return result;
+  }
+  const Eigen::Vector2d from = position_;
+  const double length = (target - from).norm();
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(length / motion_resolution_)));
+  for (int i = 1; i <= steps; ++i) {
+    const Eigen::Vector2d next = from + (target - from) * (double(i) / steps);
+    if (truth_.Collides(next, scenario_.robot_radius, scenario_.z_min,
+                        scenario_.z_max)) {
+      result.outcome = MoveResult::Outcome::kCollision;
+      ++collisions_;
+      break;
+    }
+    result.distance = (next - from).norm();
+    position_ = next;
+  }
+  time_ += result.distance / scenario_.speed;
+  if (auto event = Scan()) result.events.push_back(*event);
+  return result;
+}
+
+void NavWorld::ApplyEvents() {
+  VOLOHM_THROW_UNLESS(!events_applied_, "the scenario's events were applied");
+  events_applied_ = true;
+  const core::Grid<uint8_t> after = TrueBlockedCells();
+  for (const NavEvent& event : scenario_.events) {
+    for (const core::Cell& cell : event.cells) {
+      switch (event.kind) {
+        case NavEvent::Kind::kBlock:
+          truth_.AddBox(CellObstacle(cell, after));
+          break;
+        case NavEvent::Kind::kUnblock:
+          for (const auto& [box_cell, id] : cell_boxes_) {
+            if (box_cell == cell) truth_.RemoveBox(id);
+          }
+          break;
+        case NavEvent::Kind::kMoveGoal:
+          goal_ = cell;
+          break;
+      }
+    }
+  }
+  detector_.NoteTrueChange(time_);
+}
+
+core::Grid<uint8_t> NavWorld::TrueBlockedCells() const {
+  core::Grid<uint8_t> blocked(frame_.rows, frame_.cols, 0);
+  if (static_octree_) {
+    // The static geometry as the robot would see it with a perfect map.
+    mapping::GridAbstractionOptions options;
+    options.frame = frame_;
+    options.robot_radius = scenario_.robot_radius;
+    const mapping::GridAbstraction truth(*static_octree_, options);
+    for (int i = 0; i < blocked.size(); ++i) {
+      blocked[i] = truth.cells()[i] == mapping::CellState::kBlocked;
+    }
+  } else {
+    for (int r = 0; r < frame_.rows; ++r) {
+      for (int c = 0; c < frame_.cols; ++c) {
+        blocked.at({r, c}) = scenario_.Blocked({r, c});
+      }
+    }
+  }
+  if (events_applied_) {
+    for (const NavEvent& event : scenario_.events) {
+      if (event.kind == NavEvent::Kind::kMoveGoal) continue;
+      for (const core::Cell& cell : event.cells) {
+        blocked.at(cell) = event.kind == NavEvent::Kind::kBlock ? 1 : 0;
+      }
+    }
+  }
+  return blocked;
+}
+
+}  // namespace volohm::learning
