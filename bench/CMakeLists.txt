@@ -4,6 +4,7 @@ add_executable(volohm_bench
   learning_bench.cc
   mapping_bench.cc
   metrics_bench.cc
+  navigation_bench.cc
   planning_bench.cc
   replanning_bench.cc)
 find_package(octomap REQUIRED)

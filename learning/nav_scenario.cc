@@ -26,7 +26,10 @@ NavScenario GridScenario(std::string name, std::string description,
   s.start = start;
   s.goal = goal;
   s.events = std::move(events);
-  s.lidar.beams = 360;
+  // 1 m cells: 0.2 m voxels and 180 beams keep a scan's insertion well under
+  // a millisecond (DESIGN.md's cost budget) and still resolve every face.
+  s.voxel_size = 0.2;
+  s.lidar.beams = 180;
   s.lidar.max_range = 8.0;
   s.lidar.mount_height = 0.3;
   // Noise-free hits on a face that lies on a voxel boundary all land on one
