@@ -14,6 +14,7 @@ add_library(volohm_learning
   replicate_options.cc
   replicate_summary.cc
   simple_rules.cc
+  subgoal_nav_env.cc
   vdbe_rule.cc
   volitional_rule.cc)
 target_link_libraries(volohm_learning

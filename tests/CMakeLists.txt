@@ -69,6 +69,7 @@ volohm_test(learning_tests
   learning/nav_world_test.cc
   learning/page_hinkley_test.cc
   learning/q_learner_test.cc
+  learning/subgoal_nav_env_test.cc
   learning/replicate_config_test.cc
   learning/replicate_experiment_test.cc
   learning/replicate_options_test.cc

@@ -1,0 +1,119 @@
+#include "learning/subgoal_nav_env.h"
+
+#include <gtest/gtest.h>
+
+#include "learning/agent_factory.h"
+#include "learning/episode.h"
+
+namespace volohm::learning {
+namespace {
+
+const std::string kData = VOLOHM_SHARED_DATA;
+constexpr int kLeft = 0, kDown = 1, kRight = 2, kUp = 3;
+
+class LiftedLake : public ::testing::Test {
+ protected:
+  explicit LiftedLake(int max_steps = 100)
+      : scenario_(BuiltinScenario("frozenlake4x4", kData)) {
+    scenario_.max_steps = max_steps;
+    world_ = std::make_unique<NavWorld>(scenario_, 5);
+    env_ = std::make_unique<SubgoalNavEnv>(*world_);
+  }
+  NavScenario scenario_;
+  std::unique_ptr<NavWorld> world_;
+  std::unique_ptr<SubgoalNavEnv> env_;
+  core::Rng rng_{1};
+};
+
+TEST_F(LiftedLake, TheShortestRouteReachesTheGoal) {
+  EXPECT_EQ(env_->NumStates(), 16);
+  EXPECT_EQ(env_->NumActions(), 4);
+  int state = env_->Reset(rng_);
+  EXPECT_EQ(state, 0);
+  double total = 0;
+  StepResult step;
+  for (int action : {kRight, kRight, kDown, kDown, kDown, kRight}) {
+    step = env_->Step(action, rng_);
+    total += step.reward;
+    if (step.terminated) break;
+  }
+  EXPECT_TRUE(step.terminated);
+  EXPECT_EQ(env_->last_outcome(), SubgoalOutcome::kGoal);
+  EXPECT_EQ(step.state, 15);
+  EXPECT_EQ(total, 1.0);
+  EXPECT_NEAR(world_->time(), 6.0 / scenario_.speed, 1e-9);
+  EXPECT_EQ(world_->collisions(), 0);
+}
+
+TEST_F(LiftedLake, APillarIsAHazardThatEndsTheEpisodeWhereTheRobotStands) {
+  env_->Reset(rng_);
+  EXPECT_FALSE(env_->Step(kDown, rng_).terminated);  // state 4
+  const StepResult into_pillar = env_->Step(kRight, rng_);  // state 5: a hole
+  EXPECT_TRUE(into_pillar.terminated);
+  EXPECT_EQ(into_pillar.reward, 0.0);
+  EXPECT_EQ(into_pillar.state, 4);
+  EXPECT_TRUE(IsHazard(env_->last_outcome()));
+  // The scans have shown the pillar: the robot never touched it.
+  EXPECT_EQ(world_->collisions(), 0);
+}
+
+TEST_F(LiftedLake, ASubgoalOffTheGridLeavesTheRobotWhereItIs) {
+  env_->Reset(rng_);
+  const StepResult off = env_->Step(kLeft, rng_);
+  EXPECT_FALSE(off.terminated);
+  EXPECT_EQ(env_->last_outcome(), SubgoalOutcome::kOffGrid);
+  EXPECT_FALSE(IsHazard(SubgoalOutcome::kOffGrid));
+  EXPECT_EQ(off.state, 0);
+  EXPECT_EQ(world_->position(), world_->Centre({0, 0}));
+}
+
+TEST_F(LiftedLake, TheBeliefPersistsAcrossEpisodes) {
+  env_->Reset(rng_);
+  env_->Step(kRight, rng_);
+  env_->Step(kRight, rng_);
+  const size_t known = world_->belief().num_leaf_nodes();
+  env_->Reset(rng_);
+  EXPECT_GE(world_->belief().num_leaf_nodes(), known);
+  EXPECT_EQ(world_->position(), world_->Centre({0, 0}));
+}
+
+class ShortLake : public LiftedLake {
+ protected:
+  ShortLake() : LiftedLake(3) {}
+};
+
+TEST_F(ShortLake, TheStepCapTruncates) {
+  env_->Reset(rng_);
+  EXPECT_FALSE(env_->Step(kRight, rng_).truncated);
+  EXPECT_FALSE(env_->Step(kLeft, rng_).truncated);
+  const StepResult third = env_->Step(kRight, rng_);
+  EXPECT_TRUE(third.truncated);
+  EXPECT_FALSE(third.terminated);
+}
+
+// Q-learning over subgoals finds the lifted lake's 6-move route.
+TEST_F(LiftedLake, QLearningLearnsTheRoute) {
+  AgentConfig config;
+  config.fixed.epsilon = 0.2;
+  config.learner.gamma = 0.95;
+  Agent agent = MakeAgent("fixed", env_->NumStates(), env_->NumActions(), config);
+  int successes = 0;
+  for (int episode = 0; episode < 300; ++episode) {
+    successes += RunEpisode(*env_, agent, rng_).episode_return > 0;
+  }
+  EXPECT_GT(successes, 5);
+  // The greedy route from the start.
+  int state = 0, moves = 0;
+  core::Rng greedy_rng(3);
+  while (state != 15 && moves < 20) {
+    const core::Cell next =
+        env_->Target(env_->CellOf(state), agent.learner().Greedy(state, greedy_rng));
+    ASSERT_FALSE(scenario_.Blocked(next)) << "greedy route into a pillar";
+    state = env_->StateOf(next);
+    ++moves;
+  }
+  EXPECT_EQ(moves, 6);
+}
+
+}  // namespace
+}  // namespace volohm::learning
