@@ -4,6 +4,7 @@ add_library(volohm_learning
   dyna_model.cc
   frozen_lake.cc
   frozen_lake_values.cc
+  nav_experiment.cc
   nav_scenario.cc
   nav_world.cc
   page_hinkley.cc

@@ -210,6 +210,7 @@ void NavScenario::Validate() const {
   positive(voxel_size, "world.voxel_size");
   positive(robot_radius, "robot.radius");
   positive(speed, "robot.speed");
+  positive(scan_spacing, "sensor.scan_spacing");
   VOLOHM_THROW_UNLESS(robot_radius < cell_size / 2,
                       where << ": robot.radius = " << robot_radius
                             << " does not fit a cell of " << cell_size
@@ -379,6 +380,7 @@ NavScenario ParseScenario(const std::string& text, const std::string& source) {
                     .Field("mount_height", s.lidar.mount_height)
                     .Field("range_noise_sd", s.lidar.range_noise_sd)
                     .Field("dropout", s.lidar.dropout)
+                    .Field("scan_spacing", s.scan_spacing)
                     .Apply();
               })
       .Custom("start",

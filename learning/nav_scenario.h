@@ -62,6 +62,10 @@ struct NavScenario {
   double z_max = 0.9;
   double speed = 0.5;  // metres per simulated second
   mapping::LidarOptions lidar;
+  // Metres driven between scans (and one on arrival). OctoMap's clamping
+  // needs about three hits to turn a voxel seen free many times occupied, so
+  // the spacing bounds how close an unseen obstacle comes before it shows.
+  double scan_spacing = 0.5;
 
   core::Cell start;
   core::Cell goal;

@@ -31,6 +31,16 @@ bool IsUnblocked(const NavScenario& s, core::Cell cell) {
   return false;
 }
 
+// A new obstacle's face crosses the lidar's plane in about 1 m / voxel
+// voxels per metre of face; half a metre's worth must change before a cell
+// flips (ChangeDetectorOptions's default of 5 is for 0.1 m voxels).
+mapping::ChangeDetectorOptions DetectorOptions(const NavScenario& s) {
+  mapping::ChangeDetectorOptions options;
+  options.min_changed_voxels =
+      std::max(2, static_cast<int>(std::lround(0.5 / s.voxel_size)));
+  return options;
+}
+
 mapping::WorldModelOptions BeliefOptions(const NavScenario& s) {
   mapping::WorldModelOptions options;
   options.resolution = s.voxel_size;
@@ -44,7 +54,7 @@ NavWorld::NavWorld(const NavScenario& scenario, uint64_t seed)
       frame_(FrameOf(scenario)),
       rng_(seed),
       belief_(BeliefOptions(scenario)),
-      detector_(frame_),
+      detector_(frame_, DetectorOptions(scenario)),
       goal_(scenario.goal) {
   scenario_.Validate();
   // One box per obstacle cell, so that unblock events can remove theirs.
@@ -129,6 +139,11 @@ MoveResult NavWorld::MoveTo(const Eigen::Vector2d& target) {
   const double length = (target - from).norm();
   const int steps =
       std::max(1, static_cast<int>(std::ceil(length / motion_resolution_)));
+  double since_scan = 0;
+  const auto scan = [&] {
+    if (auto event = Scan()) result.events.push_back(*event);
+    since_scan = 0;
+  };
   for (int i = 1; i <= steps; ++i) {
     const Eigen::Vector2d next = from + (target - from) * (double(i) / steps);
     if (truth_.Collides(next, scenario_.robot_radius, scenario_.z_min,
@@ -137,11 +152,14 @@ MoveResult NavWorld::MoveTo(const Eigen::Vector2d& target) {
       ++collisions_;
       break;
     }
-    result.distance = (next - from).norm();
+    const double step = (next - position_).norm();
+    result.distance += step;
+    time_ += step / scenario_.speed;
+    since_scan += step;
     position_ = next;
+    if (since_scan >= scenario_.scan_spacing - 1e-9 && i < steps) scan();
   }
-  time_ += result.distance / scenario_.speed;
-  if (auto event = Scan()) result.events.push_back(*event);
+  scan();
   return result;
 }
 

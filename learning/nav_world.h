@@ -56,8 +56,8 @@ class NavWorld {
   // when one is confirmed.
   std::optional<mapping::OmEvent> Scan();
 
-  // Drives straight to `target` and scans on arrival; simulated time advances
-  // by distance over speed.
+  // Drives straight to `target`, scanning every `scan_spacing` metres and on
+  // arrival; simulated time advances by distance over speed.
   MoveResult MoveTo(const Eigen::Vector2d& target);
 
   // Applies the scenario's events to the ground truth, now; the change

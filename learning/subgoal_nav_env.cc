@@ -33,7 +33,8 @@ const char* SubgoalOutcomeName(SubgoalOutcome outcome) {
 bool IsHazard(SubgoalOutcome outcome) {
   return outcome != SubgoalOutcome::kReached &&
          outcome != SubgoalOutcome::kGoal &&
-         outcome != SubgoalOutcome::kOffGrid;
+         outcome != SubgoalOutcome::kOffGrid &&
+         outcome != SubgoalOutcome::kKnownBlocked;
 }
 
 SubgoalNavEnv::SubgoalNavEnv(NavWorld& world, const SubgoalNavOptions& options)

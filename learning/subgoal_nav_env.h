@@ -2,10 +2,12 @@
 // action picks a neighbouring cell (4 or 8 neighbours) as the next subgoal,
 // which the robot drives to in the continuous world (a straight motion
 // checked on its belief), scanning on arrival so that the belief keeps
-// updating. A subgoal known blocked, infeasible on the belief, or stopped by
-// a collision is a hazard: it ends the episode with the hazard reward, as a
-// hole does in FrozenLake. A subgoal off the grid leaves the robot where it
-// is, as FrozenLake's edges do. The goal cell ends it with the goal
+// updating. A subgoal that turns out blocked is a hazard: infeasible on the
+// belief once the robot looks at the motion, or stopped by a collision; it
+// ends the episode with the hazard reward, as a hole does in FrozenLake. A
+// subgoal the robot already knows to be blocked (its abstract cell is) is
+// refused, as is one off the grid: the robot stays where it is and the
+// decision is spent, as at FrozenLake's edges. The goal cell ends it with the goal
 // reward. The belief persists across episodes: the robot remembers its map.
 #pragma once
 
@@ -27,7 +29,7 @@ enum class SubgoalOutcome {
   kReached,
   kGoal,
   kOffGrid,     // the subgoal is outside the abstract grid: no move
-  kKnownBlocked,  // hazard: the belief's abstraction says blocked
+  kKnownBlocked,  // refused: the belief's abstraction says blocked
   kInfeasible,  // hazard: the straight motion collides on the belief
   kCollision,   // hazard: the ground truth stopped the robot
 };

@@ -65,6 +65,7 @@ volohm_test(learning_tests
   learning/exploration_rules_test.cc
   learning/frozen_lake_test.cc
   learning/frozen_lake_values_test.cc
+  learning/nav_experiment_test.cc
   learning/nav_scenario_test.cc
   learning/nav_world_test.cc
   learning/page_hinkley_test.cc

@@ -45,16 +45,32 @@ TEST_F(LiftedLake, TheShortestRouteReachesTheGoal) {
   EXPECT_EQ(world_->collisions(), 0);
 }
 
-TEST_F(LiftedLake, APillarIsAHazardThatEndsTheEpisodeWhereTheRobotStands) {
+TEST_F(LiftedLake, AKnownPillarIsRefusedWithoutAMove) {
   env_->Reset(rng_);
   EXPECT_FALSE(env_->Step(kDown, rng_).terminated);  // state 4
-  const StepResult into_pillar = env_->Step(kRight, rng_);  // state 5: a hole
-  EXPECT_TRUE(into_pillar.terminated);
-  EXPECT_EQ(into_pillar.reward, 0.0);
-  EXPECT_EQ(into_pillar.state, 4);
-  EXPECT_TRUE(IsHazard(env_->last_outcome()));
-  // The scans have shown the pillar: the robot never touched it.
+  const StepResult refused = env_->Step(kRight, rng_);  // state 5: a pillar
+  EXPECT_FALSE(refused.terminated);
+  EXPECT_EQ(env_->last_outcome(), SubgoalOutcome::kKnownBlocked);
+  EXPECT_EQ(refused.state, 4);
   EXPECT_EQ(world_->collisions(), 0);
+}
+
+// An obstacle the robot has not seen (no scan yet: the belief is empty): the
+// motion is tried, the ground truth stops it, and the episode ends as a
+// hazard.
+TEST(SubgoalNavEnv, AnUnseenObstacleIsAHazardThatEndsTheEpisode) {
+  const NavScenario s = ParseScenario(
+      "world:\n  grid: |\n    .#.\n    ...\nstart: [0, 0]\ngoal: [1, 2]\n",
+      "two_rows.yaml");
+  NavWorld world(s, 1);
+  SubgoalNavEnv env(world);
+  core::Rng rng(2);
+  const StepResult hit = env.Step(kRight, rng);
+  EXPECT_TRUE(hit.terminated);
+  EXPECT_EQ(env.last_outcome(), SubgoalOutcome::kCollision);
+  EXPECT_EQ(hit.reward, 0.0);
+  EXPECT_EQ(hit.state, 0);
+  EXPECT_EQ(world.collisions(), 1);
 }
 
 TEST_F(LiftedLake, ASubgoalOffTheGridLeavesTheRobotWhereItIs) {

@@ -1,0 +1,524 @@
+#include "learning/nav_experiment.h"
+
+#include <algorithm>
+#include <chrono>
+#include <sstream>
+
+#include "core/check.h"
+#include "core/rng.h"
+#include "learning/episode.h"
+#include "planning/grid_astar.h"
+#include "planning/grid_planner.h"
+#include "planning/ompl_planner.h"
+#include "planning/path_check.h"
+#include "planning/replanner.h"
+
+namespace volohm::learning {
+namespace {
+
+constexpr double kSqrt2 = 1.4142135623730951;
+
+double Now() {
+  return std::chrono::duration<double, std::milli>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+planning::Connectivity ConnectivityOf(const NavScenario& s) {
+  return s.eight_connected ? planning::Connectivity::kEight
+                           : planning::Connectivity::kFour;
+}
+
+// A* on the true cells, metres; NaN when the goal is cut off.
+double OptimalLength(const NavWorld& world) {
+  const auto r = planning::GridAStar(world.TrueBlockedCells(),
+                                     world.scenario().start, world.goal(),
+                                     ConnectivityOf(world.scenario()));
+  return r.found ? r.length * world.frame().cell_size : NAN;
+}
+
+// The planner is measured against the octile optimum (8 neighbours, no
+// corner cutting) on the true cells, from the cell of `from` to the goal,
+// metres.
+double OctileLengthFrom(const NavWorld& world, const Eigen::Vector2d& from) {
+  const auto cell = world.CellAt(from);
+  if (!cell) return NAN;
+  const auto r = planning::GridAStar(world.TrueBlockedCells(), *cell,
+                                     world.goal(),
+                                     planning::Connectivity::kEight);
+  return r.found ? r.length * world.frame().cell_size : NAN;
+}
+
+struct GreedyRoute {
+  std::vector<core::Cell> cells;
+  bool reached = false;
+  double length = 0;  // metres
+};
+
+// The greedy policy's route from the start (first-index ties), on the true
+// cells: it ends at the goal, at an obstacle, at a repeated cell, or off the
+// grid.
+GreedyRoute FollowGreedy(const QLearner& q, const SubgoalNavEnv& env,
+                         const NavWorld& world,
+                         const core::Grid<uint8_t>& blocked) {
+  GreedyRoute route;
+  core::Cell cell = world.scenario().start;
+  route.cells.push_back(cell);
+  std::vector<int> best(q.num_actions());
+  for (int step = 0; step < blocked.size(); ++step) {
+    if (cell == world.goal()) {
+      route.reached = true;
+      break;
+    }
+    q.GreedyActions(env.StateOf(cell), best.data());
+    const core::Cell next = env.Target(cell, best[0]);
+    if (!blocked.Contains(next) || blocked.at(next) ||
+        std::find(route.cells.begin(), route.cells.end(), next) !=
+            route.cells.end()) {
+      break;
+    }
+    const bool diagonal = next.row != cell.row && next.col != cell.col;
+    route.length += (diagonal ? kSqrt2 : 1.0) * world.frame().cell_size;
+    route.cells.push_back(next);
+    cell = next;
+  }
+  return route;
+}
+
+bool IsShortest(const GreedyRoute& route, double optimum) {
+  return route.reached && std::isfinite(optimum) &&
+         std::abs(route.length - optimum) < 1e-6;
+}
+
+std::vector<Eigen::Vector2d> Centres(const NavWorld& world,
+                                     const std::vector<core::Cell>& cells) {
+  std::vector<Eigen::Vector2d> points;
+  for (const core::Cell& c : cells) points.push_back(world.Centre(c));
+  return points;
+}
+
+NavEventRecord Record(const mapping::OmEvent& event, const NavWorld& world) {
+  NavEventRecord record;
+  record.source = "map";
+  record.detected_time = event.detected_time;
+  if (world.events_applied()) {
+    std::string type;
+    for (const NavEvent& e : world.scenario().events) {
+      const std::string name = NavEventKindName(e.kind);
+      if (type.find(name) == std::string::npos) {
+        type += (type.empty() ? "" : "+") + name;
+      }
+    }
+    record.type = type;
+    record.true_time = event.true_change_time;
+    record.latency = event.latency();
+  } else {
+    record.type = "false_alarm";  // no change has happened yet
+  }
+  for (const mapping::CellChange& c : event.cells) record.cells.push_back(c.cell);
+  return record;
+}
+
+void SaveBelief(const NavOptions& options, const NavController& controller,
+                const NavWorld& world, const char* when) {
+  if (options.belief_dir.empty()) return;
+  world.belief().Save(options.belief_dir + "/" + controller.name + "_belief_" +
+                      when + ".bt");
+}
+
+planning::OmplPlannerOptions PlannerOptions(const NavOptions& options,
+                                            const NavWorld& world,
+                                            uint64_t seed) {
+  planning::OmplPlannerOptions ompl;
+  const mapping::CellFrame& f = world.frame();
+  ompl.bounds_min = {f.origin_x, f.origin_y};
+  ompl.bounds_max = ompl.bounds_min +
+                    Eigen::Vector2d(f.cols, f.rows) * f.cell_size;
+  ompl.motion_resolution = world.motion_resolution();
+  ompl.time_limit = options.planner_time_limit;
+  ompl.max_iterations = options.planner_iterations;
+  ompl.seed = seed;
+  return ompl;
+}
+
+// The cells a path crosses, in order, with a diagonal step split through a
+// neighbour free on the belief when only 4 neighbours are actions.
+std::vector<core::Cell> CellsAlong(const std::vector<Eigen::Vector2d>& path,
+                                   const NavWorld& world) {
+  std::vector<core::Cell> cells;
+  const double step = world.frame().cell_size / 8;
+  const auto add = [&](const Eigen::Vector2d& p) {
+    const auto cell = world.CellAt(p);
+    if (!cell || (!cells.empty() && cells.back() == *cell)) return;
+    if (!cells.empty() && !world.scenario().eight_connected) {
+      const core::Cell prev = cells.back();
+      if (prev.row != cell->row && prev.col != cell->col) {
+        const core::Cell a{cell->row, prev.col}, b{prev.row, cell->col};
+        const bool a_free = world.abstraction().cells().at(a) !=
+                            mapping::CellState::kBlocked;
+        cells.push_back(a_free ? a : b);
+      }
+    }
+    cells.push_back(*cell);
+  };
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    const double length = (path[i + 1] - path[i]).norm();
+    const int n = std::max(1, static_cast<int>(std::ceil(length / step)));
+    for (int k = 0; k < n; ++k) add(path[i] + (path[i + 1] - path[i]) * (double(k) / n));
+  }
+  if (!path.empty()) add(path.back());
+  return cells;
+}
+
+// The hybrid's value prior from the planner's route (see the header).
+void ReseedValues(Agent& agent, const SubgoalNavEnv& env,
+                  const std::vector<core::Cell>& route,
+                  const mapping::OmEvent& event, const NavOptions& options) {
+  QLearner& q = agent.mutable_learner();
+  const double gamma = q.options().gamma;
+  const int n = static_cast<int>(route.size());
+  for (int i = 0; i + 1 < n; ++i) {
+    for (int a = 0; a < env.NumActions(); ++a) {
+      if (env.Target(route[i], a) == route[i + 1]) {
+        q.set_q(env.StateOf(route[i]), a,
+                options.rewards.goal_reward * std::pow(gamma, n - 2 - i));
+      }
+    }
+  }
+  for (const mapping::CellChange& change : event.cells) {
+    if (!change.blocked) continue;
+    for (int s = 0; s < env.NumStates(); ++s) {
+      for (int a = 0; a < env.NumActions(); ++a) {
+        if (env.Target(env.CellOf(s), a) == change.cell) {
+          q.set_q(s, a, options.rewards.hazard_reward);
+        }
+      }
+    }
+  }
+}
+
+NavControllerResult RunLearner(const NavOptions& options,
+                               const NavController& controller,
+                               const std::function<void()>& progress) {
+  const double t0 = Now();
+  NavControllerResult result;
+  result.controller = controller;
+  const NavScenario& s = options.scenario;
+  NavWorld world(s, core::DeriveSeed(options.seed, "navigate", "sensor", 0));
+  SubgoalNavEnv env(world, options.rewards);
+  Agent agent = MakeAgent(controller.rule, env.NumStates(), env.NumActions(),
+                          options.agent);
+  core::Rng rng(core::DeriveSeed(options.seed, "navigate", controller.name, 0));
+  const int budget = options.episodes > 0 ? options.episodes : s.episodes;
+  bool post = false, reseeded = false;
+  int episode = 0;
+
+  const auto on_step = [&](int, int) {
+    for (const mapping::OmEvent& event : env.TakeEvents()) {
+      result.events.push_back(Record(event, world));
+      agent.OnOmEvent();
+      if (controller.kind == NavControllerKind::kHybrid && post && !reseeded) {
+        planning::OmplPlanner planner(
+            world.checker(),
+            PlannerOptions(options, world,
+                           core::DeriveSeed(options.seed, "navigate",
+                                            "hybrid-planner", 0)));
+        const planning::PlanResult plan = planner.Plan(
+            {world.Centre(s.start), world.Centre(world.goal())});
+        if (plan.solved()) {
+          ReseedValues(agent, env, CellsAlong(plan.path, world), event,
+                       options);
+          reseeded = true;
+        }
+      }
+    }
+    result.trajectory.push_back({world.time(), world.position(), episode});
+  };
+  const auto run_episode = [&] {
+    const EpisodeOutcome outcome = RunEpisode(env, agent, rng, on_step);
+    NavEpisodeRecord record;
+    record.index = episode++;
+    record.post_event = post;
+    record.episode_return = outcome.episode_return;
+    record.steps = outcome.steps;
+    record.epsilon = agent.episode_epsilon();
+    record.outcome = SubgoalOutcomeName(env.last_outcome());
+    if (!IsHazard(env.last_outcome()) &&
+        env.last_outcome() != SubgoalOutcome::kGoal) {
+      record.outcome = "truncated";
+    }
+    record.sim_time = world.time();
+    result.episodes.push_back(record);
+    if (progress) progress();
+    return record;
+  };
+
+  // Before the event: to mastery, within [min, max] episodes.
+  const double optimal_before = OptimalLength(world);
+  int streak = 0;
+  while (result.pre_episodes < s.timing.max_episodes) {
+    run_episode();
+    ++result.pre_episodes;
+    const GreedyRoute route =
+        FollowGreedy(agent.learner(), env, world, world.TrueBlockedCells());
+    streak = IsShortest(route, optimal_before) ? streak + 1 : 0;
+    if (streak >= s.timing.mastery_streak &&
+        result.pre_episodes >= s.timing.min_episodes) {
+      result.mastered = true;
+      break;
+    }
+  }
+  agent.OnMastery();
+  result.route_before = Centres(
+      world, FollowGreedy(agent.learner(), env, world, world.TrueBlockedCells())
+                 .cells);
+  SaveBelief(options, controller, world, "before");
+
+  // The event, then episodes until the greedy route is a shortest path of
+  // the changed world `mastery_streak` times in a row.
+  world.ApplyEvents();
+  post = true;
+  const double change_time = world.time();
+  const long collisions_before = world.collisions();
+  const core::Grid<uint8_t> changed = world.TrueBlockedCells();
+  result.optimal_length = OptimalLength(world);
+  streak = 0;
+  for (int p = 0; p < budget; ++p) {
+    const NavEpisodeRecord record = run_episode();
+    const bool hazard = record.outcome != "goal" && record.outcome != "truncated";
+    const GreedyRoute route =
+        FollowGreedy(agent.learner(), env, world, changed);
+    streak = IsShortest(route, result.optimal_length) ? streak + 1 : 0;
+    result.hazards += hazard;
+    if (streak >= s.timing.mastery_streak) {
+      result.recovered = true;
+      result.recovery_episodes = p + 1;
+      result.recovery_time = world.time() - change_time;
+      result.path_length = route.length;
+      result.route_after = Centres(world, route.cells);
+      break;
+    }
+  }
+  if (!result.recovered) {
+    result.route_after = Centres(
+        world, FollowGreedy(agent.learner(), env, world, changed).cells);
+  }
+  result.collisions = world.collisions() - collisions_before;
+  SaveBelief(options, controller, world, "after");
+  result.compute_ms = Now() - t0;
+  return result;
+}
+
+bool ValidOnTruth(const std::vector<Eigen::Vector2d>& path, size_t from,
+                  const Eigen::Vector2d& position, const NavWorld& world) {
+  const NavScenario& s = world.scenario();
+  Eigen::Vector2d a = position;
+  for (size_t i = from; i < path.size(); ++i) {
+    const Eigen::Vector2d& b = path[i];
+    const int n = std::max(
+        1, static_cast<int>(std::ceil((b - a).norm() / world.motion_resolution())));
+    for (int k = 0; k <= n; ++k) {
+      if (world.truth().Collides(a + (b - a) * (double(k) / n), s.robot_radius,
+                                 s.z_min, s.z_max)) {
+        return false;
+      }
+    }
+    a = b;
+  }
+  return true;
+}
+
+NavControllerResult RunPlanner(const NavOptions& options,
+                               const NavController& controller,
+                               const std::function<void()>& progress) {
+  const double t0 = Now();
+  NavControllerResult result;
+  result.controller = controller;
+  result.mastered = true;
+  const NavScenario& s = options.scenario;
+  NavWorld world(s, core::DeriveSeed(options.seed, "navigate", "sensor", 0));
+  planning::OmplPlanner planner(
+      world.checker(),
+      PlannerOptions(options, world,
+                     core::DeriveSeed(options.seed, "navigate", controller.name, 0)));
+  core::Grid<uint8_t> belief_cells =
+      planning::BlockedCells(world.abstraction().cells());
+  planning::GridPlanner reference(belief_cells, world.frame(),
+                                  ConnectivityOf(s));
+  planning::Replanner replanner(planner, world.checker(), {}, &reference);
+  const Eigen::Vector2d goal = world.Centre(world.goal());
+  if (auto event = world.Scan()) result.events.push_back(Record(*event, world));
+  const planning::PlanResult first =
+      replanner.Start({world.position(), goal}, 0.0);
+  const double route_length = first.length;
+  result.route_before = replanner.path();
+  const int budget = options.episodes > 0 ? options.episodes : s.episodes;
+  const double time_budget =
+      budget * s.max_steps * s.cell_size / s.speed;  // as many subgoal moves
+  double driven = 0, change_time = NAN;
+  long collisions_before = 0;
+  size_t next = 1;
+  int attempts = 0;  // plans and replans, bounded by the budget
+  const auto replan_from_here = [&] {
+    ++attempts;
+    if (world.events_applied()) ++result.replans;
+    next = 1;
+    return replanner.Start({world.position(), goal}, world.time()).solved();
+  };
+  bool have_route = first.solved();
+  while (have_route && world.time() < time_budget && attempts <= budget &&
+         (world.position() - goal).norm() > 1e-6) {
+    if (!world.events_applied() &&
+        driven >= s.timing.route_fraction * route_length) {
+      SaveBelief(options, controller, world, "before");
+      world.ApplyEvents();
+      change_time = world.time();
+      collisions_before = world.collisions();
+      if (ValidOnTruth(replanner.path(), next, world.position(), world)) {
+        // The change missed the route: nothing to recover from.
+        result.recovered = true;
+        result.recovery_time = 0;
+        result.route_after = replanner.path();
+        result.path_length = route_length;
+        result.optimal_length = OctileLengthFrom(world, world.Centre(s.start));
+      }
+    }
+    if (next >= replanner.path().size()) {
+      have_route = replan_from_here();
+      continue;
+    }
+    // The next piece: at most a cell towards the next waypoint.
+    const Eigen::Vector2d target = replanner.path()[next];
+    const Eigen::Vector2d to = target - world.position();
+    const Eigen::Vector2d stop =
+        to.norm() <= s.cell_size
+            ? target
+            : Eigen::Vector2d(world.position() + to.normalized() * s.cell_size);
+    const MoveResult move = world.MoveTo(stop);
+    driven += move.distance;
+    for (const mapping::OmEvent& e : move.events) {
+      result.events.push_back(Record(e, world));
+    }
+    result.trajectory.push_back({world.time(), world.position(), -1});
+    if (progress) progress();
+    if (move.outcome == MoveResult::Outcome::kArrived && stop == target) ++next;
+    belief_cells = planning::BlockedCells(world.abstraction().cells());
+    bool replanned = false;
+    if (const auto record =
+            replanner.Update(world.time(), world.position(), next)) {
+      ++attempts;
+      if (world.events_applied()) ++result.replans;
+      next = 1;
+      replanned = true;
+      have_route = record->status == planning::PlanStatus::kExact;
+    } else if (move.outcome != MoveResult::Outcome::kArrived) {
+      // Refused or stopped where the path looked clear: plan afresh.
+      have_route = replan_from_here();
+      replanned = true;
+    }
+    if (replanned && have_route && world.events_applied() &&
+        !result.recovered &&
+        ValidOnTruth(replanner.path(), 1, world.position(), world)) {
+      result.recovered = true;
+      result.recovery_time = world.time() - change_time;
+      result.route_after = replanner.path();
+      result.path_length = planning::PathLength(replanner.path());
+      result.optimal_length = OctileLengthFrom(world, world.position());
+    }
+  }
+  if (result.route_after.empty()) result.route_after = replanner.path();
+  if (result.recovered && std::isnan(result.path_length)) {
+    result.path_length = planning::PathLength(result.route_after);
+  }
+  result.collisions = world.collisions() - collisions_before;
+  SaveBelief(options, controller, world, "after");
+  result.compute_ms = Now() - t0;
+  return result;
+}
+
+}  // namespace
+
+std::vector<NavController> ParseNavControllers(const std::string& list) {
+  std::vector<NavController> controllers;
+  std::stringstream in(list);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (item.empty()) continue;
+    NavController c;
+    const size_t colon = item.find(':');
+    const std::string kind = item.substr(0, colon);
+    if (colon != std::string::npos) c.rule = item.substr(colon + 1);
+    if (kind == "planner") {
+      c.kind = NavControllerKind::kPlanner;
+      VOLOHM_THROW_UNLESS(colon == std::string::npos,
+                          "controller '" << item << "': the planner takes no rule");
+      c.rule.clear();
+    } else if (kind == "learner") {
+      c.kind = NavControllerKind::kLearner;
+    } else if (kind == "hybrid") {
+      c.kind = NavControllerKind::kHybrid;
+    } else {
+      VOLOHM_THROW_UNLESS(false, "unknown controller '"
+                                     << item
+                                     << "'; expected planner, learner[:RULE] "
+                                        "or hybrid[:RULE]");
+    }
+    if (c.kind != NavControllerKind::kPlanner) {
+      const auto& names = KnownAgentNames();
+      VOLOHM_THROW_UNLESS(
+          std::find(names.begin(), names.end(), c.rule) != names.end(),
+          "controller '" << item << "': unknown rule '" << c.rule << "'");
+    }
+    c.name = item;
+    controllers.push_back(c);
+  }
+  VOLOHM_THROW_UNLESS(!controllers.empty(),
+                      "no controller in '" << list << "'");
+  return controllers;
+}
+
+AgentConfig NavOptions::DefaultNavAgentConfig() {
+  AgentConfig config;
+  // Triggered by the map's Om events, not by a drop in return.
+  config.volitional.trigger = VolitionalTrigger::kOmEvent;
+  // Optimistic initial values: unexplored subgoals look worth trying, so a
+  // learner explores a map of hundreds of cells in tens of episodes rather
+  // than random-walking to its first goal.
+  config.learner.initial_q = 1.0;
+  config.learner.gamma = 0.95;
+  return config;
+}
+
+void NavOptions::Validate() const {
+  scenario.Validate();
+  VOLOHM_THROW_UNLESS(!controllers.empty(), "no controller chosen");
+  VOLOHM_THROW_UNLESS(episodes >= 0,
+                      "episodes = " << episodes << ", expected >= 0");
+  VOLOHM_THROW_UNLESS(planner_time_limit > 0,
+                      "planner time limit = " << planner_time_limit
+                                              << " s, expected > 0");
+  rewards.Validate();
+}
+
+NavResult RunNavigation(const NavOptions& options,
+                        const std::function<void()>& progress) {
+  options.Validate();
+  planning::SeedOmplProcess(options.seed);
+  NavResult result;
+  result.options = options;
+  {
+    NavWorld world(options.scenario, 0);
+    result.optimal_before = OptimalLength(world);
+    world.ApplyEvents();
+    result.optimal_after = OptimalLength(world);
+  }
+  for (const NavController& controller : options.controllers) {
+    result.controllers.push_back(
+        controller.kind == NavControllerKind::kPlanner
+            ? RunPlanner(options, controller, progress)
+            : RunLearner(options, controller, progress));
+  }
+  return result;
+}
+
+}  // namespace volohm::learning

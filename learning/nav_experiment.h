@@ -1,0 +1,121 @@
+// `volohm navigate` as a library call: one scenario, its Om event, and the
+// controllers that must recover from it, each on its own copy of the world
+// with the same seed and sensor.
+//  - planner: OMPL RRTConnect from start to goal on the belief, the remaining
+//    path re-checked after every scan and replanned when it became invalid
+//    (planning/replanner.h); the world changes once the robot has covered
+//    `timing.route_fraction` of its first route.
+//  - learner: subgoal Q-learning over the abstract cells with an exploration
+//    rule (default volitional, triggered by the map's Om events); pre-trained
+//    to mastery, then the world changes and the episodes to re-converge are
+//    counted.
+//  - hybrid: the learner, but after the first Om event the planner's new
+//    route over the belief re-seeds the learner's values (a value prior: each
+//    step of the route gets the discounted goal reward it leads to, and every
+//    move into a cell the event blocked gets the hazard reward); learning goes
+//    on from there.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/grid.h"
+#include "learning/agent_factory.h"
+#include "learning/nav_scenario.h"
+#include "learning/subgoal_nav_env.h"
+
+namespace volohm::learning {
+
+enum class NavControllerKind { kPlanner, kLearner, kHybrid };
+
+struct NavController {
+  NavControllerKind kind = NavControllerKind::kLearner;
+  std::string rule = "volitional";  // learners and hybrids: MakeAgent's names
+  std::string name;                 // "planner", "learner", "hybrid", ...
+};
+
+// "planner,learner,hybrid"; a learner or hybrid may name its rule,
+// "learner:vdbe". Throws InputError naming the entry and the known names.
+std::vector<NavController> ParseNavControllers(const std::string& list);
+
+struct NavOptions {
+  NavScenario scenario;
+  std::vector<NavController> controllers =
+      ParseNavControllers("planner,learner,hybrid");
+  uint64_t seed = 1;
+  int episodes = 0;  // post-event budget; 0: the scenario's
+  AgentConfig agent = DefaultNavAgentConfig();
+  SubgoalNavOptions rewards;
+  double planner_time_limit = 1.0;  // seconds per OMPL call (a guard)
+  long planner_iterations = 20000;  // per OMPL call: the budget that repeats
+  // When set, each controller's belief is saved there before and after the
+  // event: <controller>_belief_before.bt and _after.bt (octovis opens them).
+  std::string belief_dir;
+  void Validate() const;
+
+  static AgentConfig DefaultNavAgentConfig();
+};
+
+struct NavEpisodeRecord {
+  int index = 0;  // counted from the first episode
+  bool post_event = false;
+  double episode_return = 0;
+  int steps = 0;
+  double epsilon = 0;
+  std::string outcome;  // how it ended: goal, a hazard, truncated
+  double sim_time = 0;  // simulated seconds at its end
+};
+
+struct NavEventRecord {
+  std::string type;    // the scenario's event kinds, or "false_alarm"
+  std::string source;  // "map": the change detector
+  double true_time = NAN;
+  double detected_time = NAN;
+  double latency = NAN;  // simulated seconds
+  std::vector<core::Cell> cells;
+};
+
+struct NavTrajectoryPoint {
+  double time = 0;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  int episode = -1;  // -1 for the planner
+};
+
+struct NavControllerResult {
+  NavController controller;
+  bool mastered = false;  // learners: before the event (the planner: true)
+  int pre_episodes = 0;
+  bool recovered = false;
+  double recovery_time = NAN;  // simulated seconds from the true change
+  int recovery_episodes = -1;  // learners; -1 when not recovered
+  int hazards = 0;             // during recovery
+  long collisions = 0;         // during recovery
+  // Metres, after recovery: learners, the greedy route from the start against
+  // A* on the changed true cells (their own neighbours); the planner, its new
+  // path from where it recovered against the octile optimum from that cell.
+  double path_length = NAN;
+  double optimal_length = NAN;
+  double compute_ms = 0;
+  int replans = 0;  // planner: replans after the change
+  std::vector<NavEventRecord> events;
+  std::vector<NavEpisodeRecord> episodes;
+  std::vector<NavTrajectoryPoint> trajectory;
+  std::vector<Eigen::Vector2d> route_before;  // world metres
+  std::vector<Eigen::Vector2d> route_after;
+};
+
+struct NavResult {
+  NavOptions options;
+  double optimal_before = NAN;  // metres, A* on the true cells
+  double optimal_after = NAN;
+  std::vector<NavControllerResult> controllers;
+};
+
+// `progress()` is called after every episode (and planner step).
+NavResult RunNavigation(const NavOptions& options,
+                        const std::function<void()>& progress = {});
+
+}  // namespace volohm::learning

@@ -1,0 +1,152 @@
+#include "learning/nav_experiment.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace volohm::learning {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+const std::string kData = VOLOHM_SHARED_DATA;
+
+NavResult Navigate(const std::string& scenario, const std::string& controllers,
+              uint64_t seed, int episodes = 0) {
+  NavOptions options;
+  options.scenario = BuiltinScenario(scenario, kData);
+  options.controllers = ParseNavControllers(controllers);
+  options.seed = seed;
+  options.episodes = episodes;
+  return RunNavigation(options);
+}
+
+// Whether every segment of `path` is clear of the ground truth's obstacles.
+bool ClearOnTruth(const std::vector<Eigen::Vector2d>& path,
+                  const NavScenario& s, bool events_applied) {
+  NavWorld world(s, 0);
+  if (events_applied) world.ApplyEvents();
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    for (int k = 0; k <= 100; ++k) {
+      const Eigen::Vector2d p = path[i] + (path[i + 1] - path[i]) * (k / 100.0);
+      if (world.truth().Collides(p, s.robot_radius, s.z_min, s.z_max)) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+TEST(ParseNavControllers, NamesRulesAndRejectsUnknowns) {
+  const auto c = ParseNavControllers("planner,learner:vdbe,hybrid");
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_EQ(c[0].kind, NavControllerKind::kPlanner);
+  EXPECT_EQ(c[1].rule, "vdbe");
+  EXPECT_EQ(c[1].name, "learner:vdbe");
+  EXPECT_EQ(c[2].rule, "volitional");
+  EXPECT_THAT([] { ParseNavControllers("oracle"); },
+              ThrowsMessage<core::InputError>(HasSubstr(
+                  "unknown controller 'oracle'; expected planner, learner")));
+  EXPECT_THAT([] { ParseNavControllers("learner:greedy"); },
+              ThrowsMessage<core::InputError>(HasSubstr("unknown rule 'greedy'")));
+}
+
+// The lifted lake: the pillar on state 9 is found by the robots' scans, and
+// all three controllers recover.
+TEST(RunNavigation, FrozenLake4x4EventsAreDetectedFromScansAndAllRecover) {
+  const NavResult r = Navigate("frozenlake4x4", "planner,learner,hybrid", 3);
+  EXPECT_DOUBLE_EQ(r.optimal_before, 6.0);
+  EXPECT_DOUBLE_EQ(r.optimal_after, 6.0);  // routes avoiding 9 remain
+  for (const NavControllerResult& c : r.controllers) {
+    SCOPED_TRACE(c.controller.name);
+    EXPECT_TRUE(c.recovered);
+    EXPECT_TRUE(c.mastered);
+    for (const NavEventRecord& e : c.events) {
+      if (e.type == "false_alarm") continue;
+      EXPECT_EQ(e.type, "block");
+      EXPECT_EQ(e.source, "map");
+      // Never from the schedule: a detection comes after the change, from a
+      // later scan.
+      EXPECT_GT(e.latency, 0);
+      EXPECT_GE(e.detected_time, e.true_time);
+    }
+  }
+  const NavControllerResult& learner = r.controllers[1];
+  EXPECT_GT(learner.pre_episodes, 0);
+  EXPECT_GT(learner.recovery_episodes, 0);
+  EXPECT_DOUBLE_EQ(learner.path_length, 6.0);
+  EXPECT_FALSE(learner.episodes.empty());
+}
+
+// The warehouse's pallet cuts the central aisle: the planner sees it, replans
+// around the shelves, and its new path is clear on the ground truth.
+TEST(RunNavigation, WarehousePlannerReplansAroundThePalletOnAValidPath) {
+  const NavResult r = Navigate("warehouse", "planner", 3);
+  EXPECT_DOUBLE_EQ(r.optimal_before, 13.0);
+  EXPECT_DOUBLE_EQ(r.optimal_after, 33.0);
+  const NavControllerResult& planner = r.controllers[0];
+  ASSERT_TRUE(planner.recovered);
+  EXPECT_GT(planner.recovery_time, 0);
+  EXPECT_GE(planner.replans, 1);
+  EXPECT_EQ(planner.collisions, 0);
+  bool detected = false;
+  for (const NavEventRecord& e : planner.events) detected |= e.type == "block";
+  EXPECT_TRUE(detected);
+  EXPECT_TRUE(ClearOnTruth(planner.route_after,
+                           BuiltinScenario("warehouse", kData), true));
+  EXPECT_FALSE(ClearOnTruth(planner.route_before,
+                            BuiltinScenario("warehouse", kData), true));
+  // Around the shelves from where it stood: no shorter than the octile
+  // optimum by more than any-angle shortcuts allow.
+  EXPECT_GT(planner.path_length, 0.9 * planner.optimal_length);
+}
+
+TEST(RunNavigation, TheSameSeedGivesTheSameRun) {
+  const NavResult a = Navigate("frozenlake4x4", "learner,hybrid", 8);
+  const NavResult b = Navigate("frozenlake4x4", "learner,hybrid", 8);
+  for (size_t i = 0; i < a.controllers.size(); ++i) {
+    const auto& x = a.controllers[i];
+    const auto& y = b.controllers[i];
+    EXPECT_EQ(x.pre_episodes, y.pre_episodes);
+    EXPECT_EQ(x.recovery_episodes, y.recovery_episodes);
+    EXPECT_EQ(x.recovery_time, y.recovery_time);
+    ASSERT_EQ(x.episodes.size(), y.episodes.size());
+    for (size_t k = 0; k < x.episodes.size(); ++k) {
+      EXPECT_EQ(x.episodes[k].episode_return, y.episodes[k].episode_return);
+      EXPECT_EQ(x.episodes[k].steps, y.episodes[k].steps);
+    }
+  }
+}
+
+// The event walls the goal in: nobody can recover, and every controller says
+// so within its budget.
+TEST(RunNavigation, AGoalCutOffIsReportedAsNotRecovered) {
+  NavOptions options;
+  options.scenario = ParseScenario(R"(world:
+  grid: |
+    .....
+    .....
+    .....
+start: [0, 0]
+goal: [2, 4]
+events:
+  - block: [[1, 4], [2, 3], [1, 3]]
+episodes: 15
+max_steps: 20
+timing:
+  min_episodes: 5
+  max_episodes: 40
+)",
+                                   "walled.yaml");
+  options.seed = 2;
+  const NavResult r = RunNavigation(options);
+  EXPECT_TRUE(std::isnan(r.optimal_after));
+  for (const NavControllerResult& c : r.controllers) {
+    SCOPED_TRACE(c.controller.name);
+    EXPECT_FALSE(c.recovered);
+    EXPECT_TRUE(std::isnan(c.recovery_time));
+  }
+}
+
+}  // namespace
+}  // namespace volohm::learning
