@@ -1,6 +1,8 @@
 add_executable(volohm
   main.cc
   map_command.cc
+  navigate_command.cc
+  navigate_report.cc
   plan_command.cc
   plan_report.cc
   replicate_command.cc

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "apps/map_command.h"
+#include "apps/navigate_command.h"
 #include "apps/plan_command.h"
 #include "apps/replicate_command.h"
 #include "core/check.h"
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   const auto replicate = volohm::apps::AddReplicateCommand(app);
   const auto map = volohm::apps::AddMapCommand(app);
   const auto plan = volohm::apps::AddPlanCommand(app);
+  const auto navigate = volohm::apps::AddNavigateCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("replicate")) return replicate();
     if (app.got_subcommand("map")) return map();
     if (app.got_subcommand("plan")) return plan();
+    if (app.got_subcommand("navigate")) return navigate();
   } catch (const volohm::core::InputError& e) {
     std::cerr << "volohm: " << e.what() << "\n";
     return 2;

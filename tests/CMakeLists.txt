@@ -79,6 +79,7 @@ volohm_test(learning_tests
 
 volohm_test(apps_tests
   apps/map_cli_test.cc
+  apps/navigate_cli_test.cc
   apps/plan_cli_test.cc
   apps/replicate_cli_test.cc)
 add_dependencies(apps_tests volohm)

@@ -1,0 +1,103 @@
+#include "apps/navigate_command.h"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "apps/navigate_report.h"
+#include "core/atomic_file.h"
+#include "core/progress.h"
+#include "learning/nav_experiment.h"
+
+namespace volohm::apps {
+namespace {
+
+struct NavigateFlags {
+  std::string scenario = "builtin:warehouse";
+  std::string controllers = "planner,learner,hybrid";
+  uint64_t seed = 1;
+  int episodes = 0;
+  std::string data_dir = "../shared/data";
+  std::string out;
+  bool list = false;
+  bool quiet = false;
+};
+
+int RunNavigate(const NavigateFlags& flags) {
+  if (flags.list) {
+    for (const std::string& name : learning::BuiltinScenarioNames()) {
+      const learning::NavScenario s =
+          learning::BuiltinScenario(name, flags.data_dir);
+      std::cout << "builtin:" << name << "  " << s.rows << "x" << s.cols << "  "
+                << s.description << "\n";
+    }
+    return 0;
+  }
+  learning::NavOptions options;
+  options.scenario = learning::ResolveScenario(flags.scenario, flags.data_dir);
+  options.controllers = learning::ParseNavControllers(flags.controllers);
+  options.seed = flags.seed;
+  options.episodes = flags.episodes;
+  if (!flags.out.empty()) {
+    core::EnsureDirectory(flags.out);
+    options.belief_dir = flags.out;
+  }
+  options.Validate();
+  learning::NavResult result;
+  {
+    const int budget =
+        options.episodes > 0 ? options.episodes : options.scenario.episodes;
+    core::Progress progress("navigate",
+                            static_cast<long>(options.controllers.size()) *
+                                (budget + options.scenario.timing.max_episodes),
+                            !flags.quiet);
+    result = learning::RunNavigation(options, [&] { progress.Tick(); });
+  }
+  std::cout << FormatNavigateReport(result);
+  if (!flags.out.empty()) {
+    std::cout << "Wrote " << flags.out << "/";
+    const auto files = WriteNavigateOutputs(flags.out, result);
+    for (size_t i = 0; i < files.size(); ++i) {
+      std::cout << (i ? ", " : "") << files[i];
+    }
+    std::cout << " and the beliefs (*_belief_before.bt, *_belief_after.bt)\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> AddNavigateCommand(CLI::App& app) {
+  auto flags = std::make_shared<NavigateFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "navigate",
+      "A robot maps its world from lidar scans; an Om event changes it; the "
+      "planner, the subgoal learner and the hybrid recover.");
+  cmd->add_option("--scenario", flags->scenario,
+                  "builtin:NAME (see --list) or a scenario YAML file")
+      ->capture_default_str();
+  cmd->add_option("--controllers", flags->controllers,
+                  "comma-separated: planner, learner[:RULE], hybrid[:RULE]; "
+                  "RULE is fixed, random, volitional (default), vdbe, "
+                  "ph-reset, dyna-q or dyna-q-plus")
+      ->capture_default_str();
+  cmd->add_option("--seed", flags->seed,
+                  "seed of the sensor, learners and planner")
+      ->capture_default_str();
+  cmd->add_option("--episodes", flags->episodes,
+                  "post-event episode budget (0: the scenario's)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--data-dir", flags->data_dir,
+                  "where ../shared/data lies (builtin:geb079 reads "
+                  "octomap/geb079.bt from it)")
+      ->capture_default_str();
+  cmd->add_option("--out", flags->out,
+                  "directory for summary.json, trajectory.csv, episodes.csv, "
+                  "the beliefs (.bt), map.png and traces.png");
+  cmd->add_flag("--list", flags->list, "list the built-in scenarios and exit");
+  cmd->add_flag("--quiet", flags->quiet, "no progress line");
+  return [flags] { return RunNavigate(*flags); };
+}
+
+}  // namespace volohm::apps

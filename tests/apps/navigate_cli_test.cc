@@ -1,0 +1,121 @@
+// End-to-end: `volohm navigate` on the lifted lake, its outputs and their
+// determinism, the built-in list, and its messages on bad scenario files.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/text_file.h"
+#include "tests/apps/volohm_process.h"
+
+namespace {
+
+using ::testing::HasSubstr;
+using volohm::testing::CommandRun;
+using volohm::testing::Volohm;
+
+const std::string kData = VOLOHM_SHARED_DATA;
+
+std::string Temp(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("volohm_navigate_e2e_" + std::to_string(getpid()) + "_" + name))
+      .string();
+}
+
+nlohmann::json Summary(const std::string& dir) {
+  return nlohmann::json::parse(
+      volohm::core::ReadTextFile(dir + "/summary.json", "summary"));
+}
+
+TEST(NavigateCli, ListsTheBuiltins) {
+  const CommandRun run = Volohm("navigate --list --data-dir " + kData);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  for (const char* name : {"frozenlake4x4", "frozenlake8x8", "blocking-maze",
+                           "shortcut-maze", "warehouse", "geb079"}) {
+    EXPECT_THAT(run.output, HasSubstr(std::string("builtin:") + name + "  "));
+  }
+}
+
+TEST(NavigateCli, TheLiftedLakeWritesCompleteDeterministicOutputs) {
+  const std::string a = Temp("a"), b = Temp("b");
+  const std::string args =
+      "navigate --scenario builtin:frozenlake4x4 --seed 4 --quiet --out ";
+  const CommandRun run = Volohm(args + a);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("world changes (block); detected"));
+  ASSERT_EQ(Volohm(args + b).exit_code, 0);
+  nlohmann::json sa = Summary(a), sb = Summary(b);
+  for (const char* file :
+       {"trajectory.csv", "episodes.csv", "map.png", "report.md",
+        "planner_belief_before.bt", "planner_belief_after.bt",
+        "learner_belief_after.bt", "hybrid_belief_after.bt"}) {
+    EXPECT_TRUE(std::filesystem::exists(a + "/" + file)) << file;
+  }
+  ASSERT_FALSE(sa["events"].empty());
+  for (const auto& e : sa["events"]) {
+    for (const char* key :
+         {"type", "source", "true_time", "detected_time", "latency", "cells"}) {
+      EXPECT_TRUE(e.contains(key)) << key;
+    }
+  }
+  for (const char* name : {"planner", "learner", "hybrid"}) {
+    const auto& c = sa["controllers"][name];
+    for (const char* key :
+         {"recovered", "recovery_time", "recovery_episodes", "hazards",
+          "collisions", "path_length", "optimal_length", "compute_ms"}) {
+      EXPECT_TRUE(c.contains(key)) << name << "." << key;
+    }
+    // Everything but the wall-clock time repeats.
+    sa["controllers"][name].erase("compute_ms");
+    sb["controllers"][name].erase("compute_ms");
+  }
+  EXPECT_EQ(sa, sb);
+  std::filesystem::remove_all(a);
+  std::filesystem::remove_all(b);
+}
+
+struct BadScenario {
+  const char* name;
+  const char* text;
+  const char* message;
+};
+
+class NavigateCliRejects : public ::testing::TestWithParam<BadScenario> {};
+
+TEST_P(NavigateCliRejects, WithExitTwoTheFileTheLineAndTheExpectation) {
+  const std::string path = Temp(std::string(GetParam().name) + ".yaml");
+  std::ofstream(path) << GetParam().text;
+  const CommandRun run = Volohm("navigate --quiet --scenario " + path);
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_THAT(run.output, HasSubstr(path));
+  EXPECT_THAT(run.output, HasSubstr(GetParam().message));
+  std::filesystem::remove(path);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    BadFiles, NavigateCliRejects,
+    ::testing::Values(
+        BadScenario{"missing_key", "world:\n  grid: \"..\"\nstart: [0, 0]\n",
+                    ":1: missing key 'goal'"},
+        BadScenario{"wrong_type",
+                    "world:\n  grid: \"..\"\nstart: [0, 0]\ngoal: [0, 1]\n"
+                    "episodes: lots\n",
+                    ":5: key 'episodes' has the value 'lots'; expected an "
+                    "integer"},
+        BadScenario{"start_in_obstacle",
+                    "world:\n  grid: \"#.\"\nstart: [0, 0]\ngoal: [0, 1]\n",
+                    "start [0, 0] (line 3) is inside an obstacle"},
+        BadScenario{"event_outside",
+                    "world:\n  grid: \"...\"\nstart: [0, 0]\ngoal: [0, 2]\n"
+                    "events:\n  - block: [4, 4]\n",
+                    "the block event (line 6) at [4, 4] is outside the 1 x 3 "
+                    "grid"}),
+    [](const ::testing::TestParamInfo<BadScenario>& info) {
+      return std::string(info.param.name);
+    });
+
+}  // namespace
