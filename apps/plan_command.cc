@@ -54,8 +54,8 @@ std::vector<planning::PlannerKind> ParsePlanners(const std::string& list) {
   while (std::getline(in, name, ',')) {
     if (!name.empty()) kinds.push_back(planning::ParsePlannerKind(name));
   }
-  VOLOHM_THROW_UNLESS(!kinds.empty(), "--planner '" << list
-                                                    << "': expected a planner");
+  VOLOHM_THROW_UNLESS(!kinds.empty(),
+                      "--planner '" << list << "': expected a planner");
   return kinds;
 }
 
@@ -77,8 +77,8 @@ int RunPlan(const PlanFlags& flags) {
   PlanRun run;
   run.map = flags.map;
   run.scenario = flags.scen;
-  if (run.scenario.empty() && mapping::DetectMapFormat(run.map) ==
-                                  mapping::MapFormat::kFrozenLake &&
+  if (run.scenario.empty() &&
+      mapping::DetectMapFormat(run.map) == mapping::MapFormat::kFrozenLake &&
       run.map.size() > 5 && run.map.substr(run.map.size() - 5) == ".scen") {
     run.scenario = run.map;  // --map names a scenario
     run.map.clear();
@@ -129,7 +129,8 @@ int RunPlan(const PlanFlags& flags) {
 
   {
     core::Progress progress(
-        "plan", static_cast<long>(options.planners.size() * run.problems.size()),
+        "plan",
+        static_cast<long>(options.planners.size() * run.problems.size()),
         !flags.quiet);
     run.rows = planning::RunPlanJob(world, options, run.problems,
                                     [&](size_t, size_t) { progress.Tick(); });
@@ -243,9 +244,10 @@ std::function<int()> AddPlanCommand(CLI::App& app) {
                   "first problem through ompl::tools::Benchmark and write "
                   "DIR/benchmark.log")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--out", flags->out,
-                  "directory for results.csv, paths.csv, summary.json, report.md "
-                  "and paths.png");
+  cmd->add_option(
+      "--out", flags->out,
+      "directory for results.csv, paths.csv, summary.json, report.md "
+      "and paths.png");
   cmd->add_flag("--quiet", flags->quiet, "no progress line");
   return [flags] { return RunPlan(*flags); };
 }

@@ -38,9 +38,9 @@ nlohmann::json Finite(double value) {
 }
 
 core::Rgb PlannerColour(size_t index) {
-  static const core::Rgb kPalette[] = {
-      {214, 39, 40}, {31, 119, 180}, {44, 160, 44},
-      {255, 127, 14}, {148, 103, 189}, {140, 86, 75}};
+  static const core::Rgb kPalette[] = {{214, 39, 40},   {31, 119, 180},
+                                       {44, 160, 44},   {255, 127, 14},
+                                       {148, 103, 189}, {140, 86, 75}};
   return kPalette[index % (sizeof(kPalette) / sizeof(kPalette[0]))];
 }
 
@@ -50,8 +50,8 @@ std::string FormatPlanReport(const planning::PlanningWorld& world,
                              const PlanRun& run) {
   std::ostringstream out;
   const planning::RobotShape& robot = run.options.world.robot;
-  out << "volohm plan " << run.map << ": "
-      << world.astar_grid().cols() << " x " << world.astar_grid().rows()
+  out << "volohm plan " << run.map << ": " << world.astar_grid().cols() << " x "
+      << world.astar_grid().rows()
       << (world.grid_units() ? " cells" : " columns") << ", voxel "
       << world.resolution() << " m; robot radius " << robot.radius
       << " m, band [" << robot.z_min << ", " << robot.z_max
@@ -60,23 +60,25 @@ std::string FormatPlanReport(const planning::PlanningWorld& world,
       << (run.scenario.empty() ? "" : " from " + run.scenario)
       << "; lengths in " << world.units() << "\n\n";
   if (run.rows.size() <= kMaxPrintedRows) {
-    core::TextTable table({"planner", "id", "start", "goal", "status",
-                           "length", "optimum", "ratio", "plan ms"});
+    core::TextTable table({"planner", "id", "start", "goal", "status", "length",
+                           "optimum", "ratio", "plan ms"});
     for (const planning::PlanRow& row : run.rows) {
       const auto point = [](const Eigen::Vector2d& p) {
         return Number(p.x(), 2) + "," + Number(p.y(), 2);
       };
-      table.AddRow({PlannerKindName(row.planner), std::to_string(row.problem.id),
-                    point(row.problem.start), point(row.problem.goal),
-                    PlanStatusName(row.result.status), Number(row.length, 3),
-                    Number(row.optimum(), 3), Number(row.ratio(), 3),
+      table.AddRow({PlannerKindName(row.planner),
+                    std::to_string(row.problem.id), point(row.problem.start),
+                    point(row.problem.goal), PlanStatusName(row.result.status),
+                    Number(row.length, 3), Number(row.optimum(), 3),
+                    Number(row.ratio(), 3),
                     Number(row.result.stats.plan_ms, 2)});
     }
     out << table.Render() << "\n";
   }
   core::TextTable summary({"planner", "solved", "median ms", "median ratio",
                            "max ratio", "checks/s"});
-  for (const planning::PlannerSummary& s : planning::SummarizePlanJob(run.rows)) {
+  for (const planning::PlannerSummary& s :
+       planning::SummarizePlanJob(run.rows)) {
     summary.AddRow({PlannerKindName(s.planner),
                     std::to_string(s.solved) + "/" + std::to_string(s.problems),
                     Number(s.median_plan_ms, 2), Number(s.median_ratio, 3),
@@ -112,7 +114,8 @@ nlohmann::json PlanSummaryJson(const planning::PlanningWorld& world,
         {"z_max_m", o.world.robot.z_max}}},
       {"cell_size_m", o.world.cell_size}};
   nlohmann::json results = nlohmann::json::object();
-  for (const planning::PlannerSummary& s : planning::SummarizePlanJob(run.rows)) {
+  for (const planning::PlannerSummary& s :
+       planning::SummarizePlanJob(run.rows)) {
     results[PlannerKindName(s.planner)] = {
         {"problems", s.problems},
         {"solved", s.solved},
@@ -133,21 +136,25 @@ nlohmann::json PlanSummaryJson(const planning::PlanningWorld& world,
 }
 
 void WritePlanOutputs(const std::string& dir,
-                      const planning::PlanningWorld& world, const PlanRun& run) {
+                      const planning::PlanningWorld& world,
+                      const PlanRun& run) {
   core::EnsureDirectory(dir);
-  std::vector<std::string> header = {"id",      "start_x", "start_y",
-                                     "goal_x",  "goal_y",  "optimal",
-                                     "length",  "status",  "plan_ms"};
+  std::vector<std::string> header = {"id",     "start_x", "start_y",
+                                     "goal_x", "goal_y",  "optimal",
+                                     "length", "status",  "plan_ms"};
   const bool several = run.options.planners.size() > 1;
   if (several) header.push_back("planner");
   core::CsvTable csv(header);
   for (const planning::PlanRow& row : run.rows) {
-    std::vector<std::string> fields = {
-        std::to_string(row.problem.id), Exact(row.problem.start.x()),
-        Exact(row.problem.start.y()),   Exact(row.problem.goal.x()),
-        Exact(row.problem.goal.y()),    Exact(row.problem.optimal),
-        Exact(row.length),              PlanStatusName(row.result.status),
-        Exact(row.result.stats.plan_ms)};
+    std::vector<std::string> fields = {std::to_string(row.problem.id),
+                                       Exact(row.problem.start.x()),
+                                       Exact(row.problem.start.y()),
+                                       Exact(row.problem.goal.x()),
+                                       Exact(row.problem.goal.y()),
+                                       Exact(row.problem.optimal),
+                                       Exact(row.length),
+                                       PlanStatusName(row.result.status),
+                                       Exact(row.result.stats.plan_ms)};
     if (several) fields.push_back(PlannerKindName(row.planner));
     csv.AddRow(fields);
   }
@@ -155,8 +162,9 @@ void WritePlanOutputs(const std::string& dir,
   core::CsvTable paths({"id", "planner", "waypoint", "x", "y"});
   for (const planning::PlanRow& row : run.rows) {
     for (size_t i = 0; i < row.result.path.size(); ++i) {
-      paths.AddRow({std::to_string(row.problem.id), PlannerKindName(row.planner),
-                    std::to_string(i), Exact(row.result.path[i].x()),
+      paths.AddRow({std::to_string(row.problem.id),
+                    PlannerKindName(row.planner), std::to_string(i),
+                    Exact(row.result.path[i].x()),
                     Exact(row.result.path[i].y())});
     }
   }

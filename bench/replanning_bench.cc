@@ -10,8 +10,8 @@
 #include "core/rng.h"
 #include "core/statistics.h"
 #include "planning/grid_planner.h"
-#include "planning/path_check.h"
 #include "planning/ompl_planner.h"
+#include "planning/path_check.h"
 #include "planning/plan_job.h"
 #include "planning/planning_world.h"
 
@@ -78,12 +78,14 @@ ReplanScenario Scenario(int index) {
     }
     case 1: {
       mapping::Box box{{13, -1.0, 0}, {13.8, -0.1, 1.6}};
-      return {"geb079", kData + "/octomap/geb079.bt", Geb079Band(),
-              {6, -0.2}, {20, 0}, box};
+      return {"geb079",     kData + "/octomap/geb079.bt",
+              Geb079Band(), {6, -0.2},
+              {20, 0},      box};
     }
     default: {
       mapping::Box box{{30, 20, 0}, {32, 22, 2}};
-      return {"arena", kData + "/movingai/dao/arena.map", {}, {20, 18},
+      return {"arena",  kData + "/movingai/dao/arena.map",
+              {},       {20, 18},
               {45, 22}, box};
     }
   }

@@ -7,11 +7,10 @@
 
 namespace volohm::core {
 
-Image::Image(int width, int height, Rgb fill)
-    : width_(width), height_(height) {
-  VOLOHM_THROW_UNLESS(width > 0 && height > 0,
-                      "image size " << width << "x" << height
-                                    << ", expected positive");
+Image::Image(int width, int height, Rgb fill) : width_(width), height_(height) {
+  VOLOHM_THROW_UNLESS(width > 0 && height > 0, "image size "
+                                                   << width << "x" << height
+                                                   << ", expected positive");
   pixels_.assign(static_cast<size_t>(width) * height, fill);
 }
 

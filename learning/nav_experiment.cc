@@ -31,9 +31,9 @@ planning::Connectivity ConnectivityOf(const NavScenario& s) {
 
 // A* on the true cells, metres; NaN when the goal is cut off.
 double OptimalLength(const NavWorld& world) {
-  const auto r = planning::GridAStar(world.TrueBlockedCells(),
-                                     world.scenario().start, world.goal(),
-                                     ConnectivityOf(world.scenario()));
+  const auto r =
+      planning::GridAStar(world.TrueBlockedCells(), world.scenario().start,
+                          world.goal(), ConnectivityOf(world.scenario()));
   return r.found ? r.length * world.frame().cell_size : NAN;
 }
 
@@ -43,9 +43,9 @@ double OptimalLength(const NavWorld& world) {
 double OctileLengthFrom(const NavWorld& world, const Eigen::Vector2d& from) {
   const auto cell = world.CellAt(from);
   if (!cell) return NAN;
-  const auto r = planning::GridAStar(world.TrueBlockedCells(), *cell,
-                                     world.goal(),
-                                     planning::Connectivity::kEight);
+  const auto r =
+      planning::GridAStar(world.TrueBlockedCells(), *cell, world.goal(),
+                          planning::Connectivity::kEight);
   return r.found ? r.length * world.frame().cell_size : NAN;
 }
 
@@ -115,7 +115,8 @@ NavEventRecord Record(const mapping::OmEvent& event, const NavWorld& world) {
   } else {
     record.type = "false_alarm";  // no change has happened yet
   }
-  for (const mapping::CellChange& c : event.cells) record.cells.push_back(c.cell);
+  for (const mapping::CellChange& c : event.cells)
+    record.cells.push_back(c.cell);
   return record;
 }
 
@@ -132,8 +133,8 @@ planning::OmplPlannerOptions PlannerOptions(const NavOptions& options,
   planning::OmplPlannerOptions ompl;
   const mapping::CellFrame& f = world.frame();
   ompl.bounds_min = {f.origin_x, f.origin_y};
-  ompl.bounds_max = ompl.bounds_min +
-                    Eigen::Vector2d(f.cols, f.rows) * f.cell_size;
+  ompl.bounds_max =
+      ompl.bounds_min + Eigen::Vector2d(f.cols, f.rows) * f.cell_size;
   ompl.motion_resolution = world.motion_resolution();
   ompl.time_limit = options.planner_time_limit;
   ompl.max_iterations = options.planner_iterations;
@@ -154,8 +155,8 @@ std::vector<core::Cell> CellsAlong(const std::vector<Eigen::Vector2d>& path,
       const core::Cell prev = cells.back();
       if (prev.row != cell->row && prev.col != cell->col) {
         const core::Cell a{cell->row, prev.col}, b{prev.row, cell->col};
-        const bool a_free = world.abstraction().cells().at(a) !=
-                            mapping::CellState::kBlocked;
+        const bool a_free =
+            world.abstraction().cells().at(a) != mapping::CellState::kBlocked;
         cells.push_back(a_free ? a : b);
       }
     }
@@ -164,7 +165,8 @@ std::vector<core::Cell> CellsAlong(const std::vector<Eigen::Vector2d>& path,
   for (size_t i = 0; i + 1 < path.size(); ++i) {
     const double length = (path[i + 1] - path[i]).norm();
     const int n = std::max(1, static_cast<int>(std::ceil(length / step)));
-    for (int k = 0; k < n; ++k) add(path[i] + (path[i + 1] - path[i]) * (double(k) / n));
+    for (int k = 0; k < n; ++k)
+      add(path[i] + (path[i + 1] - path[i]) * (double(k) / n));
   }
   if (!path.empty()) add(path.back());
   return cells;
@@ -223,8 +225,8 @@ NavControllerResult RunLearner(const NavOptions& options,
             PlannerOptions(options, world,
                            core::DeriveSeed(options.seed, "navigate",
                                             "hybrid-planner", 0)));
-        const planning::PlanResult plan = planner.Plan(
-            {world.Centre(s.start), world.Centre(world.goal())});
+        const planning::PlanResult plan =
+            planner.Plan({world.Centre(s.start), world.Centre(world.goal())});
         if (plan.solved()) {
           ReseedValues(agent, env, CellsAlong(plan.path, world), event,
                        options);
@@ -285,7 +287,8 @@ NavControllerResult RunLearner(const NavOptions& options,
   streak = 0;
   for (int p = 0; p < budget; ++p) {
     const NavEpisodeRecord record = run_episode();
-    const bool hazard = record.outcome != "goal" && record.outcome != "truncated";
+    const bool hazard =
+        record.outcome != "goal" && record.outcome != "truncated";
     const GreedyRoute route =
         FollowGreedy(agent.learner(), env, world, changed);
     streak = IsShortest(route, result.optimal_length) ? streak + 1 : 0;
@@ -315,8 +318,8 @@ bool ValidOnTruth(const std::vector<Eigen::Vector2d>& path, size_t from,
   Eigen::Vector2d a = position;
   for (size_t i = from; i < path.size(); ++i) {
     const Eigen::Vector2d& b = path[i];
-    const int n = std::max(
-        1, static_cast<int>(std::ceil((b - a).norm() / world.motion_resolution())));
+    const int n = std::max(1, static_cast<int>(std::ceil(
+                                  (b - a).norm() / world.motion_resolution())));
     for (int k = 0; k <= n; ++k) {
       if (world.truth().Collides(a + (b - a) * (double(k) / n), s.robot_radius,
                                  s.z_min, s.z_max)) {
@@ -338,9 +341,9 @@ NavControllerResult RunPlanner(const NavOptions& options,
   const NavScenario& s = options.scenario;
   NavWorld world(s, core::DeriveSeed(options.seed, "navigate", "sensor", 0));
   planning::OmplPlanner planner(
-      world.checker(),
-      PlannerOptions(options, world,
-                     core::DeriveSeed(options.seed, "navigate", controller.name, 0)));
+      world.checker(), PlannerOptions(options, world,
+                                      core::DeriveSeed(options.seed, "navigate",
+                                                       controller.name, 0)));
   core::Grid<uint8_t> belief_cells =
       planning::BlockedCells(world.abstraction().cells());
   planning::GridPlanner reference(belief_cells, world.frame(),
@@ -450,8 +453,9 @@ std::vector<NavController> ParseNavControllers(const std::string& list) {
     if (colon != std::string::npos) c.rule = item.substr(colon + 1);
     if (kind == "planner") {
       c.kind = NavControllerKind::kPlanner;
-      VOLOHM_THROW_UNLESS(colon == std::string::npos,
-                          "controller '" << item << "': the planner takes no rule");
+      VOLOHM_THROW_UNLESS(
+          colon == std::string::npos,
+          "controller '" << item << "': the planner takes no rule");
       c.rule.clear();
     } else if (kind == "learner") {
       c.kind = NavControllerKind::kLearner;
@@ -494,9 +498,9 @@ void NavOptions::Validate() const {
   VOLOHM_THROW_UNLESS(!controllers.empty(), "no controller chosen");
   VOLOHM_THROW_UNLESS(episodes >= 0,
                       "episodes = " << episodes << ", expected >= 0");
-  VOLOHM_THROW_UNLESS(planner_time_limit > 0,
-                      "planner time limit = " << planner_time_limit
-                                              << " s, expected > 0");
+  VOLOHM_THROW_UNLESS(
+      planner_time_limit > 0,
+      "planner time limit = " << planner_time_limit << " s, expected > 0");
   rewards.Validate();
 }
 

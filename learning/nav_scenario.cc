@@ -116,7 +116,8 @@ std::vector<core::Cell> CellsOf(const YAML::Node& node,
                           << YAML::Dump(node)
                           << "'; expected [row, col] or a list of them");
   std::vector<core::Cell> cells;
-  for (const YAML::Node& cell : node) cells.push_back(CellOf(cell, source, key));
+  for (const YAML::Node& cell : node)
+    cells.push_back(CellOf(cell, source, key));
   return cells;
 }
 
@@ -132,9 +133,9 @@ std::vector<std::string> GridRows(const YAML::Node& node,
   } else if (node.IsSequence()) {
     for (const YAML::Node& row : node) rows.push_back(row.as<std::string>());
   }
-  VOLOHM_THROW_UNLESS(!rows.empty(),
-                      Where(source, node) << ": key 'world.grid' is empty; "
-                                             "expected rows of '.' and '#'");
+  VOLOHM_THROW_UNLESS(!rows.empty(), Where(source, node)
+                                         << ": key 'world.grid' is empty; "
+                                            "expected rows of '.' and '#'");
   for (size_t r = 0; r < rows.size(); ++r) {
     VOLOHM_THROW_UNLESS(rows[r].size() == rows[0].size(),
                         Where(source, node)
@@ -152,8 +153,7 @@ std::vector<std::string> GridRows(const YAML::Node& node,
 }
 
 std::string CellText(core::Cell cell) {
-  return "[" + std::to_string(cell.row) + ", " + std::to_string(cell.col) +
-         "]";
+  return "[" + std::to_string(cell.row) + ", " + std::to_string(cell.col) + "]";
 }
 
 }  // namespace
@@ -175,12 +175,12 @@ void NavEventTiming::Validate() const {
                       "timing: min_episodes = "
                           << min_episodes << ", max_episodes = " << max_episodes
                           << "; expected 0 <= min <= max");
-  VOLOHM_THROW_UNLESS(mastery_streak >= 1, "timing: mastery_streak = "
-                                               << mastery_streak
-                                               << "; expected >= 1");
-  VOLOHM_THROW_UNLESS(route_fraction >= 0 && route_fraction < 1,
-                      "timing: route_fraction = " << route_fraction
-                                                  << "; expected in [0, 1)");
+  VOLOHM_THROW_UNLESS(
+      mastery_streak >= 1,
+      "timing: mastery_streak = " << mastery_streak << "; expected >= 1");
+  VOLOHM_THROW_UNLESS(
+      route_fraction >= 0 && route_fraction < 1,
+      "timing: route_fraction = " << route_fraction << "; expected in [0, 1)");
 }
 
 bool NavScenario::Blocked(core::Cell cell) const {
@@ -201,9 +201,9 @@ void NavScenario::Validate() const {
                       where << ": no world; expected world.grid or "
                                "world.octree");
   const auto positive = [&](double value, const char* key) {
-    VOLOHM_THROW_UNLESS(value > 0 && std::isfinite(value),
-                        where << ": " << key << " = " << value
-                              << "; expected > 0");
+    VOLOHM_THROW_UNLESS(
+        value > 0 && std::isfinite(value),
+        where << ": " << key << " = " << value << "; expected > 0");
   };
   positive(cell_size, "world.cell_size");
   positive(obstacle_height, "world.obstacle_height");
@@ -220,8 +220,8 @@ void NavScenario::Validate() const {
                                            << "]; expected z_min < z_max");
   lidar.Validate();
   timing.Validate();
-  VOLOHM_THROW_UNLESS(episodes >= 1, where << ": episodes = " << episodes
-                                           << "; expected >= 1");
+  VOLOHM_THROW_UNLESS(
+      episodes >= 1, where << ": episodes = " << episodes << "; expected >= 1");
   VOLOHM_THROW_UNLESS(max_steps >= 1, where << ": max_steps = " << max_steps
                                             << "; expected >= 1");
   const auto inside = [&](core::Cell c) {
@@ -251,17 +251,15 @@ void NavScenario::Validate() const {
     VOLOHM_THROW_UNLESS(!event.cells.empty(),
                         where << ": a " << NavEventKindName(event.kind)
                               << " event" << at << " has no cell");
-    VOLOHM_THROW_UNLESS(event.kind != NavEvent::Kind::kMoveGoal ||
-                            event.cells.size() == 1,
-                        where << ": a move_goal event" << at
-                              << " takes one cell");
+    VOLOHM_THROW_UNLESS(
+        event.kind != NavEvent::Kind::kMoveGoal || event.cells.size() == 1,
+        where << ": a move_goal event" << at << " takes one cell");
     for (const core::Cell& cell : event.cells) {
-      VOLOHM_THROW_UNLESS(inside(cell), where << ": the "
-                                              << NavEventKindName(event.kind)
-                                              << " event" << at << " at "
-                                              << CellText(cell)
-                                              << " is outside the " << rows
-                                              << " x " << cols << " grid");
+      VOLOHM_THROW_UNLESS(inside(cell),
+                          where << ": the " << NavEventKindName(event.kind)
+                                << " event" << at << " at " << CellText(cell)
+                                << " is outside the " << rows << " x " << cols
+                                << " grid");
       VOLOHM_THROW_UNLESS(
           event.kind != NavEvent::Kind::kBlock || !(cell == start),
           where << ": the block event" << at << " covers the start");
@@ -343,9 +341,11 @@ NavScenario ParseScenario(const std::string& text, const std::string& source) {
       .Custom("world",
               [&](const YAML::Node& node) {
                 Section world(node, source, "world");
-                world.Custom("grid", [&](const YAML::Node& g) {
-                       s.grid = GridRows(g, source);
-                     })
+                world
+                    .Custom("grid",
+                            [&](const YAML::Node& g) {
+                              s.grid = GridRows(g, source);
+                            })
                     .Field("octree", s.octree)
                     .Custom("origin",
                             [&](const YAML::Node& o) {

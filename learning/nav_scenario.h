@@ -49,7 +49,8 @@ struct NavScenario {
   // over it (then `grid` gives the cells' dimensions only and may be empty).
   std::vector<std::string> grid;
   std::string octree;  // a .bt/.ot file of static geometry; empty for grids
-  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // world x, y of cell (0, 0)
+  Eigen::Vector2d origin =
+      Eigen::Vector2d::Zero();  // world x, y of cell (0, 0)
   int rows = 0;  // the abstract grid; set from `grid` for grid worlds
   int cols = 0;
   double cell_size = 1.0;        // metres
@@ -78,7 +79,7 @@ struct NavScenario {
   // Post-event budget: episodes for the learners (and the same number of
   // route attempts for the planner).
   int episodes = 300;
-  int max_steps = 100;   // subgoals per episode
+  int max_steps = 100;           // subgoals per episode
   bool eight_connected = false;  // subgoal actions: 4 or 8 neighbours
 
   // Whether cell `cell` of the grid is an obstacle before any event.

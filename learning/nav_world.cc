@@ -120,9 +120,8 @@ mapping::Box NavWorld::CellObstacle(core::Cell cell,
 
 std::optional<mapping::OmEvent> NavWorld::Scan() {
   ++scans_;
-  const mapping::Scan scan =
-      mapping::ScanLidar(truth_, {position_.x(), position_.y(), 0.0}, 0.0,
-                         scenario_.lidar, rng_);
+  const mapping::Scan scan = mapping::ScanLidar(
+      truth_, {position_.x(), position_.y(), 0.0}, 0.0, scenario_.lidar, rng_);
   const mapping::VoxelChanges changes = belief_.Insert(scan);
   abstraction_->Update(belief_, changes);
   return detector_.Observe(belief_, changes, time_);

@@ -222,8 +222,8 @@ void ApplyReplicateConfig(const std::string& text, const std::string& source,
 }
 
 void LoadReplicateConfig(const std::string& path, ReplicateOptions& options) {
-  ApplyReplicateConfig(core::ReadTextFile(path, "config file (YAML or JSON)"), path,
-                       options);
+  ApplyReplicateConfig(core::ReadTextFile(path, "config file (YAML or JSON)"),
+                       path, options);
 }
 
 }  // namespace volohm::learning

@@ -7,7 +7,8 @@
 namespace volohm::learning {
 
 void SubgoalNavOptions::Validate() const {
-  VOLOHM_THROW_UNLESS(std::isfinite(goal_reward) && std::isfinite(hazard_reward) &&
+  VOLOHM_THROW_UNLESS(std::isfinite(goal_reward) &&
+                          std::isfinite(hazard_reward) &&
                           std::isfinite(step_reward),
                       "subgoal rewards must be finite");
 }
@@ -74,7 +75,8 @@ StepResult SubgoalNavEnv::Step(int action, core::Rng& /*rng*/) {
     last_outcome_ = SubgoalOutcome::kKnownBlocked;
   } else {
     MoveResult move = world_.MoveTo(world_.Centre(target));
-    for (mapping::OmEvent& event : move.events) events_.push_back(std::move(event));
+    for (mapping::OmEvent& event : move.events)
+      events_.push_back(std::move(event));
     switch (move.outcome) {
       case MoveResult::Outcome::kInfeasible:
         last_outcome_ = SubgoalOutcome::kInfeasible;

@@ -7,8 +7,9 @@
 // ends the episode with the hazard reward, as a hole does in FrozenLake. A
 // subgoal the robot already knows to be blocked (its abstract cell is) is
 // refused, as is one off the grid: the robot stays where it is and the
-// decision is spent, as at FrozenLake's edges. The goal cell ends it with the goal
-// reward. The belief persists across episodes: the robot remembers its map.
+// decision is spent, as at FrozenLake's edges. The goal cell ends it with the
+// goal reward. The belief persists across episodes: the robot remembers its
+// map.
 #pragma once
 
 #include <vector>
@@ -28,10 +29,10 @@ struct SubgoalNavOptions {
 enum class SubgoalOutcome {
   kReached,
   kGoal,
-  kOffGrid,     // the subgoal is outside the abstract grid: no move
+  kOffGrid,       // the subgoal is outside the abstract grid: no move
   kKnownBlocked,  // refused: the belief's abstraction says blocked
-  kInfeasible,  // hazard: the straight motion collides on the belief
-  kCollision,   // hazard: the ground truth stopped the robot
+  kInfeasible,    // hazard: the straight motion collides on the belief
+  kCollision,     // hazard: the ground truth stopped the robot
 };
 const char* SubgoalOutcomeName(SubgoalOutcome outcome);
 bool IsHazard(SubgoalOutcome outcome);
@@ -45,9 +46,13 @@ class SubgoalNavEnv : public Environment {
   int Reset(core::Rng& rng) override;
   StepResult Step(int action, core::Rng& rng) override;
   int NumActions() const override { return eight_ ? 8 : 4; }
-  int NumStates() const override { return world_.frame().rows * world_.frame().cols; }
+  int NumStates() const override {
+    return world_.frame().rows * world_.frame().cols;
+  }
 
-  int StateOf(core::Cell cell) const { return cell.row * world_.frame().cols + cell.col; }
+  int StateOf(core::Cell cell) const {
+    return cell.row * world_.frame().cols + cell.col;
+  }
   core::Cell CellOf(int state) const {
     return {state / world_.frame().cols, state % world_.frame().cols};
   }

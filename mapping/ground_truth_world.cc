@@ -143,13 +143,13 @@ bool GroundTruthWorld::Collides(const Eigen::Vector2d& xy, double radius,
   bool hit = false;
   const Eigen::Vector3d lo(xy.x() - radius, xy.y() - radius, z_min);
   const Eigen::Vector3d hi(xy.x() + radius, xy.y() + radius, z_max);
-  octree_->ForEachLeaf(lo, hi, [&](const Eigen::Vector3d& centre, double size,
-                                   bool occupied) {
-    if (!occupied || hit) return;
-    const Eigen::Vector2d half = Eigen::Vector2d::Constant(size / 2);
-    hit = DistanceToRectangle(xy, centre.head<2>() - half,
-                              centre.head<2>() + half) < radius;
-  });
+  octree_->ForEachLeaf(
+      lo, hi, [&](const Eigen::Vector3d& centre, double size, bool occupied) {
+        if (!occupied || hit) return;
+        const Eigen::Vector2d half = Eigen::Vector2d::Constant(size / 2);
+        hit = DistanceToRectangle(xy, centre.head<2>() - half,
+                                  centre.head<2>() + half) < radius;
+      });
   return hit;
 }
 

@@ -33,7 +33,8 @@ core::Grid<uint8_t> BlockedGridOf(const std::string& path, MapFormat format) {
 
 }  // namespace
 
-CellFrame OctreeColumnFrame(const WorldModel& model, const SliceOptions& slice) {
+CellFrame OctreeColumnFrame(const WorldModel& model,
+                            const SliceOptions& slice) {
   Eigen::Vector3d lo, hi;
   model.Bounds(lo, hi);
   const double res = model.resolution();

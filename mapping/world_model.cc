@@ -103,8 +103,7 @@ void WorldModel::FillBoxes(const std::vector<Box>& boxes, bool occupied) {
   const auto first = [&](double lo) { return std::ceil(lo / res - 0.5); };
   for (const Box& box : boxes) {
     for (double i = first(box.min.x()); (i + 0.5) * res <= box.max.x(); ++i) {
-      for (double j = first(box.min.y()); (j + 0.5) * res <= box.max.y();
-           ++j) {
+      for (double j = first(box.min.y()); (j + 0.5) * res <= box.max.y(); ++j) {
         for (double k = first(box.min.z()); (k + 0.5) * res <= box.max.z();
              ++k) {
           tree.setNodeValue((i + 0.5) * res, (j + 0.5) * res, (k + 0.5) * res,

@@ -46,8 +46,9 @@ PlanResult GridPlanner::Plan(const PlanRequest& request) {
       result.status = PlanStatus::kExact;
       result.length = astar.length * frame_.cell_size;
       for (const core::Cell& cell : astar.path) {
-        result.path.emplace_back(frame_.origin_x + (cell.col + 0.5) * frame_.cell_size,
-                                 frame_.origin_y + (cell.row + 0.5) * frame_.cell_size);
+        result.path.emplace_back(
+            frame_.origin_x + (cell.col + 0.5) * frame_.cell_size,
+            frame_.origin_y + (cell.row + 0.5) * frame_.cell_size);
       }
     }
   }

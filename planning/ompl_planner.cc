@@ -76,17 +76,17 @@ void OmplPlannerOptions::Validate() const {
                       "planner bounds [" << bounds_min.transpose() << "] to ["
                                          << bounds_max.transpose()
                                          << "], expected min < max");
-  VOLOHM_THROW_UNLESS(time_limit > 0, "time limit = " << time_limit
-                                                      << " s, expected > 0");
-  VOLOHM_THROW_UNLESS(max_iterations >= 0,
-                      "iteration limit = " << max_iterations
-                                           << ", expected >= 0 (0: none)");
+  VOLOHM_THROW_UNLESS(time_limit > 0,
+                      "time limit = " << time_limit << " s, expected > 0");
+  VOLOHM_THROW_UNLESS(
+      max_iterations >= 0,
+      "iteration limit = " << max_iterations << ", expected >= 0 (0: none)");
   VOLOHM_THROW_UNLESS(
       motion_resolution > 0 && std::isfinite(motion_resolution),
       "motion resolution = " << motion_resolution << " m, expected > 0");
-  VOLOHM_THROW_UNLESS(range >= 0 && std::isfinite(range),
-                      "planner range = " << range
-                                         << " m, expected >= 0 (0: default)");
+  VOLOHM_THROW_UNLESS(
+      range >= 0 && std::isfinite(range),
+      "planner range = " << range << " m, expected >= 0 (0: default)");
 }
 
 void SeedOmplProcess(uint64_t seed) {
@@ -94,7 +94,8 @@ void SeedOmplProcess(uint64_t seed) {
   std::call_once(once, [seed] {
     QuietOmplOnce();
     // OMPL refuses a zero seed.
-    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed % 0xfffffffbULL) + 1);
+    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed % 0xfffffffbULL) +
+                       1);
   });
 }
 
@@ -175,9 +176,9 @@ PlanResult OmplPlanner::Plan(const PlanRequest& request) {
     return out_of_iterations || std::chrono::steady_clock::now() > deadline;
   });
   const ob::PlannerStatus status = planner->solve(budget);
-  result.stats.iterations =
-      options_.max_iterations > 0 ? std::min(iterations, options_.max_iterations)
-                                  : iterations;
+  result.stats.iterations = options_.max_iterations > 0
+                                ? std::min(iterations, options_.max_iterations)
+                                : iterations;
   if (status == ob::PlannerStatus::EXACT_SOLUTION ||
       status == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
     auto& path = *problem->getSolutionPath()->as<og::PathGeometric>();

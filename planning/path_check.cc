@@ -14,8 +14,8 @@ double AutomaticMotionResolution(double voxel, double robot_radius) {
 bool IsMotionValid(const StateValidityChecker& checker,
                    const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                    double resolution) {
-  VOLOHM_THROW_UNLESS(resolution > 0, "motion resolution = "
-                                          << resolution << ", expected > 0");
+  VOLOHM_THROW_UNLESS(resolution > 0,
+                      "motion resolution = " << resolution << ", expected > 0");
   const int steps =
       std::max(1, static_cast<int>(std::ceil((b - a).norm() / resolution)));
   for (int i = 0; i <= steps; ++i) {

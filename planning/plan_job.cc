@@ -13,8 +13,7 @@ namespace volohm::planning {
 std::vector<PlanProblem> ProblemsFromScenario(
     const std::vector<mapping::ScenarioProblem>& scenario, int count) {
   const size_t n = scenario.size();
-  const size_t take =
-      count <= 0 ? n : std::min(n, static_cast<size_t>(count));
+  const size_t take = count <= 0 ? n : std::min(n, static_cast<size_t>(count));
   std::vector<PlanProblem> problems;
   for (size_t k = 0; k < take; ++k) {
     const size_t i = take == n ? k : k * n / take;
@@ -41,7 +40,6 @@ double MotionResolution(const PlanJobOptions& options,
   return AutomaticMotionResolution(world.resolution(),
                                    options.world.robot.radius);
 }
-
 
 std::vector<PlanRow> RunPlanJob(
     const PlanningWorld& world, const PlanJobOptions& options,
@@ -73,9 +71,8 @@ std::vector<PlanRow> RunPlanJob(
                                 world.ToWorld(problem.goal)};
       row.result = planner->Plan(request);
       if (row.result.solved()) row.length = world.ToUnits(row.result.length);
-      const PlanResult astar = kind == PlannerKind::kAStar
-                                   ? row.result
-                                   : reference.Plan(request);
+      const PlanResult astar =
+          kind == PlannerKind::kAStar ? row.result : reference.Plan(request);
       if (astar.solved()) row.reference = world.ToUnits(astar.length);
       rows.push_back(std::move(row));
       if (progress) progress(rows.size(), total);

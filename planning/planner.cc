@@ -8,9 +8,9 @@ namespace volohm::planning {
 namespace {
 
 constexpr PlannerKind kKinds[] = {
-    PlannerKind::kAStar,           PlannerKind::kRrtConnect,
-    PlannerKind::kRrtStar,         PlannerKind::kInformedRrtStar,
-    PlannerKind::kPrmStar,         PlannerKind::kBitStar};
+    PlannerKind::kAStar,   PlannerKind::kRrtConnect,
+    PlannerKind::kRrtStar, PlannerKind::kInformedRrtStar,
+    PlannerKind::kPrmStar, PlannerKind::kBitStar};
 
 }  // namespace
 
@@ -44,8 +44,9 @@ PlannerKind ParsePlannerKind(const std::string& name) {
   }
   std::ostringstream known;
   for (const std::string& n : KnownPlannerNames()) known << " " << n;
-  VOLOHM_THROW_UNLESS(false, "unknown planner '" << name << "'; expected one of:"
-                                                  << known.str());
+  VOLOHM_THROW_UNLESS(false, "unknown planner '"
+                                 << name
+                                 << "'; expected one of:" << known.str());
   return PlannerKind::kAStar;
 }
 
@@ -67,7 +68,8 @@ const char* PlanStatusName(PlanStatus status) {
 
 double PathLength(const std::vector<Eigen::Vector2d>& path) {
   double length = 0;
-  for (size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
+  for (size_t i = 1; i < path.size(); ++i)
+    length += (path[i] - path[i - 1]).norm();
   return length;
 }
 

@@ -41,7 +41,7 @@ struct PlanRequest {
 };
 
 struct PlanStats {
-  double plan_ms = 0;  // wall time of the whole call, simplification included
+  double plan_ms = 0;   // wall time of the whole call, simplification included
   long iterations = 0;  // planner iterations (A*: nodes expanded)
   long validity_checks = 0;
   // Whether the same seed and budget give the same path, whatever else runs in

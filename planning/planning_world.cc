@@ -25,15 +25,15 @@ PlanningWorld PlanningWorld::Load(const std::string& path,
   if (format == mapping::MapFormat::kOctree) {
     world.grid_units_ = false;
     world.unit_ = 1.0;
-    world.model_ = std::make_unique<mapping::WorldModel>(
-        mapping::WorldModel::Load(path));
+    world.model_ =
+        std::make_unique<mapping::WorldModel>(mapping::WorldModel::Load(path));
     world.top_down_ = mapping::OctreeTopDown(*world.model_, band);
     mapping::GridAbstractionOptions abstraction;
     abstraction.frame = mapping::OctreeColumnFrame(*world.model_, band);
     abstraction.robot_radius = options.robot.radius;
     world.astar_frame_ = abstraction.frame;
-    world.astar_grid_ =
-        BlockedCells(mapping::GridAbstraction(*world.model_, abstraction).cells());
+    world.astar_grid_ = BlockedCells(
+        mapping::GridAbstraction(*world.model_, abstraction).cells());
   } else {
     world.grid_units_ = true;
     world.unit_ = options.cell_size;

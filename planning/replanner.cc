@@ -44,9 +44,9 @@ const char* ReplanReasonName(ReplanReason reason) {
 void ReplannerOptions::Validate() const {
   VOLOHM_THROW_UNLESS(period > 0 && std::isfinite(period),
                       "replan period = " << period << " s, expected > 0");
-  VOLOHM_THROW_UNLESS(check_resolution > 0 && std::isfinite(check_resolution),
-                      "path check resolution = " << check_resolution
-                                                 << " m, expected > 0");
+  VOLOHM_THROW_UNLESS(
+      check_resolution > 0 && std::isfinite(check_resolution),
+      "path check resolution = " << check_resolution << " m, expected > 0");
 }
 
 Replanner::Replanner(Planner& planner, const StateValidityChecker& checker,
@@ -85,11 +85,11 @@ std::optional<ReplanRecord> Replanner::Update(double time,
     replan = true;
   } else {
     ++checks_;
-    record.invalid_waypoint = path_.empty()
-                                  ? std::optional<size_t>(0)
-                                  : FirstInvalidWaypoint(checker_, path_,
-                                                         next_waypoint, position,
-                                                         options_.check_resolution);
+    record.invalid_waypoint =
+        path_.empty()
+            ? std::optional<size_t>(0)
+            : FirstInvalidWaypoint(checker_, path_, next_waypoint, position,
+                                   options_.check_resolution);
     path_valid_ = !record.invalid_waypoint;
     const bool periodic_due = time - last_plan_time_ >= options_.period;
     const bool on_invalid = options_.trigger != ReplanTrigger::kPeriodic;

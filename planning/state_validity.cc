@@ -14,10 +14,10 @@ namespace volohm::planning {
 void RobotShape::Validate() const {
   VOLOHM_THROW_UNLESS(radius > 0 && std::isfinite(radius),
                       "robot radius = " << radius << ", expected > 0 metres");
-  VOLOHM_THROW_UNLESS(std::isfinite(z_min) && std::isfinite(z_max) &&
-                          z_max > z_min,
-                      "robot height band [" << z_min << ", " << z_max
-                                            << "], expected z_min < z_max");
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(z_min) && std::isfinite(z_max) && z_max > z_min,
+      "robot height band [" << z_min << ", " << z_max
+                            << "], expected z_min < z_max");
 }
 
 struct OctreeCollisionChecker::Impl {

@@ -44,11 +44,11 @@ class Section {
  public:
   Section(const YAML::Node& node, std::string source, std::string prefix)
       : node_(node), source_(std::move(source)), prefix_(std::move(prefix)) {
-    VOLOHM_THROW_UNLESS(
-        node_.IsMap(),
-        Where(source_, node_) << ": "
-                              << (prefix_.empty() ? "the document" : prefix_)
-                              << " is not a mapping; expected key: value pairs");
+    VOLOHM_THROW_UNLESS(node_.IsMap(),
+                        Where(source_, node_)
+                            << ": "
+                            << (prefix_.empty() ? "the document" : prefix_)
+                            << " is not a mapping; expected key: value pairs");
   }
 
   // Keys that must be present; Apply() names the first one missing.
@@ -84,9 +84,9 @@ class Section {
       seen.insert(key);
     }
     for (const std::string& key : required_) {
-      VOLOHM_THROW_UNLESS(seen.count(key),
-                          Where(source_, node_) << ": missing key '"
-                                                << Path(key) << "'");
+      VOLOHM_THROW_UNLESS(seen.count(key), Where(source_, node_)
+                                               << ": missing key '" << Path(key)
+                                               << "'");
     }
   }
 
@@ -131,8 +131,9 @@ class Section {
 };
 
 template <typename Enum>
-inline Enum Choose(const Section& s, const std::string& key, const std::string& value,
-            const std::vector<std::pair<std::string, Enum>>& choices) {
+inline Enum Choose(const Section& s, const std::string& key,
+                   const std::string& value,
+                   const std::vector<std::pair<std::string, Enum>>& choices) {
   std::string names;
   for (const auto& [name, e] : choices) {
     if (name == value) return e;

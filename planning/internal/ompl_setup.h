@@ -86,8 +86,8 @@ inline Eigen::Vector2d XyOf(const ob::State* state, StateSpaceKind kind) {
   return {s->values[0], s->values[1]};
 }
 
-inline void SetXy(ob::State* state, StateSpaceKind kind, const Eigen::Vector2d& xy,
-           double yaw) {
+inline void SetXy(ob::State* state, StateSpaceKind kind,
+                  const Eigen::Vector2d& xy, double yaw) {
   if (kind == StateSpaceKind::kSE2) {
     auto* s = state->as<ob::SE2StateSpace::StateType>();
     s->setXY(xy.x(), xy.y());
@@ -101,7 +101,7 @@ inline void SetXy(ob::State* state, StateSpaceKind kind, const Eigen::Vector2d& 
 
 // The plane, with samplers that draw from `seeds`.
 inline ob::StateSpacePtr MakeSpace(const OmplPlannerOptions& options,
-                            const std::shared_ptr<SeedStream>& seeds) {
+                                   const std::shared_ptr<SeedStream>& seeds) {
   ob::RealVectorBounds bounds(2);
   for (int i = 0; i < 2; ++i) {
     bounds.setLow(i, options.bounds_min[i]);
@@ -128,11 +128,13 @@ inline ob::StateSpacePtr MakeSpace(const OmplPlannerOptions& options,
   return space;
 }
 
-inline ob::PlannerPtr MakePlanner(PlannerKind kind, const ob::SpaceInformationPtr& si,
-                           SeedStream& seeds, double range) {
+inline ob::PlannerPtr MakePlanner(PlannerKind kind,
+                                  const ob::SpaceInformationPtr& si,
+                                  SeedStream& seeds, double range) {
   switch (kind) {
     case PlannerKind::kRrtConnect: {
-      auto p = std::make_shared<SeededPlanner<og::RRTConnect>>(si, seeds.Next());
+      auto p =
+          std::make_shared<SeededPlanner<og::RRTConnect>>(si, seeds.Next());
       if (range > 0) p->setRange(range);
       return p;
     }
@@ -142,8 +144,8 @@ inline ob::PlannerPtr MakePlanner(PlannerKind kind, const ob::SpaceInformationPt
       return p;
     }
     case PlannerKind::kInformedRrtStar: {
-      auto p =
-          std::make_shared<SeededPlanner<og::InformedRRTstar>>(si, seeds.Next());
+      auto p = std::make_shared<SeededPlanner<og::InformedRRTstar>>(
+          si, seeds.Next());
       if (range > 0) p->setRange(range);
       return p;
     }

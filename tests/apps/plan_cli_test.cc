@@ -46,7 +46,8 @@ TEST(PlanCli, AStarOnAScenarioReproducesItsOptima) {
   const std::string out = Temp("astar");
   const CommandRun run = Volohm("plan --scen " + kArena +
                                 ".scen --problems 12 --planner astar --quiet "
-                                "--out " + out);
+                                "--out " +
+                                out);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("12/12"));
   const auto rows = ReadCsv(out + "/results.csv");
@@ -68,7 +69,8 @@ TEST(PlanCli, RrtConnectOnGridPointsWritesTheSummary) {
   const std::string out = Temp("rrt");
   const CommandRun run = Volohm("plan --map " + kArena +
                                 " --start 3,3 --goal 45,44 --seed 5 --quiet "
-                                "--out " + out);
+                                "--out " +
+                                out);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto summary = nlohmann::json::parse(
       volohm::core::ReadTextFile(out + "/summary.json", "summary"));
@@ -89,7 +91,8 @@ TEST(PlanCli, PlansOnTheGeb079OctreeAndWritesTheBenchmarkLog) {
       Volohm("plan --map " + kData +
              "/octomap/geb079.bt --start 4.5,-0.2 --goal 20,0 --z-min 0.2 "
              "--z-max 1.5 --planner rrtconnect,astar --time-limit 0.1 "
-             "--benchmark 2 --quiet --out " + out);
+             "--benchmark 2 --quiet --out " +
+             out);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("lengths in m"));
   const auto rows = ReadCsv(out + "/results.csv");

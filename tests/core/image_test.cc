@@ -19,9 +19,7 @@ TEST(Image, DrawsLinesAndDiscsAndClipsAtTheEdges) {
   EXPECT_FALSE(IsRed(image.at(3, 0)));
 }
 
-TEST(Image, RejectsAnEmptySize) {
-  EXPECT_THROW(Image(0, 3), InputError);
-}
+TEST(Image, RejectsAnEmptySize) { EXPECT_THROW(Image(0, 3), InputError); }
 
 }  // namespace
 }  // namespace volohm::core

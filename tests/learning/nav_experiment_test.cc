@@ -12,7 +12,7 @@ using ::testing::ThrowsMessage;
 const std::string kData = VOLOHM_SHARED_DATA;
 
 NavResult Navigate(const std::string& scenario, const std::string& controllers,
-              uint64_t seed, int episodes = 0) {
+                   uint64_t seed, int episodes = 0) {
   NavOptions options;
   options.scenario = BuiltinScenario(scenario, kData);
   options.controllers = ParseNavControllers(controllers);
@@ -47,8 +47,9 @@ TEST(ParseNavControllers, NamesRulesAndRejectsUnknowns) {
   EXPECT_THAT([] { ParseNavControllers("oracle"); },
               ThrowsMessage<core::InputError>(HasSubstr(
                   "unknown controller 'oracle'; expected planner, learner")));
-  EXPECT_THAT([] { ParseNavControllers("learner:greedy"); },
-              ThrowsMessage<core::InputError>(HasSubstr("unknown rule 'greedy'")));
+  EXPECT_THAT(
+      [] { ParseNavControllers("learner:greedy"); },
+      ThrowsMessage<core::InputError>(HasSubstr("unknown rule 'greedy'")));
 }
 
 // The lifted lake: the pillar on state 9 is found by the robots' scans, and

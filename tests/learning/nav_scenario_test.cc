@@ -59,9 +59,9 @@ TEST(BuiltinScenarios, GridEventsMatterAndKeepTheGoalReachable) {
     for (const NavEvent& event : s.events) {
       if (event.kind != NavEvent::Kind::kBlock) continue;
       for (const core::Cell& cell : event.cells) {
-        on_a_shortest_route |= length(blocked, s.start, cell) +
-                                   length(blocked, cell, s.goal) ==
-                               before;
+        on_a_shortest_route |=
+            length(blocked, s.start, cell) + length(blocked, cell, s.goal) ==
+            before;
       }
     }
     for (const NavEvent& event : s.events) Apply(event, blocked);
@@ -72,7 +72,8 @@ TEST(BuiltinScenarios, GridEventsMatterAndKeepTheGoalReachable) {
       EXPECT_LT(after, before);
     } else {
       EXPECT_TRUE(on_a_shortest_route) << name;
-      if (name != std::string("frozenlake4x4")) EXPECT_GT(after, before) << name;
+      if (name != std::string("frozenlake4x4"))
+        EXPECT_GT(after, before) << name;
     }
   }
 }
@@ -80,7 +81,7 @@ TEST(BuiltinScenarios, GridEventsMatterAndKeepTheGoalReachable) {
 TEST(BuiltinScenarios, MatchTheirSources) {
   const NavScenario lake = BuiltinScenario("frozenlake4x4", kData);
   EXPECT_EQ(lake.events[0].cells, (std::vector<core::Cell>{{2, 1}}));  // 9
-  EXPECT_TRUE(lake.Blocked({1, 1}));  // hole 5
+  EXPECT_TRUE(lake.Blocked({1, 1}));                                   // hole 5
   const NavScenario maze = BuiltinScenario("blocking-maze", kData);
   EXPECT_EQ(maze.rows, 6);
   EXPECT_EQ(maze.cols, 9);
@@ -142,8 +143,7 @@ struct BadScenario {
 class ParseScenarioRejects : public ::testing::TestWithParam<BadScenario> {};
 
 TEST_P(ParseScenarioRejects, NamingTheFileTheLineAndTheExpectation) {
-  const std::string text =
-      Replace(kScenario, GetParam().from, GetParam().to);
+  const std::string text = Replace(kScenario, GetParam().from, GetParam().to);
   EXPECT_THAT([&] { ParseScenario(text, "bad.yaml"); },
               ThrowsMessage<core::InputError>(HasSubstr(GetParam().message)));
 }
@@ -170,8 +170,9 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(ResolveScenario, TakesBuiltinsByNameAndFilesByPath) {
   EXPECT_EQ(ResolveScenario("builtin:warehouse", kData).name, "warehouse");
-  EXPECT_THAT([] { ResolveScenario("/nonexistent/s.yaml", kData); },
-              ThrowsMessage<core::InputError>(HasSubstr("/nonexistent/s.yaml")));
+  EXPECT_THAT(
+      [] { ResolveScenario("/nonexistent/s.yaml", kData); },
+      ThrowsMessage<core::InputError>(HasSubstr("/nonexistent/s.yaml")));
 }
 
 }  // namespace

@@ -10,8 +10,9 @@ namespace {
 const std::string kData = VOLOHM_SHARED_DATA;
 
 bool HasCell(const mapping::OmEvent& event, core::Cell cell) {
-  return std::any_of(event.cells.begin(), event.cells.end(),
-                     [&](const mapping::CellChange& c) { return c.cell == cell; });
+  return std::any_of(
+      event.cells.begin(), event.cells.end(),
+      [&](const mapping::CellChange& c) { return c.cell == cell; });
 }
 
 TEST(NavWorld, ScansBuildTheBeliefAndItsAbstraction) {
@@ -20,9 +21,11 @@ TEST(NavWorld, ScansBuildTheBeliefAndItsAbstraction) {
   EXPECT_FALSE(world.Scan());  // learning the map is not a change
   EXPECT_GT(world.belief().num_occupied_leaves(), 0u);
   // The shelf by the cross aisle ahead is seen and blocks its cell.
-  EXPECT_EQ(world.abstraction().cells().at({9, 9}), mapping::CellState::kBlocked);
+  EXPECT_EQ(world.abstraction().cells().at({9, 9}),
+            mapping::CellState::kBlocked);
   EXPECT_EQ(world.abstraction().cells().at({9, 10}), mapping::CellState::kFree);
-  EXPECT_EQ(world.abstraction().cells().at({11, 10}), mapping::CellState::kFree);
+  EXPECT_EQ(world.abstraction().cells().at({11, 10}),
+            mapping::CellState::kFree);
   EXPECT_EQ(world.scans(), 1);
 }
 

@@ -60,11 +60,10 @@ TEST(ReplicateConfig, UnknownKeyIsNamedWithTheKnownOnes) {
 
 TEST(ReplicateConfig, WrongTypeIsNamed) {
   ReplicateOptions o;
-  EXPECT_THAT(
-      [&] { ApplyReplicateConfig("trials: many\n", "cfg.yaml", o); },
-      ThrowsMessage<core::InputError>(HasSubstr(
-          "cfg.yaml:1: key 'trials' has the value 'many'; expected an "
-          "integer")));
+  EXPECT_THAT([&] { ApplyReplicateConfig("trials: many\n", "cfg.yaml", o); },
+              ThrowsMessage<core::InputError>(HasSubstr(
+                  "cfg.yaml:1: key 'trials' has the value 'many'; expected an "
+                  "integer")));
   EXPECT_THAT(
       [&] { ApplyReplicateConfig("protocol: sloppy\n", "cfg.yaml", o); },
       ThrowsMessage<core::InputError>(

@@ -47,7 +47,7 @@ TEST_F(LiftedLake, TheShortestRouteReachesTheGoal) {
 
 TEST_F(LiftedLake, AKnownPillarIsRefusedWithoutAMove) {
   env_->Reset(rng_);
-  EXPECT_FALSE(env_->Step(kDown, rng_).terminated);  // state 4
+  EXPECT_FALSE(env_->Step(kDown, rng_).terminated);     // state 4
   const StepResult refused = env_->Step(kRight, rng_);  // state 5: a pillar
   EXPECT_FALSE(refused.terminated);
   EXPECT_EQ(env_->last_outcome(), SubgoalOutcome::kKnownBlocked);
@@ -112,7 +112,8 @@ TEST_F(LiftedLake, QLearningLearnsTheRoute) {
   AgentConfig config;
   config.fixed.epsilon = 0.2;
   config.learner.gamma = 0.95;
-  Agent agent = MakeAgent("fixed", env_->NumStates(), env_->NumActions(), config);
+  Agent agent =
+      MakeAgent("fixed", env_->NumStates(), env_->NumActions(), config);
   int successes = 0;
   for (int episode = 0; episode < 300; ++episode) {
     successes += RunEpisode(*env_, agent, rng_).episode_return > 0;
@@ -122,8 +123,8 @@ TEST_F(LiftedLake, QLearningLearnsTheRoute) {
   int state = 0, moves = 0;
   core::Rng greedy_rng(3);
   while (state != 15 && moves < 20) {
-    const core::Cell next =
-        env_->Target(env_->CellOf(state), agent.learner().Greedy(state, greedy_rng));
+    const core::Cell next = env_->Target(
+        env_->CellOf(state), agent.learner().Greedy(state, greedy_rng));
     ASSERT_FALSE(scenario_.Blocked(next)) << "greedy route into a pillar";
     state = env_->StateOf(next);
     ++moves;

@@ -100,7 +100,7 @@ TEST(GroundTruthWorld, CylinderCollidesWithBoxesInItsBandOnly) {
   EXPECT_TRUE(world.Collides({0.85, 1.5}, 0.2, 0.1, 0.9));   // 0.15 from a face
   EXPECT_FALSE(world.Collides({0.75, 1.5}, 0.2, 0.1, 0.9));  // 0.25 away
   EXPECT_FALSE(world.Collides({0.85, 0.85}, 0.2, 0.1, 0.9));  // off the corner
-  EXPECT_FALSE(world.Collides({1.5, 1.5}, 0.2, 1.1, 2.0));   // passes above
+  EXPECT_FALSE(world.Collides({1.5, 1.5}, 0.2, 1.1, 2.0));    // passes above
 }
 
 TEST(GroundTruthWorld, CylinderCollidesWithTheStaticOctree) {

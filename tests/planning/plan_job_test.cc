@@ -74,11 +74,11 @@ TEST(RunPlanJob, MeasuresEveryPlannerAgainstTheAStarOptimum) {
   // Corner to corner of Gymnasium's 8x8 lake.
   const std::vector<PlanProblem> problems = {{0, {0, 0}, {7, 7}}};
   size_t calls = 0;
-  const auto rows = RunPlanJob(world, options, problems,
-                               [&](size_t done, size_t total) {
-                                 EXPECT_EQ(total, 2u);
-                                 calls = done;
-                               });
+  const auto rows =
+      RunPlanJob(world, options, problems, [&](size_t done, size_t total) {
+        EXPECT_EQ(total, 2u);
+        calls = done;
+      });
   EXPECT_EQ(calls, 2u);
   ASSERT_EQ(rows.size(), 2u);
   ASSERT_TRUE(rows[0].result.solved());

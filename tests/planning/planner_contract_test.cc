@@ -48,13 +48,12 @@ class PlannerContract : public ::testing::TestWithParam<PlannerKind> {
   std::unique_ptr<Planner> planner_;
 };
 
-const std::vector<std::string> kOpen = {
-    "........",  //
-    "........",  //
-    "..####..",  //
-    "..####..",  //
-    "........",  //
-    "........"};
+const std::vector<std::string> kOpen = {"........",  //
+                                        "........",  //
+                                        "..####..",  //
+                                        "..####..",  //
+                                        "........",  //
+                                        "........"};
 
 TEST_P(PlannerContract, FindsAPathInAnOpenMap) {
   Load(kOpen);
@@ -75,9 +74,9 @@ TEST_P(PlannerContract, FindsAPathInAnOpenMap) {
 
 TEST_P(PlannerContract, ReturnedPathsAreCollisionFreeAtTheMotionResolution) {
   Load(kOpen);
-  for (const PlanRequest& request :
-       {PlanRequest{{0.5, 0.5}, {7.5, 5.5}}, PlanRequest{{1.5, 3.0}, {6.5, 2.5}},
-        PlanRequest{{7.5, 0.5}, {0.5, 5.5}}}) {
+  for (const PlanRequest& request : {PlanRequest{{0.5, 0.5}, {7.5, 5.5}},
+                                     PlanRequest{{1.5, 3.0}, {6.5, 2.5}},
+                                     PlanRequest{{7.5, 0.5}, {0.5, 5.5}}}) {
     const PlanResult r = planner_->Plan(request);
     ASSERT_TRUE(r.solved());
     for (size_t i = 1; i < r.path.size(); ++i) {

@@ -14,14 +14,13 @@ namespace {
 
 using testing::ParseGrid;
 
-const std::vector<std::string> kRoom = {
-    "############",  //
-    "#..........#",  //
-    "#..........#",  //
-    "#..........#",  //
-    "#..........#",  //
-    "#..........#",  //
-    "############"};
+const std::vector<std::string> kRoom = {"############",  //
+                                        "#..........#",  //
+                                        "#..........#",  //
+                                        "#..........#",  //
+                                        "#..........#",  //
+                                        "#..........#",  //
+                                        "############"};
 
 // A robot in a walled room that knows the room only from its lidar: the
 // planner plans on that belief, and a box dropped into the room must be seen
@@ -48,8 +47,8 @@ class ReplanningRoom : public ::testing::Test {
   void Scan(const Eigen::Vector2d& at) {
     mapping::LidarOptions lidar;
     lidar.beams = 360;
-    model_.Insert(mapping::ScanLidar(world_, {at.x(), at.y(), 0}, 0.0, lidar,
-                                     rng_));
+    model_.Insert(
+        mapping::ScanLidar(world_, {at.x(), at.y(), 0}, 0.0, lidar, rng_));
   }
 
   void DropBox(core::Cell cell) {
