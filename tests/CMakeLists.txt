@@ -59,6 +59,9 @@ volohm_test(planning_slow_tests LABEL slow
   planning/grid_astar_movingai_test.cc)
 target_compile_definitions(planning_slow_tests PRIVATE VOLOHM_EVERY_PROBLEM)
 
+volohm_test(learning_slow_tests LABEL slow
+  learning/nav_hybrid_seeds_test.cc)
+
 volohm_test(learning_tests
   learning/agent_factory_test.cc
   learning/dyna_model_test.cc
