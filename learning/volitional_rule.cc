@@ -81,7 +81,9 @@ void VolitionalRule::EndEpisode(const EpisodeOutcome& outcome) {
 }
 
 void VolitionalRule::OnOmEvent() {
-  if (options_.trigger != VolitionalTrigger::kDrop) Spike();
+  // One change is often reported as several events (its cells come into view
+  // one by one): while still recovering from a spike, they do not re-spike.
+  if (options_.trigger != VolitionalTrigger::kDrop && !InRefractory()) Spike();
 }
 
 void VolitionalRule::AfterUpdate(int /*state*/, double /*scaled_td_error*/) {

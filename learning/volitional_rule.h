@@ -32,9 +32,9 @@ struct VolitionalOptions {
   VolitionalTrigger trigger = VolitionalTrigger::kDrop;
   int window = 5;          // episodes in the drop detector's window
   double threshold = 0.2;  // mean return below which the detector fires
-  // Episodes after a trigger during which the drop detector cannot fire again.
-  // -1: until epsilon is back within 1% of the spike-to-floor range above the
-  // floor.
+  // Episodes after a trigger during which neither the drop detector nor an Om
+  // event can fire again. -1: until epsilon is back within 1% of the
+  // spike-to-floor range above the floor.
   int refractory_episodes = -1;
   // When true, the drop detector arms only once the learner has mastered its
   // task: before mastery there is no performance to drop from. When false it is

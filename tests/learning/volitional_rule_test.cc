@@ -127,6 +127,24 @@ TEST(VolitionalRule, OmEventTriggerRespondsToTheMapSignal) {
   EXPECT_EQ(drop_only.triggers(), 0);
 }
 
+// One change seen cell by cell arrives as several Om events: while epsilon
+// is still decaying from the first spike, the others do not re-spike.
+TEST(VolitionalRule, OmEventsWhileRecoveringDoNotRespike) {
+  VolitionalOptions o;
+  o.trigger = VolitionalTrigger::kOmEvent;
+  VolitionalRule rule(o);
+  rule.OnOmEvent();
+  Episodes(rule, 10, 1.0);
+  const double decayed = rule.epsilon();
+  rule.OnOmEvent();
+  EXPECT_EQ(rule.triggers(), 1);
+  EXPECT_DOUBLE_EQ(rule.epsilon(), decayed);
+  Episodes(rule, 40, 1.0);  // back at the floor
+  rule.OnOmEvent();
+  EXPECT_EQ(rule.triggers(), 2);
+  EXPECT_DOUBLE_EQ(rule.epsilon(), 1.0);
+}
+
 TEST(VolitionalRule, ExponentialDecayInSteps) {
   VolitionalOptions o;
   o.trigger = VolitionalTrigger::kBoth;
