@@ -8,7 +8,6 @@
 #include "core/rng.h"
 #include "learning/episode.h"
 #include "planning/grid_astar.h"
-#include "planning/grid_planner.h"
 #include "planning/ompl_planner.h"
 #include "planning/path_check.h"
 #include "planning/replanner.h"
@@ -257,12 +256,12 @@ NavControllerResult RunLearner(const NavOptions& options,
 
   // Before the event: to mastery, within [min, max] episodes.
   const double optimal_before = OptimalLength(world);
+  const core::Grid<uint8_t> initial = world.TrueBlockedCells();
   int streak = 0;
   while (result.pre_episodes < s.timing.max_episodes) {
     run_episode();
     ++result.pre_episodes;
-    const GreedyRoute route =
-        FollowGreedy(agent.learner(), env, world, world.TrueBlockedCells());
+    const GreedyRoute route = FollowGreedy(agent.learner(), env, world, initial);
     streak = IsShortest(route, optimal_before) ? streak + 1 : 0;
     if (streak >= s.timing.mastery_streak &&
         result.pre_episodes >= s.timing.min_episodes) {
@@ -272,8 +271,7 @@ NavControllerResult RunLearner(const NavOptions& options,
   }
   agent.OnMastery();
   result.route_before = Centres(
-      world, FollowGreedy(agent.learner(), env, world, world.TrueBlockedCells())
-                 .cells);
+      world, FollowGreedy(agent.learner(), env, world, initial).cells);
   SaveBelief(options, controller, world, "before");
 
   // The event, then episodes until the greedy route is a shortest path of
@@ -344,11 +342,7 @@ NavControllerResult RunPlanner(const NavOptions& options,
       world.checker(), PlannerOptions(options, world,
                                       core::DeriveSeed(options.seed, "navigate",
                                                        controller.name, 0)));
-  core::Grid<uint8_t> belief_cells =
-      planning::BlockedCells(world.abstraction().cells());
-  planning::GridPlanner reference(belief_cells, world.frame(),
-                                  ConnectivityOf(s));
-  planning::Replanner replanner(planner, world.checker(), {}, &reference);
+  planning::Replanner replanner(planner, world.checker(), {});
   const Eigen::Vector2d goal = world.Centre(world.goal());
   if (auto event = world.Scan()) result.events.push_back(Record(*event, world));
   const planning::PlanResult first =
@@ -405,7 +399,6 @@ NavControllerResult RunPlanner(const NavOptions& options,
     result.trajectory.push_back({world.time(), world.position(), -1});
     if (progress) progress();
     if (move.outcome == MoveResult::Outcome::kArrived && stop == target) ++next;
-    belief_cells = planning::BlockedCells(world.abstraction().cells());
     bool replanned = false;
     if (const auto record =
             replanner.Update(world.time(), world.position(), next)) {
