@@ -2,6 +2,7 @@
 // against the FCL octree checker, and grid A* on the same grid.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
 #include "planning/grid_planner.h"
@@ -72,16 +73,26 @@ TEST_P(PlannerContract, FindsAPathInAnOpenMap) {
                                     kind == PlannerKind::kRrtStar);
 }
 
+// A motion checked every d metres can still clip an obstacle between two
+// checks, by at most the lens of two discs d apart: r - sqrt(r^2 - d^2 / 4)
+// (about 1 mm here). So every segment is re-checked ten times finer, for a
+// robot that much thinner: a path that passes is collision-free for the robot
+// as the resolution promises. (Checked at d itself, from other points than
+// OMPL's, 6 of 600 seeded paths clipped a corner by less than that lens.)
 TEST_P(PlannerContract, ReturnedPathsAreCollisionFreeAtTheMotionResolution) {
   Load(kOpen);
+  const double d = options_.motion_resolution, r = 0.3;
+  RobotShape thinner;
+  thinner.radius = r - (r - std::sqrt(r * r - d * d / 4)) - 1e-6;
+  const OctreeCollisionChecker fine(*model_, thinner);
   for (const PlanRequest& request : {PlanRequest{{0.5, 0.5}, {7.5, 5.5}},
                                      PlanRequest{{1.5, 3.0}, {6.5, 2.5}},
                                      PlanRequest{{7.5, 0.5}, {0.5, 5.5}}}) {
-    const PlanResult r = planner_->Plan(request);
-    ASSERT_TRUE(r.solved());
-    for (size_t i = 1; i < r.path.size(); ++i) {
-      EXPECT_TRUE(IsMotionValid(*checker_, r.path[i - 1], r.path[i],
-                                options_.motion_resolution))
+    const PlanResult result = planner_->Plan(request);
+    ASSERT_TRUE(result.solved());
+    for (size_t i = 1; i < result.path.size(); ++i) {
+      EXPECT_TRUE(
+          IsMotionValid(fine, result.path[i - 1], result.path[i], d / 10))
           << "segment " << i << " of " << PlannerKindName(GetParam());
     }
   }
