@@ -97,6 +97,20 @@ std::string FormatNavigateReport(const NavResult& r) {
          Number(c.compute_ms, 0)});
   }
   out << "\n" << table.Render();
+  core::TextTable profile({"controller", "decisions", "decisions/s", "sensing",
+                           "mapping", "checking", "planning",
+                           "learning + rest"});
+  for (const NavControllerResult& c : r.controllers) {
+    const auto share = [&](double ms) {
+      return c.compute_ms > 0 ? Number(100 * ms / c.compute_ms, 0) + "%" : "-";
+    };
+    profile.AddRow(
+        {c.controller.name, std::to_string(c.decisions),
+         Number(c.compute_ms > 0 ? 1000 * c.decisions / c.compute_ms : NAN, 0),
+         share(c.sensing_ms), share(c.mapping_ms), share(c.checking_ms),
+         share(c.planning_ms), share(c.learning_ms())});
+  }
+  out << "\nwhere the compute time went (wall clock)\n" << profile.Render();
   return out.str();
 }
 
@@ -128,6 +142,13 @@ nlohmann::json NavigateSummaryJson(const NavResult& r) {
         {"path_length", Finite(c.path_length)},
         {"optimal_length", Finite(c.optimal_length)},
         {"compute_ms", c.compute_ms},
+        {"profile_ms",
+         {{"sensing", c.sensing_ms},
+          {"mapping", c.mapping_ms},
+          {"checking", c.checking_ms},
+          {"planning", c.planning_ms},
+          {"learning_and_rest", c.learning_ms()}}},
+        {"decisions", c.decisions},
         {"replans", c.replans},
         {"route_before", PathJson(c.route_before)},
         {"route_after", PathJson(c.route_after)}};

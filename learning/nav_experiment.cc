@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <sstream>
+#include <type_traits>
 
 #include "core/check.h"
 #include "core/rng.h"
@@ -21,6 +22,26 @@ double Now() {
   return std::chrono::duration<double, std::milli>(
              std::chrono::steady_clock::now().time_since_epoch())
       .count();
+}
+
+// Runs `f` and adds its wall time to `total_ms`.
+template <typename F>
+auto Timed(double& total_ms, F&& f) {
+  const double start = Now();
+  if constexpr (std::is_void_v<decltype(f())>) {
+    f();
+    total_ms += Now() - start;
+  } else {
+    auto value = f();
+    total_ms += Now() - start;
+    return value;
+  }
+}
+
+void CopyTimings(const NavWorld& world, NavControllerResult& result) {
+  result.sensing_ms = world.timings().sensing_ms;
+  result.mapping_ms = world.timings().mapping_ms;
+  result.checking_ms = world.timings().checking_ms;
 }
 
 planning::Connectivity ConnectivityOf(const NavScenario& s) {
@@ -242,6 +263,7 @@ NavControllerResult RunLearner(const NavOptions& options,
     record.post_event = post;
     record.episode_return = outcome.episode_return;
     record.steps = outcome.steps;
+    result.decisions += outcome.steps;
     record.epsilon = agent.episode_epsilon();
     record.outcome = SubgoalOutcomeName(env.last_outcome());
     if (!IsHazard(env.last_outcome()) &&
@@ -261,7 +283,8 @@ NavControllerResult RunLearner(const NavOptions& options,
   while (result.pre_episodes < s.timing.max_episodes) {
     run_episode();
     ++result.pre_episodes;
-    const GreedyRoute route = FollowGreedy(agent.learner(), env, world, initial);
+    const GreedyRoute route =
+        FollowGreedy(agent.learner(), env, world, initial);
     streak = IsShortest(route, optimal_before) ? streak + 1 : 0;
     if (streak >= s.timing.mastery_streak &&
         result.pre_episodes >= s.timing.min_episodes) {
@@ -270,8 +293,8 @@ NavControllerResult RunLearner(const NavOptions& options,
     }
   }
   agent.OnMastery();
-  result.route_before = Centres(
-      world, FollowGreedy(agent.learner(), env, world, initial).cells);
+  result.route_before =
+      Centres(world, FollowGreedy(agent.learner(), env, world, initial).cells);
   SaveBelief(options, controller, world, "before");
 
   // The event, then episodes until the greedy route is a shortest path of
@@ -306,6 +329,7 @@ NavControllerResult RunLearner(const NavOptions& options,
   }
   result.collisions = world.collisions() - collisions_before;
   SaveBelief(options, controller, world, "after");
+  CopyTimings(world, result);
   result.compute_ms = Now() - t0;
   return result;
 }
@@ -345,8 +369,9 @@ NavControllerResult RunPlanner(const NavOptions& options,
   planning::Replanner replanner(planner, world.checker(), {});
   const Eigen::Vector2d goal = world.Centre(world.goal());
   if (auto event = world.Scan()) result.events.push_back(Record(*event, world));
-  const planning::PlanResult first =
-      replanner.Start({world.position(), goal}, 0.0);
+  const planning::PlanResult first = Timed(result.planning_ms, [&] {
+    return replanner.Start({world.position(), goal}, 0.0);
+  });
   const double route_length = first.length;
   result.route_before = replanner.path();
   const int budget = options.episodes > 0 ? options.episodes : s.episodes;
@@ -360,7 +385,12 @@ NavControllerResult RunPlanner(const NavOptions& options,
     ++attempts;
     if (world.events_applied()) ++result.replans;
     next = 1;
-    return replanner.Start({world.position(), goal}, world.time()).solved();
+    return Timed(
+               result.planning_ms,
+               [&] {
+                 return replanner.Start({world.position(), goal}, world.time());
+               })
+        .solved();
   };
   bool have_route = first.solved();
   while (have_route && world.time() < time_budget && attempts <= budget &&
@@ -400,8 +430,10 @@ NavControllerResult RunPlanner(const NavOptions& options,
     if (progress) progress();
     if (move.outcome == MoveResult::Outcome::kArrived && stop == target) ++next;
     bool replanned = false;
-    if (const auto record =
-            replanner.Update(world.time(), world.position(), next)) {
+    ++result.decisions;
+    if (const auto record = Timed(result.planning_ms, [&] {
+          return replanner.Update(world.time(), world.position(), next);
+        })) {
       ++attempts;
       if (world.events_applied()) ++result.replans;
       next = 1;
@@ -428,6 +460,7 @@ NavControllerResult RunPlanner(const NavOptions& options,
   }
   result.collisions = world.collisions() - collisions_before;
   SaveBelief(options, controller, world, "after");
+  CopyTimings(world, result);
   result.compute_ms = Now() - t0;
   return result;
 }

@@ -99,7 +99,17 @@ struct NavControllerResult {
   double path_length = NAN;
   double optimal_length = NAN;
   double compute_ms = 0;
-  int replans = 0;  // planner: replans after the change
+  // Where compute_ms went (NavWorld::Timings), planning (OMPL calls and path
+  // re-checks), and the rest: learning and bookkeeping.
+  double sensing_ms = 0;
+  double mapping_ms = 0;
+  double checking_ms = 0;
+  double planning_ms = 0;
+  double learning_ms() const {
+    return compute_ms - sensing_ms - mapping_ms - checking_ms - planning_ms;
+  }
+  int decisions = 0;  // subgoals chosen (learners), pieces driven (planner)
+  int replans = 0;    // planner: replans after the change
   std::vector<NavEventRecord> events;
   std::vector<NavEpisodeRecord> episodes;
   std::vector<NavTrajectoryPoint> trajectory;

@@ -1,6 +1,7 @@
 #include "learning/nav_world.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "core/check.h"
@@ -8,6 +9,22 @@
 
 namespace volohm::learning {
 namespace {
+
+// Adds the wall time of its scope to a counter, in milliseconds.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& total_ms)
+      : total_ms_(total_ms), start_(std::chrono::steady_clock::now()) {}
+  ~ScopedTimer() {
+    total_ms_ += std::chrono::duration<double, std::milli>(
+                     std::chrono::steady_clock::now() - start_)
+                     .count();
+  }
+
+ private:
+  double& total_ms_;
+  std::chrono::steady_clock::time_point start_;
+};
 
 mapping::CellFrame FrameOf(const NavScenario& s) {
   mapping::CellFrame frame;
@@ -120,8 +137,13 @@ mapping::Box NavWorld::CellObstacle(core::Cell cell,
 
 std::optional<mapping::OmEvent> NavWorld::Scan() {
   ++scans_;
-  const mapping::Scan scan = mapping::ScanLidar(
-      truth_, {position_.x(), position_.y(), 0.0}, 0.0, scenario_.lidar, rng_);
+  mapping::Scan scan;
+  {
+    ScopedTimer timer(timings_.sensing_ms);
+    scan = mapping::ScanLidar(truth_, {position_.x(), position_.y(), 0.0}, 0.0,
+                              scenario_.lidar, rng_);
+  }
+  ScopedTimer timer(timings_.mapping_ms);
   const mapping::VoxelChanges changes = belief_.Insert(scan);
   abstraction_->Update(belief_, changes);
   return detector_.Observe(belief_, changes, time_);
@@ -129,8 +151,13 @@ std::optional<mapping::OmEvent> NavWorld::Scan() {
 
 MoveResult NavWorld::MoveTo(const Eigen::Vector2d& target) {
   MoveResult result;
-  if (!planning::IsMotionValid(*checker_, position_, target,
-                               motion_resolution_)) {
+  bool feasible;
+  {
+    ScopedTimer timer(timings_.checking_ms);
+    feasible = planning::IsMotionValid(*checker_, position_, target,
+                                       motion_resolution_);
+  }
+  if (!feasible) {
     result.outcome = MoveResult::Outcome::kInfeasible;
     return result;
   }
@@ -145,8 +172,13 @@ MoveResult NavWorld::MoveTo(const Eigen::Vector2d& target) {
   };
   for (int i = 1; i <= steps; ++i) {
     const Eigen::Vector2d next = from + (target - from) * (double(i) / steps);
-    if (truth_.Collides(next, scenario_.robot_radius, scenario_.z_min,
-                        scenario_.z_max)) {
+    bool collides;
+    {
+      ScopedTimer timer(timings_.checking_ms);
+      collides = truth_.Collides(next, scenario_.robot_radius, scenario_.z_min,
+                                 scenario_.z_max);
+    }
+    if (collides) {
       result.outcome = MoveResult::Outcome::kCollision;
       ++collisions_;
       break;

@@ -78,6 +78,17 @@ class NavWorld {
   long scans() const { return scans_; }
   long collisions() const { return collisions_; }
 
+  // Wall time spent so far, by stage: casting the lidar's rays (sensing);
+  // inserting into the octree, updating the abstraction and the change
+  // detector (mapping); checking motions on the belief in FCL and against the
+  // ground truth (checking).
+  struct Timings {
+    double sensing_ms = 0;
+    double mapping_ms = 0;
+    double checking_ms = 0;
+  };
+  const Timings& timings() const { return timings_; }
+
  private:
   // Obstacles stand this far inside their cell on the sides that face free
   // cells: two lidar noise SDs, so that a face never lies on a cell boundary
@@ -107,6 +118,7 @@ class NavWorld {
   bool events_applied_ = false;
   long scans_ = 0;
   long collisions_ = 0;
+  Timings timings_;
 };
 
 }  // namespace volohm::learning

@@ -70,8 +70,10 @@ TEST(NavigateCli, TheLiftedLakeWritesCompleteDeterministicOutputs) {
       EXPECT_TRUE(c.contains(key)) << name << "." << key;
     }
     // Everything but the wall-clock time repeats.
-    sa["controllers"][name].erase("compute_ms");
-    sb["controllers"][name].erase("compute_ms");
+    for (const char* timing : {"compute_ms", "profile_ms"}) {
+      sa["controllers"][name].erase(timing);
+      sb["controllers"][name].erase(timing);
+    }
   }
   EXPECT_EQ(sa, sb);
   std::filesystem::remove_all(a);
