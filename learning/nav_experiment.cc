@@ -245,8 +245,10 @@ NavControllerResult RunLearner(const NavOptions& options,
             PlannerOptions(options, world,
                            core::DeriveSeed(options.seed, "navigate",
                                             "hybrid-planner", 0)));
-        const planning::PlanResult plan =
-            planner.Plan({world.Centre(s.start), world.Centre(world.goal())});
+        const planning::PlanResult plan = Timed(result.planning_ms, [&] {
+          return planner.Plan(
+              {world.Centre(s.start), world.Centre(world.goal())});
+        });
         if (plan.solved()) {
           ReseedValues(agent, env, CellsAlong(plan.path, world), event,
                        options);
