@@ -144,10 +144,8 @@ int RunPlan(const PlanFlags& flags) {
     }
     VOLOHM_THROW_UNLESS(!ompl_planners.empty(),
                         "--benchmark needs an OMPL planner in --planner");
-    planning::OmplPlannerOptions base = options.ompl;
-    base.bounds_min = world.bounds_min();
-    base.bounds_max = world.bounds_max();
-    base.motion_resolution = run.motion_resolution;
+    const planning::OmplPlannerOptions base =
+        planning::OmplOptionsFor(options, world, ompl_planners.front());
     planning::OmplBenchmarkOptions bench;
     bench.runs = flags.benchmark_runs;
     bench.experiment = "volohm plan " + run.map;

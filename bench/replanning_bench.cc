@@ -104,11 +104,9 @@ void BM_RrtConnectReplan(benchmark::State& state) {
   const planning::OctreeCollisionChecker checker(world.model(), s.world.robot);
   planning::PlanJobOptions job;
   job.world = s.world;
-  planning::OmplPlannerOptions options;
-  options.bounds_min = world.bounds_min();
-  options.bounds_max = world.bounds_max();
-  options.motion_resolution = planning::MotionResolution(job, world);
-  options.time_limit = 1.0;
+  job.ompl.time_limit = 1.0;
+  const planning::OmplPlannerOptions options =
+      planning::OmplOptionsFor(job, world, planning::PlannerKind::kRrtConnect);
   planning::OmplPlanner planner(checker, options);
   const planning::PlanRequest request{world.ToWorld(s.robot),
                                       world.ToWorld(s.goal)};
@@ -160,10 +158,8 @@ void BM_RemainingPathCheckGeb079(benchmark::State& state) {
   const planning::OctreeCollisionChecker checker(world.model(), s.world.robot);
   planning::PlanJobOptions job;
   job.world = s.world;
-  planning::OmplPlannerOptions options;
-  options.bounds_min = world.bounds_min();
-  options.bounds_max = world.bounds_max();
-  options.motion_resolution = planning::MotionResolution(job, world);
+  const planning::OmplPlannerOptions options =
+      planning::OmplOptionsFor(job, world, planning::PlannerKind::kRrtConnect);
   planning::OmplPlanner planner(checker, options);
   const auto path = planner.Plan({s.robot, s.goal}).path;
   world.mutable_model().FillBox(s.box, true);

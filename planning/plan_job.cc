@@ -41,6 +41,17 @@ double MotionResolution(const PlanJobOptions& options,
                                    options.world.robot.radius);
 }
 
+OmplPlannerOptions OmplOptionsFor(const PlanJobOptions& options,
+                                  const PlanningWorld& world,
+                                  PlannerKind planner) {
+  OmplPlannerOptions ompl = options.ompl;
+  ompl.planner = planner;
+  ompl.bounds_min = world.bounds_min();
+  ompl.bounds_max = world.bounds_max();
+  ompl.motion_resolution = MotionResolution(options, world);
+  return ompl;
+}
+
 std::vector<PlanRow> RunPlanJob(
     const PlanningWorld& world, const PlanJobOptions& options,
     const std::vector<PlanProblem>& problems,
@@ -56,12 +67,8 @@ std::vector<PlanRow> RunPlanJob(
       planner = std::make_unique<GridPlanner>(world.astar_grid(),
                                               world.astar_frame());
     } else {
-      OmplPlannerOptions ompl = options.ompl;
-      ompl.planner = kind;
-      ompl.bounds_min = world.bounds_min();
-      ompl.bounds_max = world.bounds_max();
-      ompl.motion_resolution = MotionResolution(options, world);
-      planner = std::make_unique<OmplPlanner>(checker, ompl);
+      planner = std::make_unique<OmplPlanner>(
+          checker, OmplOptionsFor(options, world, kind));
     }
     for (const PlanProblem& problem : problems) {
       PlanRow row;

@@ -42,6 +42,12 @@ struct PlanJobOptions {
 double MotionResolution(const PlanJobOptions& options,
                         const PlanningWorld& world);
 
+// `options.ompl` for `planner` on `world`: its bounds, and the motion
+// resolution above.
+OmplPlannerOptions OmplOptionsFor(const PlanJobOptions& options,
+                                  const PlanningWorld& world,
+                                  PlannerKind planner);
+
 struct PlanRow {
   PlanProblem problem;
   PlannerKind planner = PlannerKind::kRrtConnect;
