@@ -336,23 +336,12 @@ NavControllerResult RunLearner(const NavOptions& options,
   return result;
 }
 
+// Whether the rest of `path`, from `position` through waypoint `from` on, is
+// clear on the ground truth at the motion resolution.
 bool ValidOnTruth(const std::vector<Eigen::Vector2d>& path, size_t from,
                   const Eigen::Vector2d& position, const NavWorld& world) {
-  const NavScenario& s = world.scenario();
-  Eigen::Vector2d a = position;
-  for (size_t i = from; i < path.size(); ++i) {
-    const Eigen::Vector2d& b = path[i];
-    const int n = std::max(1, static_cast<int>(std::ceil(
-                                  (b - a).norm() / world.motion_resolution())));
-    for (int k = 0; k <= n; ++k) {
-      if (world.truth().Collides(a + (b - a) * (double(k) / n), s.robot_radius,
-                                 s.z_min, s.z_max)) {
-        return false;
-      }
-    }
-    a = b;
-  }
-  return true;
+  return !planning::FirstInvalidWaypoint(world.truth_checker(), path, from,
+                                         position, world.motion_resolution());
 }
 
 NavControllerResult RunPlanner(const NavOptions& options,

@@ -26,6 +26,23 @@ class ScopedTimer {
   std::chrono::steady_clock::time_point start_;
 };
 
+// The robot's cylinder against the ground truth.
+class TruthChecker : public planning::StateValidityChecker {
+ public:
+  TruthChecker(const mapping::GroundTruthWorld& truth, const NavScenario& s)
+      : truth_(truth),
+        radius_(s.robot_radius),
+        z_min_(s.z_min),
+        z_max_(s.z_max) {}
+  bool IsValid(const Eigen::Vector2d& xy) const override {
+    return !truth_.Collides(xy, radius_, z_min_, z_max_);
+  }
+
+ private:
+  const mapping::GroundTruthWorld& truth_;
+  double radius_, z_min_, z_max_;
+};
+
 mapping::CellFrame FrameOf(const NavScenario& s) {
   mapping::CellFrame frame;
   frame.origin_x = s.origin.x();
@@ -100,6 +117,7 @@ NavWorld::NavWorld(const NavScenario& scenario, uint64_t seed)
   robot.z_min = scenario_.z_min;
   robot.z_max = scenario_.z_max;
   checker_ = std::make_unique<planning::OctreeCollisionChecker>(belief_, robot);
+  truth_checker_ = std::make_unique<TruthChecker>(truth_, scenario_);
   motion_resolution_ = planning::AutomaticMotionResolution(
       scenario_.voxel_size, scenario_.robot_radius);
   position_ = Centre(scenario_.start);
@@ -175,8 +193,7 @@ MoveResult NavWorld::MoveTo(const Eigen::Vector2d& target) {
     bool collides;
     {
       ScopedTimer timer(timings_.checking_ms);
-      collides = truth_.Collides(next, scenario_.robot_radius, scenario_.z_min,
-                                 scenario_.z_max);
+      collides = !truth_checker_->IsValid(next);
     }
     if (collides) {
       result.outcome = MoveResult::Outcome::kCollision;

@@ -73,6 +73,11 @@ class NavWorld {
   const mapping::WorldModel& belief() const { return belief_; }
   const mapping::GridAbstraction& abstraction() const { return *abstraction_; }
   const planning::StateValidityChecker& checker() const { return *checker_; }
+  // The robot against the ground truth (GroundTruthWorld::Collides): what a
+  // path really meets, for the executor and for judging recoveries.
+  const planning::StateValidityChecker& truth_checker() const {
+    return *truth_checker_;
+  }
   const mapping::GroundTruthWorld& truth() const { return truth_; }
   double motion_resolution() const { return motion_resolution_; }
   long scans() const { return scans_; }
@@ -111,6 +116,7 @@ class NavWorld {
   mapping::ChangeDetector detector_;
   std::unique_ptr<mapping::GridAbstraction> abstraction_;
   std::unique_ptr<planning::OctreeCollisionChecker> checker_;
+  std::unique_ptr<planning::StateValidityChecker> truth_checker_;
   double motion_resolution_ = 0.1;
   Eigen::Vector2d position_ = Eigen::Vector2d::Zero();
   double time_ = 0;

@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "planning/path_check.h"
+
 namespace volohm::learning {
 namespace {
 
@@ -21,17 +23,16 @@ NavResult Navigate(const std::string& scenario, const std::string& controllers,
   return RunNavigation(options);
 }
 
-// Whether every segment of `path` is clear of the ground truth's obstacles.
+// Whether every segment of `path` is clear of the ground truth's obstacles,
+// checked every centimetre.
 bool ClearOnTruth(const std::vector<Eigen::Vector2d>& path,
                   const NavScenario& s, bool events_applied) {
   NavWorld world(s, 0);
   if (events_applied) world.ApplyEvents();
   for (size_t i = 0; i + 1 < path.size(); ++i) {
-    for (int k = 0; k <= 100; ++k) {
-      const Eigen::Vector2d p = path[i] + (path[i + 1] - path[i]) * (k / 100.0);
-      if (world.truth().Collides(p, s.robot_radius, s.z_min, s.z_max)) {
-        return false;
-      }
+    if (!planning::IsMotionValid(world.truth_checker(), path[i], path[i + 1],
+                                 0.01)) {
+      return false;
     }
   }
   return true;
