@@ -91,6 +91,25 @@ NavWorld::NavWorld(const NavScenario& scenario, uint64_t seed)
       detector_(frame_, DetectorOptions(scenario)),
       goal_(scenario.goal) {
   scenario_.Validate();
+  // The static obstacles' cells, once: the grid's, or the loaded octree's
+  // as a robot with a perfect map would see them.
+  static_blocked_ = core::Grid<uint8_t>(frame_.rows, frame_.cols, 0);
+  if (!scenario_.octree.empty()) {
+    static_octree_ = std::make_shared<const mapping::WorldModel>(
+        mapping::WorldModel::Load(scenario_.octree));
+    truth_.SetStaticOctree(static_octree_);
+    mapping::GridAbstractionOptions options;
+    options.frame = frame_;
+    options.robot_radius = scenario_.robot_radius;
+    const mapping::GridAbstraction truth(*static_octree_, options);
+    for (int i = 0; i < static_blocked_.size(); ++i) {
+      static_blocked_[i] = truth.cells()[i] == mapping::CellState::kBlocked;
+    }
+  } else {
+    for (int i = 0; i < static_blocked_.size(); ++i) {
+      static_blocked_[i] = scenario_.Blocked(static_blocked_.CellOf(i));
+    }
+  }
   // One box per obstacle cell, so that unblock events can remove theirs.
   if (!scenario_.grid.empty()) {
     const core::Grid<uint8_t> blocked = TrueBlockedCells();
@@ -101,11 +120,6 @@ NavWorld::NavWorld(const NavScenario& scenario, uint64_t seed)
         if (IsUnblocked(scenario_, {r, c})) cell_boxes_.push_back({{r, c}, id});
       }
     }
-  }
-  if (!scenario_.octree.empty()) {
-    static_octree_ = std::make_shared<const mapping::WorldModel>(
-        mapping::WorldModel::Load(scenario_.octree));
-    truth_.SetStaticOctree(static_octree_);
   }
   mapping::GridAbstractionOptions abstraction;
   abstraction.frame = frame_;
@@ -236,23 +250,7 @@ void NavWorld::ApplyEvents() {
 }
 
 core::Grid<uint8_t> NavWorld::TrueBlockedCells() const {
-  core::Grid<uint8_t> blocked(frame_.rows, frame_.cols, 0);
-  if (static_octree_) {
-    // The static geometry as the robot would see it with a perfect map.
-    mapping::GridAbstractionOptions options;
-    options.frame = frame_;
-    options.robot_radius = scenario_.robot_radius;
-    const mapping::GridAbstraction truth(*static_octree_, options);
-    for (int i = 0; i < blocked.size(); ++i) {
-      blocked[i] = truth.cells()[i] == mapping::CellState::kBlocked;
-    }
-  } else {
-    for (int r = 0; r < frame_.rows; ++r) {
-      for (int c = 0; c < frame_.cols; ++c) {
-        blocked.at({r, c}) = scenario_.Blocked({r, c});
-      }
-    }
-  }
+  core::Grid<uint8_t> blocked = static_blocked_;
   if (events_applied_) {
     for (const NavEvent& event : scenario_.events) {
       if (event.kind == NavEvent::Kind::kMoveGoal) continue;

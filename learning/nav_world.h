@@ -110,6 +110,7 @@ class NavWorld {
   core::Rng rng_;
   mapping::GroundTruthWorld truth_;
   std::shared_ptr<const mapping::WorldModel> static_octree_;
+  core::Grid<uint8_t> static_blocked_;  // the truth's cells before any event
   // The boxes of the cells an unblock event clears.
   std::vector<std::pair<core::Cell, int>> cell_boxes_;
   mapping::WorldModel belief_;
