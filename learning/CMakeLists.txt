@@ -16,6 +16,7 @@ add_library(volohm_learning
   replicate_summary.cc
   simple_rules.cc
   subgoal_nav_env.cc
+  value_prior.cc
   vdbe_rule.cc
   volitional_rule.cc)
 target_link_libraries(volohm_learning

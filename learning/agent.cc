@@ -17,4 +17,14 @@ Agent::Agent(std::string name, QLearner learner,
   episode_epsilon_ = rule_->epsilon();
 }
 
+Agent::Agent(const Agent& other)
+    : name_(other.name_),
+      learner_(other.learner_),
+      rule_(other.rule_->Clone()),
+      dyna_(other.dyna_),
+      per_step_(other.per_step_),
+      episode_epsilon_(other.episode_epsilon_),
+      alpha_(other.alpha_),
+      time_(other.time_) {}
+
 }  // namespace volohm::learning

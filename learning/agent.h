@@ -17,6 +17,10 @@ class Agent {
   Agent(std::string name, QLearner learner,
         std::unique_ptr<ExplorationRule> rule,
         std::optional<DynaOptions> dyna = std::nullopt);
+  Agent(Agent&&) = default;
+  Agent& operator=(Agent&&) = default;
+  // A copy in the same state: values, rule, model and clocks.
+  Agent(const Agent& other);
 
   // Call at the start of every episode: the rule draws or updates its episode
   // epsilon.

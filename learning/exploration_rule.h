@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "core/rng.h"
@@ -29,6 +30,9 @@ class ExplorationRule {
   virtual ~ExplorationRule() = default;
 
   virtual std::string name() const = 0;
+
+  // A copy in the same state (an agent forked from a pre-trained one).
+  virtual std::unique_ptr<ExplorationRule> Clone() const = 0;
 
   // Epsilon for the actions of the current episode (state-independent rules).
   virtual double epsilon() const = 0;

@@ -45,11 +45,12 @@ class FrozenLake final : public Environment {
   int Reset(core::Rng& rng) override;
   // Inline: the replicate loop steps a FrozenLake millions of times a second.
   StepResult Step(int action, core::Rng& rng) override {
-    // A deterministic table has exactly one entry per (state, action), at state * 4 + action.
+    // A deterministic table has exactly one entry per (state, action), at state
+    // * 4 + action.
     const Transition* chosen =
-        !options_.slippery
-            ? &transitions_[state_ * kNumActions + action]
-            : Sample(TransitionsBegin(state_, action), TransitionsEnd(state_, action), rng);
+        !options_.slippery ? &transitions_[state_ * kNumActions + action]
+                           : Sample(TransitionsBegin(state_, action),
+                                    TransitionsEnd(state_, action), rng);
     state_ = chosen->next_state;
     ++steps_;
     return {state_, chosen->reward, chosen->terminated,

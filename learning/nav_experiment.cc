@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
+#include <memory>
 #include <sstream>
 #include <type_traits>
 
 #include "core/check.h"
 #include "core/rng.h"
 #include "learning/episode.h"
+#include "learning/value_prior.h"
 #include "planning/grid_astar.h"
 #include "planning/ompl_planner.h"
 #include "planning/path_check.h"
@@ -192,149 +195,168 @@ std::vector<core::Cell> CellsAlong(const std::vector<Eigen::Vector2d>& path,
   return cells;
 }
 
-// The hybrid's value prior from the planner's route (see the header).
-void ReseedValues(Agent& agent, const SubgoalNavEnv& env,
-                  const std::vector<core::Cell>& route,
-                  const mapping::OmEvent& event, const NavOptions& options) {
-  QLearner& q = agent.mutable_learner();
-  const double gamma = q.options().gamma;
-  const int n = static_cast<int>(route.size());
-  for (int i = 0; i + 1 < n; ++i) {
-    for (int a = 0; a < env.NumActions(); ++a) {
-      if (env.Target(route[i], a) == route[i + 1]) {
-        q.set_q(env.StateOf(route[i]), a,
-                options.rewards.goal_reward * std::pow(gamma, n - 2 - i));
-      }
-    }
+// A learner on its own copy of the world. Pre-training depends on the rule
+// alone, so learners and hybrids with one rule share it: each goes on from
+// its own fork of the pre-trained run (the same belief, values and random
+// streams), and the difference after the change is the controller's alone.
+class LearnerRun {
+ public:
+  LearnerRun(const NavOptions& options, const std::string& rule)
+      : options_(options),
+        world_(std::make_unique<NavWorld>(
+            options.scenario,
+            core::DeriveSeed(options.seed, "navigate", "sensor", 0))),
+        env_(std::make_unique<SubgoalNavEnv>(*world_, options.rewards)),
+        agent_(MakeAgent(rule, env_->NumStates(), env_->NumActions(),
+                         options.agent)),
+        rng_(core::DeriveSeed(options.seed, "navigate", "learner:" + rule, 0)) {
   }
-  for (const mapping::CellChange& change : event.cells) {
-    if (!change.blocked) continue;
-    for (int s = 0; s < env.NumStates(); ++s) {
-      for (int a = 0; a < env.NumActions(); ++a) {
-        if (env.Target(env.CellOf(s), a) == change.cell) {
-          q.set_q(s, a, options.rewards.hazard_reward);
-        }
-      }
-    }
-  }
-}
 
-NavControllerResult RunLearner(const NavOptions& options,
-                               const NavController& controller,
-                               const std::function<void()>& progress) {
-  const double t0 = Now();
-  NavControllerResult result;
-  result.controller = controller;
-  const NavScenario& s = options.scenario;
-  NavWorld world(s, core::DeriveSeed(options.seed, "navigate", "sensor", 0));
-  SubgoalNavEnv env(world, options.rewards);
-  Agent agent = MakeAgent(controller.rule, env.NumStates(), env.NumActions(),
-                          options.agent);
-  core::Rng rng(core::DeriveSeed(options.seed, "navigate", controller.name, 0));
-  const int budget = options.episodes > 0 ? options.episodes : s.episodes;
-  bool post = false, reseeded = false;
-  int episode = 0;
-
-  const auto on_step = [&](int, int) {
-    for (const mapping::OmEvent& event : env.TakeEvents()) {
-      result.events.push_back(Record(event, world));
-      agent.OnOmEvent();
-      if (controller.kind == NavControllerKind::kHybrid && post && !reseeded) {
-        planning::OmplPlanner planner(
-            world.checker(),
-            PlannerOptions(options, world,
-                           core::DeriveSeed(options.seed, "navigate",
-                                            "hybrid-planner", 0)));
-        const planning::PlanResult plan = Timed(result.planning_ms, [&] {
-          return planner.Plan(
-              {world.Centre(s.start), world.Centre(world.goal())});
-        });
-        if (plan.solved()) {
-          ReseedValues(agent, env, CellsAlong(plan.path, world), event,
-                       options);
-          reseeded = true;
-        }
-      }
-    }
-    result.trajectory.push_back({world.time(), world.position(), episode});
-  };
-  const auto run_episode = [&] {
-    const EpisodeOutcome outcome = RunEpisode(env, agent, rng, on_step);
-    NavEpisodeRecord record;
-    record.index = episode++;
-    record.post_event = post;
-    record.episode_return = outcome.episode_return;
-    record.steps = outcome.steps;
-    result.decisions += outcome.steps;
-    record.epsilon = agent.episode_epsilon();
-    record.outcome = SubgoalOutcomeName(env.last_outcome());
-    if (!IsHazard(env.last_outcome()) &&
-        env.last_outcome() != SubgoalOutcome::kGoal) {
-      record.outcome = "truncated";
-    }
-    record.sim_time = world.time();
-    result.episodes.push_back(record);
-    if (progress) progress();
-    return record;
-  };
+  // A fork: everything copied, the environment rebuilt on the copied world.
+  LearnerRun(const LearnerRun& other)
+      : options_(other.options_),
+        world_(other.world_->Fork()),
+        env_(std::make_unique<SubgoalNavEnv>(*world_, other.options_.rewards)),
+        agent_(other.agent_),
+        rng_(other.rng_),
+        result_(other.result_),
+        episode_(other.episode_),
+        pretrain_ms_(other.pretrain_ms_) {}
 
   // Before the event: to mastery, within [min, max] episodes.
-  const double optimal_before = OptimalLength(world);
-  const core::Grid<uint8_t> initial = world.TrueBlockedCells();
-  int streak = 0;
-  while (result.pre_episodes < s.timing.max_episodes) {
-    run_episode();
-    ++result.pre_episodes;
-    const GreedyRoute route =
-        FollowGreedy(agent.learner(), env, world, initial);
-    streak = IsShortest(route, optimal_before) ? streak + 1 : 0;
-    if (streak >= s.timing.mastery_streak &&
-        result.pre_episodes >= s.timing.min_episodes) {
-      result.mastered = true;
-      break;
+  void Pretrain(const std::function<void()>& progress) {
+    const double t0 = Now();
+    const NavScenario& s = options_.scenario;
+    const double optimal_before = OptimalLength(*world_);
+    const core::Grid<uint8_t> initial = world_->TrueBlockedCells();
+    int streak = 0;
+    while (result_.pre_episodes < s.timing.max_episodes) {
+      RunEpisode(nullptr, progress);
+      ++result_.pre_episodes;
+      const GreedyRoute route = Greedy(initial);
+      streak = IsShortest(route, optimal_before) ? streak + 1 : 0;
+      if (streak >= s.timing.mastery_streak &&
+          result_.pre_episodes >= s.timing.min_episodes) {
+        result_.mastered = true;
+        break;
+      }
     }
+    agent_.OnMastery();
+    result_.route_before = Centres(*world_, Greedy(initial).cells);
+    pretrain_ms_ = Now() - t0;
   }
-  agent.OnMastery();
-  result.route_before =
-      Centres(world, FollowGreedy(agent.learner(), env, world, initial).cells);
-  SaveBelief(options, controller, world, "before");
 
   // The event, then episodes until the greedy route is a shortest path of
   // the changed world `mastery_streak` times in a row.
-  world.ApplyEvents();
-  post = true;
-  const double change_time = world.time();
-  const long collisions_before = world.collisions();
-  const core::Grid<uint8_t> changed = world.TrueBlockedCells();
-  result.optimal_length = OptimalLength(world);
-  streak = 0;
-  for (int p = 0; p < budget; ++p) {
-    const NavEpisodeRecord record = run_episode();
-    const bool hazard =
-        record.outcome != "goal" && record.outcome != "truncated";
-    const GreedyRoute route =
-        FollowGreedy(agent.learner(), env, world, changed);
-    streak = IsShortest(route, result.optimal_length) ? streak + 1 : 0;
-    result.hazards += hazard;
-    if (streak >= s.timing.mastery_streak) {
-      result.recovered = true;
-      result.recovery_episodes = p + 1;
-      result.recovery_time = world.time() - change_time;
-      result.path_length = route.length;
-      result.route_after = Centres(world, route.cells);
-      break;
+  NavControllerResult Recover(const NavController& controller,
+                              const std::function<void()>& progress) {
+    const double t0 = Now();
+    const NavScenario& s = options_.scenario;
+    NavControllerResult& result = result_;
+    result.controller = controller;
+    SaveBelief(options_, controller, *world_, "before");
+    world_->ApplyEvents();
+    const double change_time = world_->time();
+    const long collisions_before = world_->collisions();
+    const core::Grid<uint8_t> changed = world_->TrueBlockedCells();
+    result.optimal_length = OptimalLength(*world_);
+    const int budget = options_.episodes > 0 ? options_.episodes : s.episodes;
+    int streak = 0;
+    for (int p = 0; p < budget; ++p) {
+      const NavEpisodeRecord record = RunEpisode(&controller, progress);
+      const GreedyRoute route = Greedy(changed);
+      streak = IsShortest(route, result.optimal_length) ? streak + 1 : 0;
+      result.hazards +=
+          record.outcome != "goal" && record.outcome != "truncated";
+      if (streak >= s.timing.mastery_streak) {
+        result.recovered = true;
+        result.recovery_episodes = p + 1;
+        result.recovery_time = world_->time() - change_time;
+        result.path_length = route.length;
+        result.route_after = Centres(*world_, route.cells);
+        break;
+      }
     }
+    if (!result.recovered) {
+      result.route_after = Centres(*world_, Greedy(changed).cells);
+    }
+    result.collisions = world_->collisions() - collisions_before;
+    SaveBelief(options_, controller, *world_, "after");
+    CopyTimings(*world_, result);
+    result.compute_ms = pretrain_ms_ + (Now() - t0);
+    return result;
   }
-  if (!result.recovered) {
-    result.route_after = Centres(
-        world, FollowGreedy(agent.learner(), env, world, changed).cells);
+
+ private:
+  GreedyRoute Greedy(const core::Grid<uint8_t>& blocked) const {
+    return FollowGreedy(agent_.learner(), *env_, *world_, blocked);
   }
-  result.collisions = world.collisions() - collisions_before;
-  SaveBelief(options, controller, world, "after");
-  CopyTimings(world, result);
-  result.compute_ms = Now() - t0;
-  return result;
-}
+
+  // One episode; `controller` is null before the event.
+  NavEpisodeRecord RunEpisode(const NavController* controller,
+                              const std::function<void()>& progress) {
+    const bool post = controller != nullptr;
+    const auto on_step = [&](int, int) {
+      for (const mapping::OmEvent& event : env_->TakeEvents()) {
+        result_.events.push_back(Record(event, *world_));
+        agent_.OnOmEvent();
+        if (post && controller->kind == NavControllerKind::kHybrid &&
+            !reseeded_) {
+          reseeded_ = ApplyPlannerPrior();
+        }
+      }
+      result_.trajectory.push_back(
+          {world_->time(), world_->position(), episode_});
+    };
+    const EpisodeOutcome outcome =
+        learning::RunEpisode(*env_, agent_, rng_, on_step);
+    NavEpisodeRecord record;
+    record.index = episode_++;
+    record.post_event = post;
+    record.episode_return = outcome.episode_return;
+    record.steps = outcome.steps;
+    result_.decisions += outcome.steps;
+    record.epsilon = agent_.episode_epsilon();
+    record.outcome = SubgoalOutcomeName(env_->last_outcome());
+    if (!IsHazard(env_->last_outcome()) &&
+        env_->last_outcome() != SubgoalOutcome::kGoal) {
+      record.outcome = "truncated";
+    }
+    record.sim_time = world_->time();
+    result_.episodes.push_back(record);
+    if (progress) progress();
+    return record;
+  }
+
+  // The hybrid's value prior from the planner's route over the belief, from
+  // the start; false when the planner finds none.
+  bool ApplyPlannerPrior() {
+    planning::OmplPlanner planner(
+        world_->checker(),
+        PlannerOptions(
+            options_, *world_,
+            core::DeriveSeed(options_.seed, "navigate", "hybrid-planner", 0)));
+    const planning::PlanResult plan = Timed(result_.planning_ms, [&] {
+      return planner.Plan({world_->Centre(options_.scenario.start),
+                           world_->Centre(world_->goal())});
+    });
+    if (!plan.solved()) return false;
+    QLearner& q = agent_.mutable_learner();
+    CapValuesByBelief(q, *env_);
+    SeedRoute(q, *env_, CellsAlong(plan.path, *world_));
+    return true;
+  }
+
+  NavOptions options_;
+  std::unique_ptr<NavWorld> world_;
+  std::unique_ptr<SubgoalNavEnv> env_;
+  Agent agent_;
+  core::Rng rng_;
+  NavControllerResult result_;
+  int episode_ = 0;
+  bool reseeded_ = false;
+  double pretrain_ms_ = 0;
+};
 
 // Whether the rest of `path`, from `position` through waypoint `from` on, is
 // clear on the ground truth at the motion resolution.
@@ -533,11 +555,22 @@ NavResult RunNavigation(const NavOptions& options,
     world.ApplyEvents();
     result.optimal_after = OptimalLength(world);
   }
+  // One pre-trained run per rule; every learner and hybrid recovers on a
+  // fork of its rule's.
+  std::map<std::string, LearnerRun> pretrained;
   for (const NavController& controller : options.controllers) {
-    result.controllers.push_back(
-        controller.kind == NavControllerKind::kPlanner
-            ? RunPlanner(options, controller, progress)
-            : RunLearner(options, controller, progress));
+    if (controller.kind == NavControllerKind::kPlanner) {
+      result.controllers.push_back(RunPlanner(options, controller, progress));
+      continue;
+    }
+    auto it = pretrained.find(controller.rule);
+    if (it == pretrained.end()) {
+      it = pretrained.try_emplace(controller.rule, options, controller.rule)
+               .first;
+      it->second.Pretrain(progress);
+    }
+    LearnerRun fork = it->second;
+    result.controllers.push_back(fork.Recover(controller, progress));
   }
   return result;
 }

@@ -9,10 +9,10 @@
 //    rule (default volitional, triggered by the map's Om events); pre-trained
 //    to mastery, then the world changes and the episodes to re-converge are
 //    counted.
-//  - hybrid: the learner, but after the first Om event the planner's new
-//    route over the belief re-seeds the learner's values (a value prior: each
-//    step of the route gets the discounted goal reward it leads to, and every
-//    move into a cell the event blocked gets the hazard reward); learning goes
+//  - hybrid: the learner, but after the first Om event after the change the
+//    planner's new route over the belief re-seeds the learner's values: a
+//    value prior (learning/value_prior.h) that lowers every value the belief
+//    no longer allows and puts the greedy policy on the route; learning goes
 //    on from there.
 #pragma once
 

@@ -26,11 +26,13 @@ NavScenario GridScenario(std::string name, std::string description,
   s.start = start;
   s.goal = goal;
   s.events = std::move(events);
-  // 1 m cells: 0.2 m voxels and 180 beams keep a scan's insertion well under
-  // a millisecond (DESIGN.md's cost budget) and still resolve every face.
+  // 1 m cells: 0.2 m voxels and 90 beams (4 degrees: 0.56 m apart at the 8 m
+  // range, so every face of a cell within range takes a hit) keep a scan
+  // near a quarter of a millisecond; one scan per 1 m subgoal, on arrival.
   s.voxel_size = 0.2;
-  s.lidar.beams = 180;
+  s.lidar.beams = 90;
   s.lidar.max_range = 8.0;
+  s.scan_spacing = 1.0;
   s.lidar.mount_height = 0.3;
   // Noise-free hits on a face that lies on a voxel boundary all land on one
   // side of it, where the abstraction cannot tell them from an obstacle in
@@ -305,17 +307,16 @@ NavScenario BuiltinScenario(const std::string& name,
   } else if (name == "warehouse") {
     s = GridScenario(
         name,
-        "a 22 x 13 m warehouse of shelf rows with one central cross aisle; a "
-        "pallet blocks that aisle on the route",
+        "a 22 x 13 m warehouse of shelf rows with three cross aisles; a "
+        "pallet blocks the central one on the route",
         {"......................", "......................",
-         ".#########..#########.", ".#########..#########.",
-         "......................", ".#########..#########.",
-         ".#########..#########.", "......................",
-         ".#########..#########.", ".#########..#########.",
+         ".######.##..##.######.", ".######.##..##.######.",
+         "......................", ".######.##..##.######.",
+         ".######.##..##.######.", "......................",
+         ".######.##..##.######.", ".######.##..##.######.",
          "......................", "......................",
          "......................"},
         {12, 10}, {0, 11}, {Block({{5, 10}, {5, 11}})});
-    s.lidar.max_range = 10.0;
   } else if (name == "geb079") {
     s = Geb079(data_dir);
   } else {

@@ -126,15 +126,46 @@ NavWorld::NavWorld(const NavScenario& scenario, uint64_t seed)
   abstraction.robot_radius = scenario_.robot_radius;
   abstraction_ =
       std::make_unique<mapping::GridAbstraction>(belief_, abstraction);
+  MakeCheckers();
+  motion_resolution_ = planning::AutomaticMotionResolution(
+      scenario_.voxel_size, scenario_.robot_radius);
+  position_ = Centre(scenario_.start);
+}
+
+NavWorld::NavWorld(const NavWorld& other)
+    : scenario_(other.scenario_),
+      frame_(other.frame_),
+      rng_(other.rng_),
+      truth_(other.truth_),
+      static_octree_(other.static_octree_),
+      static_blocked_(other.static_blocked_),
+      cell_boxes_(other.cell_boxes_),
+      belief_(other.belief_),
+      detector_(other.detector_),
+      abstraction_(
+          std::make_unique<mapping::GridAbstraction>(*other.abstraction_)),
+      motion_resolution_(other.motion_resolution_),
+      position_(other.position_),
+      time_(other.time_),
+      goal_(other.goal_),
+      events_applied_(other.events_applied_),
+      scans_(other.scans_),
+      collisions_(other.collisions_),
+      timings_(other.timings_) {
+  MakeCheckers();
+}
+
+std::unique_ptr<NavWorld> NavWorld::Fork() const {
+  return std::unique_ptr<NavWorld>(new NavWorld(*this));
+}
+
+void NavWorld::MakeCheckers() {
   planning::RobotShape robot;
   robot.radius = scenario_.robot_radius;
   robot.z_min = scenario_.z_min;
   robot.z_max = scenario_.z_max;
   checker_ = std::make_unique<planning::OctreeCollisionChecker>(belief_, robot);
   truth_checker_ = std::make_unique<TruthChecker>(truth_, scenario_);
-  motion_resolution_ = planning::AutomaticMotionResolution(
-      scenario_.voxel_size, scenario_.robot_radius);
-  position_ = Centre(scenario_.start);
 }
 
 NavWorld::~NavWorld() = default;

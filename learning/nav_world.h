@@ -38,8 +38,11 @@ class NavWorld {
   // The belief starts empty: the robot knows only what it will scan.
   NavWorld(const NavScenario& scenario, uint64_t seed);
   ~NavWorld();
-  NavWorld(const NavWorld&) = delete;
   NavWorld& operator=(const NavWorld&) = delete;
+
+  // An independent copy of everything (truth, belief, sensor noise stream,
+  // clocks, counters): two controllers can go on from one pre-trained state.
+  std::unique_ptr<NavWorld> Fork() const;
 
   const NavScenario& scenario() const { return scenario_; }
   const mapping::CellFrame& frame() const { return frame_; }
@@ -100,6 +103,10 @@ class NavWorld {
   // (which is also a voxel boundary), where range noise would smear it into
   // the free neighbour's cell (mapping/change_detector.h).
   static constexpr double kObstacleInset = 0.05;
+
+  NavWorld(const NavWorld& other);  // for Fork
+  // The checkers borrow the belief and the truth: built for each copy.
+  void MakeCheckers();
 
   // The box of an obstacle cell, given which cells are obstacles.
   mapping::Box CellObstacle(core::Cell cell,

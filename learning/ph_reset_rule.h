@@ -24,6 +24,9 @@ class PhResetRule final : public ExplorationRule {
   explicit PhResetRule(const PhResetOptions& options);
 
   std::string name() const override { return "ph-reset"; }
+  std::unique_ptr<ExplorationRule> Clone() const override {
+    return std::make_unique<PhResetRule>(*this);
+  }
   double epsilon() const override { return epsilon_; }
   void EndEpisode(const EpisodeOutcome& outcome) override;
   EpisodeSettings BeginEpisode(core::Rng& rng, double alpha) override;

@@ -34,7 +34,8 @@ struct TrialResult {
   uint64_t seed = 0;
   bool mastered = false;
   int pretrain_episodes = 0;
-  long steps = 0;  // environment steps of the whole trial, before and after the event
+  long steps =
+      0;  // environment steps of the whole trial, before and after the event
   std::vector<int> event_cells;
   Convergence greedy;
   Convergence behaviour;

@@ -15,6 +15,9 @@ class FixedEpsilonRule final : public ExplorationRule {
  public:
   explicit FixedEpsilonRule(const FixedEpsilonOptions& options);
   std::string name() const override { return "fixed"; }
+  std::unique_ptr<ExplorationRule> Clone() const override {
+    return std::make_unique<FixedEpsilonRule>(*this);
+  }
   double epsilon() const override { return options_.epsilon; }
 
  private:
@@ -32,6 +35,9 @@ class RandomEpsilonRule final : public ExplorationRule {
  public:
   explicit RandomEpsilonRule(const RandomEpsilonOptions& options);
   std::string name() const override { return "random"; }
+  std::unique_ptr<ExplorationRule> Clone() const override {
+    return std::make_unique<RandomEpsilonRule>(*this);
+  }
   double epsilon() const override { return epsilon_; }
   EpisodeSettings BeginEpisode(core::Rng& rng, double alpha) override {
     epsilon_ = rng.Uniform(options_.low, options_.high);

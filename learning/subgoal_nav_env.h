@@ -66,6 +66,8 @@ class SubgoalNavEnv : public Environment {
   std::vector<mapping::OmEvent> TakeEvents();
 
   NavWorld& world() { return world_; }
+  const NavWorld& world() const { return world_; }
+  const SubgoalNavOptions& options() const { return options_; }
 
  private:
   NavWorld& world_;

@@ -21,6 +21,9 @@ class VdbeRule final : public ExplorationRule {
   VdbeRule(int num_states, int num_actions, const VdbeOptions& options);
 
   std::string name() const override { return "vdbe"; }
+  std::unique_ptr<ExplorationRule> Clone() const override {
+    return std::make_unique<VdbeRule>(*this);
+  }
   // The mean of the per-state epsilons (for traces).
   double epsilon() const override;
   bool per_step() const override { return true; }

@@ -49,6 +49,9 @@ class VolitionalRule final : public ExplorationRule {
   explicit VolitionalRule(const VolitionalOptions& options);
 
   std::string name() const override { return "volitional"; }
+  std::unique_ptr<ExplorationRule> Clone() const override {
+    return std::make_unique<VolitionalRule>(*this);
+  }
   double epsilon() const override { return epsilon_; }
   void EndEpisode(const EpisodeOutcome& outcome) override;
   void OnOmEvent() override;

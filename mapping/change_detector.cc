@@ -38,6 +38,9 @@ void ChangeDetectorOptions::Validate() const {
   VOLOHM_THROW_UNLESS(min_changed_voxels >= 1,
                       "min_changed_voxels = " << min_changed_voxels
                                               << " is invalid; expected >= 1");
+  VOLOHM_THROW_UNLESS(
+      evidence_window >= 0,
+      "evidence_window = " << evidence_window << " is invalid; expected >= 0");
   VOLOHM_THROW_UNLESS(settle >= 0,
                       "settle = " << settle << " is invalid; expected >= 0");
   VOLOHM_THROW_UNLESS(
@@ -160,14 +163,14 @@ std::optional<OmEvent> ChangeDetector::Observe(const WorldModel& model,
     }
     Pending& p = pending_[index];
     p.streak += 1;
-    if (p.streak >= options_.persistence) {
-      if (supporting >= options_.min_changed_voxels) {
-        event.cells.push_back(
-            {reported_.CellOf(index), now == CellState::kBlocked});
-        event.voxels += supporting;
-      }
-      Settle(index,
-             now);  // too little evidence: the map was refined, nothing changed
+    if (p.streak < options_.persistence) continue;
+    if (supporting >= options_.min_changed_voxels) {
+      event.cells.push_back(
+          {reported_.CellOf(index), now == CellState::kBlocked});
+      event.voxels += supporting;
+      Settle(index, now);
+    } else if (p.streak >= options_.persistence + options_.evidence_window) {
+      Settle(index, now);  // the map was refined; nothing changed
     }
   }
   if (event.cells.empty()) return std::nullopt;

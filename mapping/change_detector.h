@@ -7,9 +7,10 @@
 // change silently. A flip is an Om event only when voxels of the cell really
 // changed the same way (free -> occupied for blocked, occupied -> free for
 // free), and only once the new state has held for `persistence` consecutive
-// insertions, and only in a cell known for at least `settle` insertions (the
-// first scans of a place refine it), so that sensor noise on a static world
-// produces no events.
+// insertions (and `evidence_window` more at most, while enough voxels have
+// yet to change), and only in a cell known for at least `settle` insertions
+// (the first scans of a place refine it), so that sensor noise on a static
+// world produces no events.
 //
 // Resolution limit: an obstacle face that lies exactly on a cell boundary,
 // which is also a voxel boundary, smears by range noise into the neighbour's
@@ -56,6 +57,10 @@ struct ChangeDetectorOptions {
   // last set, before a flip is an event, >= 1. Glancing rays and new viewpoints
   // flip a voxel or two in cluttered scans; an obstacle's face flips many.
   int min_changed_voxels = 5;
+  // Further insertions a flip that has held for `persistence` may wait for
+  // that evidence, >= 0: a sparse lidar far from a new face flips a voxel or
+  // two per scan. A flip still short of it then settles silently.
+  int evidence_window = 4;
   void Validate() const;
 };
 

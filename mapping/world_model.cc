@@ -61,6 +61,15 @@ WorldModel::~WorldModel() = default;
 WorldModel::WorldModel(WorldModel&&) noexcept = default;
 WorldModel& WorldModel::operator=(WorldModel&&) noexcept = default;
 
+WorldModel::WorldModel(const WorldModel& other)
+    : impl_(std::make_unique<Impl>(
+          std::make_unique<octomap::OcTree>(*other.impl_->tree))) {}
+
+WorldModel& WorldModel::operator=(const WorldModel& other) {
+  if (this != &other) *this = WorldModel(other);
+  return *this;
+}
+
 VoxelChanges WorldModel::Insert(const Scan& scan) {
   octomap::OcTree& tree = *impl_->tree;
   octomap::Pointcloud cloud;

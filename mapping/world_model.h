@@ -54,6 +54,9 @@ class WorldModel {
   ~WorldModel();
   WorldModel(WorldModel&&) noexcept;
   WorldModel& operator=(WorldModel&&) noexcept;
+  // A deep copy of the octree (a robot's belief forked for a second run).
+  WorldModel(const WorldModel& other);
+  WorldModel& operator=(const WorldModel& other);
 
   // Inserts a scan through OcTree::insertPointCloud with change detection on,
   // and returns the changes; the change set is reset afterwards.

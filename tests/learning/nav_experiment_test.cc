@@ -85,7 +85,7 @@ TEST(RunNavigation, FrozenLake4x4EventsAreDetectedFromScansAndAllRecover) {
 TEST(RunNavigation, WarehousePlannerReplansAroundThePalletOnAValidPath) {
   const NavResult r = Navigate("warehouse", "planner", 3);
   EXPECT_DOUBLE_EQ(r.optimal_before, 13.0);
-  EXPECT_DOUBLE_EQ(r.optimal_after, 33.0);
+  EXPECT_DOUBLE_EQ(r.optimal_after, 19.0);
   const NavControllerResult& planner = r.controllers[0];
   ASSERT_TRUE(planner.recovered);
   EXPECT_GT(planner.recovery_time, 0);
@@ -98,9 +98,14 @@ TEST(RunNavigation, WarehousePlannerReplansAroundThePalletOnAValidPath) {
                            BuiltinScenario("warehouse", kData), true));
   EXPECT_FALSE(ClearOnTruth(planner.route_before,
                             BuiltinScenario("warehouse", kData), true));
-  // Around the shelves from where it stood: no shorter than the octile
-  // optimum by more than any-angle shortcuts allow.
-  EXPECT_GT(planner.path_length, 0.9 * planner.optimal_length);
+  // Around the shelves from where it stood, near the octile optimum. That
+  // optimum runs from the centre of the robot's cell (up to half a cell
+  // diagonal away), and an any-angle path is up to 8% shorter than an octile
+  // one (1.0824 at 22.5 degrees).
+  const double half_diagonal = 0.5 * std::sqrt(2.0);
+  EXPECT_GT(planner.path_length,
+            (planner.optimal_length - half_diagonal) / 1.0824);
+  EXPECT_LT(planner.path_length, 1.25 * planner.optimal_length);
 }
 
 TEST(RunNavigation, TheSameSeedGivesTheSameRun) {
