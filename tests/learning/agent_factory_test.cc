@@ -41,6 +41,32 @@ TEST_P(EveryAgent, LearnsTheDeterministicMap) {
   EXPECT_EQ(end_state, 15);
 }
 
+// A copy is a fork: from the same state and random stream the two go on
+// identically, and learning in one leaves the other alone.
+TEST_P(EveryAgent, ACopyGoesOnAsTheOriginalWouldAndIndependently) {
+  FrozenLake env(core::NamedFrozenLakeMap("4x4"), {});
+  Agent agent = MakeAgent(GetParam(), 16, 4, {});
+  core::Rng rng(5);
+  for (int i = 0; i < 50; ++i) RunEpisode(env, agent, rng);
+  Agent copy = agent;
+  core::Rng rng_copy = rng;
+  FrozenLake env_copy = env;
+  for (int i = 0; i < 50; ++i) {
+    const EpisodeOutcome a = RunEpisode(env, agent, rng);
+    const EpisodeOutcome b = RunEpisode(env_copy, copy, rng_copy);
+    ASSERT_EQ(a.steps, b.steps) << "episode " << i;
+    ASSERT_EQ(a.episode_return, b.episode_return);
+  }
+  for (int s = 0; s < 16; ++s) {
+    for (int a = 0; a < 4; ++a) {
+      ASSERT_EQ(agent.learner().q(s, a), copy.learner().q(s, a));
+    }
+  }
+  EXPECT_EQ(agent.episode_epsilon(), copy.episode_epsilon());
+  copy.mutable_learner().set_q(0, 0, 123.0);
+  EXPECT_NE(agent.learner().q(0, 0), 123.0);
+}
+
 INSTANTIATE_TEST_SUITE_P(KnownAgents, EveryAgent,
                          ::testing::Values("fixed", "random", "volitional",
                                            "vdbe", "ph-reset", "dyna-q"));

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <memory>
 
 namespace volohm::learning {
 namespace {
@@ -72,6 +73,38 @@ TEST(NavWorld, APalletOnTheRouteIsDetectedFromScansWithItsCells) {
   EXPECT_TRUE(HasCell(*event, {5, 10}) || HasCell(*event, {5, 11}));
   EXPECT_GE(event->latency(), 0);
   EXPECT_EQ(world.TrueBlockedCells().at({5, 10}), 1);
+}
+
+// A fork has everything: it scans the same noisy ranges into the same
+// belief, and the change applied to it leaves the original's world alone.
+TEST(NavWorld, AForkGoesOnAsTheOriginalWouldAndIndependently) {
+  NavWorld world(BuiltinScenario("warehouse", kData), 4);
+  world.Scan();
+  world.MoveTo(world.Centre({11, 10}));
+  const std::unique_ptr<NavWorld> fork = world.Fork();
+  EXPECT_EQ(fork->position(), world.position());
+  EXPECT_EQ(fork->time(), world.time());
+  EXPECT_EQ(fork->scans(), world.scans());
+  for (const core::Cell cell : {core::Cell{10, 10}, core::Cell{8, 10}}) {
+    const MoveResult a = world.MoveTo(world.Centre(cell));
+    const MoveResult b = fork->MoveTo(fork->Centre(cell));
+    EXPECT_EQ(a.outcome, b.outcome);
+    EXPECT_EQ(world.position(), fork->position());
+  }
+  EXPECT_EQ(world.belief().num_leaf_nodes(), fork->belief().num_leaf_nodes());
+  EXPECT_EQ(world.abstraction().cells(), fork->abstraction().cells());
+  // The fork's checkers read the fork's belief and truth.
+  fork->ApplyEvents();
+  EXPECT_TRUE(fork->events_applied());
+  EXPECT_FALSE(world.events_applied());
+  EXPECT_FALSE(fork->truth_checker().IsValid(fork->Centre({5, 10})));
+  EXPECT_TRUE(world.truth_checker().IsValid(world.Centre({5, 10})));
+  fork->Teleport(fork->Centre({7, 10}));
+  for (int i = 0; i < 4; ++i) fork->Scan();
+  EXPECT_EQ(fork->abstraction().cells().at({5, 10}),
+            mapping::CellState::kBlocked);
+  EXPECT_NE(world.abstraction().cells().at({5, 10}),
+            mapping::CellState::kBlocked);
 }
 
 TEST(NavWorld, UnblockEventsClearTheirCellsInTheGroundTruth) {

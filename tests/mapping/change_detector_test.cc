@@ -124,6 +124,48 @@ TEST(ChangeDetector, AddedBoxGivesOneBlockedEventAndItsRemovalAnUnblockedOne) {
   EXPECT_FALSE(events[0].cells[0].blocked);
 }
 
+// A sparse lidar turning in place sees a new box a voxel or two per scan:
+// without the evidence window the flip settles silently once it has held
+// for `persistence` insertions; with it, the evidence gathers into an event.
+TEST(ChangeDetector, SparseEvidenceGathersWithinTheWindow) {
+  const auto events_with_window = [](int window) {
+    Room room;
+    // Walls and box with faces 5 cm (2.5 noise SDs) inside their cells, so
+    // that no face smears into a neighbouring cell.
+    room.world = GroundTruthWorld();
+    room.world.AddBox({{0.0, 0.0, 0.0}, {0.95, 10.0, 1.0}});
+    room.world.AddBox({{9.05, 0.0, 0.0}, {10.0, 10.0, 1.0}});
+    room.world.AddBox({{0.0, 0.0, 0.0}, {10.0, 0.95, 1.0}});
+    room.world.AddBox({{0.0, 9.05, 0.0}, {10.0, 10.0, 1.0}});
+    room.lidar.beams = 36;  // 10 degrees: 0.7 m apart at the box
+    WorldModel model;
+    ChangeDetectorOptions options;
+    options.evidence_window = window;
+    ChangeDetector detector(room.frame, options);
+    int scan = 0;
+    const auto observe = [&] {
+      room.pose.yaw = 0.04 * scan;  // a quarter of the beam spacing per scan
+      auto event = detector.Observe(model, model.Insert(room.Take()), scan);
+      ++scan;
+      return event;
+    };
+    for (int i = 0; i < 40; ++i) observe();
+    room.world.AddBox({{6.05, 5.05, 0.0}, {6.95, 5.95, 1.0}});
+    int events = 0;
+    for (int i = 0; i < 40; ++i) {
+      if (auto e = observe()) {
+        for (const auto& c : e->cells) {
+          EXPECT_EQ(c.cell, (core::Cell{5, 6}));
+          ++events;
+        }
+      }
+    }
+    return events;
+  };
+  EXPECT_EQ(events_with_window(0), 0);
+  EXPECT_EQ(events_with_window(ChangeDetectorOptions{}.evidence_window), 1);
+}
+
 TEST(CellFrame, MapsPointsToCells) {
   CellFrame frame;
   frame.rows = 3;
