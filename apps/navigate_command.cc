@@ -7,6 +7,7 @@
 #include "apps/navigate_report.h"
 #include "core/atomic_file.h"
 #include "core/progress.h"
+#include "learning/nav_config.h"
 #include "learning/nav_experiment.h"
 
 namespace volohm::apps {
@@ -18,9 +19,14 @@ struct NavigateFlags {
   uint64_t seed = 1;
   int episodes = 0;
   std::string data_dir = "../shared/data";
+  std::string config;
   std::string out;
   bool list = false;
   bool quiet = false;
+  // Flags given on the command line win over the config file.
+  CLI::Option* seed_flag = nullptr;
+  CLI::Option* episodes_flag = nullptr;
+  CLI::Option* controllers_flag = nullptr;
 };
 
 int RunNavigate(const NavigateFlags& flags) {
@@ -35,9 +41,15 @@ int RunNavigate(const NavigateFlags& flags) {
   }
   learning::NavOptions options;
   options.scenario = learning::ResolveScenario(flags.scenario, flags.data_dir);
-  options.controllers = learning::ParseNavControllers(flags.controllers);
-  options.seed = flags.seed;
-  options.episodes = flags.episodes;
+  if (!flags.config.empty()) learning::LoadNavConfig(flags.config, options);
+  const bool no_config = flags.config.empty();
+  if (no_config || flags.controllers_flag->count() > 0) {
+    options.controllers = learning::ParseNavControllers(flags.controllers);
+  }
+  if (no_config || flags.seed_flag->count() > 0) options.seed = flags.seed;
+  if (no_config || flags.episodes_flag->count() > 0) {
+    options.episodes = flags.episodes;
+  }
   if (!flags.out.empty()) {
     core::EnsureDirectory(flags.out);
     options.belief_dir = flags.out;
@@ -76,22 +88,31 @@ std::function<int()> AddNavigateCommand(CLI::App& app) {
   cmd->add_option("--scenario", flags->scenario,
                   "builtin:NAME (see --list) or a scenario YAML file")
       ->capture_default_str();
-  cmd->add_option("--controllers", flags->controllers,
-                  "comma-separated: planner, learner[:RULE], hybrid[:RULE]; "
-                  "RULE is fixed, random, volitional (default), vdbe, "
-                  "ph-reset, dyna-q or dyna-q-plus")
-      ->capture_default_str();
-  cmd->add_option("--seed", flags->seed,
-                  "seed of the sensor, learners and planner")
-      ->capture_default_str();
-  cmd->add_option("--episodes", flags->episodes,
-                  "post-event episode budget (0: the scenario's)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+  flags->controllers_flag =
+      cmd->add_option(
+             "--controllers", flags->controllers,
+             "comma-separated: planner, learner[:RULE], hybrid[:RULE]; "
+             "RULE is fixed, random, volitional (default), vdbe, "
+             "ph-reset, dyna-q or dyna-q-plus")
+          ->capture_default_str();
+  flags->seed_flag = cmd->add_option("--seed", flags->seed,
+                                     "seed of the sensor, learners and planner")
+                         ->capture_default_str();
+  flags->episodes_flag =
+      cmd->add_option("--episodes", flags->episodes,
+                      "post-event episode budget (0: the scenario's)")
+          ->capture_default_str()
+          ->check(CLI::NonNegativeNumber);
   cmd->add_option("--data-dir", flags->data_dir,
                   "where ../shared/data lies (builtin:geb079 reads "
                   "octomap/geb079.bt from it)")
       ->capture_default_str();
+  cmd->add_option("--config", flags->config,
+                  "YAML or JSON file of options: seed, episodes, controllers, "
+                  "rewards, planner, learner, volitional and the other rules "
+                  "(the `config` block of a summary.json works); flags given "
+                  "here win")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--out", flags->out,
                   "directory for summary.json, trajectory.csv, episodes.csv, "
                   "the beliefs (.bt), map.png and traces.png");

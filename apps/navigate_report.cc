@@ -11,6 +11,7 @@
 #include "core/json_file.h"
 #include "core/text_table.h"
 #include "core/version.h"
+#include "learning/nav_config.h"
 #include "learning/nav_world.h"
 
 namespace volohm::apps {
@@ -161,14 +162,11 @@ nlohmann::json NavigateSummaryJson(const NavResult& r) {
   return {
       {"command", "navigate"},
       {"version", core::Version()},
-      {"config",
-       {{"scenario", s.name},
-        {"seed", r.options.seed},
+      {"config", learning::NavConfigToJson(r.options)},
+      {"scenario",
+       {{"name", s.name},
         {"episodes", r.options.episodes > 0 ? r.options.episodes : s.episodes},
-        {"scenario_events", scenario_events},
-        {"volitional_trigger", "om_event"},
-        {"planner_time_limit_s", r.options.planner_time_limit},
-        {"planner_iterations", r.options.planner_iterations}}},
+        {"events", scenario_events}}},
       {"optimal_before", Finite(r.optimal_before)},
       {"optimal_after", Finite(r.optimal_after)},
       {"events", events},

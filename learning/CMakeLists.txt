@@ -1,9 +1,12 @@
 add_library(volohm_learning
   agent.cc
+  agent_config_json.cc
   agent_factory.cc
   dyna_model.cc
   frozen_lake.cc
   frozen_lake_values.cc
+  internal/agent_config_keys.cc
+  nav_config.cc
   nav_experiment.cc
   nav_scenario.cc
   nav_world.cc

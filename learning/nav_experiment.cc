@@ -541,6 +541,7 @@ void NavOptions::Validate() const {
       planner_time_limit > 0,
       "planner time limit = " << planner_time_limit << " s, expected > 0");
   rewards.Validate();
+  agent.Validate();
 }
 
 NavResult RunNavigation(const NavOptions& options,

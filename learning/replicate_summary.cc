@@ -8,6 +8,7 @@
 #include "core/parallel.h"
 #include "core/text_table.h"
 #include "core/version.h"
+#include "learning/agent_config_json.h"
 
 namespace volohm::learning {
 namespace {
@@ -325,7 +326,6 @@ ReplicateSummary Summarize(const ReplicateResult& result) {
 }
 
 nlohmann::json ConfigToJson(const ReplicateOptions& o) {
-  const AgentConfig& a = o.agent;
   const QLearnerOptions learner = o.ResolvedLearner();
   nlohmann::json event = o.event.automatic ? nlohmann::json("auto")
                                            : nlohmann::json(o.event.cells);
@@ -339,7 +339,7 @@ nlohmann::json ConfigToJson(const ReplicateOptions& o) {
         return "sd-population";
     }
   };
-  return {
+  nlohmann::json config = {
       {"map", o.map},
       {"slippery", o.slippery},
       {"success_rate", o.success_rate},
@@ -353,42 +353,6 @@ nlohmann::json ConfigToJson(const ReplicateOptions& o) {
       {"tie_break", learner.tie_break == TieBreak::kFirst ? "first" : "random"},
       {"mask_terminals", learner.mask_terminals},
       {"event", event},
-      {"learner",
-       {{"alpha", learner.alpha},
-        {"gamma", learner.gamma},
-        {"initial_q", learner.initial_q}}},
-      {"fixed", {{"epsilon", a.fixed.epsilon}}},
-      {"random", {{"low", a.random.low}, {"high", a.random.high}}},
-      {"volitional",
-       {{"spike", a.volitional.spike},
-        {"floor", a.volitional.floor},
-        {"decay", a.volitional.decay == VolitionalDecay::kExponential
-                      ? "exponential"
-                      : "multiplicative"},
-        {"factor", a.volitional.factor},
-        {"rate", a.volitional.rate},
-        {"trigger", a.volitional.trigger == VolitionalTrigger::kDrop ? "drop"
-                    : a.volitional.trigger == VolitionalTrigger::kOmEvent
-                        ? "om-event"
-                        : "both"},
-        {"window", a.volitional.window},
-        {"threshold", a.volitional.threshold},
-        {"refractory_episodes", a.volitional.refractory_episodes},
-        {"arm_after_mastery", a.volitional.arm_after_mastery}}},
-      {"vdbe",
-       {{"sigma", a.vdbe.sigma}, {"initial_epsilon", a.vdbe.initial_epsilon}}},
-      {"ph_reset",
-       {{"initial_epsilon", a.ph_reset.initial_epsilon},
-        {"epsilon_floor", a.ph_reset.epsilon_floor},
-        {"epsilon_factor", a.ph_reset.epsilon_factor},
-        {"alpha_factor", a.ph_reset.alpha_factor},
-        {"alpha_floor", a.ph_reset.alpha_floor},
-        {"delta", a.ph_reset.test.delta},
-        {"lambda", a.ph_reset.test.lambda}}},
-      {"dyna",
-       {{"planning_steps", a.dyna.planning_steps},
-        {"kappa", a.dyna.kappa},
-        {"epsilon", a.dyna_epsilon}}},
       {"mastery",
        {{"k", o.mastery.k},
         {"min_episodes", o.mastery.min_episodes},
@@ -410,6 +374,8 @@ nlohmann::json ConfigToJson(const ReplicateOptions& o) {
       {"pre_trace_episodes", o.pre_trace_episodes},
       {"bootstrap_resamples", o.bootstrap_resamples},
   };
+  config.update(AgentConfigToJson(o.agent, learner));
+  return config;
 }
 
 nlohmann::json SummaryToJson(const ReplicateResult& result,

@@ -80,6 +80,66 @@ TEST(NavigateCli, TheLiftedLakeWritesCompleteDeterministicOutputs) {
   std::filesystem::remove_all(b);
 }
 
+// The `config` block of a summary, fed back through --config, repeats the
+// run; a flag given beside the file wins.
+TEST(NavigateCli, TheSummarysConfigRepeatsTheRunAndFlagsWin) {
+  const std::string a = Temp("cfg_a"), b = Temp("cfg_b"), c = Temp("cfg_c");
+  const std::string base =
+      "navigate --scenario builtin:frozenlake4x4 --quiet --controllers "
+      "learner --seed 6 --out ";
+  ASSERT_EQ(Volohm(base + a).exit_code, 0);
+  nlohmann::json sa = Summary(a);
+  const std::string config = Temp("cfg.json");
+  std::ofstream(config) << sa["config"].dump();
+  const std::string from_file =
+      "navigate --scenario builtin:frozenlake4x4 --quiet --config " + config;
+  ASSERT_EQ(Volohm(from_file + " --out " + b).exit_code, 0);
+  ASSERT_EQ(Volohm(from_file + " --seed 7 --out " + c).exit_code, 0);
+  nlohmann::json sb = Summary(b), sc = Summary(c);
+  EXPECT_EQ(sb["config"]["controllers"], "learner");
+  EXPECT_EQ(sc["config"]["seed"], 7);
+  for (nlohmann::json* s : {&sa, &sb}) {
+    (*s)["controllers"]["learner"].erase("compute_ms");
+    (*s)["controllers"]["learner"].erase("profile_ms");
+  }
+  EXPECT_EQ(sa, sb);
+  for (const std::string& dir : {a, b, c, config}) {
+    std::filesystem::remove_all(dir);
+  }
+}
+
+struct BadConfig {
+  const char* name;
+  const char* text;
+  const char* message;
+};
+
+class NavigateCliRejectsConfig : public ::testing::TestWithParam<BadConfig> {};
+
+TEST_P(NavigateCliRejectsConfig, WithExitTwoTheFileAndTheKey) {
+  const std::string path = Temp(std::string(GetParam().name) + ".yaml");
+  std::ofstream(path) << GetParam().text;
+  const CommandRun run = Volohm("navigate --quiet --config " + path);
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_THAT(run.output, HasSubstr(path));
+  EXPECT_THAT(run.output, HasSubstr(GetParam().message));
+  std::filesystem::remove(path);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    BadFiles, NavigateCliRejectsConfig,
+    ::testing::Values(
+        BadConfig{"unknown_key", "seed: 1\nlearner:\n  gama: 0.9\n",
+                  ":3: unknown key 'learner.gama'; expected one of alpha, "
+                  "gamma, initial_q"},
+        BadConfig{"bad_controller", "controllers: planner,robot\n",
+                  ":1: unknown controller 'robot'"},
+        BadConfig{"out_of_range", "volitional:\n  spike: 2.0\n",
+                  "volitional.spike = 2 is invalid"}),
+    [](const ::testing::TestParamInfo<BadConfig>& info) {
+      return std::string(info.param.name);
+    });
+
 struct BadScenario {
   const char* name;
   const char* text;

@@ -1,0 +1,78 @@
+#include "learning/nav_config.h"
+
+#include "core/text_file.h"
+#include "learning/agent_config_json.h"
+#include "learning/internal/agent_config_keys.h"
+#include "learning/internal/yaml_section.h"
+
+namespace volohm::learning {
+
+using internal::Section;
+
+void ApplyNavConfig(const std::string& text, const std::string& source,
+                    NavOptions& o) {
+  const YAML::Node root = internal::ParseYaml(text, source);
+  if (root.IsNull()) return;
+  Section top(root, source, "");
+  top.Field("seed", o.seed)
+      .Field("episodes", o.episodes)
+      .Custom("controllers",
+              [&](const YAML::Node& v) {
+                try {
+                  o.controllers = ParseNavControllers(
+                      top.As<std::string>(v, "controllers"));
+                } catch (const core::InputError& e) {
+                  throw core::InputError(internal::Where(source, v) + ": " +
+                                         e.what());
+                }
+              })
+      .Custom("rewards",
+              [&](const YAML::Node& v) {
+                Section(v, source, "rewards")
+                    .Field("goal", o.rewards.goal_reward)
+                    .Field("hazard", o.rewards.hazard_reward)
+                    .Field("step", o.rewards.step_reward)
+                    .Apply();
+              })
+      .Custom("planner", [&](const YAML::Node& v) {
+        Section(v, source, "planner")
+            .Field("time_limit", o.planner_time_limit)
+            .Field("iterations", o.planner_iterations)
+            .Apply();
+      });
+  internal::AddAgentConfigKeys(top, source, o.agent);
+  top.Apply();
+  try {
+    o.Validate();
+  } catch (const core::InputError& e) {
+    throw core::InputError(source + ": " + e.what());
+  }
+}
+
+void LoadNavConfig(const std::string& path, NavOptions& options) {
+  ApplyNavConfig(core::ReadTextFile(path, "config file (YAML or JSON)"), path,
+                 options);
+}
+
+nlohmann::json NavConfigToJson(const NavOptions& o) {
+  std::string controllers;
+  for (const NavController& c : o.controllers) {
+    controllers += (controllers.empty() ? "" : ",") + c.name;
+  }
+  nlohmann::json config = {
+      {"seed", o.seed},
+      {"episodes", o.episodes},
+      {"controllers", controllers},
+      {"rewards",
+       {{"goal", o.rewards.goal_reward},
+        {"hazard", o.rewards.hazard_reward},
+        {"step", o.rewards.step_reward}}},
+      {"planner",
+       {{"time_limit", o.planner_time_limit},
+        {"iterations", o.planner_iterations}}},
+  };
+  config.update(AgentConfigToJson(o.agent, o.agent.learner));
+  return config;
+}
+
+}  // namespace volohm::learning
