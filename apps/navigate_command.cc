@@ -92,7 +92,8 @@ std::function<int()> AddNavigateCommand(CLI::App& app) {
       cmd->add_option(
              "--controllers", flags->controllers,
              "comma-separated: planner, learner[:RULE], hybrid[:RULE]; "
-             "RULE is fixed, random, volitional (default), vdbe, "
+             "RULE is fixed, random, volitional (default), volitional-local, "
+             "vdbe, "
              "ph-reset, dyna-q or dyna-q-plus")
           ->capture_default_str();
   flags->seed_flag = cmd->add_option("--seed", flags->seed,

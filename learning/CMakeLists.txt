@@ -6,6 +6,7 @@ add_library(volohm_learning
   frozen_lake.cc
   frozen_lake_values.cc
   internal/agent_config_keys.cc
+  local_volitional_rule.cc
   nav_config.cc
   nav_experiment.cc
   nav_scenario.cc

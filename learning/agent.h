@@ -57,6 +57,9 @@ class Agent {
 
   void EndEpisode(const EpisodeOutcome& outcome) { rule_->EndEpisode(outcome); }
   void OnOmEvent() { rule_->OnOmEvent(); }
+  void OnOmEventAt(const std::vector<int>& states) {
+    rule_->OnOmEventAt(states);
+  }
   void OnMastery() { rule_->OnMastery(); }
 
   const std::string& name() const { return name_; }

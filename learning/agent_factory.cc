@@ -19,8 +19,8 @@ void AgentConfig::Validate() const {
 
 const std::vector<std::string>& KnownAgentNames() {
   static const std::vector<std::string> names = {
-      "fixed",    "random", "volitional", "vdbe",
-      "ph-reset", "dyna-q", "dyna-q-plus"};
+      "fixed", "random",   "volitional", "volitional-local",
+      "vdbe",  "ph-reset", "dyna-q",     "dyna-q-plus"};
   return names;
 }
 
@@ -52,6 +52,11 @@ Agent MakeAgent(const std::string& name, int num_states, int num_actions,
   if (name == "volitional") {
     return Agent(name, std::move(learner),
                  std::make_unique<VolitionalRule>(config.volitional));
+  }
+  if (name == "volitional-local") {
+    return Agent(
+        name, std::move(learner),
+        std::make_unique<LocalVolitionalRule>(num_states, config.volitional));
   }
   if (name == "vdbe") {
     return Agent(

@@ -6,6 +6,7 @@
 
 #include "learning/agent.h"
 #include "learning/dyna_model.h"
+#include "learning/local_volitional_rule.h"
 #include "learning/ph_reset_rule.h"
 #include "learning/simple_rules.h"
 #include "learning/vdbe_rule.h"

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/rng.h"
 
@@ -47,6 +48,9 @@ class ExplorationRule {
   // An Om event signalled from outside the learner: the world model saw the map
   // change.
   virtual void OnOmEvent() {}
+  // The same, with the states near the change (the map's event knows where
+  // it happened). Rules without a notion of place treat it as OnOmEvent().
+  virtual void OnOmEventAt(const std::vector<int>& /*states*/) { OnOmEvent(); }
 
   // The learner has mastered its task: performance-drop detectors may arm now.
   virtual void OnMastery() {}

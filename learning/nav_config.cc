@@ -16,6 +16,7 @@ void ApplyNavConfig(const std::string& text, const std::string& source,
   Section top(root, source, "");
   top.Field("seed", o.seed)
       .Field("episodes", o.episodes)
+      .Field("local_radius", o.local_radius)
       .Custom("controllers",
               [&](const YAML::Node& v) {
                 try {
@@ -63,6 +64,7 @@ nlohmann::json NavConfigToJson(const NavOptions& o) {
       {"seed", o.seed},
       {"episodes", o.episodes},
       {"controllers", controllers},
+      {"local_radius", o.local_radius},
       {"rewards",
        {{"goal", o.rewards.goal_reward},
         {"hazard", o.rewards.hazard_reward},

@@ -6,6 +6,7 @@
 //   seed: 1
 //   episodes: 0              # post-event budget; 0: the scenario's
 //   controllers: planner,learner,hybrid
+//   local_radius: 2          # cells around a change (volitional-local)
 //   rewards: {goal: 1.0, hazard: 0.0, step: 0.0}
 //   planner: {time_limit: 1.0, iterations: 20000}
 //   learner: {alpha: 0.5, gamma: 0.95, initial_q: 1.0}

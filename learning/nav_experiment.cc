@@ -299,7 +299,7 @@ class LearnerRun {
     const auto on_step = [&](int, int) {
       for (const mapping::OmEvent& event : env_->TakeEvents()) {
         result_.events.push_back(Record(event, *world_));
-        agent_.OnOmEvent();
+        agent_.OnOmEventAt(StatesNear(event));
         if (post && controller->kind == NavControllerKind::kHybrid &&
             !reseeded_) {
           reseeded_ = ApplyPlannerPrior();
@@ -326,6 +326,23 @@ class LearnerRun {
     result_.episodes.push_back(record);
     if (progress) progress();
     return record;
+  }
+
+  // The states within `local_radius` cells (Chebyshev) of the event's.
+  std::vector<int> StatesNear(const mapping::OmEvent& event) const {
+    const int r = options_.local_radius;
+    std::vector<int> states;
+    for (int s = 0; s < env_->NumStates(); ++s) {
+      const core::Cell cell = env_->CellOf(s);
+      for (const mapping::CellChange& change : event.cells) {
+        if (std::abs(cell.row - change.cell.row) <= r &&
+            std::abs(cell.col - change.cell.col) <= r) {
+          states.push_back(s);
+          break;
+        }
+      }
+    }
+    return states;
   }
 
   // The hybrid's value prior from the planner's route over the belief, from
@@ -542,6 +559,8 @@ void NavOptions::Validate() const {
       "planner time limit = " << planner_time_limit << " s, expected > 0");
   rewards.Validate();
   agent.Validate();
+  VOLOHM_THROW_UNLESS(local_radius >= 0,
+                      "local_radius = " << local_radius << ", expected >= 0");
 }
 
 NavResult RunNavigation(const NavOptions& options,

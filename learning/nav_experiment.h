@@ -6,7 +6,9 @@
 //    (planning/replanner.h); the world changes once the robot has covered
 //    `timing.route_fraction` of its first route.
 //  - learner: subgoal Q-learning over the abstract cells with an exploration
-//    rule (default volitional, triggered by the map's Om events); pre-trained
+//    rule (default volitional, triggered by the map's Om events;
+//    volitional-local spikes only within `local_radius` cells of the
+//    event's); pre-trained
 //    to mastery, then the world changes and the episodes to re-converge are
 //    counted.
 //  - hybrid: the learner, but after the first Om event after the change the
@@ -51,6 +53,9 @@ struct NavOptions {
   SubgoalNavOptions rewards;
   double planner_time_limit = 1.0;  // seconds per OMPL call (a guard)
   long planner_iterations = 20000;  // per OMPL call: the budget that repeats
+  // volitional-local: the cells (Chebyshev distance) around an event's cells
+  // where its spike applies.
+  int local_radius = 2;
   // When set, each controller's belief is saved there before and after the
   // event: <controller>_belief_before.bt and _after.bt (octovis opens them).
   std::string belief_dir;

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Set-up, build, then the main job on its built-in default: the paper's FrozenLake experiment.
-# Extra arguments go to `volohm replicate` (default output: out/replicate).
+# Set-up, build, then the main job on its built-in default: `volohm navigate` on the warehouse
+# (planner, learner and hybrid recover from a pallet dropped on the route).
+# Extra arguments go to `volohm navigate` (default output: out/navigate).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh >&2
-if [ "$#" -eq 0 ]; then set -- --out out/replicate; fi
-exec "${BUILD_DIR:-build}/bin/volohm" replicate "$@"
+if [ "$#" -eq 0 ]; then set -- --out out/navigate; fi
+exec "${BUILD_DIR:-build}/bin/volohm" navigate "$@"

@@ -69,7 +69,8 @@ TEST_P(EveryAgent, ACopyGoesOnAsTheOriginalWouldAndIndependently) {
 
 INSTANTIATE_TEST_SUITE_P(KnownAgents, EveryAgent,
                          ::testing::Values("fixed", "random", "volitional",
-                                           "vdbe", "ph-reset", "dyna-q"));
+                                           "volitional-local", "vdbe",
+                                           "ph-reset", "dyna-q"));
 
 // A property of Dyna-Q+ itself, not of this code: its planning bonus kappa *
 // sqrt(tau) also rewards bumping into a wall (a self-loop), whose value then

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/check.h"
+#include "learning/local_volitional_rule.h"
 
 namespace volohm::learning {
 namespace {
@@ -158,6 +159,43 @@ TEST(VolitionalRule, ExponentialDecayInSteps) {
   rule.EndEpisode({1.0, 100});
   EXPECT_NEAR(rule.epsilon(), 0.1 + 0.9 * std::exp(-1.0),
               1e-12);  // episodes do not decay it
+}
+
+}  // namespace
+}  // namespace volohm::learning
+
+namespace volohm::learning {
+namespace {
+
+// volitional-local: the spike of an event with a place applies in its states
+// alone, the floor elsewhere; an event without a place spikes everywhere.
+TEST(LocalVolitionalRule, SpikesOnlyNearThePlaceOfTheChange) {
+  VolitionalOptions o;
+  o.trigger = VolitionalTrigger::kOmEvent;
+  LocalVolitionalRule rule(6, o);
+  EXPECT_TRUE(rule.per_step());
+  EXPECT_DOUBLE_EQ(rule.StepEpsilon(0), o.floor);
+  rule.OnOmEventAt({2, 3});
+  EXPECT_EQ(rule.triggers(), 1);
+  EXPECT_DOUBLE_EQ(rule.StepEpsilon(2), o.spike);
+  EXPECT_DOUBLE_EQ(rule.StepEpsilon(3), o.spike);
+  EXPECT_DOUBLE_EQ(rule.StepEpsilon(0), o.floor);
+  EXPECT_DOUBLE_EQ(rule.StepEpsilon(5), o.floor);
+  // Near the change it decays as the volitional rule does.
+  for (int i = 0; i < 10; ++i) rule.EndEpisode({1.0, 6});
+  EXPECT_DOUBLE_EQ(rule.StepEpsilon(2), o.spike * std::pow(o.factor, 10));
+  // While recovering, a second event neither re-spikes nor moves the place.
+  rule.OnOmEventAt({5});
+  EXPECT_EQ(rule.triggers(), 1);
+  EXPECT_DOUBLE_EQ(rule.StepEpsilon(5), o.floor);
+  // Back at the floor, an event without a place spikes every state.
+  for (int i = 0; i < 200; ++i) rule.EndEpisode({1.0, 6});
+  rule.OnOmEvent();
+  EXPECT_EQ(rule.triggers(), 2);
+  for (int s = 0; s < 6; ++s) EXPECT_DOUBLE_EQ(rule.StepEpsilon(s), o.spike);
+  // A fork keeps the place.
+  const std::unique_ptr<ExplorationRule> copy = rule.Clone();
+  EXPECT_DOUBLE_EQ(copy->StepEpsilon(4), o.spike);
 }
 
 }  // namespace
