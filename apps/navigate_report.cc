@@ -175,8 +175,28 @@ nlohmann::json NavigateSummaryJson(const NavResult& r) {
 
 namespace {
 
-// Ground truth (after the event) with the belief of the first controller that
-// has one, the routes before (dashed grey) and after, and the event's cells.
+// The colours of the routes after the event, by controller, and their names
+// for the report.
+const core::Rgb kRouteColours[] = {
+    {214, 39, 40}, {31, 119, 180}, {44, 160, 44}, {148, 103, 189}};
+const char* const kRouteColourNames[] = {"red", "blue", "green", "purple"};
+
+// The controller whose belief the map shows: the first learner or hybrid
+// (they explore the whole map), else the first.
+size_t BeliefShown(const NavResult& r) {
+  for (size_t i = 0; i < r.controllers.size(); ++i) {
+    if (r.controllers[i].controller.kind !=
+        learning::NavControllerKind::kPlanner) {
+      return i;
+    }
+  }
+  return 0;
+}
+
+// Ground truth after the event (obstacles dark), the belief of
+// BeliefShown() over it (occupied columns blue-grey, unknown space beige),
+// the event's cells, the routes before (grey) and after (a colour per
+// controller), the start (green) and the goal (magenta).
 void DrawMap(const std::string& path, const NavResult& r) {
   const learning::NavScenario& s = r.options.scenario;
   learning::NavWorld world(s, 0);
@@ -195,6 +215,30 @@ void DrawMap(const std::string& path, const NavResult& r) {
       }
     }
   }
+  if (!r.controllers.empty()) {
+    const learning::NavControllerResult& shown = r.controllers[BeliefShown(r)];
+    const double px = shown.belief_column_size / s.cell_size * scale;
+    const core::Grid<mapping::CellState>& belief = shown.belief_after;
+    for (int i = 0; i < belief.size(); ++i) {
+      const core::Cell column = belief.CellOf(i);
+      const mapping::CellState state = belief[i];
+      if (state == mapping::CellState::kFree) continue;
+      const int x0 = static_cast<int>(column.col * px);
+      const int y0 = static_cast<int>(column.row * px);
+      const int x1 = static_cast<int>((column.col + 1) * px);
+      const int y1 = static_cast<int>((column.row + 1) * px);
+      for (int y = y0; y < y1 && y < image.height(); ++y) {
+        for (int x = x0; x < x1 && x < image.width(); ++x) {
+          core::Rgb& pixel = image.at(x, y);
+          if (state == mapping::CellState::kBlocked) {
+            pixel = {90, 110, 150};
+          } else if (pixel.r > 128) {  // unknown over free space
+            pixel = {240, 228, 200};
+          }
+        }
+      }
+    }
+  }
   for (const learning::NavEvent& e : s.events) {
     for (const core::Cell& c : e.cells) {
       image.DrawDisc((c.col + 0.5) * scale, (c.row + 0.5) * scale, scale / 3.0,
@@ -205,8 +249,6 @@ void DrawMap(const std::string& path, const NavResult& r) {
     return Eigen::Vector2d((p.x() - s.origin.x()) / s.cell_size * scale,
                            (p.y() - s.origin.y()) / s.cell_size * scale);
   };
-  const core::Rgb colours[] = {
-      {214, 39, 40}, {31, 119, 180}, {44, 160, 44}, {148, 103, 189}};
   for (size_t i = 0; i < r.controllers.size(); ++i) {
     const auto draw = [&](const std::vector<Eigen::Vector2d>& route,
                           core::Rgb colour, double width) {
@@ -216,7 +258,7 @@ void DrawMap(const std::string& path, const NavResult& r) {
       }
     };
     draw(r.controllers[i].route_before, {170, 170, 170}, 2);
-    draw(r.controllers[i].route_after, colours[i % 4], 3);
+    draw(r.controllers[i].route_after, kRouteColours[i % 4], 3);
   }
   const Eigen::Vector2d start = pixel(world.Centre(s.start));
   const Eigen::Vector2d goal = pixel(world.Centre(world.goal()));
@@ -292,15 +334,27 @@ std::vector<std::string> WriteNavigateOutputs(const std::string& dir,
       written.push_back("traces.png");
   }
 
+  std::string colours;
+  for (size_t i = 0; i < r.controllers.size(); ++i) {
+    colours += std::string(i ? ", " : "") + r.controllers[i].controller.name +
+               " " + kRouteColourNames[i % 4];
+  }
+  const std::string shown = r.controllers.empty()
+                                ? ""
+                                : r.controllers[BeliefShown(r)].controller.name;
   std::ostringstream md;
   md << "# volohm navigate\n\nversion " << core::Version() << "\n\n```\n"
      << FormatNavigateReport(r)
-     << "```\n\nFiles: `summary.json`, "
-        "`trajectory.csv`, `episodes.csv`, `map.png` (the ground truth after "
-        "the event, its cells in orange, each controller's route before in "
-        "grey and after in colour), `traces.png` (return and epsilon), and "
-        "each controller's belief before and after the event as `.bt` files "
-        "(octovis opens them).\n";
+     << "```\n\nFiles: `summary.json`, `trajectory.csv`, `episodes.csv`, "
+        "`map.png` (the ground truth after the event, obstacles dark; the "
+     << shown
+     << " belief at the end over it, occupied space blue-grey and unknown "
+        "space beige; the event's cells in orange; the routes before in grey "
+        "and after in colour: "
+     << colours
+     << "; the start green, the goal magenta), `traces.png` (return and "
+        "epsilon), and each controller's belief before and after the event as "
+        "`.bt` files (octovis opens them).\n";
   core::WriteFileAtomically(dir + "/report.md", md.str());
   written.push_back("report.md");
   return written;

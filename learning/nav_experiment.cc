@@ -41,10 +41,13 @@ auto Timed(double& total_ms, F&& f) {
   }
 }
 
-void CopyTimings(const NavWorld& world, NavControllerResult& result) {
+// The world's timings and its belief at the end.
+void CopyFinalState(const NavWorld& world, NavControllerResult& result) {
   result.sensing_ms = world.timings().sensing_ms;
   result.mapping_ms = world.timings().mapping_ms;
   result.checking_ms = world.timings().checking_ms;
+  result.belief_after = world.abstraction().projection();
+  result.belief_column_size = world.abstraction().column_size();
 }
 
 planning::Connectivity ConnectivityOf(const NavScenario& s) {
@@ -282,7 +285,7 @@ class LearnerRun {
     }
     result.collisions = world_->collisions() - collisions_before;
     SaveBelief(options_, controller, *world_, "after");
-    CopyTimings(*world_, result);
+    CopyFinalState(*world_, result);
     result.compute_ms = pretrain_ms_ + (Now() - t0);
     return result;
   }
@@ -490,7 +493,7 @@ NavControllerResult RunPlanner(const NavOptions& options,
   }
   result.collisions = world.collisions() - collisions_before;
   SaveBelief(options, controller, world, "after");
-  CopyTimings(world, result);
+  CopyFinalState(world, result);
   result.compute_ms = Now() - t0;
   return result;
 }

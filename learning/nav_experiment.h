@@ -120,6 +120,10 @@ struct NavControllerResult {
   std::vector<NavTrajectoryPoint> trajectory;
   std::vector<Eigen::Vector2d> route_before;  // world metres
   std::vector<Eigen::Vector2d> route_after;
+  // The belief at the end, projected onto the floor (GridAbstraction's
+  // columns, `belief_column_size` metres each, from the scenario's origin).
+  core::Grid<mapping::CellState> belief_after;
+  double belief_column_size = 0;
 };
 
 struct NavResult {
