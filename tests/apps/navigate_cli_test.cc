@@ -108,50 +108,21 @@ TEST(NavigateCli, TheSummarysConfigRepeatsTheRunAndFlagsWin) {
   }
 }
 
-struct BadConfig {
+// A bad file given to `flag` (--scenario or --config).
+struct BadFile {
   const char* name;
+  const char* flag;
   const char* text;
   const char* message;
 };
 
-class NavigateCliRejectsConfig : public ::testing::TestWithParam<BadConfig> {};
-
-TEST_P(NavigateCliRejectsConfig, WithExitTwoTheFileAndTheKey) {
-  const std::string path = Temp(std::string(GetParam().name) + ".yaml");
-  std::ofstream(path) << GetParam().text;
-  const CommandRun run = Volohm("navigate --quiet --config " + path);
-  EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_THAT(run.output, HasSubstr(path));
-  EXPECT_THAT(run.output, HasSubstr(GetParam().message));
-  std::filesystem::remove(path);
-}
-
-INSTANTIATE_TEST_SUITE_P(
-    BadFiles, NavigateCliRejectsConfig,
-    ::testing::Values(
-        BadConfig{"unknown_key", "seed: 1\nlearner:\n  gama: 0.9\n",
-                  ":3: unknown key 'learner.gama'; expected one of alpha, "
-                  "gamma, initial_q"},
-        BadConfig{"bad_controller", "controllers: planner,robot\n",
-                  ":1: unknown controller 'robot'"},
-        BadConfig{"out_of_range", "volitional:\n  spike: 2.0\n",
-                  "volitional.spike = 2 is invalid"}),
-    [](const ::testing::TestParamInfo<BadConfig>& info) {
-      return std::string(info.param.name);
-    });
-
-struct BadScenario {
-  const char* name;
-  const char* text;
-  const char* message;
-};
-
-class NavigateCliRejects : public ::testing::TestWithParam<BadScenario> {};
+class NavigateCliRejects : public ::testing::TestWithParam<BadFile> {};
 
 TEST_P(NavigateCliRejects, WithExitTwoTheFileTheLineAndTheExpectation) {
   const std::string path = Temp(std::string(GetParam().name) + ".yaml");
   std::ofstream(path) << GetParam().text;
-  const CommandRun run = Volohm("navigate --quiet --scenario " + path);
+  const CommandRun run =
+      Volohm(std::string("navigate --quiet ") + GetParam().flag + " " + path);
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_THAT(run.output, HasSubstr(path));
   EXPECT_THAT(run.output, HasSubstr(GetParam().message));
@@ -161,22 +132,30 @@ TEST_P(NavigateCliRejects, WithExitTwoTheFileTheLineAndTheExpectation) {
 INSTANTIATE_TEST_SUITE_P(
     BadFiles, NavigateCliRejects,
     ::testing::Values(
-        BadScenario{"missing_key", "world:\n  grid: \"..\"\nstart: [0, 0]\n",
-                    ":1: missing key 'goal'"},
-        BadScenario{"wrong_type",
-                    "world:\n  grid: \"..\"\nstart: [0, 0]\ngoal: [0, 1]\n"
-                    "episodes: lots\n",
-                    ":5: key 'episodes' has the value 'lots'; expected an "
-                    "integer"},
-        BadScenario{"start_in_obstacle",
-                    "world:\n  grid: \"#.\"\nstart: [0, 0]\ngoal: [0, 1]\n",
-                    "start [0, 0] (line 3) is inside an obstacle"},
-        BadScenario{"event_outside",
-                    "world:\n  grid: \"...\"\nstart: [0, 0]\ngoal: [0, 2]\n"
-                    "events:\n  - block: [4, 4]\n",
-                    "the block event (line 6) at [4, 4] is outside the 1 x 3 "
-                    "grid"}),
-    [](const ::testing::TestParamInfo<BadScenario>& info) {
+        BadFile{"missing_key", "--scenario",
+                "world:\n  grid: \"..\"\nstart: [0, 0]\n",
+                ":1: missing key 'goal'"},
+        BadFile{"wrong_type", "--scenario",
+                "world:\n  grid: \"..\"\nstart: [0, 0]\ngoal: [0, 1]\n"
+                "episodes: lots\n",
+                ":5: key 'episodes' has the value 'lots'; expected an "
+                "integer"},
+        BadFile{"start_in_obstacle", "--scenario",
+                "world:\n  grid: \"#.\"\nstart: [0, 0]\ngoal: [0, 1]\n",
+                "start [0, 0] (line 3) is inside an obstacle"},
+        BadFile{"event_outside", "--scenario",
+                "world:\n  grid: \"...\"\nstart: [0, 0]\ngoal: [0, 2]\n"
+                "events:\n  - block: [4, 4]\n",
+                "the block event (line 6) at [4, 4] is outside the 1 x 3 "
+                "grid"},
+        BadFile{"unknown_key", "--config", "seed: 1\nlearner:\n  gama: 0.9\n",
+                ":3: unknown key 'learner.gama'; expected one of alpha, "
+                "gamma, initial_q"},
+        BadFile{"bad_controller", "--config", "controllers: planner,robot\n",
+                ":1: unknown controller 'robot'"},
+        BadFile{"out_of_range", "--config", "volitional:\n  spike: 2.0\n",
+                "volitional.spike = 2 is invalid"}),
+    [](const ::testing::TestParamInfo<BadFile>& info) {
       return std::string(info.param.name);
     });
 
