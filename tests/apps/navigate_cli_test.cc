@@ -1,5 +1,6 @@
-// End-to-end: `volohm navigate` on the lifted lake, its outputs and their
-// determinism, the built-in list, and its messages on bad scenario files.
+// End-to-end: `volohm navigate` on the lifted lake and the warehouse, its
+// outputs and their determinism, the built-in list, --config, and its
+// messages on bad scenario and config files.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -40,19 +41,25 @@ TEST(NavigateCli, ListsTheBuiltins) {
   }
 }
 
-TEST(NavigateCli, TheLiftedLakeWritesCompleteDeterministicOutputs) {
-  const std::string a = Temp("a"), b = Temp("b");
-  const std::string args =
-      "navigate --scenario builtin:frozenlake4x4 --seed 4 --quiet --out ";
+// The two end-to-end scenarios: the lifted lake and the warehouse
+// (about 6 s a run).
+class NavigateCliEndToEnd : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(NavigateCliEndToEnd, WritesCompleteDeterministicOutputs) {
+  const std::string a = Temp(std::string(GetParam()) + "_a");
+  const std::string b = Temp(std::string(GetParam()) + "_b");
+  const std::string args = std::string("navigate --scenario builtin:") +
+                           GetParam() + " --seed 4 --quiet --out ";
   const CommandRun run = Volohm(args + a);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("world changes (block); detected"));
   ASSERT_EQ(Volohm(args + b).exit_code, 0);
   nlohmann::json sa = Summary(a), sb = Summary(b);
   for (const char* file :
-       {"trajectory.csv", "episodes.csv", "map.png", "report.md",
-        "planner_belief_before.bt", "planner_belief_after.bt",
-        "learner_belief_after.bt", "hybrid_belief_after.bt"}) {
+       {"summary.json", "trajectory.csv", "episodes.csv", "map.png",
+        "traces.png", "report.md", "planner_belief_before.bt",
+        "planner_belief_after.bt", "learner_belief_after.bt",
+        "hybrid_belief_after.bt"}) {
     EXPECT_TRUE(std::filesystem::exists(a + "/" + file)) << file;
   }
   ASSERT_FALSE(sa["events"].empty());
@@ -60,6 +67,11 @@ TEST(NavigateCli, TheLiftedLakeWritesCompleteDeterministicOutputs) {
     for (const char* key :
          {"type", "source", "true_time", "detected_time", "latency", "cells"}) {
       EXPECT_TRUE(e.contains(key)) << key;
+    }
+    // From the scans, never from the schedule: after the change, not before.
+    EXPECT_EQ(e["source"], "map");
+    if (e["type"] != "false_alarm") {
+      EXPECT_GE(e["detected_time"].get<double>(), e["true_time"].get<double>());
     }
   }
   for (const char* name : {"planner", "learner", "hybrid"}) {
@@ -79,6 +91,12 @@ TEST(NavigateCli, TheLiftedLakeWritesCompleteDeterministicOutputs) {
   std::filesystem::remove_all(a);
   std::filesystem::remove_all(b);
 }
+
+INSTANTIATE_TEST_SUITE_P(Builtins, NavigateCliEndToEnd,
+                         ::testing::Values("frozenlake4x4", "warehouse"),
+                         [](const auto& info) {
+                           return std::string(info.param);
+                         });
 
 // The `config` block of a summary, fed back through --config, repeats the
 // run; a flag given beside the file wins.
