@@ -67,24 +67,29 @@ NavScenario Geb079(const std::string& data_dir) {
   NavScenario s;
   s.name = "geb079";
   s.description =
-      "OctoMap's scanned building floor (0.08 m voxels); a pallet is dropped "
-      "into the corridor on the route";
+      "OctoMap's scanned building floor (0.08 m voxels), its corridor in "
+      "0.5 m cells; a 1 m box is dropped into the corridor on the route";
   s.octree = data_dir + "/octomap/geb079.bt";
-  // 1 m cells centred on the corridor's axis (y = 0).
-  s.origin = {-8.0, -8.5};
-  s.rows = 16;
-  s.cols = 39;
+  // The corridor's band, 5 m wide and centred on its axis (y = 0), in 0.5 m
+  // cells: 1 m cells inflated by the robot's radius leave the corridor a
+  // single cell wide and broken by door frames, so no box could be passed.
+  s.origin = {-8.0, -2.5};
+  s.rows = 10;
+  s.cols = 78;
+  s.cell_size = 0.5;
   s.voxel_size = 0.08;
+  s.robot_radius = 0.2;
   s.z_min = 0.2;
   s.z_max = 1.5;
   s.obstacle_height = 1.5;
-  s.lidar.beams = 720;
+  s.lidar.beams = 720;  // 0.5 degrees: with 360 the box went unseen
   s.lidar.max_range = 8.0;
   s.lidar.mount_height = 0.5;
   s.lidar.range_noise_sd = 0.02;
-  s.start = {8, 12};  // x = 4.5
-  s.goal = {8, 28};   // x = 20.5
-  s.events = {Block({{8, 20}})};
+  s.start = {5, 25};  // x = 4.75
+  s.goal = {5, 57};   // x = 20.75
+  // x in [12.5, 13.5], y in [-0.5, 0.5]: the middle of the corridor.
+  s.events = {Block({{4, 41}, {4, 42}, {5, 41}, {5, 42}})};
   return s;
 }
 

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <memory>
 
+#include "planning/grid_astar.h"
+
 namespace volohm::learning {
 namespace {
 
@@ -105,6 +107,25 @@ TEST(NavWorld, AForkGoesOnAsTheOriginalWouldAndIndependently) {
             mapping::CellState::kBlocked);
   EXPECT_NE(world.abstraction().cells().at({5, 10}),
             mapping::CellState::kBlocked);
+}
+
+// The scanned floor's corridor, as a robot with a perfect map would see it
+// in 0.5 m cells: the start reaches the goal before the box and after it,
+// around it.
+TEST(NavWorld, Geb079sCorridorConnectsStartAndGoalAroundTheBox) {
+  NavWorld world(BuiltinScenario("geb079", kData), 1);
+  const NavScenario& s = world.scenario();
+  const auto length = [&] {
+    const auto r = planning::GridAStar(world.TrueBlockedCells(), s.start,
+                                       s.goal, planning::Connectivity::kFour);
+    return r.found ? r.length : -1.0;
+  };
+  const double before = length();
+  EXPECT_GE(before, s.goal.col - s.start.col);
+  world.ApplyEvents();
+  const double after = length();
+  EXPECT_GT(after, before);  // the box stands on every shortest route
+  EXPECT_LE(after, before + 4);
 }
 
 TEST(NavWorld, UnblockEventsClearTheirCellsInTheGroundTruth) {
