@@ -1,4 +1,6 @@
 add_executable(volohm
+  compare_command.cc
+  compare_report.cc
   main.cc
   map_command.cc
   navigate_command.cc

@@ -4,6 +4,7 @@
 #include <exception>
 #include <iostream>
 
+#include "apps/compare_command.h"
 #include "apps/map_command.h"
 #include "apps/navigate_command.h"
 #include "apps/plan_command.h"
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   const auto map = volohm::apps::AddMapCommand(app);
   const auto plan = volohm::apps::AddPlanCommand(app);
   const auto navigate = volohm::apps::AddNavigateCommand(app);
+  const auto compare = volohm::apps::AddCompareCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -40,6 +42,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("map")) return map();
     if (app.got_subcommand("plan")) return plan();
     if (app.got_subcommand("navigate")) return navigate();
+    if (app.got_subcommand("compare")) return compare();
   } catch (const volohm::core::InputError& e) {
     std::cerr << "volohm: " << e.what() << "\n";
     return 2;

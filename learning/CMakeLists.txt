@@ -1,6 +1,9 @@
 add_library(volohm_learning
   agent.cc
   agent_config_json.cc
+  compare_runs.cc
+  compare_store.cc
+  compare_summary.cc
   agent_factory.cc
   dyna_model.cc
   frozen_lake.cc

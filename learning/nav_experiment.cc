@@ -284,6 +284,7 @@ class LearnerRun {
       result.route_after = Centres(*world_, Greedy(changed).cells);
     }
     result.collisions = world_->collisions() - collisions_before;
+    result.post_time = world_->time() - change_time;
     SaveBelief(options_, controller, *world_, "after");
     CopyFinalState(*world_, result);
     result.compute_ms = pretrain_ms_ + (Now() - t0);
@@ -492,6 +493,7 @@ NavControllerResult RunPlanner(const NavOptions& options,
     result.path_length = planning::PathLength(result.route_after);
   }
   result.collisions = world.collisions() - collisions_before;
+  result.post_time = world.time() - change_time;
   SaveBelief(options, controller, world, "after");
   CopyFinalState(world, result);
   result.compute_ms = Now() - t0;

@@ -95,6 +95,10 @@ struct NavControllerResult {
   int pre_episodes = 0;
   bool recovered = false;
   double recovery_time = NAN;  // simulated seconds from the true change
+  // Simulated seconds from the true change to the end of the run: the
+  // censoring time of a run that did not recover (NaN if the change never
+  // came).
+  double post_time = NAN;
   int recovery_episodes = -1;  // learners; -1 when not recovered
   int hazards = 0;             // during recovery
   long collisions = 0;         // during recovery

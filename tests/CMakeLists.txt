@@ -64,6 +64,7 @@ volohm_test(learning_slow_tests LABEL slow
 
 volohm_test(learning_tests
   learning/agent_factory_test.cc
+  learning/compare_test.cc
   learning/dyna_model_test.cc
   learning/exploration_rules_test.cc
   learning/frozen_lake_test.cc
@@ -82,6 +83,7 @@ volohm_test(learning_tests
   learning/volitional_rule_test.cc)
 
 volohm_test(apps_tests
+  apps/compare_cli_test.cc
   apps/map_cli_test.cc
   apps/navigate_cli_test.cc
   apps/plan_cli_test.cc

@@ -1,0 +1,107 @@
+#include "apps/compare_report.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/gnuplot.h"
+#include "core/json_file.h"
+#include "core/statistics.h"
+#include "core/version.h"
+
+namespace volohm::apps {
+namespace {
+
+// One gnuplot data block per controller: the Kaplan-Meier steps, starting
+// at (0, 1).
+std::string KaplanMeierData(const learning::CompareSummary& summary) {
+  std::ostringstream dat;
+  for (const learning::ControllerStats& s : summary.controllers) {
+    dat << "# " << s.name << "\n0 1\n";
+    if (!s.times.time.empty()) {
+      for (const core::SurvivalStep& step : core::KaplanMeier(s.times).steps) {
+        dat << step.time << " " << step.survival << "\n";
+      }
+    }
+    dat << "\n\n";
+  }
+  return dat.str();
+}
+
+// One column per controller, its times (censored ones at their censoring
+// time); missing cells are NaN.
+std::string BoxData(const learning::CompareSummary& summary) {
+  size_t rows = 0;
+  for (const auto& s : summary.controllers) {
+    rows = std::max(rows, s.time_values.size());
+  }
+  std::ostringstream dat;
+  for (size_t i = 0; i < rows; ++i) {
+    for (const auto& s : summary.controllers) {
+      dat << (i < s.time_values.size() ? std::to_string(s.time_values[i])
+                                       : std::string("NaN"))
+          << " ";
+    }
+    dat << "\n";
+  }
+  return dat.str();
+}
+
+}  // namespace
+
+std::vector<std::string> WriteCompareOutputs(
+    const std::string& dir, const learning::CompareSummary& summary) {
+  std::vector<std::string> written;
+  nlohmann::json json = learning::CompareSummaryToJson(summary);
+  json["command"] = "compare";
+  json["version"] = core::Version();
+  core::WriteJsonAtomically(dir + "/summary.json", json);
+  written.push_back("summary.json");
+
+  std::ostringstream md;
+  md << "# volohm compare\n\nversion " << core::Version() << "\n\n```\n"
+     << learning::FormatCompareReport(summary)
+     << "```\n\nFiles: `summary.json`, `runs.jsonl` (one line per run), "
+        "`manifest.json` (what the sweep is, for --resume and --merge), "
+        "`recovery_km.png` (share of runs not yet recovered against "
+        "simulated time after the change), `recovery_box.png` (time to "
+        "recover; runs that did not recover at the time they ran).\n";
+  core::WriteFileAtomically(dir + "/report.md", md.str());
+  written.push_back("report.md");
+
+  core::WriteFileAtomically(dir + "/recovery_km.dat", KaplanMeierData(summary));
+  std::ostringstream km;
+  km << "set title 'Kaplan-Meier: runs not yet recovered'\n"
+        "set xlabel 'simulated seconds after the change'\n"
+        "set ylabel 'share not recovered'\nset yrange [0:1.05]\n"
+        "set key outside right\nset grid\nplot ";
+  for (size_t i = 0; i < summary.controllers.size(); ++i) {
+    km << (i ? ", " : "") << "'recovery_km.dat' index " << i
+       << " using 1:2 with steps lw 2 lc " << i + 1 << " title '"
+       << summary.controllers[i].name << "'";
+  }
+  if (core::RenderGnuplot(dir, "recovery_km", km.str() + "\n")) {
+    written.push_back("recovery_km.png");
+  }
+
+  core::WriteFileAtomically(dir + "/recovery_box.dat", BoxData(summary));
+  std::ostringstream box;
+  box << "set title 'time to recover'\nset ylabel 'simulated seconds'\n"
+         "set style data boxplot\nset style boxplot nooutliers\n"
+         "set style fill solid 0.3\nset key off\nset grid y\nset xtics (";
+  for (size_t i = 0; i < summary.controllers.size(); ++i) {
+    box << (i ? ", " : "") << "'" << summary.controllers[i].name << "' "
+        << i + 1;
+  }
+  box << ")\nplot ";
+  for (size_t i = 0; i < summary.controllers.size(); ++i) {
+    box << (i ? ", " : "") << "'recovery_box.dat' using (" << i + 1
+        << "):" << i + 1 << " lc " << i + 1;
+  }
+  if (core::RenderGnuplot(dir, "recovery_box", box.str() + "\n")) {
+    written.push_back("recovery_box.png");
+  }
+  return written;
+}
+
+}  // namespace volohm::apps

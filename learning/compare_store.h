@@ -1,0 +1,57 @@
+// Where a `volohm compare` run keeps its work: DIR/manifest.json (what is
+// being run: suite, scenarios, controllers, trials, seed, episodes; its
+// shard apart) and DIR/runs.jsonl, one finished run per line, appended and
+// flushed as each run finishes. A run killed at any point loses at most the
+// runs in flight; a torn last line is dropped when the store is reopened.
+#pragma once
+
+#include <fstream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "learning/compare_runs.h"
+
+namespace volohm::learning {
+
+struct CompareManifest {
+  std::string suite;
+  std::vector<std::string> scenarios;  // ids, in run-list order
+  std::string controllers;
+  int trials = 0;
+  uint64_t seed = 0;
+  int episodes = 0;
+  std::string shard = "1/1";  // informational: shards of one sweep differ
+
+  nlohmann::json ToJson() const;
+  static CompareManifest FromJson(const nlohmann::json& j,
+                                  const std::string& source);
+  // Everything but the shard.
+  bool SameSweep(const CompareManifest& other) const;
+};
+
+// The records of a runs.jsonl; a line that does not parse is an error,
+// except the last, which a kill may have torn and which is dropped.
+std::vector<RunRecord> ReadRunRecords(const std::string& path);
+
+class RunStore {
+ public:
+  // Creates DIR's manifest and an empty runs.jsonl; or, with `resume`, checks
+  // that DIR holds the same sweep and keeps its finished runs. Throws
+  // InputError, before writing anything, when DIR already holds runs and
+  // `resume` is false, or holds another sweep.
+  RunStore(const std::string& dir, const CompareManifest& manifest,
+           bool resume);
+
+  const std::vector<RunRecord>& finished() const { return finished_; }
+  // Appends one line and flushes it; safe from several threads.
+  void Append(const RunRecord& record);
+
+ private:
+  std::mutex mutex_;
+  std::ofstream out_;
+  std::vector<RunRecord> finished_;
+};
+
+}  // namespace volohm::learning

@@ -1,0 +1,179 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/check.h"
+#include "learning/compare_runs.h"
+#include "learning/compare_store.h"
+#include "learning/compare_summary.h"
+
+namespace volohm::learning {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+const std::string kData = VOLOHM_SHARED_DATA;
+
+TEST(ParseCompareControllers, NamesLearnersByTheirRule) {
+  const auto c = ParseCompareControllers("planner,hybrid,fixed,volitional");
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_EQ(c[0].kind, NavControllerKind::kPlanner);
+  EXPECT_EQ(c[1].kind, NavControllerKind::kHybrid);
+  EXPECT_EQ(c[1].rule, "volitional");
+  EXPECT_EQ(c[2].kind, NavControllerKind::kLearner);
+  EXPECT_EQ(c[2].rule, "fixed");
+  EXPECT_EQ(c[2].name, "fixed");
+  EXPECT_EQ(ParseCompareControllers("hybrid:vdbe")[0].rule, "vdbe");
+  EXPECT_THAT([] { ParseCompareControllers("fixed,fixed"); },
+              ThrowsMessage<core::InputError>(HasSubstr("listed twice")));
+  EXPECT_THAT([] { ParseCompareControllers("learner"); },
+              ThrowsMessage<core::InputError>(
+                  HasSubstr("unknown controller 'learner'")));
+}
+
+TEST(RunList, SeedsDependOnTheScenarioAndTrialAlone) {
+  const auto two =
+      ScenarioList({"builtin:frozenlake4x4", "builtin:blocking-maze"}, kData);
+  const auto one = ScenarioList({"builtin:blocking-maze"}, kData);
+  const auto a = RunList(two, 3, 9);
+  const auto b = RunList(one, 3, 9);
+  ASSERT_EQ(a.size(), 6u);
+  for (int t = 0; t < 3; ++t) {
+    EXPECT_EQ(a[3 + t].seed, b[t].seed);  // the maze's runs, either list
+    EXPECT_NE(a[t].seed, a[3 + t].seed);
+  }
+  EXPECT_NE(RunList(one, 1, 10)[0].seed, b[0].seed);
+}
+
+TEST(Shard, SlicesPartitionTheRuns) {
+  EXPECT_THAT([] { ParseShard("3/2"); },
+              ThrowsMessage<core::InputError>(HasSubstr("1 <= K <= N")));
+  EXPECT_THROW(ParseShard("1/0"), core::InputError);
+  EXPECT_THROW(ParseShard("1/2x"), core::InputError);
+  const auto runs =
+      RunList(ScenarioList({"builtin:frozenlake4x4"}, kData), 7, 1);
+  const Shard a = ParseShard("1/3"), b = ParseShard("2/3"),
+              c = ParseShard("3/3");
+  for (const CompareRun& r : runs) {
+    EXPECT_EQ(a.Contains(r) + b.Contains(r) + c.Contains(r), 1);
+  }
+}
+
+RunRecord Record(int index, const std::string& name, bool recovered,
+                 double time) {
+  RunRecord r;
+  r.run.index = index;
+  r.run.trial = index;
+  r.run.seed = 100 + index;
+  r.scenario_id = "builtin:x";
+  ControllerOutcome o;
+  o.name = name;
+  o.recovered = recovered;
+  o.recovery_time = recovered ? time : NAN;
+  o.post_time = time;
+  o.recovery_episodes = recovered ? index + 1 : -1;
+  o.episode_budget = 10;
+  o.path_length = 11;
+  o.optimal_length = 10;
+  r.controllers.push_back(o);
+  return r;
+}
+
+TEST(RunRecord, RoundTripsThroughJson) {
+  const RunRecord r = Record(3, "volitional", false, 42.5);
+  const RunRecord back = RunRecordFromJson(RunRecordToJson(r), "test");
+  EXPECT_EQ(back.run.index, 3);
+  EXPECT_EQ(back.run.seed, 103u);
+  ASSERT_EQ(back.controllers.size(), 1u);
+  EXPECT_FALSE(back.controllers[0].recovered);
+  EXPECT_TRUE(std::isnan(back.controllers[0].recovery_time));
+  EXPECT_EQ(back.controllers[0].post_time, 42.5);
+  EXPECT_THAT(
+      [] {
+        RunRecordFromJson({{"run", 1}}, "runs.jsonl:4");
+      },
+      ThrowsMessage<core::InputError>(
+          HasSubstr("runs.jsonl:4: not a run record")));
+}
+
+// Censored runs count at their post time and past the episode budget; the
+// summary does not depend on the records' order.
+TEST(SummarizeCompare, CountsCensoredRunsAsLowerBounds) {
+  const auto controllers = ParseCompareControllers("volitional");
+  std::vector<RunRecord> records = {Record(0, "volitional", true, 10),
+                                    Record(1, "volitional", true, 30),
+                                    Record(2, "volitional", false, 50)};
+  const CompareSummary s = SummarizeCompare("x", controllers, records, 1);
+  ASSERT_EQ(s.controllers.size(), 1u);
+  const ControllerStats& v = s.controllers[0];
+  EXPECT_EQ(v.n, 3);
+  EXPECT_EQ(v.recovered, 2);
+  EXPECT_DOUBLE_EQ(v.time_median, 30);
+  EXPECT_DOUBLE_EQ(v.episodes_median, 2);  // 1, 2 and the censored 11
+  EXPECT_DOUBLE_EQ(v.path_ratio_median, 1.1);
+  EXPECT_EQ(v.times.observed, (std::vector<bool>{true, true, false}));
+  std::swap(records[0], records[2]);
+  EXPECT_EQ(
+      CompareSummaryToJson(SummarizeCompare("x", controllers, records, 1)),
+      CompareSummaryToJson(s));
+  EXPECT_THAT(
+      [&] {
+        SummarizeCompare("x", ParseCompareControllers("fixed"), records, 1);
+      },
+      ThrowsMessage<core::InputError>(HasSubstr("no controller 'fixed'")));
+}
+
+TEST(SummarizeCompare, ComparesAgainstTheVolitionalLearnerAndThePlanner) {
+  std::vector<RunRecord> records;
+  for (int i = 0; i < 8; ++i) {
+    RunRecord r = Record(i, "volitional", true, 100 + i);
+    r.controllers.push_back(Record(i, "planner", true, 1 + i).controllers[0]);
+    r.controllers.push_back(Record(i, "fixed", true, 200 + i).controllers[0]);
+    records.push_back(r);
+  }
+  const CompareSummary s = SummarizeCompare(
+      "x", ParseCompareControllers("planner,fixed,volitional"), records, 1);
+  ASSERT_EQ(s.comparisons.size(), 4u);  // 2 against volitional, 2 the planner
+  EXPECT_EQ(s.comparisons[0].controller, "planner");
+  EXPECT_EQ(s.comparisons[0].against, "volitional");
+  EXPECT_DOUBLE_EQ(s.comparisons[0].probability_of_improvement, 1.0);
+  EXPECT_LT(s.comparisons[0].mann_whitney_p, 0.01);
+  EXPECT_DOUBLE_EQ(s.comparisons[1].probability_of_improvement, 0.0);
+}
+
+TEST(RunStore, KeepsFinishedRunsDropsATornLineAndRefusesAnotherSweep) {
+  const std::string dir = (std::filesystem::temp_directory_path() /
+                           ("volohm_store_" + std::to_string(getpid())))
+                              .string();
+  std::filesystem::remove_all(dir);
+  CompareManifest m;
+  m.suite = "builtin";
+  m.scenarios = {"builtin:x"};
+  m.controllers = "volitional";
+  m.trials = 3;
+  {
+    RunStore store(dir, m, false);
+    store.Append(Record(0, "volitional", true, 1));
+    store.Append(Record(1, "volitional", true, 2));
+  }
+  std::ofstream(dir + "/runs.jsonl", std::ios::app) << "{\"run\": 2, \"sc";
+  EXPECT_THAT([&] { RunStore again(dir, m, false); },
+              ThrowsMessage<core::InputError>(HasSubstr("pass --resume")));
+  {
+    RunStore resumed(dir, m, true);
+    EXPECT_EQ(resumed.finished().size(), 2u);
+  }
+  EXPECT_EQ(ReadRunRecords(dir + "/runs.jsonl").size(), 2u);
+  CompareManifest other = m;
+  other.trials = 4;
+  EXPECT_THAT([&] { RunStore wrong(dir, other, true); },
+              ThrowsMessage<core::InputError>(HasSubstr("another sweep")));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace volohm::learning
