@@ -80,7 +80,7 @@ int RunMerge(const CompareFlags& flags) {
   learning::RunStore store(flags.out, manifest, /*resume=*/false);
   std::vector<learning::RunRecord> records;
   for (auto& [index, record] : runs) {
-    store.Append(record);
+    store.Append(learning::RunRecordToJson(record));
     records.push_back(record);
   }
   if (static_cast<int>(records.size()) < expected) {
@@ -130,8 +130,10 @@ int RunCompare(const CompareFlags& flags) {
   if (!flags.out.empty()) {
     store =
         std::make_unique<learning::RunStore>(flags.out, manifest, flags.resume);
-    for (const learning::RunRecord& r : store->finished()) {
-      if (done.insert(r.run.index).second) records.push_back(r);
+    for (const nlohmann::json& line : store->finished()) {
+      learning::RunRecord r =
+          learning::RunRecordFromJson(line, flags.out + "/runs.jsonl");
+      if (done.insert(r.run.index).second) records.push_back(std::move(r));
     }
   }
   std::vector<learning::CompareRun> todo;
@@ -150,7 +152,7 @@ int RunCompare(const CompareFlags& flags) {
       const learning::CompareRun& run = todo[i];
       fresh[i] = learning::RunCompareRun(run, scenarios[run.scenario],
                                          controllers, flags.episodes);
-      if (store) store->Append(fresh[i]);
+      if (store) store->Append(learning::RunRecordToJson(fresh[i]));
       progress.Tick();
     });
   }

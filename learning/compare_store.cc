@@ -45,21 +45,30 @@ bool CompareManifest::SameSweep(const CompareManifest& o) const {
          episodes == o.episodes;
 }
 
-std::vector<RunRecord> ReadRunRecords(const std::string& path) {
+std::vector<nlohmann::json> ReadRunLines(const std::string& path) {
   std::istringstream in(core::ReadTextFile(path, "runs file"));
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);) {
     if (!line.empty()) lines.push_back(line);
   }
-  std::vector<RunRecord> records;
+  std::vector<nlohmann::json> parsed;
   for (size_t i = 0; i < lines.size(); ++i) {
-    const std::string where = path + ":" + std::to_string(i + 1);
     nlohmann::json j = nlohmann::json::parse(lines[i], nullptr, false);
-    if (j.is_discarded()) {
-      if (i + 1 == lines.size()) break;  // torn by a kill
-      VOLOHM_THROW_UNLESS(false, where << ": not a JSON line");
-    }
-    records.push_back(RunRecordFromJson(j, where));
+    const bool ok = !j.is_discarded() && j.is_object() && j.contains("run") &&
+                    j["run"].is_number_integer();
+    if (!ok && i + 1 == lines.size()) break;  // torn by a kill
+    VOLOHM_THROW_UNLESS(ok, path << ":" << i + 1 << ": not a run line");
+    parsed.push_back(std::move(j));
+  }
+  return parsed;
+}
+
+std::vector<RunRecord> ReadRunRecords(const std::string& path) {
+  std::vector<RunRecord> records;
+  int line = 0;
+  for (const nlohmann::json& j : ReadRunLines(path)) {
+    records.push_back(
+        RunRecordFromJson(j, path + ":" + std::to_string(++line)));
   }
   return records;
 }
@@ -79,10 +88,10 @@ RunStore::RunStore(const std::string& dir, const CompareManifest& manifest,
                             << "); --resume continues the same suite, "
                                "scenarios, controllers, trials, seed and "
                                "episodes");
-    finished_ = ReadRunRecords(runs_path);
+    finished_ = ReadRunLines(runs_path);
     // Rewrite the file without a torn last line before appending to it.
     std::ostringstream clean;
-    for (const RunRecord& r : finished_) clean << RunRecordToJson(r) << "\n";
+    for (const nlohmann::json& line : finished_) clean << line.dump() << "\n";
     core::WriteFileAtomically(runs_path, clean.str());
   } else {
     VOLOHM_THROW_UNLESS(!has_runs, dir << " already holds runs (" << runs_path
@@ -96,10 +105,10 @@ RunStore::RunStore(const std::string& dir, const CompareManifest& manifest,
   VOLOHM_THROW_UNLESS(out_.good(), "cannot append to " << runs_path);
 }
 
-void RunStore::Append(const RunRecord& record) {
-  const std::string line = RunRecordToJson(record).dump() + "\n";
+void RunStore::Append(const nlohmann::json& line) {
+  const std::string text = line.dump() + "\n";
   std::lock_guard<std::mutex> lock(mutex_);
-  out_ << line;
+  out_ << text;
   out_.flush();
 }
 

@@ -31,8 +31,11 @@ struct CompareManifest {
   bool SameSweep(const CompareManifest& other) const;
 };
 
-// The records of a runs.jsonl; a line that does not parse is an error,
-// except the last, which a kill may have torn and which is dropped.
+// The lines of a runs.jsonl, each an object with its run's index under
+// "run"; a line that does not parse is an error, except the last, which a
+// kill may have torn and which is dropped.
+std::vector<nlohmann::json> ReadRunLines(const std::string& path);
+// The same lines as navigation records.
 std::vector<RunRecord> ReadRunRecords(const std::string& path);
 
 class RunStore {
@@ -44,14 +47,14 @@ class RunStore {
   RunStore(const std::string& dir, const CompareManifest& manifest,
            bool resume);
 
-  const std::vector<RunRecord>& finished() const { return finished_; }
+  const std::vector<nlohmann::json>& finished() const { return finished_; }
   // Appends one line and flushes it; safe from several threads.
-  void Append(const RunRecord& record);
+  void Append(const nlohmann::json& line);
 
  private:
   std::mutex mutex_;
   std::ofstream out_;
-  std::vector<RunRecord> finished_;
+  std::vector<nlohmann::json> finished_;
 };
 
 }  // namespace volohm::learning

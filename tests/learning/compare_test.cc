@@ -157,8 +157,8 @@ TEST(RunStore, KeepsFinishedRunsDropsATornLineAndRefusesAnotherSweep) {
   m.trials = 3;
   {
     RunStore store(dir, m, false);
-    store.Append(Record(0, "volitional", true, 1));
-    store.Append(Record(1, "volitional", true, 2));
+    store.Append(RunRecordToJson(Record(0, "volitional", true, 1)));
+    store.Append(RunRecordToJson(Record(1, "volitional", true, 2)));
   }
   std::ofstream(dir + "/runs.jsonl", std::ios::app) << "{\"run\": 2, \"sc";
   EXPECT_THAT([&] { RunStore again(dir, m, false); },
