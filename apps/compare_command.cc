@@ -1,5 +1,6 @@
 #include "apps/compare_command.h"
 
+#include <algorithm>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -7,13 +8,13 @@
 #include <sstream>
 
 #include "apps/compare_report.h"
-#include "core/atomic_file.h"
 #include "core/check.h"
 #include "core/parallel.h"
 #include "core/progress.h"
 #include "core/text_file.h"
 #include "learning/compare_store.h"
 #include "learning/compare_summary.h"
+#include "learning/sutton_barto.h"
 
 namespace volohm::apps {
 namespace {
@@ -21,7 +22,7 @@ namespace {
 struct CompareFlags {
   std::string suite;
   std::string scenarios;
-  std::string controllers = "planner,hybrid,fixed,volitional";
+  std::string controllers;  // empty: the suite's default
   int trials = 20;
   uint64_t seed = 1;
   int threads = 1;
@@ -34,6 +35,9 @@ struct CompareFlags {
   bool quiet = false;
 };
 
+constexpr const char* kNavigationControllers =
+    "planner,hybrid,fixed,volitional";
+
 std::vector<std::string> SplitList(const std::string& list) {
   std::vector<std::string> items;
   std::stringstream in(list);
@@ -43,54 +47,135 @@ std::vector<std::string> SplitList(const std::string& list) {
   return items;
 }
 
-void Report(const CompareFlags& flags,
-            const learning::CompareSummary& summary) {
-  std::cout << learning::FormatCompareReport(summary);
-  if (flags.out.empty()) return;
-  const auto files = WriteCompareOutputs(flags.out, summary);
-  std::cout << "Wrote " << flags.out << "/runs.jsonl";
+// The tabular agents of the sutton-barto suite.
+std::vector<std::string> MazeAgents(const std::string& list) {
+  const std::vector<std::string> agents = SplitList(list);
+  const std::vector<std::string>& known = learning::KnownAgentNames();
+  for (const std::string& a : agents) {
+    std::string names;
+    for (const std::string& k : known) names += (names.empty() ? "" : ", ") + k;
+    VOLOHM_THROW_UNLESS(std::find(known.begin(), known.end(), a) != known.end(),
+                        "unknown controller '"
+                            << a
+                            << "' for the sutton-barto suite, which runs "
+                               "tabular agents; expected "
+                            << names);
+  }
+  VOLOHM_THROW_UNLESS(!agents.empty(), "no controller in '" << list << "'");
+  return agents;
+}
+
+void PrintWritten(const std::string& dir,
+                  const std::vector<std::string>& files) {
+  std::cout << "Wrote " << dir << "/runs.jsonl";
   for (const std::string& f : files) std::cout << ", " << f;
   std::cout << "\n";
+}
+
+// What differs between suites: the runs, and what their lines sum up to.
+struct SuiteDriver {
+  std::vector<std::string> scenario_ids;
+  std::function<nlohmann::json(const learning::CompareRun&)> run;
+  // Prints the summary of `lines` and, with --out, writes it.
+  std::function<void(const std::vector<nlohmann::json>&)> report;
+};
+
+// The report side of a suite, from what a manifest holds (for --merge too).
+std::function<void(const std::vector<nlohmann::json>&)> SuiteReport(
+    const CompareFlags& flags, const learning::CompareManifest& m) {
+  const std::string out = flags.out;
+  if (m.suite == "sutton-barto") {
+    const std::vector<std::string> agents = MazeAgents(m.controllers);
+    return [out, agents](const std::vector<nlohmann::json>& lines) {
+      const learning::SuttonBartoSummary summary =
+          learning::SummarizeSuttonBarto(lines, agents);
+      std::cout << learning::FormatSuttonBartoReport(summary);
+      if (!out.empty())
+        PrintWritten(out, WriteSuttonBartoOutputs(out, summary));
+    };
+  }
+  const auto controllers = learning::ParseCompareControllers(m.controllers);
+  const std::string suite = m.suite;
+  const uint64_t seed = m.seed;
+  return [out, controllers, suite,
+          seed](const std::vector<nlohmann::json>& lines) {
+    std::vector<learning::RunRecord> records;
+    for (const nlohmann::json& line : lines) {
+      records.push_back(learning::RunRecordFromJson(line, "runs.jsonl"));
+    }
+    const learning::CompareSummary summary =
+        learning::SummarizeCompare(suite, controllers, records, seed);
+    std::cout << learning::FormatCompareReport(summary);
+    if (!out.empty()) PrintWritten(out, WriteCompareOutputs(out, summary));
+  };
+}
+
+SuiteDriver MakeDriver(const CompareFlags& flags,
+                       const learning::CompareManifest& manifest) {
+  SuiteDriver driver;
+  driver.report = SuiteReport(flags, manifest);
+  if (manifest.suite == "sutton-barto") {
+    const std::vector<learning::SuttonBartoMaze> mazes =
+        learning::SuttonBartoMazes();
+    for (const auto& m : mazes) driver.scenario_ids.push_back(m.name);
+    const std::vector<std::string> agents = MazeAgents(manifest.controllers);
+    driver.run = [mazes, agents](const learning::CompareRun& run) {
+      return learning::RunSuttonBarto(run.index, mazes[run.scenario], run.trial,
+                                      run.seed, agents);
+    };
+    return driver;
+  }
+  const auto scenarios = std::make_shared<std::vector<learning::SuiteScenario>>(
+      flags.scenarios.empty()
+          ? learning::SuiteScenarios(manifest.suite, flags.data_dir)
+          : learning::ScenarioList(SplitList(flags.scenarios), flags.data_dir));
+  for (const auto& s : *scenarios) driver.scenario_ids.push_back(s.id);
+  const auto controllers =
+      learning::ParseCompareControllers(manifest.controllers);
+  const int episodes = flags.episodes;
+  driver.run = [scenarios, controllers,
+                episodes](const learning::CompareRun& run) {
+    return learning::RunRecordToJson(learning::RunCompareRun(
+        run, (*scenarios)[run.scenario], controllers, episodes));
+  };
+  return driver;
+}
+
+learning::CompareManifest ReadManifest(const std::string& dir) {
+  const std::string path = dir + "/manifest.json";
+  return learning::CompareManifest::FromJson(
+      nlohmann::json::parse(core::ReadTextFile(path, "manifest"), nullptr,
+                            false),
+      path);
 }
 
 // Combines the run stores of shards into one.
 int RunMerge(const CompareFlags& flags) {
   VOLOHM_THROW_UNLESS(!flags.out.empty(), "--merge needs --out DIR");
-  learning::CompareManifest manifest;
-  std::map<int, learning::RunRecord> runs;
-  for (size_t i = 0; i < flags.merge.size(); ++i) {
-    const std::string& dir = flags.merge[i];
-    const std::string path = dir + "/manifest.json";
-    const learning::CompareManifest m = learning::CompareManifest::FromJson(
-        nlohmann::json::parse(core::ReadTextFile(path, "manifest"), nullptr,
-                              false),
-        path);
-    if (i == 0) manifest = m;
-    VOLOHM_THROW_UNLESS(m.SameSweep(manifest), path << " is another sweep than "
-                                                    << flags.merge[0]
-                                                    << "/manifest.json");
-    for (learning::RunRecord& r :
-         learning::ReadRunRecords(dir + "/runs.jsonl")) {
-      runs.emplace(r.run.index, std::move(r));
+  learning::CompareManifest manifest = ReadManifest(flags.merge[0]);
+  std::map<int, nlohmann::json> lines;
+  for (const std::string& dir : flags.merge) {
+    VOLOHM_THROW_UNLESS(ReadManifest(dir).SameSweep(manifest),
+                        dir << "/manifest.json is another sweep than "
+                            << flags.merge[0] << "/manifest.json");
+    for (nlohmann::json& line : learning::ReadRunLines(dir + "/runs.jsonl")) {
+      lines.emplace(line["run"].get<int>(), std::move(line));
     }
   }
-  const int expected =
-      static_cast<int>(manifest.scenarios.size()) * manifest.trials;
+  const auto report = SuiteReport(flags, manifest);
   manifest.shard = "1/1";
   learning::RunStore store(flags.out, manifest, /*resume=*/false);
-  std::vector<learning::RunRecord> records;
-  for (auto& [index, record] : runs) {
-    store.Append(learning::RunRecordToJson(record));
-    records.push_back(record);
+  std::vector<nlohmann::json> merged;
+  for (auto& [index, line] : lines) {
+    store.Append(line);
+    merged.push_back(line);
   }
-  if (static_cast<int>(records.size()) < expected) {
-    std::cerr << "volohm compare: " << records.size() << " of " << expected
+  const size_t expected = manifest.scenarios.size() * manifest.trials;
+  if (merged.size() < expected) {
+    std::cerr << "volohm compare: " << merged.size() << " of " << expected
               << " runs merged; the summary covers those\n";
   }
-  Report(flags, learning::SummarizeCompare(
-                    manifest.suite,
-                    learning::ParseCompareControllers(manifest.controllers),
-                    records, manifest.seed));
+  report(merged);
   return 0;
 }
 
@@ -101,39 +186,34 @@ int RunCompare(const CompareFlags& flags) {
                       "--suite and --scenarios exclude each other");
   VOLOHM_THROW_UNLESS(flags.threads >= 1,
                       "--threads " << flags.threads << ": expected >= 1");
-  const std::string suite =
-      flags.scenarios.empty() ? (flags.suite.empty() ? "builtin" : flags.suite)
-                              : "scenarios";
-  const std::vector<learning::SuiteScenario> scenarios =
-      flags.scenarios.empty()
-          ? learning::SuiteScenarios(suite, flags.data_dir)
-          : learning::ScenarioList(SplitList(flags.scenarios), flags.data_dir);
-  const std::vector<learning::NavController> controllers =
-      learning::ParseCompareControllers(flags.controllers);
-  const learning::Shard shard = learning::ParseShard(flags.shard);
-  const std::vector<learning::CompareRun> all =
-      learning::RunList(scenarios, flags.trials, flags.seed);
   VOLOHM_THROW_UNLESS(!flags.resume || !flags.out.empty(),
                       "--resume needs --out DIR");
-
   learning::CompareManifest manifest;
-  manifest.suite = suite;
-  for (const auto& s : scenarios) manifest.scenarios.push_back(s.id);
-  manifest.controllers = flags.controllers;
+  manifest.suite = flags.scenarios.empty()
+                       ? (flags.suite.empty() ? "builtin" : flags.suite)
+                       : "scenarios";
+  manifest.controllers = !flags.controllers.empty() ? flags.controllers
+                         : manifest.suite == "sutton-barto"
+                             ? learning::SuttonBartoDefaultAgents()
+                             : kNavigationControllers;
   manifest.trials = flags.trials;
   manifest.seed = flags.seed;
   manifest.episodes = flags.episodes;
   manifest.shard = flags.shard;
+  const learning::Shard shard = learning::ParseShard(flags.shard);
+  const SuiteDriver driver = MakeDriver(flags, manifest);
+  manifest.scenarios = driver.scenario_ids;
+  const std::vector<learning::CompareRun> all =
+      learning::RunList(driver.scenario_ids, flags.trials, flags.seed);
+
   std::unique_ptr<learning::RunStore> store;
-  std::vector<learning::RunRecord> records;
+  std::vector<nlohmann::json> lines;
   std::set<int> done;
   if (!flags.out.empty()) {
     store =
         std::make_unique<learning::RunStore>(flags.out, manifest, flags.resume);
     for (const nlohmann::json& line : store->finished()) {
-      learning::RunRecord r =
-          learning::RunRecordFromJson(line, flags.out + "/runs.jsonl");
-      if (done.insert(r.run.index).second) records.push_back(std::move(r));
+      if (done.insert(line["run"].get<int>()).second) lines.push_back(line);
     }
   }
   std::vector<learning::CompareRun> todo;
@@ -144,21 +224,18 @@ int RunCompare(const CompareFlags& flags) {
     std::cerr << "volohm compare: " << done.size() << " run(s) already in "
               << flags.out << "/runs.jsonl, " << todo.size() << " to go\n";
   }
-  std::vector<learning::RunRecord> fresh(todo.size());
+  std::vector<nlohmann::json> fresh(todo.size());
   {
     core::Progress progress("compare", static_cast<long>(todo.size()),
                             !flags.quiet);
     core::ParallelFor(static_cast<int>(todo.size()), flags.threads, [&](int i) {
-      const learning::CompareRun& run = todo[i];
-      fresh[i] = learning::RunCompareRun(run, scenarios[run.scenario],
-                                         controllers, flags.episodes);
-      if (store) store->Append(learning::RunRecordToJson(fresh[i]));
+      fresh[i] = driver.run(todo[i]);
+      if (store) store->Append(fresh[i]);
       progress.Tick();
     });
   }
-  records.insert(records.end(), fresh.begin(), fresh.end());
-  Report(flags,
-         learning::SummarizeCompare(suite, controllers, records, flags.seed));
+  lines.insert(lines.end(), fresh.begin(), fresh.end());
+  driver.report(lines);
   return 0;
 }
 
@@ -172,15 +249,19 @@ std::function<int()> AddCompareCommand(CLI::App& app) {
       "scenarios and seeds, with statistics; resumable, shardable, "
       "mergeable.");
   cmd->add_option("--suite", flags->suite,
-                  "builtin (every built-in navigation scenario; the default)");
+                  "builtin (every built-in navigation scenario; the default) "
+                  "or sutton-barto (the blocking and shortcut mazes, "
+                  "step-wise, cumulative reward)");
   cmd->add_option("--scenarios", flags->scenarios,
                   "comma-separated builtin:NAME entries, scenario files or "
                   "globs (quote them), instead of a suite");
   cmd->add_option("--controllers", flags->controllers,
-                  "comma-separated: planner, hybrid[:RULE], and learners by "
-                  "rule: fixed, random, volitional, volitional-local, vdbe, "
-                  "ph-reset, dyna-q, dyna-q-plus")
-      ->capture_default_str();
+                  std::string("comma-separated: planner, hybrid[:RULE], and "
+                              "learners by rule: fixed, random, volitional, "
+                              "volitional-local, vdbe, ph-reset, dyna-q, "
+                              "dyna-q-plus (default ") +
+                      kNavigationControllers + "; sutton-barto: " +
+                      learning::SuttonBartoDefaultAgents() + ")");
   cmd->add_option("--trials", flags->trials, "seeds per scenario")
       ->capture_default_str();
   cmd->add_option("--seed", flags->seed, "the sweep's seed")

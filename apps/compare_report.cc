@@ -104,4 +104,54 @@ std::vector<std::string> WriteCompareOutputs(
   return written;
 }
 
+std::vector<std::string> WriteSuttonBartoOutputs(
+    const std::string& dir, const learning::SuttonBartoSummary& summary) {
+  std::vector<std::string> written;
+  nlohmann::json json = learning::SuttonBartoSummaryToJson(summary);
+  json["command"] = "compare";
+  json["version"] = core::Version();
+  core::WriteJsonAtomically(dir + "/summary.json", json);
+  written.push_back("summary.json");
+  std::ostringstream md;
+  md << "# volohm compare --suite sutton-barto\n\nversion " << core::Version()
+     << "\n\n```\n"
+     << learning::FormatSuttonBartoReport(summary)
+     << "```\n\nFiles: `summary.json`, `runs.jsonl` (each run's cumulative "
+        "reward every "
+     << learning::kSuttonBartoSample
+     << " steps), `manifest.json`, and per maze `cumulative_MAZE.png` (mean "
+        "cumulative reward against steps; the dashed line is the change).\n";
+  core::WriteFileAtomically(dir + "/report.md", md.str());
+  written.push_back("report.md");
+  for (const auto& m : summary.mazes) {
+    const std::string name = "cumulative_" + m.maze.name;
+    std::ostringstream dat;
+    for (const learning::MazeAgentStats& s : m.agents) {
+      dat << "# " << s.agent << "\n0 0\n";
+      for (size_t i = 0; i < s.curve.size(); ++i) {
+        dat << (i + 1) * learning::kSuttonBartoSample << " " << s.curve[i]
+            << "\n";
+      }
+      dat << "\n\n";
+    }
+    core::WriteFileAtomically(dir + "/" + name + ".dat", dat.str());
+    std::ostringstream gp;
+    gp << "set title '" << m.maze.name << " maze: the walls change at step "
+       << m.maze.change_step << "'\nset xlabel 'time steps'\n"
+       << "set ylabel 'cumulative reward (mean over runs)'\n"
+       << "set key left top\nset grid\n"
+       << "set arrow from " << m.maze.change_step << ", graph 0 to "
+       << m.maze.change_step << ", graph 1 nohead dashtype 2\nplot ";
+    for (size_t i = 0; i < m.agents.size(); ++i) {
+      gp << (i ? ", " : "") << "'" << name << ".dat' index " << i
+         << " using 1:2 with lines lw 2 lc " << i + 1 << " title '"
+         << m.agents[i].agent << "'";
+    }
+    if (core::RenderGnuplot(dir, name, gp.str() + "\n")) {
+      written.push_back(name + ".png");
+    }
+  }
+  return written;
+}
+
 }  // namespace volohm::apps

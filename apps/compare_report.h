@@ -1,4 +1,5 @@
-// What `volohm compare --out DIR` writes besides its run store:
+// What `volohm compare --out DIR` writes besides its run store. Navigation
+// suites:
 // summary.json, report.md, recovery_km.png (Kaplan-Meier curves: the share
 // of runs not yet recovered against simulated time, per controller) and
 // recovery_box.png (box plots of the time to recover).
@@ -8,11 +9,18 @@
 #include <vector>
 
 #include "learning/compare_summary.h"
+#include "learning/sutton_barto.h"
 
 namespace volohm::apps {
 
 // Returns the names of the files written.
 std::vector<std::string> WriteCompareOutputs(
     const std::string& dir, const learning::CompareSummary& summary);
+
+// The sutton-barto suite: summary.json, report.md and, per maze,
+// cumulative_<maze>.png (mean cumulative reward against steps, the change
+// marked), the shape of the book's figures 8.4 and 8.5.
+std::vector<std::string> WriteSuttonBartoOutputs(
+    const std::string& dir, const learning::SuttonBartoSummary& summary);
 
 }  // namespace volohm::apps

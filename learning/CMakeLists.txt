@@ -10,6 +10,7 @@ add_library(volohm_learning
   frozen_lake_values.cc
   internal/agent_config_keys.cc
   local_volitional_rule.cc
+  maze_env.cc
   nav_config.cc
   nav_experiment.cc
   nav_scenario.cc
@@ -23,6 +24,7 @@ add_library(volohm_learning
   replicate_summary.cc
   simple_rules.cc
   subgoal_nav_env.cc
+  sutton_barto.cc
   value_prior.cc
   vdbe_rule.cc
   volitional_rule.cc)

@@ -35,7 +35,9 @@ std::vector<std::string> Glob(const std::string& pattern) {
 
 }  // namespace
 
-std::vector<std::string> KnownSuiteNames() { return {"builtin"}; }
+std::vector<std::string> KnownSuiteNames() {
+  return {"builtin", "sutton-barto"};
+}
 
 std::vector<SuiteScenario> SuiteScenarios(const std::string& suite,
                                           const std::string& data_dir) {
@@ -103,17 +105,17 @@ std::vector<NavController> ParseCompareControllers(const std::string& list) {
   return controllers;
 }
 
-std::vector<CompareRun> RunList(const std::vector<SuiteScenario>& scenarios,
+std::vector<CompareRun> RunList(const std::vector<std::string>& scenario_ids,
                                 int trials, uint64_t seed) {
   VOLOHM_THROW_UNLESS(trials >= 1, "trials = " << trials << ", expected >= 1");
   std::vector<CompareRun> runs;
-  for (int s = 0; s < static_cast<int>(scenarios.size()); ++s) {
+  for (int s = 0; s < static_cast<int>(scenario_ids.size()); ++s) {
     for (int t = 0; t < trials; ++t) {
       CompareRun run;
       run.index = static_cast<int>(runs.size());
       run.scenario = s;
       run.trial = t;
-      run.seed = core::DeriveSeed(seed, "compare", scenarios[s].id,
+      run.seed = core::DeriveSeed(seed, "compare", scenario_ids[s],
                                   static_cast<uint64_t>(t));
       runs.push_back(run);
     }

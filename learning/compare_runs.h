@@ -20,9 +20,11 @@ struct SuiteScenario {
   NavScenario scenario;
 };
 
-// "builtin": every built-in navigation scenario.
+// "builtin" (every built-in navigation scenario) and "sutton-barto" (the
+// mazes of learning/sutton_barto.h).
 std::vector<std::string> KnownSuiteNames();
-// Throws InputError naming the suite and the known ones.
+// A navigation suite's scenarios. Throws InputError naming the suite and
+// the known ones.
 std::vector<SuiteScenario> SuiteScenarios(const std::string& suite,
                                           const std::string& data_dir);
 // "builtin:NAME" or scenario files; a `*` or `?` in an entry is a glob over
@@ -44,7 +46,7 @@ struct CompareRun {
 
 // Scenarios x trials, scenario-major, seeds derived from `seed`, the
 // scenario's id and the trial.
-std::vector<CompareRun> RunList(const std::vector<SuiteScenario>& scenarios,
+std::vector<CompareRun> RunList(const std::vector<std::string>& scenario_ids,
                                 int trials, uint64_t seed);
 
 // `--shard K/N`: runs whose index % N == K - 1.

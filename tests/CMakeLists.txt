@@ -75,6 +75,7 @@ volohm_test(learning_tests
   learning/page_hinkley_test.cc
   learning/q_learner_test.cc
   learning/subgoal_nav_env_test.cc
+  learning/sutton_barto_test.cc
   learning/value_prior_test.cc
   learning/replicate_config_test.cc
   learning/replicate_experiment_test.cc

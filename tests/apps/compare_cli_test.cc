@@ -142,6 +142,28 @@ TEST_F(CompareCli, AKilledRunResumesToTheSameSummary) {
   std::filesystem::remove_all(dir);
 }
 
+// The book's mazes, step-wise: a summary per maze and its curves.
+TEST(CompareCliSuttonBarto, WritesCumulativeRewardPerMaze) {
+  const std::string dir = Temp("sutton_barto");
+  const CommandRun run =
+      Volohm("compare --suite sutton-barto --trials 2 --quiet --out " + dir);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("blocking maze: the walls change after "
+                                    "1000 of 3000 steps"));
+  const nlohmann::json s = Summary(dir);
+  EXPECT_EQ(s["suite"], "sutton-barto");
+  EXPECT_EQ(s["runs"], 4);
+  for (const char* maze : {"blocking", "shortcut"}) {
+    for (const char* agent : {"fixed", "dyna-q", "dyna-q-plus", "volitional"}) {
+      EXPECT_EQ(s["mazes"][maze]["controllers"][agent]["n"], 2)
+          << maze << " " << agent;
+    }
+    EXPECT_TRUE(std::filesystem::exists(dir + "/cumulative_" +
+                                        std::string(maze) + ".png"));
+  }
+  std::filesystem::remove_all(dir);
+}
+
 struct BadCompare {
   const char* name;
   const char* args;
@@ -168,7 +190,10 @@ INSTANTIATE_TEST_SUITE_P(
                    "unknown controller 'robot'; expected planner, "
                    "hybrid[:RULE] or a learner's rule"},
         BadCompare{"suite", "--suite mall",
-                   "unknown suite 'mall'; expected one of: builtin"},
+                   "unknown suite 'mall'; expected one of: builtin "
+                   "sutton-barto"},
+        BadCompare{"maze_planner", "--suite sutton-barto --controllers planner",
+                   "unknown controller 'planner' for the sutton-barto suite"},
         BadCompare{"shard", "--shard 3/2",
                    "--shard '3/2': expected K/N with 1 <= K <= N"},
         BadCompare{"glob", "--scenarios '/nonexistent/*.yaml'",

@@ -16,8 +16,6 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-const std::string kData = VOLOHM_SHARED_DATA;
-
 TEST(ParseCompareControllers, NamesLearnersByTheirRule) {
   const auto c = ParseCompareControllers("planner,hybrid,fixed,volitional");
   ASSERT_EQ(c.size(), 4u);
@@ -36,9 +34,9 @@ TEST(ParseCompareControllers, NamesLearnersByTheirRule) {
 }
 
 TEST(RunList, SeedsDependOnTheScenarioAndTrialAlone) {
-  const auto two =
-      ScenarioList({"builtin:frozenlake4x4", "builtin:blocking-maze"}, kData);
-  const auto one = ScenarioList({"builtin:blocking-maze"}, kData);
+  const std::vector<std::string> two = {"builtin:frozenlake4x4",
+                                        "builtin:blocking-maze"};
+  const std::vector<std::string> one = {"builtin:blocking-maze"};
   const auto a = RunList(two, 3, 9);
   const auto b = RunList(one, 3, 9);
   ASSERT_EQ(a.size(), 6u);
@@ -54,8 +52,7 @@ TEST(Shard, SlicesPartitionTheRuns) {
               ThrowsMessage<core::InputError>(HasSubstr("1 <= K <= N")));
   EXPECT_THROW(ParseShard("1/0"), core::InputError);
   EXPECT_THROW(ParseShard("1/2x"), core::InputError);
-  const auto runs =
-      RunList(ScenarioList({"builtin:frozenlake4x4"}, kData), 7, 1);
+  const auto runs = RunList({"builtin:frozenlake4x4"}, 7, 1);
   const Shard a = ParseShard("1/3"), b = ParseShard("2/3"),
               c = ParseShard("3/3");
   for (const CompareRun& r : runs) {
