@@ -14,6 +14,7 @@
 #include "core/text_file.h"
 #include "learning/compare_store.h"
 #include "learning/compare_summary.h"
+#include "learning/movingai_suite.h"
 #include "learning/sutton_barto.h"
 
 namespace volohm::apps {
@@ -29,6 +30,7 @@ struct CompareFlags {
   int episodes = 0;
   std::string shard = "1/1";
   std::vector<std::string> merge;
+  learning::MovingAiSuiteOptions movingai;
   std::string data_dir = "../shared/data";
   std::string out;
   bool resume = false;
@@ -125,8 +127,11 @@ SuiteDriver MakeDriver(const CompareFlags& flags,
     };
     return driver;
   }
+  learning::MovingAiSuiteOptions movingai = flags.movingai;
+  movingai.seed = manifest.seed;
   const auto scenarios = std::make_shared<std::vector<learning::SuiteScenario>>(
-      flags.scenarios.empty()
+      manifest.suite == "movingai" ? learning::MovingAiScenarios(movingai)
+      : flags.scenarios.empty()
           ? learning::SuiteScenarios(manifest.suite, flags.data_dir)
           : learning::ScenarioList(SplitList(flags.scenarios), flags.data_dir));
   for (const auto& s : *scenarios) driver.scenario_ids.push_back(s.id);
@@ -189,7 +194,16 @@ int RunCompare(const CompareFlags& flags) {
   VOLOHM_THROW_UNLESS(!flags.resume || !flags.out.empty(),
                       "--resume needs --out DIR");
   learning::CompareManifest manifest;
-  manifest.suite = flags.scenarios.empty()
+  const bool movingai = !flags.movingai.map.empty() ||
+                        !flags.movingai.scen.empty() ||
+                        flags.suite == "movingai";
+  VOLOHM_THROW_UNLESS(
+      !movingai || (flags.scenarios.empty() &&
+                    (flags.suite.empty() || flags.suite == "movingai")),
+      "--map and --scen make the movingai suite; they go with neither "
+      "--scenarios nor another --suite");
+  manifest.suite = movingai ? "movingai"
+                   : flags.scenarios.empty()
                        ? (flags.suite.empty() ? "builtin" : flags.suite)
                        : "scenarios";
   manifest.controllers = !flags.controllers.empty() ? flags.controllers
@@ -249,9 +263,19 @@ std::function<int()> AddCompareCommand(CLI::App& app) {
       "scenarios and seeds, with statistics; resumable, shardable, "
       "mergeable.");
   cmd->add_option("--suite", flags->suite,
-                  "builtin (every built-in navigation scenario; the default) "
-                  "or sutton-barto (the blocking and shortcut mazes, "
-                  "step-wise, cumulative reward)");
+                  "builtin (every built-in navigation scenario; the default), "
+                  "sutton-barto (the blocking and shortcut mazes, step-wise, "
+                  "cumulative reward) or movingai (see --map)");
+  cmd->add_option("--map", flags->movingai.map,
+                  "a Moving AI .map: the movingai suite, with --scen");
+  cmd->add_option("--scen", flags->movingai.scen, "the .scen of --map's map");
+  cmd->add_option("--problems", flags->movingai.problems,
+                  "movingai: problems spread over the .scen, an obstacle "
+                  "dropped on each one's A* route")
+      ->capture_default_str();
+  cmd->add_option("--cell-size", flags->movingai.cell_size,
+                  "movingai: map cells per abstract cell side")
+      ->capture_default_str();
   cmd->add_option("--scenarios", flags->scenarios,
                   "comma-separated builtin:NAME entries, scenario files or "
                   "globs (quote them), instead of a suite");

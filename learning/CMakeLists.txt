@@ -11,6 +11,7 @@ add_library(volohm_learning
   internal/agent_config_keys.cc
   local_volitional_rule.cc
   maze_env.cc
+  movingai_suite.cc
   nav_config.cc
   nav_experiment.cc
   nav_scenario.cc

@@ -36,7 +36,7 @@ std::vector<std::string> Glob(const std::string& pattern) {
 }  // namespace
 
 std::vector<std::string> KnownSuiteNames() {
-  return {"builtin", "sutton-barto"};
+  return {"builtin", "movingai", "sutton-barto"};
 }
 
 std::vector<SuiteScenario> SuiteScenarios(const std::string& suite,

@@ -14,33 +14,6 @@ namespace {
 using internal::Section;
 using internal::Where;
 
-NavScenario GridScenario(std::string name, std::string description,
-                         std::vector<std::string> grid, core::Cell start,
-                         core::Cell goal, std::vector<NavEvent> events) {
-  NavScenario s;
-  s.name = std::move(name);
-  s.description = std::move(description);
-  s.grid = std::move(grid);
-  s.rows = static_cast<int>(s.grid.size());
-  s.cols = s.grid.empty() ? 0 : static_cast<int>(s.grid[0].size());
-  s.start = start;
-  s.goal = goal;
-  s.events = std::move(events);
-  // 1 m cells: 0.2 m voxels and 90 beams (4 degrees: 0.56 m apart at the 8 m
-  // range, so every face of a cell within range takes a hit) keep a scan
-  // near a quarter of a millisecond; one scan per 1 m subgoal, on arrival.
-  s.voxel_size = 0.2;
-  s.lidar.beams = 90;
-  s.lidar.max_range = 8.0;
-  s.scan_spacing = 1.0;
-  s.lidar.mount_height = 0.3;
-  // Noise-free hits on a face that lies on a voxel boundary all land on one
-  // side of it, where the abstraction cannot tell them from an obstacle in
-  // the neighbouring cell; a real lidar's 2 cm spreads them.
-  s.lidar.range_noise_sd = 0.02;
-  return s;
-}
-
 NavEvent Block(std::vector<core::Cell> cells) {
   return {NavEvent::Kind::kBlock, std::move(cells), 0};
 }
@@ -165,6 +138,33 @@ std::string CellText(core::Cell cell) {
 
 }  // namespace
 
+NavScenario GridNavScenario(std::string name, std::string description,
+                         std::vector<std::string> grid, core::Cell start,
+                         core::Cell goal, std::vector<NavEvent> events) {
+  NavScenario s;
+  s.name = std::move(name);
+  s.description = std::move(description);
+  s.grid = std::move(grid);
+  s.rows = static_cast<int>(s.grid.size());
+  s.cols = s.grid.empty() ? 0 : static_cast<int>(s.grid[0].size());
+  s.start = start;
+  s.goal = goal;
+  s.events = std::move(events);
+  // 1 m cells: 0.2 m voxels and 90 beams (4 degrees: 0.56 m apart at the 8 m
+  // range, so every face of a cell within range takes a hit) keep a scan
+  // near a quarter of a millisecond; one scan per 1 m subgoal, on arrival.
+  s.voxel_size = 0.2;
+  s.lidar.beams = 90;
+  s.lidar.max_range = 8.0;
+  s.scan_spacing = 1.0;
+  s.lidar.mount_height = 0.3;
+  // Noise-free hits on a face that lies on a voxel boundary all land on one
+  // side of it, where the abstraction cannot tell them from an obstacle in
+  // the neighbouring cell; a real lidar's 2 cm spreads them.
+  s.lidar.range_noise_sd = 0.02;
+  return s;
+}
+
 const char* NavEventKindName(NavEvent::Kind kind) {
   switch (kind) {
     case NavEvent::Kind::kBlock:
@@ -283,7 +283,7 @@ NavScenario BuiltinScenario(const std::string& name,
                             const std::string& data_dir) {
   NavScenario s;
   if (name == "frozenlake4x4") {
-    s = GridScenario(
+    s = GridNavScenario(
         name,
         "the paper's 4x4 lake lifted into 3D (1 m cells, pillars for holes); "
         "state 9 becomes a pillar",
@@ -292,25 +292,25 @@ NavScenario BuiltinScenario(const std::string& name,
   } else if (name == "frozenlake8x8") {
     // The two cells whose blocking lengthens every shortest route (14 -> 16
     // moves) while the goal stays reachable.
-    s = GridScenario(name,
+    s = GridNavScenario(name,
                      "Gymnasium's 8x8 lake lifted into 3D; two pillars cut "
                      "every shortest route",
                      Lake({"SFFFFFFF", "FFFFFFFF", "FFFHFFFF", "FFFFFHFF",
                            "FFFHFFFF", "FHHFFFHF", "FHFFHFHF", "FFFHFFFG"}),
                      {0, 0}, {7, 7}, {Block({{4, 4}, {6, 7}})});
   } else if (name == "blocking-maze") {
-    s = GridScenario(name,
+    s = GridNavScenario(name,
                      "Sutton and Barto's blocking maze (example 8.2): the gap "
                      "in the wall moves from the right end to the left",
                      Maze("########."), {5, 3}, {0, 8},
                      {Block({{3, 8}}), Unblock({{3, 0}})});
   } else if (name == "shortcut-maze") {
-    s = GridScenario(name,
+    s = GridNavScenario(name,
                      "Sutton and Barto's shortcut maze (example 8.3): a "
                      "shorter gap opens at the right end of the wall",
                      Maze(".########"), {5, 3}, {0, 8}, {Unblock({{3, 8}})});
   } else if (name == "warehouse") {
-    s = GridScenario(
+    s = GridNavScenario(
         name,
         "a 22 x 13 m warehouse of shelf rows with three cross aisles; a "
         "pallet blocks the central one on the route",

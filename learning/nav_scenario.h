@@ -90,6 +90,13 @@ struct NavScenario {
   void Validate() const;
 };
 
+// A grid world of 1 m cells ('#' obstacles) with the built-ins' sensor and
+// belief: 0.2 m voxels, 90 beams to 8 m with 2 cm noise, one scan per 1 m
+// subgoal.
+NavScenario GridNavScenario(std::string name, std::string description,
+                            std::vector<std::string> grid, core::Cell start,
+                            core::Cell goal, std::vector<NavEvent> events);
+
 // "frozenlake4x4", "frozenlake8x8", "blocking-maze", "shortcut-maze",
 // "warehouse", "geb079".
 std::vector<std::string> BuiltinScenarioNames();

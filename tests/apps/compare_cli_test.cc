@@ -191,13 +191,18 @@ INSTANTIATE_TEST_SUITE_P(
                    "hybrid[:RULE] or a learner's rule"},
         BadCompare{"suite", "--suite mall",
                    "unknown suite 'mall'; expected one of: builtin "
-                   "sutton-barto"},
+                   "movingai sutton-barto"},
         BadCompare{"maze_planner", "--suite sutton-barto --controllers planner",
                    "unknown controller 'planner' for the sutton-barto suite"},
         BadCompare{"shard", "--shard 3/2",
                    "--shard '3/2': expected K/N with 1 <= K <= N"},
         BadCompare{"glob", "--scenarios '/nonexistent/*.yaml'",
                    "scenario pattern '/nonexistent/*.yaml' matches no file"},
+        BadCompare{"scen_of_another_map",
+                   "--map " VOLOHM_SHARED_DATA
+                   "/movingai/dao/arena.map --scen " VOLOHM_SHARED_DATA
+                   "/movingai/room/8room_000.map.scen",
+                   "8room_000.map.scen"},
         BadCompare{"trials", "--suite builtin --trials 0",
                    "trials = 0, expected >= 1"}),
     [](const ::testing::TestParamInfo<BadCompare>& info) {

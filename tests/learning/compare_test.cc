@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -9,6 +10,8 @@
 #include "learning/compare_runs.h"
 #include "learning/compare_store.h"
 #include "learning/compare_summary.h"
+#include "learning/movingai_suite.h"
+#include "planning/grid_astar.h"
 
 namespace volohm::learning {
 namespace {
@@ -170,6 +173,70 @@ TEST(RunStore, KeepsFinishedRunsDropsATornLineAndRefusesAnotherSweep) {
   EXPECT_THAT([&] { RunStore wrong(dir, other, true); },
               ThrowsMessage<core::InputError>(HasSubstr("another sweep")));
   std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace volohm::learning
+
+namespace volohm::learning {
+namespace {
+
+const std::string kMovingAi = std::string(VOLOHM_SHARED_DATA) + "/movingai";
+
+core::Grid<uint8_t> CellsOf(const NavScenario& s, bool after) {
+  core::Grid<uint8_t> cells(s.rows, s.cols, 0);
+  for (int i = 0; i < cells.size(); ++i) cells[i] = s.Blocked(cells.CellOf(i));
+  if (after) {
+    for (const NavEvent& e : s.events) {
+      for (const core::Cell& c : e.cells) cells.at(c) = 1;
+    }
+  }
+  return cells;
+}
+
+// Each problem's obstacle lands on a shortest route of its abstracted map
+// and leaves the goal reachable; the same seed gives the same scenarios.
+TEST(MovingAiScenarios, DropAnObstacleOnTheRouteThatKeepsTheGoalReachable) {
+  MovingAiSuiteOptions o;
+  o.map = kMovingAi + "/dao/arena.map";
+  o.scen = kMovingAi + "/dao/arena.map.scen";
+  o.problems = 4;
+  o.cell_size = 4;
+  const std::vector<SuiteScenario> a = MovingAiScenarios(o);
+  ASSERT_EQ(a.size(), 4u);
+  for (const SuiteScenario& s : a) {
+    EXPECT_THAT(s.id, HasSubstr("movingai:arena:"));
+    EXPECT_EQ(s.scenario.rows, 13);  // 49 map cells / 4, rounded up
+    ASSERT_EQ(s.scenario.events.size(), 1u);
+    const auto before =
+        planning::GridAStar(CellsOf(s.scenario, false), s.scenario.start,
+                            s.scenario.goal, planning::Connectivity::kFour);
+    const auto after =
+        planning::GridAStar(CellsOf(s.scenario, true), s.scenario.start,
+                            s.scenario.goal, planning::Connectivity::kFour);
+    ASSERT_TRUE(before.found);
+    ASSERT_TRUE(after.found) << s.id;
+    const core::Cell block = s.scenario.events[0].cells[0];
+    EXPECT_NE(std::find(before.path.begin(), before.path.end(), block),
+              before.path.end())
+        << s.id;
+  }
+  const std::vector<SuiteScenario> b = MovingAiScenarios(o);
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].id, b[i].id);
+    EXPECT_EQ(a[i].scenario.events[0].cells, b[i].scenario.events[0].cells);
+  }
+}
+
+TEST(MovingAiScenarios, RejectsAScenarioFileOfAnotherMap) {
+  MovingAiSuiteOptions o;
+  o.map = kMovingAi + "/dao/arena.map";
+  o.scen = kMovingAi + "/room/8room_000.map.scen";
+  EXPECT_THAT([&] { MovingAiScenarios(o); },
+              ThrowsMessage<core::InputError>(HasSubstr("8room_000.map.scen")));
+  o.scen.clear();
+  EXPECT_THAT([&] { MovingAiScenarios(o); },
+              ThrowsMessage<core::InputError>(HasSubstr("needs --map FILE")));
 }
 
 }  // namespace
