@@ -15,6 +15,7 @@
 #include "learning/compare_store.h"
 #include "learning/compare_summary.h"
 #include "learning/movingai_suite.h"
+#include "learning/nav_config.h"
 #include "learning/sutton_barto.h"
 
 namespace volohm::apps {
@@ -31,6 +32,7 @@ struct CompareFlags {
   std::string shard = "1/1";
   std::vector<std::string> merge;
   learning::MovingAiSuiteOptions movingai;
+  std::string config;
   std::string data_dir = "../shared/data";
   std::string out;
   bool resume = false;
@@ -80,6 +82,7 @@ struct SuiteDriver {
   std::function<nlohmann::json(const learning::CompareRun&)> run;
   // Prints the summary of `lines` and, with --out, writes it.
   std::function<void(const std::vector<nlohmann::json>&)> report;
+  nlohmann::json settings;  // what the runs use beyond the manifest's keys
 };
 
 // The report side of a suite, from what a manifest holds (for --merge too).
@@ -117,6 +120,9 @@ SuiteDriver MakeDriver(const CompareFlags& flags,
   SuiteDriver driver;
   driver.report = SuiteReport(flags, manifest);
   if (manifest.suite == "sutton-barto") {
+    VOLOHM_THROW_UNLESS(flags.config.empty(),
+                        "--config does not apply to the sutton-barto suite, "
+                        "which runs the settings of learning/sutton_barto.h");
     const std::vector<learning::SuttonBartoMaze> mazes =
         learning::SuttonBartoMazes();
     for (const auto& m : mazes) driver.scenario_ids.push_back(m.name);
@@ -137,11 +143,14 @@ SuiteDriver MakeDriver(const CompareFlags& flags,
   for (const auto& s : *scenarios) driver.scenario_ids.push_back(s.id);
   const auto controllers =
       learning::ParseCompareControllers(manifest.controllers);
-  const int episodes = flags.episodes;
+  learning::NavOptions settings;
+  if (!flags.config.empty()) learning::LoadNavConfig(flags.config, settings);
+  settings.episodes = flags.episodes;
+  driver.settings = learning::NavConfigToJson(settings);
   driver.run = [scenarios, controllers,
-                episodes](const learning::CompareRun& run) {
+                settings](const learning::CompareRun& run) {
     return learning::RunRecordToJson(learning::RunCompareRun(
-        run, (*scenarios)[run.scenario], controllers, episodes));
+        run, (*scenarios)[run.scenario], controllers, settings));
   };
   return driver;
 }
@@ -217,6 +226,7 @@ int RunCompare(const CompareFlags& flags) {
   const learning::Shard shard = learning::ParseShard(flags.shard);
   const SuiteDriver driver = MakeDriver(flags, manifest);
   manifest.scenarios = driver.scenario_ids;
+  manifest.settings = driver.settings;
   const std::vector<learning::CompareRun> all =
       learning::RunList(driver.scenario_ids, flags.trials, flags.seed);
 
@@ -306,6 +316,11 @@ std::function<int()> AddCompareCommand(CLI::App& app) {
   cmd->add_option("--data-dir", flags->data_dir,
                   "where ../shared/data lies (builtin:geb079 reads it)")
       ->capture_default_str();
+  cmd->add_option("--config", flags->config,
+                  "navigation suites: a `volohm navigate --config` file "
+                  "(rewards, planner limits, every rule's keys); its seed, "
+                  "episodes and controllers give way to this command's flags")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--out", flags->out,
                   "directory for manifest.json, runs.jsonl (appended as runs "
                   "finish), summary.json, report.md and the plots");

@@ -137,12 +137,12 @@ Shard ParseShard(const std::string& text) {
 
 RunRecord RunCompareRun(const CompareRun& run, const SuiteScenario& scenario,
                         const std::vector<NavController>& controllers,
-                        int episodes) {
-  NavOptions options;
+                        const NavOptions& settings) {
+  NavOptions options = settings;
   options.scenario = scenario.scenario;
   options.controllers = controllers;
   options.seed = run.seed;
-  options.episodes = episodes;
+  const int episodes = options.episodes;
   const NavResult result = RunNavigation(options);
   RunRecord record;
   record.run = run;

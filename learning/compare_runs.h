@@ -79,11 +79,13 @@ struct RunRecord {
   std::vector<ControllerOutcome> controllers;
 };
 
-// Runs every controller on the run's scenario and seed; `episodes` > 0
-// overrides the scenario's post-change budget.
+// Runs every controller on the run's scenario and seed, with `settings`'s
+// agent, rewards, planner limits and post-change budget (episodes > 0
+// overrides the scenario's); its scenario, controllers and seed are the
+// run's.
 RunRecord RunCompareRun(const CompareRun& run, const SuiteScenario& scenario,
                         const std::vector<NavController>& controllers,
-                        int episodes);
+                        const NavOptions& settings);
 
 nlohmann::json RunRecordToJson(const RunRecord& record);
 // Throws InputError (naming `source`) on a line that is not a record.

@@ -17,7 +17,8 @@ nlohmann::json CompareManifest::ToJson() const {
           {"trials", trials},
           {"seed", seed},
           {"episodes", episodes},
-          {"shard", shard}};
+          {"shard", shard},
+          {"settings", settings}};
 }
 
 CompareManifest CompareManifest::FromJson(const nlohmann::json& j,
@@ -31,6 +32,7 @@ CompareManifest CompareManifest::FromJson(const nlohmann::json& j,
     m.seed = j.at("seed").get<uint64_t>();
     m.episodes = j.at("episodes").get<int>();
     m.shard = j.at("shard").get<std::string>();
+    m.settings = j.at("settings");
     return m;
   } catch (const nlohmann::json::exception& e) {
     VOLOHM_THROW_UNLESS(false,
@@ -42,7 +44,7 @@ CompareManifest CompareManifest::FromJson(const nlohmann::json& j,
 bool CompareManifest::SameSweep(const CompareManifest& o) const {
   return suite == o.suite && scenarios == o.scenarios &&
          controllers == o.controllers && trials == o.trials && seed == o.seed &&
-         episodes == o.episodes;
+         episodes == o.episodes && settings == o.settings;
 }
 
 std::vector<nlohmann::json> ReadRunLines(const std::string& path) {

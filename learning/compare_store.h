@@ -23,6 +23,9 @@ struct CompareManifest {
   uint64_t seed = 0;
   int episodes = 0;
   std::string shard = "1/1";  // informational: shards of one sweep differ
+  // The run settings (NavConfigToJson of --config's options); null when
+  // they do not apply (sutton-barto).
+  nlohmann::json settings;
 
   nlohmann::json ToJson() const;
   static CompareManifest FromJson(const nlohmann::json& j,

@@ -44,7 +44,7 @@ void ApplyNavConfig(const std::string& text, const std::string& source,
   internal::AddAgentConfigKeys(top, source, o.agent);
   top.Apply();
   try {
-    o.Validate();
+    o.ValidateSettings();
   } catch (const core::InputError& e) {
     throw core::InputError(source + ": " + e.what());
   }

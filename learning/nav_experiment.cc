@@ -556,6 +556,10 @@ AgentConfig NavOptions::DefaultNavAgentConfig() {
 
 void NavOptions::Validate() const {
   scenario.Validate();
+  ValidateSettings();
+}
+
+void NavOptions::ValidateSettings() const {
   VOLOHM_THROW_UNLESS(!controllers.empty(), "no controller chosen");
   VOLOHM_THROW_UNLESS(episodes >= 0,
                       "episodes = " << episodes << ", expected >= 0");

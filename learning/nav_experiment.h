@@ -60,6 +60,8 @@ struct NavOptions {
   // event: <controller>_belief_before.bt and _after.bt (octovis opens them).
   std::string belief_dir;
   void Validate() const;
+  // Everything but the scenario.
+  void ValidateSettings() const;
 
   static AgentConfig DefaultNavAgentConfig();
 };

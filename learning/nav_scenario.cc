@@ -139,8 +139,8 @@ std::string CellText(core::Cell cell) {
 }  // namespace
 
 NavScenario GridNavScenario(std::string name, std::string description,
-                         std::vector<std::string> grid, core::Cell start,
-                         core::Cell goal, std::vector<NavEvent> events) {
+                            std::vector<std::string> grid, core::Cell start,
+                            core::Cell goal, std::vector<NavEvent> events) {
   NavScenario s;
   s.name = std::move(name);
   s.description = std::move(description);
@@ -293,22 +293,23 @@ NavScenario BuiltinScenario(const std::string& name,
     // The two cells whose blocking lengthens every shortest route (14 -> 16
     // moves) while the goal stays reachable.
     s = GridNavScenario(name,
-                     "Gymnasium's 8x8 lake lifted into 3D; two pillars cut "
-                     "every shortest route",
-                     Lake({"SFFFFFFF", "FFFFFFFF", "FFFHFFFF", "FFFFFHFF",
-                           "FFFHFFFF", "FHHFFFHF", "FHFFHFHF", "FFFHFFFG"}),
-                     {0, 0}, {7, 7}, {Block({{4, 4}, {6, 7}})});
+                        "Gymnasium's 8x8 lake lifted into 3D; two pillars cut "
+                        "every shortest route",
+                        Lake({"SFFFFFFF", "FFFFFFFF", "FFFHFFFF", "FFFFFHFF",
+                              "FFFHFFFF", "FHHFFFHF", "FHFFHFHF", "FFFHFFFG"}),
+                        {0, 0}, {7, 7}, {Block({{4, 4}, {6, 7}})});
   } else if (name == "blocking-maze") {
-    s = GridNavScenario(name,
-                     "Sutton and Barto's blocking maze (example 8.2): the gap "
-                     "in the wall moves from the right end to the left",
-                     Maze("########."), {5, 3}, {0, 8},
-                     {Block({{3, 8}}), Unblock({{3, 0}})});
+    s = GridNavScenario(
+        name,
+        "Sutton and Barto's blocking maze (example 8.2): the gap "
+        "in the wall moves from the right end to the left",
+        Maze("########."), {5, 3}, {0, 8},
+        {Block({{3, 8}}), Unblock({{3, 0}})});
   } else if (name == "shortcut-maze") {
     s = GridNavScenario(name,
-                     "Sutton and Barto's shortcut maze (example 8.3): a "
-                     "shorter gap opens at the right end of the wall",
-                     Maze(".########"), {5, 3}, {0, 8}, {Unblock({{3, 8}})});
+                        "Sutton and Barto's shortcut maze (example 8.3): a "
+                        "shorter gap opens at the right end of the wall",
+                        Maze(".########"), {5, 3}, {0, 8}, {Unblock({{3, 8}})});
   } else if (name == "warehouse") {
     s = GridNavScenario(
         name,

@@ -142,6 +142,27 @@ TEST_F(CompareCli, AKilledRunResumesToTheSameSummary) {
   std::filesystem::remove_all(dir);
 }
 
+// --config's settings reach the runs and the manifest; a sweep with other
+// settings does not resume into it.
+TEST(CompareCliConfig, SettingsReachTheRunsAndGuardTheResume) {
+  const std::string dir = Temp("config");
+  const std::string config = Temp("config.yaml");
+  std::ofstream(config) << "volitional:\n  spike: 0.5\n";
+  const std::string sweep =
+      "compare --scenarios builtin:frozenlake4x4 --trials 1 --quiet "
+      "--controllers volitional";
+  ASSERT_EQ(Volohm(sweep + " --config " + config + " --out " + dir).exit_code,
+            0);
+  const nlohmann::json manifest = nlohmann::json::parse(
+      volohm::core::ReadTextFile(dir + "/manifest.json", "manifest"));
+  EXPECT_EQ(manifest["settings"]["volitional"]["spike"], 0.5);
+  const CommandRun other = Volohm(sweep + " --out " + dir + " --resume");
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_THAT(other.output, HasSubstr("holds another sweep"));
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove(config);
+}
+
 // The book's mazes, step-wise: a summary per maze and its curves.
 TEST(CompareCliSuttonBarto, WritesCumulativeRewardPerMaze) {
   const std::string dir = Temp("sutton_barto");
