@@ -24,10 +24,6 @@ std::string Number(double value, int decimals) {
   return std::isfinite(value) ? core::Fixed(value, decimals) : "-";
 }
 
-nlohmann::json Finite(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
-}
-
 nlohmann::json CellsJson(const std::vector<core::Cell>& cells) {
   nlohmann::json out = nlohmann::json::array();
   for (const core::Cell& c : cells) out.push_back({c.row, c.col});
@@ -124,9 +120,9 @@ nlohmann::json NavigateSummaryJson(const NavResult& r) {
       events.push_back({{"controller", c.controller.name},
                         {"type", e.type},
                         {"source", e.source},
-                        {"true_time", Finite(e.true_time)},
-                        {"detected_time", Finite(e.detected_time)},
-                        {"latency", Finite(e.latency)},
+                        {"true_time", core::JsonNumber(e.true_time)},
+                        {"detected_time", core::JsonNumber(e.detected_time)},
+                        {"latency", core::JsonNumber(e.latency)},
                         {"cells", CellsJson(e.cells)}});
     }
     controllers[c.controller.name] = {
@@ -134,14 +130,14 @@ nlohmann::json NavigateSummaryJson(const NavResult& r) {
         {"mastered", c.mastered},
         {"pre_episodes", c.pre_episodes},
         {"recovered", c.recovered},
-        {"recovery_time", Finite(c.recovery_time)},
+        {"recovery_time", core::JsonNumber(c.recovery_time)},
         {"recovery_episodes", c.recovery_episodes > 0
                                   ? nlohmann::json(c.recovery_episodes)
                                   : nlohmann::json()},
         {"hazards", c.hazards},
         {"collisions", c.collisions},
-        {"path_length", Finite(c.path_length)},
-        {"optimal_length", Finite(c.optimal_length)},
+        {"path_length", core::JsonNumber(c.path_length)},
+        {"optimal_length", core::JsonNumber(c.optimal_length)},
         {"compute_ms", c.compute_ms},
         {"profile_ms",
          {{"sensing", c.sensing_ms},
@@ -167,8 +163,8 @@ nlohmann::json NavigateSummaryJson(const NavResult& r) {
        {{"name", s.name},
         {"episodes", r.options.episodes > 0 ? r.options.episodes : s.episodes},
         {"events", scenario_events}}},
-      {"optimal_before", Finite(r.optimal_before)},
-      {"optimal_after", Finite(r.optimal_after)},
+      {"optimal_before", core::JsonNumber(r.optimal_before)},
+      {"optimal_after", core::JsonNumber(r.optimal_after)},
       {"events", events},
       {"controllers", controllers}};
 }

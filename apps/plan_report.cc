@@ -33,10 +33,6 @@ std::string Exact(double value) {
   return out.str();
 }
 
-nlohmann::json Finite(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
-}
-
 core::Rgb PlannerColour(size_t index) {
   static const core::Rgb kPalette[] = {{214, 39, 40},   {31, 119, 180},
                                        {44, 160, 44},   {255, 127, 14},
@@ -119,11 +115,11 @@ nlohmann::json PlanSummaryJson(const planning::PlanningWorld& world,
     results[PlannerKindName(s.planner)] = {
         {"problems", s.problems},
         {"solved", s.solved},
-        {"median_plan_ms", Finite(s.median_plan_ms)},
-        {"median_length_ratio", Finite(s.median_ratio)},
-        {"max_length_ratio", Finite(s.max_ratio)},
+        {"median_plan_ms", core::JsonNumber(s.median_plan_ms)},
+        {"median_length_ratio", core::JsonNumber(s.median_ratio)},
+        {"max_length_ratio", core::JsonNumber(s.max_ratio)},
         {"validity_checks", s.validity_checks},
-        {"checks_per_second", Finite(s.checks_per_second)},
+        {"checks_per_second", core::JsonNumber(s.checks_per_second)},
         {"repeatable", s.repeatable}};
   }
   return {{"command", "plan"},

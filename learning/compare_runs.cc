@@ -7,14 +7,11 @@
 #include <sstream>
 
 #include "core/check.h"
+#include "core/json_file.h"
 #include "core/rng.h"
 
 namespace volohm::learning {
 namespace {
-
-nlohmann::json Finite(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
-}
 
 double NumberOr(const nlohmann::json& j, const char* key) {
   const auto it = j.find(key);
@@ -170,16 +167,17 @@ RunRecord RunCompareRun(const CompareRun& run, const SuiteScenario& scenario,
 nlohmann::json RunRecordToJson(const RunRecord& r) {
   nlohmann::json controllers = nlohmann::json::object();
   for (const ControllerOutcome& o : r.controllers) {
-    controllers[o.name] = {{"recovered", o.recovered},
-                           {"recovery_time", Finite(o.recovery_time)},
-                           {"post_time", Finite(o.post_time)},
-                           {"recovery_episodes", o.recovery_episodes},
-                           {"episode_budget", o.episode_budget},
-                           {"hazards", o.hazards},
-                           {"collisions", o.collisions},
-                           {"path_length", Finite(o.path_length)},
-                           {"optimal_length", Finite(o.optimal_length)},
-                           {"compute_ms", o.compute_ms}};
+    controllers[o.name] = {
+        {"recovered", o.recovered},
+        {"recovery_time", core::JsonNumber(o.recovery_time)},
+        {"post_time", core::JsonNumber(o.post_time)},
+        {"recovery_episodes", o.recovery_episodes},
+        {"episode_budget", o.episode_budget},
+        {"hazards", o.hazards},
+        {"collisions", o.collisions},
+        {"path_length", core::JsonNumber(o.path_length)},
+        {"optimal_length", core::JsonNumber(o.optimal_length)},
+        {"compute_ms", o.compute_ms}};
   }
   return {{"run", r.run.index},
           {"scenario", r.scenario_id},

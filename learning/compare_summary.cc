@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/check.h"
+#include "core/json_file.h"
 #include "core/rng.h"
 #include "core/text_table.h"
 
@@ -12,10 +13,6 @@ namespace volohm::learning {
 namespace {
 
 constexpr int kResamples = 2000;
-
-nlohmann::json Finite(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
-}
 
 const ControllerOutcome* Find(const RunRecord& r, const std::string& name) {
   for (const ControllerOutcome& o : r.controllers) {
@@ -120,19 +117,20 @@ nlohmann::json CompareSummaryToJson(const CompareSummary& summary) {
         {"n", s.n},
         {"recovered", s.recovered},
         {"recovery_time",
-         {{"median", Finite(s.time_median)},
-          {"iqm", Finite(s.time_iqm)},
+         {{"median", core::JsonNumber(s.time_median)},
+          {"iqm", core::JsonNumber(s.time_iqm)},
           {"ci95",
            std::isfinite(s.time_iqm)
                ? nlohmann::json{s.time_iqm_ci95.low, s.time_iqm_ci95.high}
                : nlohmann::json()}}},
-        {"hazards", {{"mean", Finite(s.hazards_mean)}}},
-        {"path_ratio", {{"median", Finite(s.path_ratio_median)}}},
-        {"compute_ms", {{"median", Finite(s.compute_ms_median)}}}};
+        {"hazards", {{"mean", core::JsonNumber(s.hazards_mean)}}},
+        {"path_ratio", {{"median", core::JsonNumber(s.path_ratio_median)}}},
+        {"compute_ms", {{"median", core::JsonNumber(s.compute_ms_median)}}}};
     c["recovery_episodes"] =
-        s.learner ? nlohmann::json{{"median", Finite(s.episodes_median)},
-                                   {"iqm", Finite(s.episodes_iqm)}}
-                  : nlohmann::json();
+        s.learner
+            ? nlohmann::json{{"median", core::JsonNumber(s.episodes_median)},
+                             {"iqm", core::JsonNumber(s.episodes_iqm)}}
+            : nlohmann::json();
     controllers[s.name] = c;
   }
   nlohmann::json comparisons = nlohmann::json::array();
@@ -140,9 +138,10 @@ nlohmann::json CompareSummaryToJson(const CompareSummary& summary) {
     comparisons.push_back(
         {{"controller", c.controller},
          {"against", c.against},
-         {"mann_whitney_p", Finite(c.mann_whitney_p)},
-         {"probability_of_improvement", Finite(c.probability_of_improvement)},
-         {"log_rank_p", Finite(c.log_rank_p)}});
+         {"mann_whitney_p", core::JsonNumber(c.mann_whitney_p)},
+         {"probability_of_improvement",
+          core::JsonNumber(c.probability_of_improvement)},
+         {"log_rank_p", core::JsonNumber(c.log_rank_p)}});
   }
   return {{"suite", summary.suite},
           {"runs", summary.runs},
