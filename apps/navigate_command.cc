@@ -6,6 +6,7 @@
 
 #include "apps/navigate_report.h"
 #include "core/atomic_file.h"
+#include "core/check.h"
 #include "core/progress.h"
 #include "learning/nav_config.h"
 #include "learning/nav_experiment.h"
@@ -32,10 +33,15 @@ struct NavigateFlags {
 int RunNavigate(const NavigateFlags& flags) {
   if (flags.list) {
     for (const std::string& name : learning::BuiltinScenarioNames()) {
-      const learning::NavScenario s =
-          learning::BuiltinScenario(name, flags.data_dir);
-      std::cout << "builtin:" << name << "  " << s.rows << "x" << s.cols << "  "
-                << s.description << "\n";
+      try {
+        const learning::NavScenario s =
+            learning::BuiltinScenario(name, flags.data_dir);
+        std::cout << "builtin:" << name << "  " << s.rows << "x" << s.cols
+                  << "  " << s.description << "\n";
+      } catch (const core::InputError& e) {
+        std::cout << "builtin:" << name << "  unavailable: " << e.what()
+                  << "\n";
+      }
     }
     return 0;
   }

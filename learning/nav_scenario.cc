@@ -207,6 +207,12 @@ void NavScenario::Validate() const {
   VOLOHM_THROW_UNLESS(!grid.empty() || !octree.empty(),
                       where << ": no world; expected world.grid or "
                                "world.octree");
+  // Checked here, not when a robot first needs it minutes into a sweep.
+  VOLOHM_THROW_UNLESS(
+      octree.empty() || std::filesystem::is_regular_file(octree),
+      where << ": the octree " << octree
+            << " is not a readable file (built-ins read "
+               "../shared/data; see --data-dir)");
   const auto positive = [&](double value, const char* key) {
     VOLOHM_THROW_UNLESS(
         value > 0 && std::isfinite(value),

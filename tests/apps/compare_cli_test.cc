@@ -224,6 +224,9 @@ INSTANTIATE_TEST_SUITE_P(
                    "/movingai/dao/arena.map --scen " VOLOHM_SHARED_DATA
                    "/movingai/room/8room_000.map.scen",
                    "8room_000.map.scen"},
+        BadCompare{"data_dir", "--suite builtin --data-dir /nonexistent",
+                   "the octree /nonexistent/octomap/geb079.bt is not a "
+                   "readable file"},
         BadCompare{"trials", "--suite builtin --trials 0",
                    "trials = 0, expected >= 1"}),
     [](const ::testing::TestParamInfo<BadCompare>& info) {
