@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
+#include <mutex>
 
 #include "core/check.h"
 #include "planning/path_check.h"
@@ -42,6 +44,21 @@ class TruthChecker : public planning::StateValidityChecker {
   const mapping::GroundTruthWorld& truth_;
   double radius_, z_min_, z_max_;
 };
+
+// A scenario's static octree is immutable ground truth: every world of a
+// process that uses the file shares one copy (a compare sweep builds
+// hundreds of worlds), for as long as one of them lives.
+std::shared_ptr<const mapping::WorldModel> LoadStaticOctree(
+    const std::string& path) {
+  static std::mutex mutex;
+  static std::map<std::string, std::weak_ptr<const mapping::WorldModel>> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (auto shared = cache[path].lock()) return shared;
+  auto loaded = std::make_shared<const mapping::WorldModel>(
+      mapping::WorldModel::Load(path));
+  cache[path] = loaded;
+  return loaded;
+}
 
 mapping::CellFrame FrameOf(const NavScenario& s) {
   mapping::CellFrame frame;
@@ -95,8 +112,7 @@ NavWorld::NavWorld(const NavScenario& scenario, uint64_t seed)
   // as a robot with a perfect map would see them.
   static_blocked_ = core::Grid<uint8_t>(frame_.rows, frame_.cols, 0);
   if (!scenario_.octree.empty()) {
-    static_octree_ = std::make_shared<const mapping::WorldModel>(
-        mapping::WorldModel::Load(scenario_.octree));
+    static_octree_ = LoadStaticOctree(scenario_.octree);
     truth_.SetStaticOctree(static_octree_);
     mapping::GridAbstractionOptions options;
     options.frame = frame_;
