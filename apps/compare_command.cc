@@ -200,6 +200,8 @@ int RunCompare(const CompareFlags& flags) {
                       "--suite and --scenarios exclude each other");
   VOLOHM_THROW_UNLESS(flags.threads >= 1,
                       "--threads " << flags.threads << ": expected >= 1");
+  VOLOHM_THROW_UNLESS(flags.trials >= 1,
+                      "--trials " << flags.trials << ": expected >= 1");
   VOLOHM_THROW_UNLESS(!flags.resume || !flags.out.empty(),
                       "--resume needs --out DIR");
   learning::CompareManifest manifest;

@@ -228,7 +228,7 @@ INSTANTIATE_TEST_SUITE_P(
                    "the octree /nonexistent/octomap/geb079.bt is not a "
                    "readable file"},
         BadCompare{"trials", "--suite builtin --trials 0",
-                   "trials = 0, expected >= 1"}),
+                   "--trials 0: expected >= 1"}),
     [](const ::testing::TestParamInfo<BadCompare>& info) {
       return std::string(info.param.name);
     });
