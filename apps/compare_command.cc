@@ -80,7 +80,8 @@ void PrintWritten(const std::string& dir,
 struct SuiteDriver {
   std::vector<std::string> scenario_ids;
   std::function<nlohmann::json(const learning::CompareRun&)> run;
-  // Prints the summary of `lines` and, with --out, writes it.
+  // Prints the summary of `lines` and, with --out, writes it (set once the
+  // manifest is complete: summary.json records it).
   std::function<void(const std::vector<nlohmann::json>&)> report;
   nlohmann::json settings;  // what the runs use beyond the manifest's keys
 };
@@ -89,21 +90,22 @@ struct SuiteDriver {
 std::function<void(const std::vector<nlohmann::json>&)> SuiteReport(
     const CompareFlags& flags, const learning::CompareManifest& m) {
   const std::string out = flags.out;
+  const nlohmann::json config = m.ToJson();
   if (m.suite == "sutton-barto") {
     const std::vector<std::string> agents = MazeAgents(m.controllers);
-    return [out, agents](const std::vector<nlohmann::json>& lines) {
+    return [out, agents, config](const std::vector<nlohmann::json>& lines) {
       const learning::SuttonBartoSummary summary =
           learning::SummarizeSuttonBarto(lines, agents);
       std::cout << learning::FormatSuttonBartoReport(summary);
       if (!out.empty())
-        PrintWritten(out, WriteSuttonBartoOutputs(out, summary));
+        PrintWritten(out, WriteSuttonBartoOutputs(out, summary, config));
     };
   }
   const auto controllers = learning::ParseCompareControllers(m.controllers);
   const std::string suite = m.suite;
   const uint64_t seed = m.seed;
-  return [out, controllers, suite,
-          seed](const std::vector<nlohmann::json>& lines) {
+  return [out, controllers, suite, seed,
+          config](const std::vector<nlohmann::json>& lines) {
     std::vector<learning::RunRecord> records;
     for (const nlohmann::json& line : lines) {
       records.push_back(learning::RunRecordFromJson(line, "runs.jsonl"));
@@ -111,14 +113,14 @@ std::function<void(const std::vector<nlohmann::json>&)> SuiteReport(
     const learning::CompareSummary summary =
         learning::SummarizeCompare(suite, controllers, records, seed);
     std::cout << learning::FormatCompareReport(summary);
-    if (!out.empty()) PrintWritten(out, WriteCompareOutputs(out, summary));
+    if (!out.empty())
+      PrintWritten(out, WriteCompareOutputs(out, summary, config));
   };
 }
 
 SuiteDriver MakeDriver(const CompareFlags& flags,
                        const learning::CompareManifest& manifest) {
   SuiteDriver driver;
-  driver.report = SuiteReport(flags, manifest);
   if (manifest.suite == "sutton-barto") {
     VOLOHM_THROW_UNLESS(flags.config.empty(),
                         "--config does not apply to the sutton-barto suite, "
@@ -176,8 +178,8 @@ int RunMerge(const CompareFlags& flags) {
       lines.emplace(line["run"].get<int>(), std::move(line));
     }
   }
-  const auto report = SuiteReport(flags, manifest);
   manifest.shard = "1/1";
+  const auto report = SuiteReport(flags, manifest);
   learning::RunStore store(flags.out, manifest, /*resume=*/false);
   std::vector<nlohmann::json> merged;
   for (auto& [index, line] : lines) {
@@ -226,9 +228,16 @@ int RunCompare(const CompareFlags& flags) {
   manifest.episodes = flags.episodes;
   manifest.shard = flags.shard;
   const learning::Shard shard = learning::ParseShard(flags.shard);
-  const SuiteDriver driver = MakeDriver(flags, manifest);
+  // The cheap checks first: controllers before scenarios are loaded.
+  if (manifest.suite == "sutton-barto") {
+    MazeAgents(manifest.controllers);
+  } else {
+    learning::ParseCompareControllers(manifest.controllers);
+  }
+  SuiteDriver driver = MakeDriver(flags, manifest);
   manifest.scenarios = driver.scenario_ids;
   manifest.settings = driver.settings;
+  driver.report = SuiteReport(flags, manifest);
   const std::vector<learning::CompareRun> all =
       learning::RunList(driver.scenario_ids, flags.trials, flags.seed);
 

@@ -50,10 +50,12 @@ std::string BoxData(const learning::CompareSummary& summary) {
 }  // namespace
 
 std::vector<std::string> WriteCompareOutputs(
-    const std::string& dir, const learning::CompareSummary& summary) {
+    const std::string& dir, const learning::CompareSummary& summary,
+    const nlohmann::json& config) {
   std::vector<std::string> written;
   nlohmann::json json = learning::CompareSummaryToJson(summary);
   json["command"] = "compare";
+  json["config"] = config;
   json["version"] = core::Version();
   core::WriteJsonAtomically(dir + "/summary.json", json);
   written.push_back("summary.json");
@@ -105,10 +107,12 @@ std::vector<std::string> WriteCompareOutputs(
 }
 
 std::vector<std::string> WriteSuttonBartoOutputs(
-    const std::string& dir, const learning::SuttonBartoSummary& summary) {
+    const std::string& dir, const learning::SuttonBartoSummary& summary,
+    const nlohmann::json& config) {
   std::vector<std::string> written;
   nlohmann::json json = learning::SuttonBartoSummaryToJson(summary);
   json["command"] = "compare";
+  json["config"] = config;
   json["version"] = core::Version();
   core::WriteJsonAtomically(dir + "/summary.json", json);
   written.push_back("summary.json");

@@ -5,6 +5,7 @@
 // recovery_box.png (box plots of the time to recover).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -14,13 +15,16 @@
 namespace volohm::apps {
 
 // Returns the names of the files written.
+// `config` (the sweep's manifest) goes into summary.json as it is.
 std::vector<std::string> WriteCompareOutputs(
-    const std::string& dir, const learning::CompareSummary& summary);
+    const std::string& dir, const learning::CompareSummary& summary,
+    const nlohmann::json& config);
 
 // The sutton-barto suite: summary.json, report.md and, per maze,
 // cumulative_<maze>.png (mean cumulative reward against steps, the change
 // marked), the shape of the book's figures 8.4 and 8.5.
 std::vector<std::string> WriteSuttonBartoOutputs(
-    const std::string& dir, const learning::SuttonBartoSummary& summary);
+    const std::string& dir, const learning::SuttonBartoSummary& summary,
+    const nlohmann::json& config);
 
 }  // namespace volohm::apps
