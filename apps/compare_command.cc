@@ -5,12 +5,12 @@
 #include <map>
 #include <memory>
 #include <set>
-#include <sstream>
 
 #include "apps/compare_report.h"
 #include "core/check.h"
 #include "core/parallel.h"
 #include "core/progress.h"
+#include "core/split.h"
 #include "core/text_file.h"
 #include "learning/compare_store.h"
 #include "learning/compare_summary.h"
@@ -42,18 +42,9 @@ struct CompareFlags {
 constexpr const char* kNavigationControllers =
     "planner,hybrid,fixed,volitional";
 
-std::vector<std::string> SplitList(const std::string& list) {
-  std::vector<std::string> items;
-  std::stringstream in(list);
-  for (std::string item; std::getline(in, item, ',');) {
-    if (!item.empty()) items.push_back(item);
-  }
-  return items;
-}
-
 // The tabular agents of the sutton-barto suite.
 std::vector<std::string> MazeAgents(const std::string& list) {
-  const std::vector<std::string> agents = SplitList(list);
+  const std::vector<std::string> agents = core::SplitCommaList(list);
   const std::vector<std::string>& known = learning::KnownAgentNames();
   for (const std::string& a : agents) {
     std::string names;
@@ -141,7 +132,8 @@ SuiteDriver MakeDriver(const CompareFlags& flags,
       manifest.suite == "movingai" ? learning::MovingAiScenarios(movingai)
       : flags.scenarios.empty()
           ? learning::SuiteScenarios(manifest.suite, flags.data_dir)
-          : learning::ScenarioList(SplitList(flags.scenarios), flags.data_dir));
+          : learning::ScenarioList(core::SplitCommaList(flags.scenarios),
+                                   flags.data_dir));
   for (const auto& s : *scenarios) driver.scenario_ids.push_back(s.id);
   const auto controllers =
       learning::ParseCompareControllers(manifest.controllers);

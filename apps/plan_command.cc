@@ -8,6 +8,7 @@
 #include "apps/plan_report.h"
 #include "core/check.h"
 #include "core/progress.h"
+#include "core/split.h"
 #include "mapping/movingai.h"
 #include "planning/ompl_benchmark.h"
 #include "planning/plan_job.h"
@@ -49,10 +50,8 @@ Eigen::Vector2d ParsePoint(const std::string& text, const std::string& flag) {
 
 std::vector<planning::PlannerKind> ParsePlanners(const std::string& list) {
   std::vector<planning::PlannerKind> kinds;
-  std::stringstream in(list);
-  std::string name;
-  while (std::getline(in, name, ',')) {
-    if (!name.empty()) kinds.push_back(planning::ParsePlannerKind(name));
+  for (const std::string& name : core::SplitCommaList(list)) {
+    kinds.push_back(planning::ParsePlannerKind(name));
   }
   VOLOHM_THROW_UNLESS(!kinds.empty(),
                       "--planner '" << list << "': expected a planner");

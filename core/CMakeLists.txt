@@ -11,6 +11,7 @@ add_library(volohm_core
   png_file.cc
   progress.cc
   rng.cc
+  split.cc
   text_file.cc
   statistics.cc
   text_table.cc

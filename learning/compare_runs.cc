@@ -9,6 +9,7 @@
 #include "core/check.h"
 #include "core/json_file.h"
 #include "core/rng.h"
+#include "core/split.h"
 
 namespace volohm::learning {
 namespace {
@@ -73,11 +74,8 @@ std::vector<SuiteScenario> ScenarioList(const std::vector<std::string>& specs,
 
 std::vector<NavController> ParseCompareControllers(const std::string& list) {
   std::vector<NavController> controllers;
-  std::stringstream in(list);
-  std::string item;
   const std::vector<std::string>& rules = KnownAgentNames();
-  while (std::getline(in, item, ',')) {
-    if (item.empty()) continue;
+  for (const std::string& item : core::SplitCommaList(list)) {
     const bool is_rule =
         std::find(rules.begin(), rules.end(), item) != rules.end();
     const bool is_other = item == "planner" || item.rfind("hybrid", 0) == 0;

@@ -4,11 +4,11 @@
 #include <chrono>
 #include <map>
 #include <memory>
-#include <sstream>
 #include <type_traits>
 
 #include "core/check.h"
 #include "core/rng.h"
+#include "core/split.h"
 #include "learning/episode.h"
 #include "learning/value_prior.h"
 #include "planning/grid_astar.h"
@@ -504,10 +504,7 @@ NavControllerResult RunPlanner(const NavOptions& options,
 
 std::vector<NavController> ParseNavControllers(const std::string& list) {
   std::vector<NavController> controllers;
-  std::stringstream in(list);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    if (item.empty()) continue;
+  for (const std::string& item : core::SplitCommaList(list)) {
     NavController c;
     const size_t colon = item.find(':');
     const std::string kind = item.substr(0, colon);

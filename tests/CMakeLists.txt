@@ -34,6 +34,7 @@ volohm_test(core_tests
   core/rng_test.cc
   core/sample_entropy_cases_test.cc
   core/statistics_test.cc
+  core/split_test.cc
   core/text_table_test.cc)
 
 volohm_test(mapping_tests
