@@ -7,6 +7,7 @@
 #include "core/check.h"
 #include "core/text_file.h"
 #include "learning/internal/yaml_section.h"
+#include "learning/sutton_barto.h"
 
 namespace volohm::learning {
 namespace {
@@ -29,11 +30,25 @@ std::vector<std::string> Lake(std::vector<std::string> rows) {
   return rows;
 }
 
-// Sutton and Barto's 6x9 mazes (examples 8.2 and 8.3): the wall is row 3,
-// the start below it, the goal in the top right corner.
-std::vector<std::string> Maze(const std::string& wall) {
-  return {".........", ".........", ".........",
-          wall,        ".........", "........."};
+// One of Sutton and Barto's mazes (learning/sutton_barto.h) as a grid
+// world: its layout before the change, and the change as events (cells that
+// turn walls block, cells that open unblock).
+NavScenario MazeScenario(const std::string& name,
+                         const std::string& description,
+                         const SuttonBartoMaze& maze) {
+  std::vector<core::Cell> blocked, opened;
+  for (int r = 0; r < static_cast<int>(maze.before.size()); ++r) {
+    for (int c = 0; c < static_cast<int>(maze.before[r].size()); ++c) {
+      const bool was = maze.before[r][c] == '#', is = maze.after[r][c] == '#';
+      if (!was && is) blocked.push_back({r, c});
+      if (was && !is) opened.push_back({r, c});
+    }
+  }
+  std::vector<NavEvent> events;
+  if (!blocked.empty()) events.push_back({NavEvent::Kind::kBlock, blocked, 0});
+  if (!opened.empty()) events.push_back({NavEvent::Kind::kUnblock, opened, 0});
+  return GridNavScenario(name, description, maze.before, maze.start, maze.goal,
+                         events);
 }
 
 NavScenario Geb079(const std::string& data_dir) {
@@ -305,17 +320,15 @@ NavScenario BuiltinScenario(const std::string& name,
                               "FFFHFFFF", "FHHFFFHF", "FHFFHFHF", "FFFHFFFG"}),
                         {0, 0}, {7, 7}, {Block({{4, 4}, {6, 7}})});
   } else if (name == "blocking-maze") {
-    s = GridNavScenario(
-        name,
-        "Sutton and Barto's blocking maze (example 8.2): the gap "
-        "in the wall moves from the right end to the left",
-        Maze("########."), {5, 3}, {0, 8},
-        {Block({{3, 8}}), Unblock({{3, 0}})});
+    s = MazeScenario(name,
+                     "Sutton and Barto's blocking maze (example 8.2): the gap "
+                     "in the wall moves from the right end to the left",
+                     SuttonBartoMazes()[0]);
   } else if (name == "shortcut-maze") {
-    s = GridNavScenario(name,
-                        "Sutton and Barto's shortcut maze (example 8.3): a "
-                        "shorter gap opens at the right end of the wall",
-                        Maze(".########"), {5, 3}, {0, 8}, {Unblock({{3, 8}})});
+    s = MazeScenario(name,
+                     "Sutton and Barto's shortcut maze (example 8.3): a "
+                     "shorter gap opens at the right end of the wall",
+                     SuttonBartoMazes()[1]);
   } else if (name == "warehouse") {
     s = GridNavScenario(
         name,
