@@ -11,7 +11,6 @@
 #include "core/parallel.h"
 #include "core/progress.h"
 #include "core/split.h"
-#include "core/text_file.h"
 #include "learning/compare_store.h"
 #include "learning/compare_summary.h"
 #include "learning/movingai_suite.h"
@@ -116,16 +115,22 @@ SuiteDriver MakeDriver(const CompareFlags& flags,
     VOLOHM_THROW_UNLESS(flags.config.empty(),
                         "--config does not apply to the sutton-barto suite, "
                         "which runs the settings of learning/sutton_barto.h");
+    const std::vector<std::string> agents = MazeAgents(manifest.controllers);
     const std::vector<learning::SuttonBartoMaze> mazes =
         learning::SuttonBartoMazes();
     for (const auto& m : mazes) driver.scenario_ids.push_back(m.name);
-    const std::vector<std::string> agents = MazeAgents(manifest.controllers);
     driver.run = [mazes, agents](const learning::CompareRun& run) {
       return learning::RunSuttonBarto(run.index, mazes[run.scenario], run.trial,
                                       run.seed, agents);
     };
     return driver;
   }
+  // The cheap checks (controllers, --config) before the scenarios load.
+  const auto controllers =
+      learning::ParseCompareControllers(manifest.controllers);
+  learning::NavOptions settings;
+  if (!flags.config.empty()) learning::LoadNavConfig(flags.config, settings);
+  settings.episodes = flags.episodes;
   learning::MovingAiSuiteOptions movingai = flags.movingai;
   movingai.seed = manifest.seed;
   const auto scenarios = std::make_shared<std::vector<learning::SuiteScenario>>(
@@ -135,11 +140,6 @@ SuiteDriver MakeDriver(const CompareFlags& flags,
           : learning::ScenarioList(core::SplitCommaList(flags.scenarios),
                                    flags.data_dir));
   for (const auto& s : *scenarios) driver.scenario_ids.push_back(s.id);
-  const auto controllers =
-      learning::ParseCompareControllers(manifest.controllers);
-  learning::NavOptions settings;
-  if (!flags.config.empty()) learning::LoadNavConfig(flags.config, settings);
-  settings.episodes = flags.episodes;
   driver.settings = learning::NavConfigToJson(settings);
   driver.run = [scenarios, controllers,
                 settings](const learning::CompareRun& run) {
@@ -149,23 +149,17 @@ SuiteDriver MakeDriver(const CompareFlags& flags,
   return driver;
 }
 
-learning::CompareManifest ReadManifest(const std::string& dir) {
-  const std::string path = dir + "/manifest.json";
-  return learning::CompareManifest::FromJson(
-      nlohmann::json::parse(core::ReadTextFile(path, "manifest"), nullptr,
-                            false),
-      path);
-}
-
 // Combines the run stores of shards into one.
 int RunMerge(const CompareFlags& flags) {
   VOLOHM_THROW_UNLESS(!flags.out.empty(), "--merge needs --out DIR");
-  learning::CompareManifest manifest = ReadManifest(flags.merge[0]);
+  learning::CompareManifest manifest =
+      learning::CompareManifest::Load(flags.merge[0]);
   std::map<int, nlohmann::json> lines;
   for (const std::string& dir : flags.merge) {
-    VOLOHM_THROW_UNLESS(ReadManifest(dir).SameSweep(manifest),
-                        dir << "/manifest.json is another sweep than "
-                            << flags.merge[0] << "/manifest.json");
+    VOLOHM_THROW_UNLESS(
+        learning::CompareManifest::Load(dir).SameSweep(manifest),
+        dir << "/manifest.json is another sweep than " << flags.merge[0]
+            << "/manifest.json");
     for (nlohmann::json& line : learning::ReadRunLines(dir + "/runs.jsonl")) {
       lines.emplace(line["run"].get<int>(), std::move(line));
     }
@@ -220,12 +214,6 @@ int RunCompare(const CompareFlags& flags) {
   manifest.episodes = flags.episodes;
   manifest.shard = flags.shard;
   const learning::Shard shard = learning::ParseShard(flags.shard);
-  // The cheap checks first: controllers before scenarios are loaded.
-  if (manifest.suite == "sutton-barto") {
-    MazeAgents(manifest.controllers);
-  } else {
-    learning::ParseCompareControllers(manifest.controllers);
-  }
   SuiteDriver driver = MakeDriver(flags, manifest);
   manifest.scenarios = driver.scenario_ids;
   manifest.settings = driver.settings;

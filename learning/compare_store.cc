@@ -41,6 +41,13 @@ CompareManifest CompareManifest::FromJson(const nlohmann::json& j,
   return {};
 }
 
+CompareManifest CompareManifest::Load(const std::string& dir) {
+  const std::string path = dir + "/manifest.json";
+  return FromJson(nlohmann::json::parse(core::ReadTextFile(path, "manifest"),
+                                        nullptr, false),
+                  path);
+}
+
 bool CompareManifest::SameSweep(const CompareManifest& o) const {
   return suite == o.suite && scenarios == o.scenarios &&
          controllers == o.controllers && trials == o.trials && seed == o.seed &&
@@ -81,10 +88,7 @@ RunStore::RunStore(const std::string& dir, const CompareManifest& manifest,
   const std::string runs_path = dir + "/runs.jsonl";
   const bool has_runs = std::filesystem::exists(runs_path);
   if (resume && has_runs) {
-    const CompareManifest old = CompareManifest::FromJson(
-        nlohmann::json::parse(core::ReadTextFile(manifest_path, "manifest"),
-                              nullptr, false),
-        manifest_path);
+    const CompareManifest old = CompareManifest::Load(dir);
     VOLOHM_THROW_UNLESS(old.SameSweep(manifest),
                         dir << " holds another sweep (" << manifest_path
                             << "); --resume continues the same suite, "

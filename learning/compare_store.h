@@ -30,6 +30,9 @@ struct CompareManifest {
   nlohmann::json ToJson() const;
   static CompareManifest FromJson(const nlohmann::json& j,
                                   const std::string& source);
+  // DIR/manifest.json; throws InputError naming it when it is missing or
+  // not a manifest.
+  static CompareManifest Load(const std::string& dir);
   // Everything but the shard.
   bool SameSweep(const CompareManifest& other) const;
 };
