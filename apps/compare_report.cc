@@ -47,17 +47,23 @@ std::string BoxData(const learning::CompareSummary& summary) {
   return dat.str();
 }
 
+// summary.json: a suite's summary, with the command, the sweep's config and
+// the version.
+void WriteSummaryJson(const std::string& dir, nlohmann::json summary,
+                      const nlohmann::json& config) {
+  summary["command"] = "compare";
+  summary["config"] = config;
+  summary["version"] = core::Version();
+  core::WriteJsonAtomically(dir + "/summary.json", summary);
+}
+
 }  // namespace
 
 std::vector<std::string> WriteCompareOutputs(
     const std::string& dir, const learning::CompareSummary& summary,
     const nlohmann::json& config) {
   std::vector<std::string> written;
-  nlohmann::json json = learning::CompareSummaryToJson(summary);
-  json["command"] = "compare";
-  json["config"] = config;
-  json["version"] = core::Version();
-  core::WriteJsonAtomically(dir + "/summary.json", json);
+  WriteSummaryJson(dir, learning::CompareSummaryToJson(summary), config);
   written.push_back("summary.json");
 
   std::ostringstream md;
@@ -110,11 +116,7 @@ std::vector<std::string> WriteSuttonBartoOutputs(
     const std::string& dir, const learning::SuttonBartoSummary& summary,
     const nlohmann::json& config) {
   std::vector<std::string> written;
-  nlohmann::json json = learning::SuttonBartoSummaryToJson(summary);
-  json["command"] = "compare";
-  json["config"] = config;
-  json["version"] = core::Version();
-  core::WriteJsonAtomically(dir + "/summary.json", json);
+  WriteSummaryJson(dir, learning::SuttonBartoSummaryToJson(summary), config);
   written.push_back("summary.json");
   std::ostringstream md;
   md << "# volohm compare --suite sutton-barto\n\nversion " << core::Version()
