@@ -26,6 +26,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 QUIET CONFIG)
 find_package(Threads REQUIRED)
+find_package(Ceres 2 REQUIRED)
 
 include(cmake/version.cmake)
 

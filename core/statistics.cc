@@ -154,6 +154,16 @@ TTestResult WelchTTest(const std::vector<double>& a,
   return r;
 }
 
+double StudentTQuantile(double probability, double dof) {
+  VOLOHM_THROW_UNLESS(
+      probability > 0 && probability < 1,
+      "a quantile's probability must lie in (0, 1), got " << probability);
+  VOLOHM_THROW_UNLESS(dof > 0, "Student's t needs dof > 0, got " << dof);
+  if (std::isinf(dof))
+    return boost::math::quantile(boost::math::normal(), probability);
+  return boost::math::quantile(boost::math::students_t(dof), probability);
+}
+
 double CohensD(const std::vector<double>& a, const std::vector<double>& b) {
   RequireFinite(a, "Cohen's d (sample a)", 2);
   RequireFinite(b, "Cohen's d (sample b)", 2);

@@ -55,6 +55,10 @@ TTestResult StudentTTest(const std::vector<double>& a,
 TTestResult WelchTTest(const std::vector<double>& a,
                        const std::vector<double>& b);
 
+// The `probability` quantile of Student's t with `dof` degrees of freedom
+// (dof > 0; +inf gives the normal quantile).
+double StudentTQuantile(double probability, double dof);
+
 // Cohen's d: (mean(a) - mean(b)) / pooled SD (divisor n_a + n_b - 2).
 double CohensD(const std::vector<double>& a, const std::vector<double>& b);
 

@@ -4,6 +4,7 @@ add_library(volohm_learning
   compare_runs.cc
   compare_store.cc
   compare_summary.cc
+  decay_fit.cc
   agent_factory.cc
   dyna_model.cc
   frozen_lake.cc
@@ -23,6 +24,7 @@ add_library(volohm_learning
   replicate_experiment.cc
   replicate_options.cc
   replicate_summary.cc
+  response_surface.cc
   simple_rules.cc
   subgoal_nav_env.cc
   sutton_barto.cc
@@ -31,4 +33,4 @@ add_library(volohm_learning
   volitional_rule.cc)
 target_link_libraries(volohm_learning
   PUBLIC volohm_planning volohm_mapping volohm_core
-  PRIVATE yaml-cpp Threads::Threads)
+  PRIVATE yaml-cpp Threads::Threads Ceres::ceres)

@@ -66,6 +66,7 @@ volohm_test(learning_slow_tests LABEL slow
 volohm_test(learning_tests
   learning/agent_factory_test.cc
   learning/compare_test.cc
+  learning/decay_fit_test.cc
   learning/dyna_model_test.cc
   learning/exploration_rules_test.cc
   learning/frozen_lake_test.cc
@@ -82,6 +83,7 @@ volohm_test(learning_tests
   learning/replicate_experiment_test.cc
   learning/replicate_options_test.cc
   learning/replicate_summary_test.cc
+  learning/response_surface_test.cc
   learning/volitional_rule_test.cc)
 
 volohm_test(apps_tests
