@@ -175,13 +175,15 @@ void WriteTrials(const std::string& dir, const ReplicateResult& r) {
 
 void WriteEpisodes(const std::string& dir, const ReplicateResult& r) {
   core::CsvTable t(
-      {"agent", "trial", "episode", "return", "steps", "epsilon", "sampen"});
+      {"agent", "trial", "episode", "return", "steps", "epsilon", "sampen",
+       "policy_entropy"});
   for (const auto& trial : r.trials) {
     for (const auto& e : trial.trace) {
       t.AddRow({trial.agent, std::to_string(trial.trial),
                 std::to_string(e.episode), core::FormatDouble(e.episode_return),
                 std::to_string(e.steps), core::FormatDouble(e.epsilon),
-                core::FormatDouble(e.sampen)});
+                core::FormatDouble(e.sampen),
+                core::FormatDouble(e.policy_entropy)});
     }
   }
   t.WriteAtomically(dir + "/episodes.csv");

@@ -237,4 +237,60 @@ SampleEntropyResult SampleEntropy(const std::vector<double>& x,
   return result;
 }
 
+PolicyEntropyWindow::PolicyEntropyWindow(int num_states, int num_actions,
+                                         int window_episodes)
+    : num_actions_(num_actions),
+      window_episodes_(window_episodes),
+      counts_(static_cast<size_t>(num_states) * num_actions, 0.0),
+      state_counts_(num_states, 0.0),
+      episodes_(1) {
+  VOLOHM_THROW_UNLESS(num_states > 0 && num_actions > 0,
+                      "policy entropy: needs states and actions, got "
+                          << num_states << " x " << num_actions);
+  VOLOHM_THROW_UNLESS(window_episodes > 0,
+                      "policy entropy: the window must be > 0 episodes, got "
+                          << window_episodes);
+}
+
+void PolicyEntropyWindow::Add(int state, int action) {
+  VOLOHM_DEMAND(state >= 0 && state < static_cast<int>(state_counts_.size()));
+  VOLOHM_DEMAND(action >= 0 && action < num_actions_);
+  const int pair = state * num_actions_ + action;
+  counts_[pair] += 1;
+  state_counts_[state] += 1;
+  total_ += 1;
+  episodes_.back().push_back(pair);
+}
+
+void PolicyEntropyWindow::EndEpisode() {
+  while (static_cast<int>(episodes_.size()) > window_episodes_) {
+    for (const int pair : episodes_.front()) {
+      counts_[pair] -= 1;
+      state_counts_[pair / num_actions_] -= 1;
+      total_ -= 1;
+    }
+    episodes_.pop_front();
+  }
+  episodes_.emplace_back();
+}
+
+void PolicyEntropyWindow::Clear() {
+  std::fill(counts_.begin(), counts_.end(), 0.0);
+  std::fill(state_counts_.begin(), state_counts_.end(), 0.0);
+  episodes_.assign(1, {});
+  total_ = 0;
+}
+
+double PolicyEntropyWindow::Bits() const {
+  if (total_ <= 0) return 0;
+  double bits = 0;
+  std::vector<double> row(num_actions_);
+  for (size_t s = 0; s < state_counts_.size(); ++s) {
+    if (state_counts_[s] <= 0) continue;
+    std::copy_n(counts_.begin() + s * num_actions_, num_actions_, row.begin());
+    bits += state_counts_[s] / total_ * EntropyBits(row);
+  }
+  return bits;
+}
+
 }  // namespace volohm::core

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <vector>
 
 namespace volohm::core {
@@ -20,6 +21,31 @@ double MutualInformationBits(const std::vector<double>& joint, int num_x,
 // < num_y.
 double MutualInformationBits(const std::vector<int>& x,
                              const std::vector<int>& y, int num_x, int num_y);
+
+// The policy entropy of a behaviour: the plug-in conditional entropy H(A | S),
+// in bits, of the (state, action) pairs of the last `window_episodes`
+// episodes. It is high while a learner's choices in a state still vary from
+// visit to visit (exploration, or greedy actions that keep changing), and
+// falls as its policy settles. A window of zero pairs gives 0.
+class PolicyEntropyWindow {
+ public:
+  PolicyEntropyWindow(int num_states, int num_actions, int window_episodes);
+  void Add(int state, int action);
+  // Closes the current episode, dropping the oldest one beyond the window.
+  void EndEpisode();
+  // Forgets every episode (at an Om event, so that the post-event trace sees
+  // post-event behaviour only).
+  void Clear();
+  double Bits() const;
+
+ private:
+  int num_actions_;
+  int window_episodes_;
+  std::vector<double> counts_;        // [state * num_actions + action]
+  std::vector<double> state_counts_;  // [state]
+  std::deque<std::vector<int>> episodes_;  // pair indices, oldest first
+  double total_ = 0;
+};
 
 enum class ToleranceRule {
   kAbsolute,      // tolerance = r

@@ -110,6 +110,7 @@ void ApplyReplicateConfig(const std::string& text, const std::string& source,
         Section s(v, source, "metrics");
         s.Field("mi_window", o.mi_window)
             .Field("sampen_window", o.sampen_window)
+            .Field("entropy_window", o.entropy_window)
             .Custom(
                 "sampen",
                 [&](const YAML::Node& e) {

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/check.h"
+#include "core/info_metrics.h"
 #include "core/parallel.h"
 #include "learning/episode.h"
 #include "learning/frozen_lake_values.h"
@@ -107,8 +108,11 @@ TrialResult RunReplicateTrial(const ReplicateOptions& options,
 
   // The recent actions across episodes, for the SampEn trace.
   std::deque<int> recent_actions;
-  const auto remember = [&](int /*state*/, int action) {
+  core::PolicyEntropyWindow entropy(env.NumStates(), env.NumActions(),
+                                    options.entropy_window);
+  const auto remember = [&](int state, int action) {
     if (!options.keep_traces) return;
+    entropy.Add(state, action);
     recent_actions.push_back(action);
     if (static_cast<int>(recent_actions.size()) > options.sampen_window) {
       recent_actions.pop_front();
@@ -124,11 +128,13 @@ TrialResult RunReplicateTrial(const ReplicateOptions& options,
       const EpisodeOutcome outcome = RunEpisode(env, agent, rng, remember);
       ++result.pretrain_episodes;
       result.steps += outcome.steps;
+      entropy.EndEpisode();
       if (options.keep_traces && options.pre_trace_episodes > 0) {
         // episode_epsilon() is still the epsilon this episode used.
         pre_trace.push_back({0, outcome.episode_return, outcome.steps,
                              agent.episode_epsilon(),
-                             std::numeric_limits<double>::quiet_NaN()});
+                             std::numeric_limits<double>::quiet_NaN(),
+                             entropy.Bits()});
         if (static_cast<int>(pre_trace.size()) > options.pre_trace_episodes)
           pre_trace.pop_front();
       }
@@ -155,6 +161,7 @@ TrialResult RunReplicateTrial(const ReplicateOptions& options,
           : options.event.cells;
   env.SetHoles(result.event_cells);
   agent.OnOmEvent();
+  entropy.Clear();
   GreedyOptimality optimal(env, options.greedy_tolerance);
 
   // Post-event episodes. The states and actions of each are kept for the metric
@@ -179,11 +186,13 @@ TrialResult RunReplicateTrial(const ReplicateOptions& options,
     episode_end.push_back(static_cast<int>(actions.size()));
     result.post_episodes = episode;
     result.steps += outcome.steps;
+    entropy.EndEpisode();
     if (options.keep_traces) {
       result.trace.push_back({episode, outcome.episode_return, outcome.steps,
                               agent.episode_epsilon(),
                               SampEnOf(recent_actions.begin(),
-                                       recent_actions.end(), options.sampen)});
+                                       recent_actions.end(), options.sampen),
+                              entropy.Bits()});
     }
     window.push_back(outcome.episode_return);
     window_sum += outcome.episode_return;

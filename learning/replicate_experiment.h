@@ -20,6 +20,10 @@ struct EpisodeTrace {
   double epsilon = 0;  // as set at the start of the episode
   double sampen =
       0;  // SampEn of the last `sampen_window` actions; NaN when undefined
+  // H(A | S) in bits over the last `entropy_window` episodes, this one
+  // included (core::PolicyEntropyWindow); after the event, over post-event
+  // episodes only.
+  double policy_entropy = 0;
 };
 
 struct Convergence {

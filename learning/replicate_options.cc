@@ -91,6 +91,9 @@ void ReplicateOptions::Validate() const {
                       "metrics.sampen_window = "
                           << sampen_window << " is invalid; expected > m + 1 = "
                           << sampen.m + 1);
+  VOLOHM_THROW_UNLESS(entropy_window > 0, "metrics.entropy_window = "
+                                               << entropy_window
+                                               << " is invalid; expected > 0");
   sampen.Validate();
   VOLOHM_THROW_UNLESS(min_post_episodes >= 0,
                       "min_post_episodes = " << min_post_episodes

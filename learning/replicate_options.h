@@ -84,6 +84,7 @@ struct ReplicateOptions {
   int mi_window = 20;
   core::SampleEntropyOptions sampen;  // m 2, r 0.2 x population SD, strict `<`
   int sampen_window = 100;            // actions in each SampEn trace point
+  int entropy_window = 10;  // episodes in each policy-entropy trace point
 
   // With traces kept, every trial runs at least this many post-event episodes
   // (or the budget), so that traces have a common length; convergence counts

@@ -363,6 +363,7 @@ nlohmann::json ConfigToJson(const ReplicateOptions& o) {
       {"metrics",
        {{"mi_window", o.mi_window},
         {"sampen_window", o.sampen_window},
+        {"entropy_window", o.entropy_window},
         {"sampen",
          {{"m", o.sampen.m},
           {"r", o.sampen.r},

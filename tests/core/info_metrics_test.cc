@@ -106,5 +106,35 @@ TEST(SampleEntropy, UndefinedWhenNoTemplatesMatch) {
   EXPECT_FALSE(r.defined());
 }
 
+TEST(PolicyEntropyWindow, IsTheConditionalEntropyOfTheWindowsPairs) {
+  PolicyEntropyWindow w(2, 4, 2);
+  EXPECT_DOUBLE_EQ(w.Bits(), 0);
+  // Episode 1: state 0 takes actions 0 and 1 once each (1 bit), state 1 takes
+  // action 2 twice (0 bits); H(A|S) = 0.5 * 1 + 0.5 * 0.
+  w.Add(0, 0);
+  w.Add(0, 1);
+  w.Add(1, 2);
+  w.Add(1, 2);
+  w.EndEpisode();
+  EXPECT_DOUBLE_EQ(w.Bits(), 0.5);
+  // Episode 2: state 1 takes action 3 twice: state 1 now has 2 x action 2
+  // and 2 x action 3 (1 bit), so H(A|S) = 1.
+  w.Add(1, 3);
+  w.Add(1, 3);
+  w.EndEpisode();
+  EXPECT_DOUBLE_EQ(w.Bits(), 1.0);
+  // Episode 3 pushes episode 1 out: only state 1 with actions 3, 3, 0, 0.
+  w.Add(1, 0);
+  w.Add(1, 0);
+  w.EndEpisode();
+  EXPECT_DOUBLE_EQ(w.Bits(), 1.0);
+  w.Add(1, 0);
+  w.EndEpisode();  // episodes 3 and 4: action 0 three times
+  EXPECT_DOUBLE_EQ(w.Bits(), 0.0);
+  w.Clear();
+  EXPECT_DOUBLE_EQ(w.Bits(), 0.0);
+  EXPECT_THROW(PolicyEntropyWindow(2, 4, 0), InputError);
+}
+
 }  // namespace
 }  // namespace volohm::core
