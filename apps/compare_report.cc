@@ -53,6 +53,7 @@ void WriteSummaryJson(const std::string& dir, nlohmann::json summary,
                       const nlohmann::json& config) {
   summary["command"] = "compare";
   summary["config"] = config;
+  summary["schema"] = core::kOutputSchema;
   summary["version"] = core::Version();
   core::WriteJsonAtomically(dir + "/summary.json", summary);
 }

@@ -157,6 +157,7 @@ nlohmann::json NavigateSummaryJson(const NavResult& r) {
   }
   return {
       {"command", "navigate"},
+      {"schema", core::kOutputSchema},
       {"version", core::Version()},
       {"config", learning::NavConfigToJson(r.options)},
       {"scenario",

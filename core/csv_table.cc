@@ -2,9 +2,11 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 
 #include "core/atomic_file.h"
 #include "core/check.h"
+#include "core/text_file.h"
 
 namespace volohm::core {
 namespace {
@@ -56,6 +58,111 @@ std::string FormatDouble(double value) {
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
   return std::string(buffer, result.ptr);
+}
+
+namespace {
+
+// Splits `text` into records of fields; quoted fields may hold commas,
+// doubled quotes and newlines.
+std::vector<std::vector<std::string>> ParseCsv(const std::string& text) {
+  std::vector<std::vector<std::string>> records;
+  std::vector<std::string> record;
+  std::string field;
+  bool quoted = false, any = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char ch = text[i];
+    if (quoted) {
+      if (ch == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+        field += '"';
+        ++i;
+      } else if (ch == '"') {
+        quoted = false;
+      } else {
+        field += ch;
+      }
+      continue;
+    }
+    if (ch == '"') {
+      quoted = true;
+      any = true;
+    } else if (ch == ',') {
+      record.push_back(field);
+      field.clear();
+      any = true;
+    } else if (ch == '\n' || ch == '\r') {
+      if (ch == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
+      if (any || !field.empty()) {
+        record.push_back(field);
+        records.push_back(record);
+      }
+      record.clear();
+      field.clear();
+      any = false;
+    } else {
+      field += ch;
+      any = true;
+    }
+  }
+  if (any || !field.empty()) {
+    record.push_back(field);
+    records.push_back(record);
+  }
+  return records;
+}
+
+}  // namespace
+
+CsvDocument CsvDocument::Read(const std::string& path) {
+  CsvDocument doc;
+  doc.path_ = path;
+  auto records = ParseCsv(ReadTextFile(path, "CSV file"));
+  VOLOHM_THROW_UNLESS(!records.empty(), path << ": the CSV file is empty");
+  doc.header_ = records.front();
+  for (size_t i = 1; i < records.size(); ++i) {
+    VOLOHM_THROW_UNLESS(records[i].size() == doc.header_.size(),
+                        path << ":" << i + 1 << ": " << records[i].size()
+                             << " fields; the header has "
+                             << doc.header_.size());
+    doc.rows_.push_back(std::move(records[i]));
+  }
+  return doc;
+}
+
+int CsvDocument::Column(const std::string& name) const {
+  for (size_t i = 0; i < header_.size(); ++i) {
+    if (header_[i] == name) return static_cast<int>(i);
+  }
+  VOLOHM_THROW_UNLESS(false, path_ << ": the header has no column '" << name
+                                   << "'");
+  return -1;
+}
+
+std::string CsvDocument::Where(int row, int column) const {
+  return path_ + ":" + std::to_string(row + 2) + ": column '" +
+         header_[column] + "'";
+}
+
+const std::string& CsvDocument::Text(int row, int column) const {
+  return rows_.at(row).at(column);
+}
+
+double CsvDocument::Number(int row, int column) const {
+  const std::string& text = Text(row, column);
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  VOLOHM_THROW_UNLESS(!text.empty() && end == text.c_str() + text.size(),
+                      Where(row, column) << ": '" << text
+                                         << "' is not a number");
+  return value;
+}
+
+int CsvDocument::Integer(int row, int column) const {
+  const double value = Number(row, column);
+  VOLOHM_THROW_UNLESS(std::isfinite(value) && value == std::floor(value) &&
+                          std::fabs(value) < 2e9,
+                      Where(row, column) << ": '" << Text(row, column)
+                                         << "' is not an integer");
+  return static_cast<int>(value);
 }
 
 }  // namespace volohm::core

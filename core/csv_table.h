@@ -24,6 +24,29 @@ class CsvTable {
   std::vector<std::vector<std::string>> rows_;
 };
 
+// A CSV file read back: its header and rows (RFC 4180 quotes honoured). Every
+// accessor's error names the file, the line and the column.
+class CsvDocument {
+ public:
+  // Throws InputError when the file cannot be read, is empty, or a row's
+  // field count differs from the header's.
+  static CsvDocument Read(const std::string& path);
+  int num_rows() const { return static_cast<int>(rows_.size()); }
+  // The index of `name`; throws InputError when the header lacks it.
+  int Column(const std::string& name) const;
+  const std::string& Text(int row, int column) const;
+  // The field as a number ("nan", "inf" accepted); throws InputError when it
+  // is not one.
+  double Number(int row, int column) const;
+  int Integer(int row, int column) const;
+
+ private:
+  std::string Where(int row, int column) const;
+  std::string path_;
+  std::vector<std::string> header_;
+  std::vector<std::vector<std::string>> rows_;
+};
+
 // Shortest text that reads back as the same double ("nan" and "inf" as such).
 std::string FormatDouble(double value);
 

@@ -28,6 +28,10 @@ add_library(volohm_learning
   simple_rules.cc
   subgoal_nav_env.cc
   sutton_barto.cc
+  tune_analysis.cc
+  tune_data.cc
+  tune_summary.cc
+  tune_sweep.cc
   value_prior.cc
   vdbe_rule.cc
   volitional_rule.cc)

@@ -5,13 +5,15 @@
 
 #include "core/atomic_file.h"
 #include "core/check.h"
+#include "core/version.h"
 #include "core/json_file.h"
 #include "core/text_file.h"
 
 namespace volohm::learning {
 
 nlohmann::json CompareManifest::ToJson() const {
-  return {{"suite", suite},
+  return {{"schema", core::kOutputSchema},
+          {"suite", suite},
           {"scenarios", scenarios},
           {"controllers", controllers},
           {"trials", trials},

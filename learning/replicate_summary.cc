@@ -15,13 +15,6 @@ namespace {
 
 constexpr double kAlpha = 0.05;
 
-std::vector<double> EpisodesOf(const std::vector<const TrialResult*>& trials,
-                               Criterion c) {
-  std::vector<double> x;
-  for (const auto* t : trials) x.push_back(t->by(c).episodes);
-  return x;
-}
-
 core::CensoredSample CensoredOf(const std::vector<const TrialResult*>& trials,
                                 Criterion c) {
   core::CensoredSample sample;
@@ -46,56 +39,78 @@ MeanSd SummarizeFinite(const std::vector<double>& values) {
   return out;
 }
 
-EpisodesSummary SummarizeEpisodes(const std::vector<const TrialResult*>& trials,
-                                  Criterion c, const ReplicateOptions& options,
-                                  const std::string& agent) {
+}  // namespace
+
+EpisodesSummary SummarizeEpisodeCounts(const core::CensoredSample& sample,
+                                       int resamples, core::Rng& rng) {
   EpisodesSummary s;
-  const std::vector<double> x = EpisodesOf(trials, c);
+  const std::vector<double>& x = sample.time;
   s.n = static_cast<int>(x.size());
-  for (const auto* t : trials) s.converged += t->by(c).converged ? 1 : 0;
+  for (const bool o : sample.observed) s.converged += o ? 1 : 0;
   s.censored = s.n - s.converged;
   s.mean = core::Mean(x);
   s.sd = x.size() > 1 ? core::StandardDeviation(x, 1)
                       : std::numeric_limits<double>::quiet_NaN();
   s.median = core::Median(x);
   s.iqm = core::InterquartileMean(x);
-  core::Rng rng(core::DeriveSeed(
-      options.seed, std::string("bootstrap-") + CriterionName(c), agent, 0));
   s.iqm_ci95 = core::BootstrapCi(
       x,
       [](const std::vector<double>& sorted) {
         return core::InterquartileMeanOfSorted(sorted);
       },
-      options.bootstrap_resamples, 0.95, rng);
-  s.km_median = core::KaplanMeier(CensoredOf(trials, c)).median;
+      resamples, 0.95, rng);
+  s.km_median = core::KaplanMeier(sample).median;
   return s;
 }
 
-Comparison Compare(const ReplicateResult& result, const std::string& a,
-                   const std::string& b, Criterion c) {
-  const auto ta = result.TrialsOf(a), tb = result.TrialsOf(b);
-  const auto xa = EpisodesOf(ta, c), xb = EpisodesOf(tb, c);
+Comparison CompareEpisodeCounts(const core::CensoredSample& a,
+                                const core::CensoredSample& b) {
   Comparison cmp;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (a.time.size() >= 2 && b.time.size() >= 2) {
+    cmp.student = core::StudentTTest(a.time, b.time);
+    cmp.welch = core::WelchTTest(a.time, b.time);
+    cmp.cohens_d = core::CohensD(a.time, b.time);
+  } else {
+    cmp.student = cmp.welch = {nan, nan, nan};
+    cmp.cohens_d = nan;
+  }
+  cmp.mi_welch = {nan, nan, nan};
+  cmp.mann_whitney = core::MannWhitneyU(a.time, b.time);
+  cmp.logrank = core::LogRankTest(a, b);
+  return cmp;
+}
+
+namespace {
+
+EpisodesSummary SummarizeEpisodes(const std::vector<const TrialResult*>& trials,
+                                  Criterion c, const ReplicateOptions& options,
+                                  const std::string& agent) {
+  core::Rng rng(core::DeriveSeed(
+      options.seed, std::string("bootstrap-") + CriterionName(c), agent, 0));
+  return SummarizeEpisodeCounts(CensoredOf(trials, c),
+                                options.bootstrap_resamples, rng);
+}
+
+}  // namespace
+
+Comparison CompareAgents(const ReplicateResult& result, const std::string& a,
+                         const std::string& b, Criterion c) {
+  const auto ta = result.TrialsOf(a), tb = result.TrialsOf(b);
+  Comparison cmp = CompareEpisodeCounts(CensoredOf(ta, c), CensoredOf(tb, c));
   cmp.a = a;
   cmp.b = b;
   cmp.criterion = c;
-  if (xa.size() >= 2 && xb.size() >= 2) {
-    cmp.student = core::StudentTTest(xa, xb);
-    cmp.welch = core::WelchTTest(xa, xb);
-    cmp.cohens_d = core::CohensD(xa, xb);
+  if (ta.size() >= 2 && tb.size() >= 2) {
     std::vector<double> mia, mib;
     for (const auto* t : ta) mia.push_back(t->mi_bits);
     for (const auto* t : tb) mib.push_back(t->mi_bits);
     cmp.mi_welch = core::WelchTTest(mia, mib);
-  } else {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    cmp.student = cmp.welch = cmp.mi_welch = {nan, nan, nan};
-    cmp.cohens_d = nan;
   }
-  cmp.mann_whitney = core::MannWhitneyU(xa, xb);
-  cmp.logrank = core::LogRankTest(CensoredOf(ta, c), CensoredOf(tb, c));
   return cmp;
 }
+
+namespace {
 
 std::string Format(double v, int decimals = 2) {
   return core::Fixed(v, decimals);
@@ -165,7 +180,7 @@ std::vector<Claim> JudgeClaims(const ReplicateResult& result,
              "Random fails to converge consistently: mean 482.14 (SD 42.89)",
              "", Verdict::kNotTestable};
   if (vol && fixed && random && vr) {
-    const Comparison rf = Compare(result, "random", "fixed", c);
+    const Comparison rf = CompareAgents(result, "random", "fixed", c);
     const auto& r = random->by(c);
     std::ostringstream m;
     m << "Random mean " << Format(r.mean) << " with " << r.censored << "/"
@@ -201,7 +216,9 @@ nlohmann::json IntervalJson(const core::Interval& ci) {
       {core::JsonNumber(ci.low), core::JsonNumber(ci.high)});
 }
 
-nlohmann::json EpisodesJson(const EpisodesSummary& s) {
+}  // namespace
+
+nlohmann::json EpisodesSummaryToJson(const EpisodesSummary& s) {
   return {{"n", s.n},
           {"converged", s.converged},
           {"censored", s.censored},
@@ -213,13 +230,17 @@ nlohmann::json EpisodesJson(const EpisodesSummary& s) {
           {"km_median", core::JsonNumber(s.km_median)}};
 }
 
+namespace {
+
 nlohmann::json MeanSdJson(const MeanSd& m) {
   return {{"n", m.n},
           {"mean", core::JsonNumber(m.mean)},
           {"sd", core::JsonNumber(m.sd)}};
 }
 
-nlohmann::json ComparisonJson(const Comparison& c) {
+}  // namespace
+
+nlohmann::json ComparisonToJson(const Comparison& c) {
   return {
       {"a", c.a},
       {"b", c.b},
@@ -238,8 +259,6 @@ nlohmann::json ComparisonJson(const Comparison& c) {
       {"logrank_p", core::JsonNumber(c.logrank.p)},
       {"mi_welch_p", core::JsonNumber(c.mi_welch.p)}};
 }
-
-}  // namespace
 
 const char* VerdictName(Verdict verdict) {
   switch (verdict) {
@@ -318,7 +337,7 @@ ReplicateSummary Summarize(const ReplicateResult& result) {
                                : Criterion::kGreedy}) {
     for (const auto& name : options.agents) {
       if (!has_volitional || name == "volitional") continue;
-      s.comparisons.push_back(Compare(result, "volitional", name, c));
+      s.comparisons.push_back(CompareAgents(result, "volitional", name, c));
     }
   }
   s.claims = JudgeClaims(result, s);
@@ -401,18 +420,18 @@ nlohmann::json SummaryToJson(const ReplicateResult& result,
                       {"mastered", a.mastered},
                       {"converged", h.converged},
                       {"censored", h.censored},
-                      {"episodes_to_convergence", EpisodesJson(h)},
+                      {"episodes_to_convergence", EpisodesSummaryToJson(h)},
                       {"mi_bits", MeanSdJson(a.mi_bits)},
                       {"sampen", MeanSdJson(a.sampen)},
                       {"triggers_after_event", a.triggers_after_event}};
-    criteria["greedy"][a.name] = EpisodesJson(a.greedy);
-    criteria["behaviour"][a.name] = EpisodesJson(a.behaviour);
+    criteria["greedy"][a.name] = EpisodesSummaryToJson(a.greedy);
+    criteria["behaviour"][a.name] = EpisodesSummaryToJson(a.behaviour);
   }
   nlohmann::json comparisons = nlohmann::json::array();
   nlohmann::json all_comparisons = nlohmann::json::array();
   for (const auto& c : summary.comparisons) {
-    if (c.criterion == headline) comparisons.push_back(ComparisonJson(c));
-    all_comparisons.push_back(ComparisonJson(c));
+    if (c.criterion == headline) comparisons.push_back(ComparisonToJson(c));
+    all_comparisons.push_back(ComparisonToJson(c));
   }
   nlohmann::json claims = nlohmann::json::array();
   for (const auto& c : summary.claims) {
@@ -422,6 +441,7 @@ nlohmann::json SummaryToJson(const ReplicateResult& result,
                       {"verdict", VerdictName(c.verdict)}});
   }
   return {{"command", "replicate"},
+          {"schema", core::kOutputSchema},
           {"version", core::Version()},
           {"config", ConfigToJson(result.options)},
           {"headline_criterion", CriterionName(headline)},

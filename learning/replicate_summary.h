@@ -96,7 +96,23 @@ struct ReplicateSummary {
 
 ReplicateSummary Summarize(const ReplicateResult& result);
 
-// The `summary.json` document: config, paper, agents, comparisons (headline
+// The distribution of post-event episode counts (censored runs at their
+// budget, observed = converged), the IQM's interval bootstrapped with `rng`.
+EpisodesSummary SummarizeEpisodeCounts(const core::CensoredSample& sample,
+                                       int resamples, core::Rng& rng);
+// The tests of sample a against sample b (t, Welch, d, Mann-Whitney,
+// log-rank; no MI: mi_welch is NaN). `a`, `b` and `criterion` are left unset.
+Comparison CompareEpisodeCounts(const core::CensoredSample& a,
+                                const core::CensoredSample& b);
+
+// The tests of `a` against `b` (agents of `result`) under criterion `c`.
+Comparison CompareAgents(const ReplicateResult& result, const std::string& a,
+                         const std::string& b, Criterion c);
+
+nlohmann::json EpisodesSummaryToJson(const EpisodesSummary& s);
+nlohmann::json ComparisonToJson(const Comparison& c);
+
+// The `summary.json` document: schema, config, paper, agents, comparisons (headline
 // criterion), criteria (both), claims, timing and version.
 nlohmann::json SummaryToJson(const ReplicateResult& result,
                              const ReplicateSummary& summary);

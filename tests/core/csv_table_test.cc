@@ -1,5 +1,7 @@
 #include "core/csv_table.h"
 
+#include "core/check.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,6 +22,28 @@ TEST(CsvTable, FormatDoubleRoundTrips) {
   EXPECT_EQ(std::stod(FormatDouble(1.0 / 3)), 1.0 / 3);
   EXPECT_EQ(FormatDouble(NAN), "nan");
   EXPECT_EQ(FormatDouble(-INFINITY), "-inf");
+}
+
+TEST(CsvDocument, ReadsBackWhatCsvTableWrites) {
+  const std::string path = ::testing::TempDir() + "/read_back.csv";
+  CsvTable t({"name", "value"});
+  t.AddRow({"plain", "1.5"});
+  t.AddRow({"with, comma and \"quotes\"", "nan"});
+  t.WriteAtomically(path);
+  const CsvDocument doc = CsvDocument::Read(path);
+  ASSERT_EQ(doc.num_rows(), 2);
+  EXPECT_EQ(doc.Text(1, doc.Column("name")), "with, comma and \"quotes\"");
+  EXPECT_DOUBLE_EQ(doc.Number(0, doc.Column("value")), 1.5);
+  EXPECT_TRUE(std::isnan(doc.Number(1, 1)));
+  try {
+    doc.Integer(0, 1);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":2: column 'value'"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(doc.Column("missing"), InputError);
 }
 
 }  // namespace
