@@ -8,6 +8,8 @@ add_executable(volohm
   plan_command.cc
   plan_report.cc
   replicate_command.cc
-  replicate_report.cc)
+  replicate_report.cc
+  tune_command.cc
+  tune_report.cc)
 target_link_libraries(volohm PRIVATE volohm_learning volohm_planning volohm_mapping volohm_core CLI11::CLI11)
 set_target_properties(volohm PROPERTIES OUTPUT_NAME volohm)

@@ -9,6 +9,7 @@
 #include "apps/navigate_command.h"
 #include "apps/plan_command.h"
 #include "apps/replicate_command.h"
+#include "apps/tune_command.h"
 #include "core/check.h"
 #include "core/version.h"
 
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   const auto plan = volohm::apps::AddPlanCommand(app);
   const auto navigate = volohm::apps::AddNavigateCommand(app);
   const auto compare = volohm::apps::AddCompareCommand(app);
+  const auto tune = volohm::apps::AddTuneCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("plan")) return plan();
     if (app.got_subcommand("navigate")) return navigate();
     if (app.got_subcommand("compare")) return compare();
+    if (app.got_subcommand("tune")) return tune();
   } catch (const volohm::core::InputError& e) {
     std::cerr << "volohm: " << e.what() << "\n";
     return 2;

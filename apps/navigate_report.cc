@@ -162,6 +162,7 @@ nlohmann::json NavigateSummaryJson(const NavResult& r) {
       {"config", learning::NavConfigToJson(r.options)},
       {"scenario",
        {{"name", s.name},
+        {"spec", s.spec},
         {"episodes", r.options.episodes > 0 ? r.options.episodes : s.episodes},
         {"events", scenario_events}}},
       {"optimal_before", core::JsonNumber(r.optimal_before)},

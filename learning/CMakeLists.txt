@@ -31,7 +31,7 @@ add_library(volohm_learning
   tune_analysis.cc
   tune_data.cc
   tune_summary.cc
-  tune_sweep.cc
+  tune_target.cc
   value_prior.cc
   vdbe_rule.cc
   volitional_rule.cc)

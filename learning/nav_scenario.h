@@ -43,6 +43,7 @@ struct NavEventTiming {
 
 struct NavScenario {
   std::string name;
+  std::string spec;  // as ResolveScenario was given it: builtin:NAME or a path
   std::string description;  // one line, for `volohm navigate --list`
 
   // The world: a grid (rows of text), or an octree file plus the grid frame

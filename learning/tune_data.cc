@@ -118,7 +118,10 @@ void ReadReplicate(const std::string& dir, const nlohmann::json& summary,
   ReadTraces(dir + "/episodes.csv", {"agent", "trial", nullptr,
                                      "policy_entropy"},
              data);
-  if (data.config.is_null()) data.config = summary.at("config");
+  if (data.config.is_null()) {
+    data.config = summary.at("config");
+    data.base_rate = rate;
+  }
   data.decay = options.agent.volitional.decay;
 }
 
@@ -146,7 +149,14 @@ void ReadNavigate(const std::string& dir, const nlohmann::json& summary,
   ReadTraces(dir + "/episodes.csv", {"controller", nullptr, "post_event",
                                      nullptr},
              data);
-  if (data.config.is_null()) data.config = summary.at("config");
+  const nlohmann::json& scenario = Member(summary, "scenario", path);
+  data.scenarios.push_back(scenario.value("spec", ""));
+  VOLOHM_THROW_UNLESS(!data.scenarios.back().empty(),
+                      path << ": the scenario has no \"spec\"");
+  if (data.config.is_null()) {
+    data.config = summary.at("config");
+    data.base_rate = rate;
+  }
   data.decay = options.agent.volitional.decay;
 }
 
@@ -166,7 +176,11 @@ void ReadCompare(const std::string& dir, TuneData& data) {
              !o.recovered);
     }
   }
-  if (data.config.is_null()) data.config = manifest.settings;
+  if (data.config.is_null()) {
+    data.config = manifest.settings;
+    data.base_rate = rate;
+  }
+  for (const std::string& id : manifest.scenarios) data.scenarios.push_back(id);
   data.decay = options.agent.volitional.decay;
 }
 

@@ -37,10 +37,13 @@ struct TuneData {
   std::string kind;   // replicate, navigate or compare (the first input's)
   std::string agent;  // the rule whose runs enter the surface
   VolitionalDecay decay = VolitionalDecay::kMultiplicative;
+  double base_rate = 0;  // lambda of `config`: the default the tuning beats
   // The first input's `config` block (replicate, navigate) or its settings
   // (compare): the base of tuned.json and of the validation runs.
   nlohmann::json config;
   std::vector<std::string> sources;
+  // navigate and compare logs: the scenarios they ran (builtin:NAME or paths).
+  std::vector<std::string> scenarios;
   std::vector<TuneTrace> traces;  // every agent's
   std::vector<TuneRun> runs;      // `agent`'s only
 };

@@ -172,6 +172,7 @@ nlohmann::json TuneSummaryToJson(const TuneOutcome& o,
       {"invocation", invocation},
       {"data",
        {{"kind", o.data.kind},
+        {"target", o.target},
         {"agent", o.data.agent},
         {"sources", o.data.sources},
         {"traces", o.data.traces.size()},
@@ -188,13 +189,10 @@ nlohmann::json TuneSummaryToJson(const TuneOutcome& o,
       {"wall_seconds", o.wall_seconds}};
   if (o.validation) {
     const Validation& v = *o.validation;
-    nlohmann::json val = {{"seed", v.seed},
-                          {"trials", v.trials},
-                          {"criterion", CriterionName(v.result.options.criterion)},
-                          {"verdict", v.verdict}};
+    nlohmann::json val = {
+        {"seed", v.seed}, {"trials", v.trials}, {"verdict", v.verdict}};
     for (const ValidationArm& arm : v.arms) {
-      const AgentSummary* s = v.summary.Find(arm.name);
-      nlohmann::json a = EpisodesSummaryToJson(s->by(v.result.options.criterion));
+      nlohmann::json a = EpisodesSummaryToJson(arm.summary);
       a["rate"] = arm.rate;
       val[arm.name == "grid-best" ? "grid_best" : arm.name] = a;
     }
@@ -210,9 +208,10 @@ nlohmann::json TuneSummaryToJson(const TuneOutcome& o,
 std::string FormatTuneReport(const TuneOutcome& o) {
   std::ostringstream out;
   const SurfaceFit& s = o.analysis.surface;
-  out << "volohm tune: agent " << o.data.agent << ", " << o.data.runs.size()
-      << " runs at " << s.groups.size() << " decay rates (" << o.data.kind
-      << "; " << DecayRateName(o.data.decay) << ")\n\n";
+  out << "volohm tune: " << o.data.agent << " on " << o.target << ", "
+      << o.data.runs.size() << " runs at " << s.groups.size()
+      << " decay rates (" << DecayRateName(o.data.decay)
+      << "); cost = post-event episodes to recovery\n\n";
 
   out << "Policy-entropy decay fits (from each trace's peak; kappa per "
          "episode):\n";
@@ -289,14 +288,12 @@ std::string FormatTuneReport(const TuneOutcome& o) {
 
   if (o.validation) {
     const Validation& v = *o.validation;
-    const Criterion c = v.result.options.criterion;
     out << "Held-out validation: " << v.trials << " trials per arm, seed "
-        << v.seed << " (the sweep never saw it), " << CriterionName(c)
-        << " criterion:\n";
+        << v.seed << " (the sweep never saw it):\n";
     core::TextTable t({"arm", "rate", "n", "censored", "mean", "median",
                        "IQM [95% CI]"});
     for (const ValidationArm& arm : v.arms) {
-      const EpisodesSummary& e = v.summary.Find(arm.name)->by(c);
+      const EpisodesSummary& e = arm.summary;
       t.AddRow({arm.name, RateWithFactor(arm.rate, o.data.decay),
                 std::to_string(e.n), std::to_string(e.censored),
                 Fixed(e.mean, 2), Fixed(e.median, 1),

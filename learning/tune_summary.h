@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "learning/tune_analysis.h"
-#include "learning/tune_sweep.h"
+#include "learning/tune_target.h"
 
 namespace volohm::learning {
 
@@ -24,6 +24,7 @@ struct GridSearch {
 };
 
 struct TuneOutcome {
+  std::string target;  // what ran or was logged: "FrozenLake 4x4", ...
   TuneData data;
   TuneAnalysis analysis;
   GridSearch grid_search;

@@ -1,0 +1,249 @@
+#include "apps/tune_command.h"
+
+#include <chrono>
+#include <iostream>
+#include <memory>
+
+#include "apps/tune_report.h"
+#include "core/check.h"
+#include "core/progress.h"
+#include "core/split.h"
+#include "learning/nav_config.h"
+#include "learning/nav_scenario.h"
+#include "learning/replicate_config.h"
+#include "learning/tune_summary.h"
+
+namespace volohm::apps {
+namespace {
+
+struct TuneFlags {
+  std::vector<std::string> from;
+  bool sweep = false;
+  std::string scenario;
+  std::string map = "4x4";
+  std::string agent = "volitional";
+  std::string grid = "0.005:0.5:7";
+  int trials = 0;
+  uint64_t seed = 20250831;
+  int grid_search = -1;
+  int validate = 0;
+  std::string model = "inverse-linear";
+  std::string config;
+  int threads = 1;
+  std::string data_dir = "../shared/data";
+  std::string out;
+  bool quiet = false;
+};
+
+constexpr int kFrozenLakeTrials = 30;
+constexpr int kNavigationTrials = 4;
+constexpr int kGridSearchFactor = 4;  // fine grid: this many times the rates
+
+void CheckAgent(const std::string& agent) {
+  VOLOHM_THROW_UNLESS(agent == "volitional" || agent == "volitional-local",
+                      "--agent " << agent
+                                 << ": tune fits the volitional decay; "
+                                    "expected volitional or volitional-local");
+}
+
+learning::TuneTarget SweepTarget(const CLI::App& command,
+                                 const TuneFlags& flags) {
+  if (!flags.scenario.empty()) {
+    learning::NavOptions options;
+    if (!flags.config.empty()) learning::LoadNavConfig(flags.config, options);
+    std::vector<learning::NavScenario> scenarios;
+    for (const std::string& spec : core::SplitCommaList(flags.scenario)) {
+      scenarios.push_back(learning::ResolveScenario(spec, flags.data_dir));
+    }
+    return learning::NavigationTarget(options, scenarios, flags.agent,
+                                      flags.threads);
+  }
+  learning::ReplicateOptions options;
+  if (!flags.config.empty())
+    learning::LoadReplicateConfig(flags.config, options);
+  if (command.count("--map")) options.map = flags.map;
+  options.threads = flags.threads;
+  return learning::FrozenLakeTarget(options, flags.agent);
+}
+
+nlohmann::json Invocation(const TuneFlags& f, int trials, int grid_search) {
+  return {{"from", f.from},         {"sweep", f.sweep},
+          {"scenario", f.scenario}, {"map", f.map},
+          {"agent", f.agent},       {"grid", f.grid},
+          {"trials", trials},       {"seed", f.seed},
+          {"grid_search", grid_search}, {"validate", f.validate},
+          {"model", f.model},       {"config", f.config},
+          {"threads", f.threads}};
+}
+
+int Run(const CLI::App& command, const TuneFlags& flags) {
+  const auto start = std::chrono::steady_clock::now();
+  VOLOHM_THROW_UNLESS(flags.sweep != !flags.from.empty(),
+                      "tune needs exactly one of --from DIR... (earlier "
+                      "runs' outputs) and --sweep");
+  VOLOHM_THROW_UNLESS(flags.sweep || flags.scenario.empty(),
+                      "--scenario belongs to --sweep; --from reads the "
+                      "scenarios from the logs");
+  VOLOHM_THROW_UNLESS(flags.validate >= 0,
+                      "--validate " << flags.validate << ": expected >= 0");
+  VOLOHM_THROW_UNLESS(flags.threads >= 1,
+                      "--threads " << flags.threads << ": expected >= 1");
+  CheckAgent(flags.agent);
+  learning::TuneAnalysisOptions analysis;
+  analysis.surface.model = learning::ParseSurfaceModel(flags.model);
+  analysis.threads = flags.threads;
+
+  learning::TuneOutcome outcome;
+  std::unique_ptr<learning::TuneTarget> target;
+  int trials = 0, grid_search = 0;
+  std::vector<double> rates;
+  if (flags.sweep) {
+    rates = learning::ParseRateGrid(flags.grid, "--grid");
+    const bool navigation = !flags.scenario.empty();
+    trials = flags.trials > 0 ? flags.trials
+                              : (navigation ? kNavigationTrials
+                                            : kFrozenLakeTrials);
+    grid_search = flags.grid_search >= 0
+                      ? flags.grid_search
+                      : (navigation ? 0
+                                    : kGridSearchFactor *
+                                          static_cast<int>(rates.size()));
+    VOLOHM_THROW_UNLESS(grid_search == 0 || grid_search >= 2,
+                        "--grid-search " << grid_search
+                                         << ": expected 0 (none) or >= 2");
+    target = std::make_unique<learning::TuneTarget>(
+        SweepTarget(command, flags));
+    core::Progress progress("tune sweep",
+                            static_cast<long>(rates.size()) * trials,
+                            !flags.quiet);
+    outcome.data = learning::RunRateSweep(*target, rates, flags.seed, trials,
+                                          true, [&] { progress.Tick(); });
+  } else {
+    VOLOHM_THROW_UNLESS(!command.count("--grid") && !command.count("--map") &&
+                            !command.count("--trials") &&
+                            !command.count("--grid-search") &&
+                            !command.count("--config"),
+                        "--grid, --map, --trials, --grid-search and --config "
+                        "belong to --sweep; --from reads them from the logs");
+    outcome.data = learning::ReadTuneData(flags.from, flags.agent);
+    if (flags.validate > 0) {
+      target = std::make_unique<learning::TuneTarget>(learning::TargetOfLogs(
+          outcome.data, flags.data_dir, flags.threads));
+    }
+  }
+  outcome.target = target ? target->label : outcome.data.kind + " logs";
+  outcome.analysis = learning::AnalyzeTune(outcome.data, analysis);
+  outcome.tuned_rate = outcome.analysis.surface.optimum;
+  outcome.default_rate = outcome.data.base_rate;
+
+  if (grid_search > 0) {
+    const std::vector<double> fine = learning::LogSpacedRates(
+        rates.front(), rates.back(), grid_search);
+    core::Progress progress("tune grid search",
+                            static_cast<long>(fine.size()) * trials,
+                            !flags.quiet);
+    const learning::TuneData fine_data = learning::RunRateSweep(
+        *target, fine, flags.seed, trials, false, [&] { progress.Tick(); });
+    outcome.grid_search = learning::SummarizeGridSearch(
+        fine_data, outcome.analysis.surface);
+  } else {
+    outcome.grid_search.best = outcome.analysis.grid;
+    outcome.grid_search.fit_evaluations = outcome.analysis.surface.runs;
+  }
+
+  if (flags.validate > 0) {
+    const std::vector<std::pair<std::string, double>> arms = {
+        {"default", outcome.default_rate},
+        {"tuned", outcome.tuned_rate},
+        {"grid-best", outcome.grid_search.best.rate}};
+    core::Progress progress("tune validation",
+                            static_cast<long>(arms.size()) * flags.validate,
+                            !flags.quiet);
+    outcome.validation = learning::RunValidation(
+        *target, arms, flags.seed, flags.validate, [&] { progress.Tick(); });
+  }
+  outcome.wall_seconds = std::chrono::duration<double>(
+                             std::chrono::steady_clock::now() - start)
+                             .count();
+
+  std::cout << learning::FormatTuneReport(outcome);
+  if (!flags.out.empty()) {
+    const auto written = WriteTuneOutputs(
+        flags.out, outcome, Invocation(flags, trials, grid_search));
+    std::cout << "Wrote " << flags.out << "/";
+    for (size_t i = 0; i < written.size(); ++i) {
+      std::cout << (i ? ", " : "") << written[i];
+    }
+    std::cout << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> AddTuneCommand(CLI::App& app) {
+  auto flags = std::make_shared<TuneFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "tune",
+      "Fit the volitional rule's decay offline: policy-entropy and return "
+      "decay fits per post-event trace, a response surface of recovery cost "
+      "against the decay rate with its optimum and CI (Ceres), an "
+      "exhaustive grid search beside it, a tuned config, and a check on "
+      "held-out seeds.");
+  cmd->add_option("--from", flags->from,
+                  "output directories of earlier replicate, navigate or "
+                  "compare runs (several: one surface over their rates)")
+      ->expected(1, -1);
+  cmd->add_flag("--sweep", flags->sweep,
+                "run the sweep: --grid rates x --trials seeds, on FrozenLake "
+                "(--map) or on navigation scenarios (--scenario)");
+  cmd->add_option("--scenario", flags->scenario,
+                  "navigation scenarios for --sweep: builtin:NAME or files, "
+                  "comma-separated (default: FrozenLake)");
+  cmd->add_option("--map", flags->map,
+                  "FrozenLake map for --sweep: 4x4, 8x8 or a file")
+      ->capture_default_str();
+  cmd->add_option("--agent", flags->agent,
+                  "the rule to tune: volitional or volitional-local")
+      ->capture_default_str();
+  cmd->add_option("--grid", flags->grid,
+                  "decay rates lambda: LOW:HIGH:N (log-spaced) or a comma "
+                  "list; per episode for the multiplicative decay (factor = "
+                  "exp(-lambda)), per step for the exponential one")
+      ->capture_default_str();
+  cmd->add_option("--trials", flags->trials,
+                  "trials per rate (default 30 on FrozenLake, 4 on "
+                  "navigation scenarios)");
+  cmd->add_option("--seed", flags->seed,
+                  "base seed of the sweep; the validation derives its own "
+                  "held-out seed from it")
+      ->capture_default_str();
+  cmd->add_option("--grid-search", flags->grid_search,
+                  "rates of the exhaustive grid search over the same range "
+                  "(default 4 x the grid's on FrozenLake, 0 = none on "
+                  "navigation)");
+  cmd->add_option("--validate", flags->validate,
+                  "held-out trials per arm (default, tuned, grid-best); 0: "
+                  "no validation")
+      ->capture_default_str();
+  cmd->add_option("--model", flags->model,
+                  "surface model: inverse-linear (a/x + b x + c) or "
+                  "log-quadratic")
+      ->capture_default_str();
+  cmd->add_option("--config", flags->config,
+                  "base settings for --sweep: replicate's keys (FrozenLake) "
+                  "or navigate's (--scenario)");
+  cmd->add_option("--threads", flags->threads,
+                  "worker threads; results do not depend on it")
+      ->capture_default_str();
+  cmd->add_option("--data-dir", flags->data_dir,
+                  "where ../shared/data lies (geb079, Moving AI files)")
+      ->capture_default_str();
+  cmd->add_option("--out", flags->out,
+                  "write tuned.json, summary.json, report.md, fits.csv and "
+                  "PNG plots here");
+  cmd->add_flag("--quiet", flags->quiet, "no progress line on stderr");
+  return [cmd, flags] { return Run(*cmd, *flags); };
+}
+
+}  // namespace volohm::apps

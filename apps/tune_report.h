@@ -1,0 +1,19 @@
+// `volohm tune --out DIR`: tuned.json, summary.json, report.md, fits.csv and
+// the plots (surface.png: the fitted surface over the data; entropy_fits.png
+// and return_fits.png: decay fits of sample traces).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "learning/tune_summary.h"
+
+namespace volohm::apps {
+
+// Writes every file; returns the names written, in order.
+std::vector<std::string> WriteTuneOutputs(const std::string& dir,
+                                          const learning::TuneOutcome& outcome,
+                                          const nlohmann::json& invocation);
+
+}  // namespace volohm::apps
