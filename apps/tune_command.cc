@@ -1,6 +1,7 @@
 #include "apps/tune_command.h"
 
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -67,12 +68,18 @@ learning::TuneTarget SweepTarget(const CLI::App& command,
 }
 
 nlohmann::json Invocation(const TuneFlags& f, int trials, int grid_search) {
-  return {{"from", f.from},         {"sweep", f.sweep},
-          {"scenario", f.scenario}, {"map", f.map},
-          {"agent", f.agent},       {"grid", f.grid},
-          {"trials", trials},       {"seed", f.seed},
-          {"grid_search", grid_search}, {"validate", f.validate},
-          {"model", f.model},       {"config", f.config},
+  return {{"from", f.from},
+          {"sweep", f.sweep},
+          {"scenario", f.scenario},
+          {"map", f.map},
+          {"agent", f.agent},
+          {"grid", f.grid},
+          {"trials", trials},
+          {"seed", f.seed},
+          {"grid_search", grid_search},
+          {"validate", f.validate},
+          {"model", f.model},
+          {"config", f.config},
           {"threads", f.threads}};
 }
 
@@ -100,24 +107,31 @@ int Run(const CLI::App& command, const TuneFlags& flags) {
   if (flags.sweep) {
     rates = learning::ParseRateGrid(flags.grid, "--grid");
     const bool navigation = !flags.scenario.empty();
-    trials = flags.trials > 0 ? flags.trials
-                              : (navigation ? kNavigationTrials
-                                            : kFrozenLakeTrials);
-    grid_search = flags.grid_search >= 0
-                      ? flags.grid_search
-                      : (navigation ? 0
-                                    : kGridSearchFactor *
-                                          static_cast<int>(rates.size()));
-    VOLOHM_THROW_UNLESS(grid_search == 0 || grid_search >= 2,
-                        "--grid-search " << grid_search
-                                         << ": expected 0 (none) or >= 2");
-    target = std::make_unique<learning::TuneTarget>(
-        SweepTarget(command, flags));
-    core::Progress progress("tune sweep",
-                            static_cast<long>(rates.size()) * trials,
-                            !flags.quiet);
+    trials = flags.trials > 0
+                 ? flags.trials
+                 : (navigation ? kNavigationTrials : kFrozenLakeTrials);
+    grid_search =
+        flags.grid_search >= 0
+            ? flags.grid_search
+            : (navigation ? 0
+                          : kGridSearchFactor * static_cast<int>(rates.size()));
+    VOLOHM_THROW_UNLESS(
+        grid_search == 0 || grid_search >= 2,
+        "--grid-search " << grid_search << ": expected 0 (none) or >= 2");
+    target =
+        std::make_unique<learning::TuneTarget>(SweepTarget(command, flags));
+    core::Progress progress(
+        "tune sweep",
+        static_cast<long>(rates.size() + (target->reference ? 1 : 0)) * trials,
+        !flags.quiet);
     outcome.data = learning::RunRateSweep(*target, rates, flags.seed, trials,
                                           true, [&] { progress.Tick(); });
+    if (target->reference) {
+      for (auto& trace :
+           target->reference(flags.seed, trials, [&] { progress.Tick(); })) {
+        outcome.data.traces.push_back(std::move(trace));
+      }
+    }
   } else {
     VOLOHM_THROW_UNLESS(!command.count("--grid") && !command.count("--map") &&
                             !command.count("--trials") &&
@@ -127,8 +141,8 @@ int Run(const CLI::App& command, const TuneFlags& flags) {
                         "belong to --sweep; --from reads them from the logs");
     outcome.data = learning::ReadTuneData(flags.from, flags.agent);
     if (flags.validate > 0) {
-      target = std::make_unique<learning::TuneTarget>(learning::TargetOfLogs(
-          outcome.data, flags.data_dir, flags.threads));
+      target = std::make_unique<learning::TuneTarget>(
+          learning::TargetOfLogs(outcome.data, flags.data_dir, flags.threads));
     }
   }
   outcome.target = target ? target->label : outcome.data.kind + " logs";
@@ -137,34 +151,41 @@ int Run(const CLI::App& command, const TuneFlags& flags) {
   outcome.default_rate = outcome.data.base_rate;
 
   if (grid_search > 0) {
-    const std::vector<double> fine = learning::LogSpacedRates(
-        rates.front(), rates.back(), grid_search);
+    const std::vector<double> fine =
+        learning::LogSpacedRates(rates.front(), rates.back(), grid_search);
     core::Progress progress("tune grid search",
                             static_cast<long>(fine.size()) * trials,
                             !flags.quiet);
     const learning::TuneData fine_data = learning::RunRateSweep(
         *target, fine, flags.seed, trials, false, [&] { progress.Tick(); });
-    outcome.grid_search = learning::SummarizeGridSearch(
-        fine_data, outcome.analysis.surface);
+    outcome.grid_search =
+        learning::SummarizeGridSearch(fine_data, outcome.analysis.surface);
   } else {
     outcome.grid_search.best = outcome.analysis.grid;
     outcome.grid_search.fit_evaluations = outcome.analysis.surface.runs;
   }
 
   if (flags.validate > 0) {
-    const std::vector<std::pair<std::string, double>> arms = {
+    std::vector<std::pair<std::string, double>> arms = {
         {"default", outcome.default_rate},
         {"tuned", outcome.tuned_rate},
         {"grid-best", outcome.grid_search.best.rate}};
+    // The fixed learner's own settling rate, when it is in the same units
+    // (per episode) as the decay.
+    const double matched = learning::EntropyMatchedRate(outcome.analysis);
+    if (std::isfinite(matched) &&
+        outcome.data.decay == learning::VolitionalDecay::kMultiplicative) {
+      arms.push_back({"entropy-matched", matched});
+    }
     core::Progress progress("tune validation",
                             static_cast<long>(arms.size()) * flags.validate,
                             !flags.quiet);
     outcome.validation = learning::RunValidation(
         *target, arms, flags.seed, flags.validate, [&] { progress.Tick(); });
   }
-  outcome.wall_seconds = std::chrono::duration<double>(
-                             std::chrono::steady_clock::now() - start)
-                             .count();
+  outcome.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
 
   std::cout << learning::FormatTuneReport(outcome);
   if (!flags.out.empty()) {

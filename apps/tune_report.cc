@@ -30,9 +30,8 @@ void WriteFitsCsv(const std::string& dir, const learning::TuneOutcome& o) {
               f.fitted ? "1" : "0", std::to_string(f.fitted ? d.n : 0),
               num(d.y0.value), num(d.y0.std_error), num(d.y_inf.value),
               num(d.y_inf.std_error), num(d.kappa.value),
-              num(d.kappa.std_error), num(d.kappa.ci.low),
-              num(d.kappa.ci.high), num(d.r2),
-              std::to_string(f.fitted ? d.outliers : 0),
+              num(d.kappa.std_error), num(d.kappa.ci.low), num(d.kappa.ci.high),
+              num(d.r2), std::to_string(f.fitted ? d.outliers : 0),
               f.fitted && d.identifiable ? "1" : "0",
               f.fitted ? d.note : f.skipped});
   }
@@ -56,7 +55,8 @@ bool PlotSurface(const std::string& dir, const learning::TuneOutcome& o) {
     dat << x << " " << s.Predict(x) << "\n";
   }
   dat << "\n\n# rate fine-grid mean\n";
-  for (const auto& g : o.grid_search.groups) dat << g.x << " " << g.mean << "\n";
+  for (const auto& g : o.grid_search.groups)
+    dat << g.x << " " << g.mean << "\n";
   if (o.grid_search.groups.empty()) dat << "nan nan\n";
   core::WriteFileAtomically(dir + "/surface.dat", dat.str());
 
@@ -68,8 +68,8 @@ bool PlotSurface(const std::string& dir, const learning::TuneOutcome& o) {
      << "set grid\nset key top center\n"
      << "set arrow from " << s.optimum << ", graph 0 to " << s.optimum
      << ", graph 1 nohead lc 'dark-green' lw 2\n"
-     << "set arrow from " << o.default_rate << ", graph 0 to "
-     << o.default_rate << ", graph 1 nohead dt 2 lc 'gray' lw 2\n";
+     << "set arrow from " << o.default_rate << ", graph 0 to " << o.default_rate
+     << ", graph 1 nohead dt 2 lc 'gray' lw 2\n";
   if (s.interior) {
     gp << "set object 1 rect from " << s.optimum_ci.low << ", graph 0 to "
        << s.optimum_ci.high
@@ -81,7 +81,7 @@ bool PlotSurface(const std::string& dir, const learning::TuneOutcome& o) {
         "model', "
      << "'surface.dat' index 2 using 1:2 with points pt 6 lc 3 title "
         "'exhaustive grid', "
-     << "NaN with lines lc 'dark-green' lw 2 title 'optimum" 
+     << "NaN with lines lc 'dark-green' lw 2 title 'optimum"
      << (s.interior ? " and 95% CI" : " (range edge)") << "', "
      << "NaN with lines dt 2 lc 'gray' lw 2 title 'default'\n";
   return core::RenderGnuplot(dir, "surface", gp.str());
@@ -98,8 +98,8 @@ bool PlotFits(const std::string& dir, const learning::TuneOutcome& o,
   if (pool.empty()) return false;
   std::vector<const TraceFit*> shown;
   for (int i = 0; i < kSampleTraces && i < static_cast<int>(pool.size()); ++i) {
-    shown.push_back(pool[i * pool.size() / std::min<size_t>(kSampleTraces,
-                                                             pool.size())]);
+    shown.push_back(
+        pool[i * pool.size() / std::min<size_t>(kSampleTraces, pool.size())]);
   }
   std::ostringstream dat;
   for (size_t k = 0; k < shown.size(); ++k) {

@@ -132,8 +132,8 @@ int CsvDocument::Column(const std::string& name) const {
   for (size_t i = 0; i < header_.size(); ++i) {
     if (header_[i] == name) return static_cast<int>(i);
   }
-  VOLOHM_THROW_UNLESS(false, path_ << ": the header has no column '" << name
-                                   << "'");
+  VOLOHM_THROW_UNLESS(false,
+                      path_ << ": the header has no column '" << name << "'");
   return -1;
 }
 
@@ -151,8 +151,8 @@ double CsvDocument::Number(int row, int column) const {
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
   VOLOHM_THROW_UNLESS(!text.empty() && end == text.c_str() + text.size(),
-                      Where(row, column) << ": '" << text
-                                         << "' is not a number");
+                      Where(row, column)
+                          << ": '" << text << "' is not a number");
   return value;
 }
 

@@ -41,8 +41,8 @@ class PolicyEntropyWindow {
  private:
   int num_actions_;
   int window_episodes_;
-  std::vector<double> counts_;        // [state * num_actions + action]
-  std::vector<double> state_counts_;  // [state]
+  std::vector<double> counts_;             // [state * num_actions + action]
+  std::vector<double> state_counts_;       // [state]
   std::deque<std::vector<int>> episodes_;  // pair indices, oldest first
   double total_ = 0;
 };

@@ -484,10 +484,10 @@ NavScenario LoadScenarioFile(const std::string& path) {
 NavScenario ResolveScenario(const std::string& spec,
                             const std::string& data_dir) {
   const std::string prefix = "builtin:";
-  NavScenario scenario = spec.rfind(prefix, 0) == 0
-                             ? BuiltinScenario(spec.substr(prefix.size()),
-                                               data_dir)
-                             : LoadScenarioFile(spec);
+  NavScenario scenario =
+      spec.rfind(prefix, 0) == 0
+          ? BuiltinScenario(spec.substr(prefix.size()), data_dir)
+          : LoadScenarioFile(spec);
   scenario.spec = spec;
   return scenario;
 }

@@ -131,10 +131,9 @@ TrialResult RunReplicateTrial(const ReplicateOptions& options,
       entropy.EndEpisode();
       if (options.keep_traces && options.pre_trace_episodes > 0) {
         // episode_epsilon() is still the epsilon this episode used.
-        pre_trace.push_back({0, outcome.episode_return, outcome.steps,
-                             agent.episode_epsilon(),
-                             std::numeric_limits<double>::quiet_NaN(),
-                             entropy.Bits()});
+        pre_trace.push_back(
+            {0, outcome.episode_return, outcome.steps, agent.episode_epsilon(),
+             std::numeric_limits<double>::quiet_NaN(), entropy.Bits()});
         if (static_cast<int>(pre_trace.size()) > options.pre_trace_episodes)
           pre_trace.pop_front();
       }

@@ -112,8 +112,8 @@ Comparison CompareAgents(const ReplicateResult& result, const std::string& a,
 nlohmann::json EpisodesSummaryToJson(const EpisodesSummary& s);
 nlohmann::json ComparisonToJson(const Comparison& c);
 
-// The `summary.json` document: schema, config, paper, agents, comparisons (headline
-// criterion), criteria (both), claims, timing and version.
+// The `summary.json` document: schema, config, paper, agents, comparisons
+// (headline criterion), criteria (both), claims, timing and version.
 nlohmann::json SummaryToJson(const ReplicateResult& result,
                              const ReplicateSummary& summary);
 

@@ -42,6 +42,13 @@ int PeakIndex(const std::vector<double>& y) {
 
 }  // namespace
 
+double EntropyMatchedRate(const TuneAnalysis& analysis) {
+  for (const EntropyRate& r : analysis.entropy_rates) {
+    if (r.agent == "fixed") return r.median_kappa;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 GridBest BestOfGrid(const SurfaceFit& surface) {
   GridBest best;
   best.mean_cost = std::numeric_limits<double>::infinity();
@@ -59,9 +66,10 @@ TuneAnalysis AnalyzeTune(const TuneData& data,
                          const TuneAnalysisOptions& options) {
   TuneAnalysis a;
   std::vector<SurfacePoint> points;
-  for (const TuneRun& r : data.runs) points.push_back({r.rate, r.cost, r.censored});
-  VOLOHM_THROW_UNLESS(!points.empty(),
-                      "no runs of agent '" << data.agent
+  for (const TuneRun& r : data.runs)
+    points.push_back({r.rate, r.cost, r.censored});
+  VOLOHM_THROW_UNLESS(!points.empty(), "no runs of agent '"
+                                           << data.agent
                                            << "' in the logs, so no surface "
                                               "can be fitted");
   a.surface = FitResponseSurface(points, options.surface,
@@ -70,23 +78,22 @@ TuneAnalysis AnalyzeTune(const TuneData& data,
 
   // Two fits per trace; each slot is written by one task.
   const auto start = std::chrono::steady_clock::now();
-  std::vector<TraceFit> entropy(data.traces.size()), returns(data.traces.size());
+  std::vector<TraceFit> entropy(data.traces.size()),
+      returns(data.traces.size());
   std::vector<char> has_entropy(data.traces.size(), 0);
-  core::ParallelFor(static_cast<int>(data.traces.size()), options.threads,
-                    [&](int i) {
-                      const TuneTrace& trace = data.traces[i];
-                      if (!trace.entropy.empty()) {
-                        has_entropy[i] = 1;
-                        entropy[i] =
-                            FitCurve(trace, "entropy", trace.entropy,
-                                     PeakIndex(trace.entropy), options.decay);
-                      }
-                      returns[i] = FitCurve(trace, "return", trace.returns, 0,
-                                            options.decay);
-                    });
-  a.fit_seconds = std::chrono::duration<double>(
-                      std::chrono::steady_clock::now() - start)
-                      .count();
+  core::ParallelFor(
+      static_cast<int>(data.traces.size()), options.threads, [&](int i) {
+        const TuneTrace& trace = data.traces[i];
+        if (!trace.entropy.empty()) {
+          has_entropy[i] = 1;
+          entropy[i] = FitCurve(trace, "entropy", trace.entropy,
+                                PeakIndex(trace.entropy), options.decay);
+        }
+        returns[i] = FitCurve(trace, "return", trace.returns, 0, options.decay);
+      });
+  a.fit_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
   for (size_t i = 0; i < data.traces.size(); ++i) {
     if (has_entropy[i]) a.fits.push_back(std::move(entropy[i]));
   }

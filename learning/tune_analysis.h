@@ -34,9 +34,9 @@ struct EntropyRate {
 };
 
 struct GridBest {
-  double rate = 0;       // the swept rate with the lowest mean cost
+  double rate = 0;  // the swept rate with the lowest mean cost
   double mean_cost = 0;
-  int evaluations = 0;   // runs behind the grid
+  int evaluations = 0;  // runs behind the grid
 };
 
 struct TuneAnalysisOptions {
@@ -57,6 +57,10 @@ struct TuneAnalysis {
 // every run censored: see FitResponseSurface).
 TuneAnalysis AnalyzeTune(const TuneData& data,
                          const TuneAnalysisOptions& options);
+
+// The median entropy kappa of the fixed-epsilon reference traces (the
+// learner's own settling rate, per episode); NaN when there are none.
+double EntropyMatchedRate(const TuneAnalysis& analysis);
 
 // The best group of a fitted surface's data (lowest mean cost).
 GridBest BestOfGrid(const SurfaceFit& surface);

@@ -44,8 +44,8 @@ const nlohmann::json& Member(const nlohmann::json& j, const char* key,
   return j.at(key);
 }
 
-void AddRun(TuneData& data, const std::string& source, double rate,
-            double cost, bool censored) {
+void AddRun(TuneData& data, const std::string& source, double rate, double cost,
+            bool censored) {
   VOLOHM_THROW_UNLESS(std::isfinite(cost) && cost >= 0,
                       source << ": the recovery cost " << cost
                              << " is not a finite count >= 0");
@@ -54,10 +54,10 @@ void AddRun(TuneData& data, const std::string& source, double rate,
 
 // Post-event traces of episodes.csv, keyed by (agent or controller, trial).
 struct TraceColumns {
-  const char* who;            // agent / controller
-  const char* trial;          // nullptr: one trial per file
-  const char* post;           // nullptr: episode >= 1 is post-event
-  const char* entropy;        // nullptr: not logged
+  const char* who;      // agent / controller
+  const char* trial;    // nullptr: one trial per file
+  const char* post;     // nullptr: episode >= 1 is post-event
+  const char* entropy;  // nullptr: not logged
 };
 
 void ReadTraces(const std::string& path, const TraceColumns& columns,
@@ -71,8 +71,8 @@ void ReadTraces(const std::string& path, const TraceColumns& columns,
   const int entropy = columns.entropy ? csv.Column(columns.entropy) : -1;
   std::map<std::pair<std::string, int>, TuneTrace> traces;
   for (int r = 0; r < csv.num_rows(); ++r) {
-    const bool is_post = post >= 0 ? csv.Integer(r, post) != 0
-                                   : csv.Integer(r, episode) >= 1;
+    const bool is_post =
+        post >= 0 ? csv.Integer(r, post) != 0 : csv.Integer(r, episode) >= 1;
     if (!is_post) continue;
     const int t = trial >= 0 ? csv.Integer(r, trial) : 0;
     TuneTrace& trace = traces[{csv.Text(r, who), t}];
@@ -115,9 +115,8 @@ void ReadReplicate(const std::string& dir, const nlohmann::json& summary,
     AddRun(data, trials_path + ": trial " + trials.Text(r, trial), rate, cost,
            censored);
   }
-  ReadTraces(dir + "/episodes.csv", {"agent", "trial", nullptr,
-                                     "policy_entropy"},
-             data);
+  ReadTraces(dir + "/episodes.csv",
+             {"agent", "trial", nullptr, "policy_entropy"}, data);
   if (data.config.is_null()) {
     data.config = summary.at("config");
     data.base_rate = rate;
@@ -141,14 +140,13 @@ void ReadNavigate(const std::string& dir, const nlohmann::json& summary,
       continue;
     }
     const bool recovered = Member(c, "recovered", path).get<bool>();
-    AddRun(data, path + ": " + name, rate,
-           recovered ? Member(c, "recovery_episodes", path).get<double>()
-                     : budget,
-           !recovered);
+    AddRun(
+        data, path + ": " + name, rate,
+        recovered ? Member(c, "recovery_episodes", path).get<double>() : budget,
+        !recovered);
   }
-  ReadTraces(dir + "/episodes.csv", {"controller", nullptr, "post_event",
-                                     nullptr},
-             data);
+  ReadTraces(dir + "/episodes.csv",
+             {"controller", nullptr, "post_event", nullptr}, data);
   const nlohmann::json& scenario = Member(summary, "scenario", path);
   data.scenarios.push_back(scenario.value("spec", ""));
   VOLOHM_THROW_UNLESS(!data.scenarios.back().empty(),
@@ -170,8 +168,7 @@ void ReadCompare(const std::string& dir, TuneData& data) {
   for (const RunRecord& record : ReadRunRecords(dir + "/runs.jsonl")) {
     for (const ControllerOutcome& o : record.controllers) {
       if (o.name != data.agent) continue;
-      AddRun(data,
-             dir + "/runs.jsonl: run " + std::to_string(record.run.index),
+      AddRun(data, dir + "/runs.jsonl: run " + std::to_string(record.run.index),
              rate, o.recovered ? o.recovery_episodes : o.episode_budget,
              !o.recovered);
     }
@@ -243,13 +240,13 @@ TuneData ReadTuneData(const std::vector<std::string>& dirs,
 }
 
 void AppendReplicate(const ReplicateResult& result, const std::string& agent,
-                     const std::string& source, TuneData& data) {
-  const double rate = DecayRateOf(result.options.agent.volitional);
+                     double rate, const std::string& source, TuneData& data) {
   const Criterion c = result.options.criterion;
   for (const TrialResult& t : result.trials) {
     TuneTrace trace;
     trace.agent = t.agent;
-    trace.source = source + ": " + t.agent + " trial " + std::to_string(t.trial);
+    trace.source =
+        source + ": " + t.agent + " trial " + std::to_string(t.trial);
     for (const EpisodeTrace& e : t.trace) {
       if (e.episode < 1) continue;
       trace.entropy.push_back(e.policy_entropy);

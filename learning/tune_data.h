@@ -61,9 +61,9 @@ const char* DecayRateName(VolitionalDecay decay);
 TuneData ReadTuneData(const std::vector<std::string>& dirs,
                       const std::string& agent);
 
-// The traces and runs of a finished replicate run (a sweep's), tagged with
-// `source`. Runs are those of `agent`.
+// The traces and runs of a finished replicate run (a sweep's at decay rate
+// `rate`), tagged with `source`. Runs are those of `agent`.
 void AppendReplicate(const ReplicateResult& result, const std::string& agent,
-                     const std::string& source, TuneData& data);
+                     double rate, const std::string& source, TuneData& data);
 
 }  // namespace volohm::learning

@@ -1,6 +1,8 @@
 #include "learning/tune_summary.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <map>
 #include <sstream>
 
@@ -67,23 +69,36 @@ nlohmann::json SurfaceJson(const SurfaceFit& s, VolitionalDecay decay) {
     params[s.names[i]] = JsonNumber(s.params[i]);
     stderrs[s.names[i]] = JsonNumber(s.std_errors[i]);
   }
-  nlohmann::json j = {
-      {"model", SurfaceModelName(s.model)},
-      {"parameter", DecayRateName(decay)},
-      {"params", params},
-      {"stderr", stderrs},
-      {"optimum", JsonNumber(s.optimum)},
-      {"optimum_cost", JsonNumber(s.optimum_cost)},
-      {"optimum_ci95", IntervalJson(s.optimum_ci)},
-      {"interior", s.interior},
-      {"r2", JsonNumber(s.r2)},
-      {"chi2_dof", JsonNumber(s.chi2_dof)},
-      {"runs", s.runs},
-      {"censored", s.censored},
-      {"groups", GroupsJson(s.groups)}};
+  nlohmann::json j = {{"model", SurfaceModelName(s.model)},
+                      {"parameter", DecayRateName(decay)},
+                      {"params", params},
+                      {"stderr", stderrs},
+                      {"optimum", JsonNumber(s.optimum)},
+                      {"optimum_cost", JsonNumber(s.optimum_cost)},
+                      {"optimum_ci95", IntervalJson(s.optimum_ci)},
+                      {"interior", s.interior},
+                      {"r2", JsonNumber(s.r2)},
+                      {"chi2_dof", JsonNumber(s.chi2_dof)},
+                      {"runs", s.runs},
+                      {"censored", s.censored},
+                      {"groups", GroupsJson(s.groups)}};
   if (s.model == SurfaceModel::kLogQuadratic) j["center_ln_rate"] = s.center;
   if (!s.note.empty()) j["note"] = s.note;
   return j;
+}
+
+// `v` to 3 significant digits.
+std::string Sig(double v) {
+  if (!std::isfinite(v)) return Fixed(v, 0);
+  std::ostringstream s;
+  s << std::setprecision(3) << v;
+  return s.str();
+}
+
+// "grid-best" -> "grid_best".
+std::string JsonKey(std::string name) {
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name;
 }
 
 // factor = exp(-lambda) for the multiplicative decay, else the rate.
@@ -156,14 +171,13 @@ nlohmann::json TuneSummaryToJson(const TuneOutcome& o,
                      {"kappa_quartiles", IntervalJson(r.kappa_quartiles)}});
   }
   const GridSearch& g = o.grid_search;
-  nlohmann::json grid = {
-      {"ran", g.ran},
-      {"optimum", JsonNumber(g.best.rate)},
-      {"optimum_mean_cost", JsonNumber(g.best.mean_cost)},
-      {"evaluations", g.best.evaluations},
-      {"fit_evaluations", g.fit_evaluations},
-      {"rate_near_fitted", JsonNumber(g.rate_near_fitted)},
-      {"cost_near_fitted", JsonNumber(g.cost_near_fitted)}};
+  nlohmann::json grid = {{"ran", g.ran},
+                         {"optimum", JsonNumber(g.best.rate)},
+                         {"optimum_mean_cost", JsonNumber(g.best.mean_cost)},
+                         {"evaluations", g.best.evaluations},
+                         {"fit_evaluations", g.fit_evaluations},
+                         {"rate_near_fitted", JsonNumber(g.rate_near_fitted)},
+                         {"cost_near_fitted", JsonNumber(g.cost_near_fitted)}};
   if (g.ran) grid["groups"] = GroupsJson(g.groups);
   nlohmann::json j = {
       {"command", "tune"},
@@ -194,10 +208,10 @@ nlohmann::json TuneSummaryToJson(const TuneOutcome& o,
     for (const ValidationArm& arm : v.arms) {
       nlohmann::json a = EpisodesSummaryToJson(arm.summary);
       a["rate"] = arm.rate;
-      val[arm.name == "grid-best" ? "grid_best" : arm.name] = a;
+      val[JsonKey(arm.name)] = a;
     }
     for (const Comparison& c : v.comparisons) {
-      val[c.b == "default" ? "comparison" : "comparison_grid_best"] =
+      val[c.b == "default" ? "comparison" : "comparison_" + JsonKey(c.b)] =
           ComparisonToJson(c);
     }
     j["validation"] = val;
@@ -215,8 +229,8 @@ std::string FormatTuneReport(const TuneOutcome& o) {
 
   out << "Policy-entropy decay fits (from each trace's peak; kappa per "
          "episode):\n";
-  core::TextTable rates({"agent", "traces", "identifiable", "median kappa",
-                         "quartiles"});
+  core::TextTable rates(
+      {"agent", "traces", "identifiable", "median kappa", "quartiles"});
   for (const EntropyRate& r : o.analysis.entropy_rates) {
     rates.AddRow({r.agent, std::to_string(r.traces),
                   std::to_string(r.identifiable), Fixed(r.median_kappa, 4),
@@ -243,24 +257,29 @@ std::string FormatTuneReport(const TuneOutcome& o) {
       << "least squares on the means of " << s.runs << " runs (" << s.censored
       << " censored at the budget):\n";
   for (size_t i = 0; i < s.names.size(); ++i) {
-    out << "  " << s.names[i] << " = " << Fixed(s.params[i], 4) << " +- "
-        << Fixed(s.std_errors[i], 4) << "\n";
+    out << "  " << s.names[i] << " = " << Sig(s.params[i]) << " +- "
+        << Sig(s.std_errors[i]) << "\n";
   }
-  out << "  R^2 = " << Fixed(s.r2, 3) << ", chi^2/dof = "
-      << Fixed(s.chi2_dof, 2) << "\n";
+  out << "  R^2 = " << Fixed(s.r2, 3)
+      << ", chi^2/dof = " << Fixed(s.chi2_dof, 2) << "\n";
   core::TextTable groups(
       {"rate", "runs", "censored", "mean cost", "sd", "fitted", "residual"});
   for (const auto& g : s.groups) {
     groups.AddRow({Fixed(g.x, 4), std::to_string(g.n),
-                   std::to_string(g.censored), Fixed(g.mean, 2),
-                   Fixed(g.sd, 2), Fixed(g.fitted, 2), Fixed(g.residual, 2)});
+                   std::to_string(g.censored), Fixed(g.mean, 2), Fixed(g.sd, 2),
+                   Fixed(g.fitted, 2), Fixed(g.residual, 2)});
   }
   out << groups.Render();
   out << "Optimum: rate " << RateWithFactor(s.optimum, o.data.decay)
       << ", fitted cost " << Fixed(s.optimum_cost, 2);
   if (s.interior) {
-    out << ", 95% CI [" << Fixed(s.optimum_ci.low, 4) << ", "
-        << Fixed(s.optimum_ci.high, 4) << "]\n";
+    out << ", 95% CI [" << Sig(s.optimum_ci.low) << ", "
+        << Sig(s.optimum_ci.high) << "]\n";
+    if (s.optimum_ci.low < s.groups.front().x ||
+        s.optimum_ci.high > s.groups.back().x) {
+      out << "  The interval runs beyond the swept range: the surface is "
+             "too flat near its minimum for the data to place it.\n";
+    }
   } else {
     out << "\n  " << s.note << "\n";
   }
@@ -271,16 +290,17 @@ std::string FormatTuneReport(const TuneOutcome& o) {
   if (g.ran) {
     out << "Exhaustive grid search: " << g.groups.size() << " rates, "
         << g.best.evaluations << " runs (the fit used " << g.fit_evaluations
-        << ", " << Fixed(static_cast<double>(g.best.evaluations) /
-                             std::max(1, g.fit_evaluations),
-                         1)
+        << ", "
+        << Fixed(static_cast<double>(g.best.evaluations) /
+                     std::max(1, g.fit_evaluations),
+                 1)
         << "x fewer): best rate " << RateWithFactor(g.best.rate, o.data.decay)
         << ", mean cost " << Fixed(g.best.mean_cost, 2)
         << "; at the grid rate nearest the fitted optimum ("
-        << Fixed(g.rate_near_fitted, 4) << ") "
-        << Fixed(g.cost_near_fitted, 2) << "\n\n";
+        << Fixed(g.rate_near_fitted, 4) << ") " << Fixed(g.cost_near_fitted, 2)
+        << "\n\n";
   } else {
-    out << "Grid search over the logged rates: best " 
+    out << "Grid search over the logged rates: best "
         << RateWithFactor(g.best.rate, o.data.decay) << ", mean cost "
         << Fixed(g.best.mean_cost, 2) << " (" << g.best.evaluations
         << " runs)\n\n";
@@ -290,8 +310,8 @@ std::string FormatTuneReport(const TuneOutcome& o) {
     const Validation& v = *o.validation;
     out << "Held-out validation: " << v.trials << " trials per arm, seed "
         << v.seed << " (the sweep never saw it):\n";
-    core::TextTable t({"arm", "rate", "n", "censored", "mean", "median",
-                       "IQM [95% CI]"});
+    core::TextTable t(
+        {"arm", "rate", "n", "censored", "mean", "median", "IQM [95% CI]"});
     for (const ValidationArm& arm : v.arms) {
       const EpisodesSummary& e = arm.summary;
       t.AddRow({arm.name, RateWithFactor(arm.rate, o.data.decay),

@@ -14,7 +14,7 @@ namespace volohm::learning {
 
 // The exhaustive comparison: a finer grid over the same range, same trials.
 struct GridSearch {
-  bool ran = false;  // false: the logged grid itself stands in
+  bool ran = false;                  // false: the logged grid itself stands in
   std::vector<SurfaceGroup> groups;  // the fine grid's rates and mean costs
   GridBest best;
   int fit_evaluations = 0;  // runs behind the surface fit

@@ -22,10 +22,10 @@ constexpr int kBootstrapResamples = 2000;
 double ParseRate(const std::string& text, const std::string& flag) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
-  VOLOHM_THROW_UNLESS(!text.empty() && end == text.c_str() + text.size() &&
-                          std::isfinite(v) && v > 0,
-                      flag << ": '" << text
-                           << "' is not a decay rate; expected a number > 0");
+  VOLOHM_THROW_UNLESS(
+      !text.empty() && end == text.c_str() + text.size() && std::isfinite(v) &&
+          v > 0,
+      flag << ": '" << text << "' is not a decay rate; expected a number > 0");
   return v;
 }
 
@@ -65,8 +65,18 @@ TuneTarget FrozenLakeTarget(const ReplicateOptions& base,
     o.keep_traces = traces;
     SetDecayRate(rate, o.agent.volitional);
     TuneData data;
-    AppendReplicate(RunReplicate(o, tick), agent, RateLabel(rate), data);
+    AppendReplicate(RunReplicate(o, tick), agent, rate, RateLabel(rate), data);
     return data;
+  };
+  t.reference = [base](uint64_t seed, int trials, const Tick& tick) {
+    ReplicateOptions o = base;
+    o.agents = {"fixed"};
+    o.seed = seed;
+    o.trials = trials;
+    o.keep_traces = true;
+    TuneData data;
+    AppendReplicate(RunReplicate(o, tick), "fixed", 0, "reference", data);
+    return data.traces;
   };
   return t;
 }
@@ -88,9 +98,9 @@ TuneTarget NavigationTarget(const NavOptions& base,
   t.config = NavConfigToJson(base);
   const std::vector<NavController> learner =
       ParseNavControllers("learner:" + agent);
-  t.run = [base, scenarios, agent, learner, threads](
-              double rate, uint64_t seed, int trials, bool traces,
-              const Tick& tick) {
+  t.run = [base, scenarios, agent, learner, threads](double rate, uint64_t seed,
+                                                     int trials, bool traces,
+                                                     const Tick& tick) {
     std::vector<TuneRun> runs(trials);
     std::vector<TuneTrace> trace(trials);
     core::ParallelFor(trials, threads, [&](int i) {
@@ -102,9 +112,8 @@ TuneTarget NavigationTarget(const NavOptions& base,
       const NavResult result = RunNavigation(o);
       const NavControllerResult& c = result.controllers.front();
       const int budget = o.episodes > 0 ? o.episodes : o.scenario.episodes;
-      const std::string source =
-          RateLabel(rate) + ": " + o.scenario.spec + " trial " +
-          std::to_string(i);
+      const std::string source = RateLabel(rate) + ": " + o.scenario.spec +
+                                 " trial " + std::to_string(i);
       runs[i] = {source, rate,
                  c.recovered ? static_cast<double>(c.recovery_episodes)
                              : static_cast<double>(budget),
@@ -176,10 +185,10 @@ std::vector<double> ParseRateGrid(const std::string& text,
     std::getline(in, n);
     char* end = nullptr;
     const long count = std::strtol(n.c_str(), &end, 10);
-    VOLOHM_THROW_UNLESS(!n.empty() && end == n.c_str() + n.size() &&
-                            count >= 4 && count <= 1000,
-                        flag << ": '" << text
-                             << "': expected LOW:HIGH:N with 4 <= N <= 1000");
+    VOLOHM_THROW_UNLESS(
+        !n.empty() && end == n.c_str() + n.size() && count >= 4 &&
+            count <= 1000,
+        flag << ": '" << text << "': expected LOW:HIGH:N with 4 <= N <= 1000");
     const double lo = ParseRate(low, flag), hi = ParseRate(high, flag);
     VOLOHM_THROW_UNLESS(hi > lo,
                         flag << ": '" << text << "': expected LOW < HIGH");
@@ -191,9 +200,9 @@ std::vector<double> ParseRateGrid(const std::string& text,
   }
   std::sort(rates.begin(), rates.end());
   rates.erase(std::unique(rates.begin(), rates.end()), rates.end());
-  VOLOHM_THROW_UNLESS(rates.size() >= 4,
-                      flag << ": '" << text
-                           << "': a surface needs at least 4 distinct rates");
+  VOLOHM_THROW_UNLESS(
+      rates.size() >= 4,
+      flag << ": '" << text << "': a surface needs at least 4 distinct rates");
   return rates;
 }
 
@@ -237,13 +246,15 @@ Validation RunValidation(
         SummarizeEpisodeCounts(SampleOf(arm.runs), kBootstrapResamples, rng);
     v.arms.push_back(std::move(arm));
   }
-  const auto tuned = std::find_if(v.arms.begin(), v.arms.end(),
-                                  [](const auto& a) { return a.name == "tuned"; });
+  const auto tuned =
+      std::find_if(v.arms.begin(), v.arms.end(),
+                   [](const auto& a) { return a.name == "tuned"; });
   VOLOHM_DEMAND(tuned != v.arms.end());
   v.verdict = "equal";
   for (const ValidationArm& arm : v.arms) {
     if (arm.name == "tuned") continue;
-    Comparison c = CompareEpisodeCounts(SampleOf(tuned->runs), SampleOf(arm.runs));
+    Comparison c =
+        CompareEpisodeCounts(SampleOf(tuned->runs), SampleOf(arm.runs));
     c.a = "tuned";
     c.b = arm.name;
     if (arm.name == "default" && c.mann_whitney.p < kAlpha) {

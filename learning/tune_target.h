@@ -36,6 +36,13 @@ struct TuneTarget {
   std::function<TuneData(double rate, uint64_t seed, int trials, bool traces,
                          const Tick& tick)>
       run;
+  // The traces of a learner with no spike (the fixed-epsilon agent), whose
+  // policy-entropy decay measures how fast the learner itself settles: the
+  // entropy-matched rate. Empty when the target has none (navigation logs no
+  // policy entropy).
+  std::function<std::vector<TuneTrace>(uint64_t seed, int trials,
+                                       const Tick& tick)>
+      reference;
 };
 
 // FrozenLake with `base`'s settings (its agents, trials and seed are
@@ -91,9 +98,9 @@ struct Validation {
 
 // Runs every arm (name, rate) on the held-out seeds. An arm named "tuned"
 // must be among them.
-Validation RunValidation(const TuneTarget& target,
-                         const std::vector<std::pair<std::string, double>>& arms,
-                         uint64_t sweep_seed, int trials,
-                         const Tick& tick = {});
+Validation RunValidation(
+    const TuneTarget& target,
+    const std::vector<std::pair<std::string, double>>& arms,
+    uint64_t sweep_seed, int trials, const Tick& tick = {});
 
 }  // namespace volohm::learning

@@ -78,6 +78,7 @@ volohm_test(learning_tests
   learning/q_learner_test.cc
   learning/subgoal_nav_env_test.cc
   learning/sutton_barto_test.cc
+  learning/tune_test.cc
   learning/value_prior_test.cc
   learning/replicate_config_test.cc
   learning/replicate_experiment_test.cc
@@ -91,5 +92,6 @@ volohm_test(apps_tests
   apps/map_cli_test.cc
   apps/navigate_cli_test.cc
   apps/plan_cli_test.cc
-  apps/replicate_cli_test.cc)
+  apps/replicate_cli_test.cc
+  apps/tune_cli_test.cc)
 add_dependencies(apps_tests volohm)

@@ -1,10 +1,10 @@
 #include "core/csv_table.h"
 
-#include "core/check.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "core/check.h"
 
 namespace volohm::core {
 namespace {
