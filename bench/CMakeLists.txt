@@ -6,7 +6,8 @@ add_executable(volohm_bench
   metrics_bench.cc
   navigation_bench.cc
   planning_bench.cc
-  replanning_bench.cc)
+  replanning_bench.cc
+  tune_bench.cc)
 find_package(octomap REQUIRED)
 # octomap is linked here only for the raw-OctoMap reference of mapping_bench.cc.
 target_link_libraries(volohm_bench PRIVATE volohm_learning volohm_planning volohm_mapping volohm_core octomap

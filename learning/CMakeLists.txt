@@ -10,6 +10,7 @@ add_library(volohm_learning
   frozen_lake.cc
   frozen_lake_values.cc
   internal/agent_config_keys.cc
+  internal/quiet_ceres.cc
   local_volitional_rule.cc
   maze_env.cc
   movingai_suite.cc

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "core/check.h"
+#include "learning/internal/quiet_ceres.h"
 
 namespace volohm::learning {
 namespace {
@@ -103,6 +104,7 @@ double DecayFit::Predict(double t) const {
 DecayFit FitDecay(const std::vector<double>& t, const std::vector<double>& y,
                   const DecayFitOptions& options, const std::string& source) {
   options.Validate();
+  internal::QuietCeresLogging();
   VOLOHM_THROW_UNLESS(t.size() == y.size(), source << ": " << t.size()
                                                    << " times but " << y.size()
                                                    << " values");

@@ -9,6 +9,7 @@
 #include <map>
 
 #include "core/check.h"
+#include "learning/internal/quiet_ceres.h"
 
 namespace volohm::learning {
 namespace {
@@ -166,6 +167,7 @@ SurfaceFit FitResponseSurface(const std::vector<SurfacePoint>& points,
                               const SurfaceOptions& options,
                               const std::string& source) {
   options.Validate();
+  internal::QuietCeresLogging();
   SurfaceFit fit;
   fit.model = options.model;
   fit.names = options.model == SurfaceModel::kInverseLinear

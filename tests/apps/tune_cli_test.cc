@@ -283,4 +283,22 @@ TEST(TuneCliNavigation, ReadsNavigateAndCompareOutputs) {
   std::filesystem::remove_all(out);
 }
 
+TEST(TuneCliNavigation, SweepsANavigationScenarioAndValidatesIt) {
+  const std::string out = Temp("nav_sweep");
+  const CommandRun run = Volohm(
+      "tune --sweep --scenario builtin:frozenlake4x4 --trials 2 --grid "
+      "0.02:0.6:4 --validate 2 --threads 2 --quiet --out " +
+      out);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json s = Json(out + "/summary.json");
+  EXPECT_EQ(s["data"]["kind"], "navigate");
+  EXPECT_EQ(s["data"]["target"], "builtin:frozenlake4x4");
+  EXPECT_EQ(s["surface"]["runs"], 8);
+  EXPECT_EQ(s["fits"].size(), 8u);  // return fits only
+  EXPECT_EQ(s["grid_search"]["ran"], false);
+  EXPECT_EQ(s["validation"]["default"]["n"], 2);
+  EXPECT_FALSE(s["validation"].contains("entropy_matched"));
+  std::filesystem::remove_all(out);
+}
+
 }  // namespace
