@@ -19,6 +19,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 option(VOLOHM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VOLOHM_BUILD_BENCH "Build volohm_bench (Google Benchmark)" ON)
+option(VOLOHM_BUILD_FUZZERS "Build the libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.71 REQUIRED)
@@ -38,6 +39,7 @@ add_subdirectory(mapping)
 add_subdirectory(planning)
 add_subdirectory(learning)
 add_subdirectory(apps)
+add_subdirectory(fuzz)
 
 if(VOLOHM_BUILD_TESTS)
   enable_testing()

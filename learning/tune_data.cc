@@ -207,27 +207,35 @@ TuneData ReadTuneData(const std::vector<std::string>& dirs,
     const VolitionalDecay before = data.decay;
     const bool first = data.sources.empty();
     std::string kind;
-    if (fs::exists(dir + "/manifest.json")) {
-      kind = "compare";
-      ReadCompare(dir, data);
-    } else {
-      const std::string path = dir + "/summary.json";
-      VOLOHM_THROW_UNLESS(fs::exists(path),
-                          dir << ": holds neither summary.json nor "
-                                 "manifest.json (expected the --out of a "
-                                 "replicate, navigate or compare run)");
-      const nlohmann::json summary = ReadJson(path, "summary");
-      RequireSchema(summary, path);
-      kind = summary.value("command", "");
-      if (kind == "replicate") {
-        ReadReplicate(dir, summary, data);
-      } else if (kind == "navigate") {
-        ReadNavigate(dir, summary, data);
+    try {
+      if (fs::exists(dir + "/manifest.json")) {
+        kind = "compare";
+        ReadCompare(dir, data);
       } else {
-        VOLOHM_THROW_UNLESS(false, path << ": written by `volohm " << kind
-                                        << "`; tune reads replicate, navigate "
-                                           "and compare outputs");
+        const std::string path = dir + "/summary.json";
+        VOLOHM_THROW_UNLESS(fs::exists(path),
+                            dir << ": holds neither summary.json nor "
+                                   "manifest.json (expected the --out of a "
+                                   "replicate, navigate or compare run)");
+        const nlohmann::json summary = ReadJson(path, "summary");
+        RequireSchema(summary, path);
+        kind = summary.value("command", "");
+        if (kind == "replicate") {
+          ReadReplicate(dir, summary, data);
+        } else if (kind == "navigate") {
+          ReadNavigate(dir, summary, data);
+        } else {
+          VOLOHM_THROW_UNLESS(false, path
+                                         << ": written by `volohm " << kind
+                                         << "`; tune reads replicate, navigate "
+                                            "and compare outputs");
+        }
       }
+    } catch (const nlohmann::json::exception& e) {
+      // A value of the wrong type in a log that parsed as JSON.
+      VOLOHM_THROW_UNLESS(false, dir << ": a log holds a value of the wrong "
+                                        "type: "
+                                     << e.what());
     }
     VOLOHM_THROW_UNLESS(first || data.decay == before,
                         dir << ": its volitional decay differs from the "

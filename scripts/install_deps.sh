@@ -4,7 +4,7 @@
 set -euo pipefail
 
 PACKAGES=(
-  build-essential cmake git ccache pkg-config
+  build-essential cmake git ccache pkg-config clang
   libompl-dev libfcl-dev liboctomap-dev libceres-dev libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev

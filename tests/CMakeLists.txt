@@ -95,3 +95,12 @@ volohm_test(apps_tests
   apps/replicate_cli_test.cc
   apps/tune_cli_test.cc)
 add_dependencies(apps_tests volohm)
+
+# 20 random kills each of replicate and compare (about a minute).
+volohm_test(apps_slow_tests LABEL slow apps/crash_safety_test.cc)
+add_dependencies(apps_slow_tests volohm)
+
+volohm_test(fuzz_regression_tests fuzz/fuzz_regression_test.cc)
+target_link_libraries(fuzz_regression_tests PRIVATE volohm_fuzz_entries)
+target_compile_definitions(fuzz_regression_tests PRIVATE
+  VOLOHM_FUZZ_DIR="${VOLOHM_ROOT}/fuzz")

@@ -1,0 +1,128 @@
+#include "fuzz/fuzz_entries.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/check.h"
+#include "core/frozen_lake_map.h"
+#include "learning/compare_runs.h"
+#include "learning/compare_store.h"
+#include "learning/nav_config.h"
+#include "learning/nav_scenario.h"
+#include "learning/replicate_config.h"
+#include "learning/tune_data.h"
+#include "mapping/movingai.h"
+#include "mapping/world_model.h"
+
+namespace volohm::fuzz {
+namespace {
+
+// Runs `parse`, accepting a rejection by InputError only.
+template <typename Parse>
+void Expect(Parse&& parse) {
+  try {
+    parse();
+  } catch (const core::InputError&) {
+  }
+}
+
+// A scratch directory of this process (RAM-backed when /dev/shm exists).
+std::string Scratch() {
+  const std::string base =
+      std::filesystem::exists("/dev/shm") ? "/dev/shm" : "/tmp";
+  const std::string dir = base + "/volohm_fuzz_" + std::to_string(getpid());
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+void Write(const std::string& path, std::string_view data) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(data.data(), static_cast<std::streamsize>(data.size()));
+}
+
+}  // namespace
+
+void FrozenLakeMap(std::string_view data) {
+  Expect([&] { core::ParseFrozenLakeMap(data, "fuzz"); });
+}
+
+void MovingAiMap(std::string_view data) {
+  Expect([&] { mapping::ParseMovingAiMap(data, "fuzz"); });
+}
+
+void MovingAiScenario(std::string_view data) {
+  Expect([&] { mapping::ParseMovingAiScenario(data, "fuzz"); });
+}
+
+void ScenarioYaml(std::string_view data) {
+  Expect(
+      [&] { learning::ParseScenario(std::string(data), "fuzz").Validate(); });
+}
+
+void ReplicateConfig(std::string_view data) {
+  Expect([&] {
+    learning::ReplicateOptions options;
+    learning::ApplyReplicateConfig(std::string(data), "fuzz", options);
+    options.Validate();
+  });
+}
+
+void NavConfig(std::string_view data) {
+  Expect([&] {
+    learning::NavOptions options;
+    learning::ApplyNavConfig(std::string(data), "fuzz", options);
+    options.ValidateSettings();
+  });
+}
+
+void CompareLogs(std::string_view data) {
+  const nlohmann::json j = nlohmann::json::parse(data, nullptr, false);
+  if (j.is_discarded()) return;
+  Expect([&] { learning::CompareManifest::FromJson(j, "fuzz"); });
+  Expect([&] { learning::RunRecordFromJson(j, "fuzz"); });
+}
+
+void OctreeFile(std::string_view data) {
+  const std::string path = Scratch() + "/input.bt";
+  Write(path, data);
+  Expect([&] { mapping::WorldModel::Load(path); });
+}
+
+void TuneLogs(std::string_view data) {
+  const std::string dir = Scratch() + "/tune";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const char* names[] = {"summary.json", "trials.csv", "episodes.csv"};
+  for (const char* name : names) {
+    const size_t end = std::min(data.find('\0'), data.size());
+    Write(dir + "/" + name, data.substr(0, end));
+    data.remove_prefix(std::min(end + 1, data.size()));
+  }
+  Expect([&] { learning::ReadTuneData({dir}, "volitional"); });
+}
+
+const std::vector<NamedEntry>& Entries() {
+  static const std::vector<NamedEntry> entries = {
+      {"frozen_lake_map", FrozenLakeMap},
+      {"movingai_map", MovingAiMap},
+      {"movingai_scen", MovingAiScenario},
+      {"scenario_yaml", ScenarioYaml},
+      {"replicate_config", ReplicateConfig},
+      {"nav_config", NavConfig},
+      {"compare_logs", CompareLogs},
+      {"octree_file", OctreeFile},
+      {"tune_logs", TuneLogs}};
+  return entries;
+}
+
+Entry FindEntry(const std::string& name) {
+  for (const NamedEntry& e : Entries()) {
+    if (name == e.name) return e.entry;
+  }
+  return nullptr;
+}
+
+}  // namespace volohm::fuzz
