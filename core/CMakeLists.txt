@@ -6,6 +6,7 @@ add_library(volohm_core
   gnuplot.cc
   info_metrics.cc
   json_file.cc
+  memory_budget.cc
   parallel.cc
   image.cc
   png_file.cc

@@ -38,6 +38,17 @@ std::string JoinNames() {
 }
 }  // namespace
 
+double AgentTableBytes(const std::string& name, double states, int actions) {
+  const double pairs = states * actions;
+  double bytes = pairs * sizeof(double);  // Q
+  if (name == "dyna-q" || name == "dyna-q-plus") {
+    bytes += pairs * 32 + states * 8;  // model entries; visited states
+  } else if (name == "vdbe") {
+    bytes += states * sizeof(double);  // epsilon per state
+  }
+  return bytes;
+}
+
 Agent MakeAgent(const std::string& name, int num_states, int num_actions,
                 const AgentConfig& config) {
   QLearner learner(num_states, num_actions, config.learner);

@@ -27,6 +27,10 @@ struct AgentConfig {
   void Validate() const;
 };
 
+// The bytes MakeAgent's agent `name` allocates for `states` x `actions`: the
+// Q table, and the Dyna model or per-state rates where the rule keeps them.
+double AgentTableBytes(const std::string& name, double states, int actions);
+
 // The names MakeAgent accepts, in a stable order.
 const std::vector<std::string>& KnownAgentNames();
 

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <memory>
+#include <sstream>
 #include <type_traits>
 
 #include "core/check.h"
+#include "core/memory_budget.h"
 #include "core/rng.h"
 #include "core/split.h"
 #include "learning/episode.h"
@@ -554,6 +557,27 @@ AgentConfig NavOptions::DefaultNavAgentConfig() {
 void NavOptions::Validate() const {
   scenario.Validate();
   ValidateSettings();
+  // What grows with the scenario: two agents per learner or hybrid (its
+  // pre-training and its recovering fork), and one belief per controller,
+  // filled over the map's whole height band (about 28 bytes per leaf voxel).
+  const double states = static_cast<double>(scenario.rows) * scenario.cols;
+  const int actions = scenario.eight_connected ? 8 : 4;
+  double bytes = 0;
+  for (const NavController& c : controllers) {
+    if (c.kind != NavControllerKind::kPlanner) {
+      bytes += 2 * AgentTableBytes(c.rule, states, actions);
+    }
+  }
+  const double side = scenario.cell_size / scenario.voxel_size;
+  const double layers =
+      std::max(1.0, (scenario.z_max - scenario.z_min) / scenario.voxel_size);
+  bytes += controllers.size() * states * side * side * layers * 28;
+  std::ostringstream what;
+  what << "scenario " << scenario.name << " (" << scenario.rows << " x "
+       << scenario.cols << " cells, " << actions << " actions, "
+       << controllers.size() << " controllers, voxels of "
+       << scenario.voxel_size << " m)";
+  core::RequireMemory(bytes, what.str());
 }
 
 void NavOptions::ValidateSettings() const {
@@ -561,8 +585,12 @@ void NavOptions::ValidateSettings() const {
   VOLOHM_THROW_UNLESS(episodes >= 0,
                       "episodes = " << episodes << ", expected >= 0");
   VOLOHM_THROW_UNLESS(
-      planner_time_limit > 0,
-      "planner time limit = " << planner_time_limit << " s, expected > 0");
+      planner_time_limit > 0 && std::isfinite(planner_time_limit),
+      "planner time limit = " << planner_time_limit
+                              << " s, expected a finite time > 0");
+  VOLOHM_THROW_UNLESS(
+      planner_iterations > 0,
+      "planner iterations = " << planner_iterations << ", expected > 0");
   rewards.Validate();
   agent.Validate();
   VOLOHM_THROW_UNLESS(local_radius >= 0,

@@ -8,6 +8,7 @@
 
 #include "core/check.h"
 #include "core/info_metrics.h"
+#include "core/memory_budget.h"
 #include "core/parallel.h"
 #include "learning/episode.h"
 #include "learning/frozen_lake_values.h"
@@ -255,6 +256,20 @@ ReplicateResult RunReplicate(const ReplicateOptions& options,
   ReplicateResult result;
   result.options = options;
   result.map = LoadReplicateMap(options.map);
+  {
+    // Every thread holds one trial's agent at a time.
+    const double states = static_cast<double>(result.map.size());
+    double largest = 0;
+    for (const auto& name : options.agents) {
+      largest = std::max(largest, AgentTableBytes(name, states, 4));
+    }
+    const int at_once = std::min(options.threads, options.trials);
+    core::RequireMemory(largest * at_once,
+                        "FrozenLake map " + options.map + " (" +
+                            std::to_string(result.map.size()) +
+                            " states x 4 actions, " + std::to_string(at_once) +
+                            " trials at once)");
+  }
   // The map must be solvable before an event can be judged to disconnect it.
   VOLOHM_THROW_UNLESS(
       core::ShortestRouteLength(result.map) >= 0,

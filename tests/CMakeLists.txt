@@ -30,6 +30,7 @@ volohm_test(core_tests
   core/frozen_lake_map_test.cc
   core/image_test.cc
   core/info_metrics_test.cc
+  core/memory_budget_test.cc
   core/parallel_test.cc
   core/rng_test.cc
   core/sample_entropy_cases_test.cc

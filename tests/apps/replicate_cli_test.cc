@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -135,6 +136,25 @@ struct BadInput {
 
 void PrintTo(const BadInput& b, std::ostream* os) {
   *os << b.name << ": " << b.args;
+}
+
+// A map whose tables exceed the memory cap is refused before they are
+// allocated: 1024 x 1024 states x 4 actions x 8 bytes = 32 MiB per thread,
+// against a cap lowered to 16 MiB.
+TEST(VolohmCli, RefusesAMapOverTheMemoryCap) {
+  std::string rows = "S" + std::string(1023, 'F') + "\n";
+  for (int r = 1; r < 1023; ++r) rows += std::string(1024, 'F') + "\n";
+  rows += std::string(1023, 'F') + "G\n";
+  const std::string map = WriteFile("big.txt", rows);
+  setenv("VOLOHM_MEMORY_CAP_MB", "16", 1);
+  const CommandRun run = Volohm("replicate --quiet --map " + map);
+  unsetenv("VOLOHM_MEMORY_CAP_MB");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_THAT(run.output,
+              HasSubstr("(1048576 states x 4 actions, 1 trials at once) needs "
+                        "about 32.0 MiB, more than the memory cap of 16.0 "
+                        "MiB"));
+  std::filesystem::remove(map);
 }
 
 class VolohmBadInput : public ::testing::TestWithParam<BadInput> {};

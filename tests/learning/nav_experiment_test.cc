@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "planning/path_check.h"
 
 namespace volohm::learning {
@@ -153,6 +155,32 @@ timing:
     EXPECT_FALSE(c.recovered);
     EXPECT_TRUE(std::isnan(c.recovery_time));
   }
+}
+
+// The example: a 4096 x 4096 abstraction with 8 actions is refused
+// before anything is allocated, with the estimate in the message.
+TEST(NavOptions, RefusesAScenarioOverTheMemoryCap) {
+  NavOptions options;
+  options.scenario =
+      GridNavScenario("huge", "4096 x 4096 open cells",
+                      std::vector<std::string>(4096, std::string(4096, '.')),
+                      {0, 0}, {4095, 4095}, {});
+  options.scenario.eight_connected = true;
+  EXPECT_THAT([&] { options.Validate(); },
+              ::testing::ThrowsMessage<core::InputError>(::testing::AllOf(
+                  ::testing::HasSubstr("scenario huge (4096 x 4096 cells, 8 "
+                                       "actions, 3 controllers"),
+                  ::testing::HasSubstr("more than the memory cap of 2.00 "
+                                       "GiB"))));
+}
+
+TEST(NavOptions, RefusesAnUnboundedPlanner) {
+  NavOptions options;
+  options.planner_time_limit = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(options.ValidateSettings(), core::InputError);
+  options.planner_time_limit = 1;
+  options.planner_iterations = 0;
+  EXPECT_THROW(options.ValidateSettings(), core::InputError);
 }
 
 }  // namespace
