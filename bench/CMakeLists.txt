@@ -14,3 +14,7 @@ target_link_libraries(volohm_bench PRIVATE volohm_learning volohm_planning voloh
                       octomath benchmark::benchmark)
 get_filename_component(VOLOHM_SHARED_DATA "${VOLOHM_ROOT}/../shared/data" ABSOLUTE)
 target_compile_definitions(volohm_bench PRIVATE VOLOHM_SHARED_DATA="${VOLOHM_SHARED_DATA}")
+
+# The README's benchmark table from a volohm_bench JSON output (scripts/bench.sh).
+add_executable(volohm_bench_table bench_table.cc)
+target_link_libraries(volohm_bench_table PRIVATE nlohmann_json::nlohmann_json)
