@@ -188,9 +188,9 @@ RunRecord RunRecordFromJson(const nlohmann::json& j,
                             const std::string& source) {
   try {
     RunRecord r;
-    r.run.index = j.at("run").get<int>();
-    r.run.trial = j.at("trial").get<int>();
-    r.run.seed = j.at("seed").get<uint64_t>();
+    r.run.index = core::JsonInteger<int>(j.at("run"), source + ": run");
+    r.run.trial = core::JsonInteger<int>(j.at("trial"), source + ": trial");
+    r.run.seed = core::JsonInteger<uint64_t>(j.at("seed"), source + ": seed");
     r.scenario_id = j.at("scenario").get<std::string>();
     for (const auto& [name, c] : j.at("controllers").items()) {
       ControllerOutcome o;
@@ -198,10 +198,13 @@ RunRecord RunRecordFromJson(const nlohmann::json& j,
       o.recovered = c.at("recovered").get<bool>();
       o.recovery_time = NumberOr(c, "recovery_time");
       o.post_time = NumberOr(c, "post_time");
-      o.recovery_episodes = c.at("recovery_episodes").get<int>();
-      o.episode_budget = c.at("episode_budget").get<int>();
-      o.hazards = c.at("hazards").get<int>();
-      o.collisions = c.at("collisions").get<long>();
+      o.recovery_episodes = core::JsonInteger<int>(
+          c.at("recovery_episodes"), source + ": recovery_episodes");
+      o.episode_budget = core::JsonInteger<int>(c.at("episode_budget"),
+                                                source + ": episode_budget");
+      o.hazards = core::JsonInteger<int>(c.at("hazards"), source + ": hazards");
+      o.collisions =
+          core::JsonInteger<long>(c.at("collisions"), source + ": collisions");
       o.path_length = NumberOr(c, "path_length");
       o.optimal_length = NumberOr(c, "optimal_length");
       o.compute_ms = c.at("compute_ms").get<double>();

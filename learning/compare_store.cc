@@ -5,9 +5,9 @@
 
 #include "core/atomic_file.h"
 #include "core/check.h"
-#include "core/version.h"
 #include "core/json_file.h"
 #include "core/text_file.h"
+#include "core/version.h"
 
 namespace volohm::learning {
 
@@ -30,9 +30,10 @@ CompareManifest CompareManifest::FromJson(const nlohmann::json& j,
     m.suite = j.at("suite").get<std::string>();
     m.scenarios = j.at("scenarios").get<std::vector<std::string>>();
     m.controllers = j.at("controllers").get<std::string>();
-    m.trials = j.at("trials").get<int>();
-    m.seed = j.at("seed").get<uint64_t>();
-    m.episodes = j.at("episodes").get<int>();
+    m.trials = core::JsonInteger<int>(j.at("trials"), source + ": trials");
+    m.seed = core::JsonInteger<uint64_t>(j.at("seed"), source + ": seed");
+    m.episodes =
+        core::JsonInteger<int>(j.at("episodes"), source + ": episodes");
     m.shard = j.at("shard").get<std::string>();
     m.settings = j.at("settings");
     return m;

@@ -42,7 +42,7 @@ void ApplyNavConfig(const std::string& text, const std::string& source,
             .Apply();
       });
   internal::AddAgentConfigKeys(top, source, o.agent);
-  top.Apply();
+  internal::WithYamlErrors(source, [&] { top.Apply(); });
   try {
     o.ValidateSettings();
   } catch (const core::InputError& e) {

@@ -459,8 +459,8 @@ NavScenario ParseScenario(const std::string& text, const std::string& source) {
               })
       .Field("episodes", s.episodes)
       .Field("max_steps", s.max_steps)
-      .Field("eight_connected", s.eight_connected)
-      .Apply();
+      .Field("eight_connected", s.eight_connected);
+  internal::WithYamlErrors(source, [&] { top.Apply(); });
   if (!s.grid.empty()) {
     s.rows = static_cast<int>(s.grid.size());
     s.cols = static_cast<int>(s.grid[0].size());

@@ -143,7 +143,7 @@ void ApplyReplicateConfig(const std::string& text, const std::string& source,
             .Apply();
       });
   internal::AddAgentConfigKeys(top, source, a);
-  top.Apply();
+  internal::WithYamlErrors(source, [&] { top.Apply(); });
 }
 
 void LoadReplicateConfig(const std::string& path, ReplicateOptions& options) {

@@ -6,6 +6,7 @@
 
 #include "core/check.h"
 #include "core/csv_table.h"
+#include "core/json_file.h"
 #include "core/text_file.h"
 #include "core/version.h"
 #include "learning/compare_store.h"
@@ -31,7 +32,7 @@ void RequireSchema(const nlohmann::json& j, const std::string& path) {
                               "older volohm (or not by volohm); rerun that "
                               "command with this version");
   VOLOHM_THROW_UNLESS(j.at("schema").is_number_integer() &&
-                          j.at("schema").get<int>() == core::kOutputSchema,
+                          j.at("schema").get<int64_t>() == core::kOutputSchema,
                       path << ": schema " << j.at("schema").dump()
                            << "; this volohm reads schema "
                            << core::kOutputSchema);
@@ -130,8 +131,9 @@ void ReadNavigate(const std::string& dir, const nlohmann::json& summary,
   NavOptions options;
   ApplyNavConfig(Member(summary, "config", path).dump(), path, options);
   const double rate = DecayRateOf(options.agent.volitional);
-  const int budget =
-      Member(Member(summary, "scenario", path), "episodes", path).get<int>();
+  const int budget = core::JsonInteger<int>(
+      Member(Member(summary, "scenario", path), "episodes", path),
+      path + ": scenario.episodes");
   for (const auto& [name, c] : Member(summary, "controllers", path).items()) {
     // The plain learner of the rule: a hybrid's recovery owes much to its
     // planner's prior.

@@ -6,7 +6,8 @@ add_library(volohm_mapping
   ground_truth_world.cc
   movingai.cc
   range_sensor.cc
-  world_model.cc)
+  world_model.cc
+  internal/octree_file_check.cc)
 target_link_libraries(volohm_mapping
   PUBLIC volohm_core
   PRIVATE octomap octomath)

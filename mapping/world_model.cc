@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/check.h"
+#include "mapping/internal/octree_file_check.h"
 
 namespace volohm::mapping {
 
@@ -204,30 +205,19 @@ WorldModel WorldModel::Load(const std::string& path) {
   VOLOHM_THROW_UNLESS(
       in.good(), path << ": cannot open the octree file; expected a readable "
                          ".bt or .ot file");
-  std::string first_line;
-  std::getline(in, first_line);
+  // OctoMap's readers trust their input (see octree_file_check.h): only a
+  // file that passes the check reaches them.
+  const internal::OctreeFileFacts facts = internal::CheckOctreeFile(in, path);
+  in.clear();
   in.seekg(0);
   std::unique_ptr<octomap::OcTree> tree;
-  if (first_line.rfind("# Octomap OcTree binary file", 0) == 0) {
-    // OctoMap reads any tree id into an OcTree: check it is one.
-    std::string line;
-    int line_number = 1;
-    while (std::getline(in, line) && line != "data") {
-      ++line_number;
-      VOLOHM_THROW_UNLESS(
-          line.rfind("id ", 0) != 0 || line == "id OcTree",
-          path << ":" << line_number << ": '" << line
-               << "'; expected 'id OcTree' (other octree types are not "
-                  "supported)");
-    }
-    in.clear();
-    in.seekg(0);
-    tree = std::make_unique<octomap::OcTree>(0.1);
+  if (facts.binary) {
+    tree = std::make_unique<octomap::OcTree>(facts.resolution);
     VOLOHM_THROW_UNLESS(
         tree->readBinary(in) && tree->size() > 0,
         path << ": corrupt binary octree; expected a .bt file written by "
                 "OctoMap (header, id OcTree, size, res, data)");
-  } else if (first_line.rfind("# Octomap OcTree file", 0) == 0) {
+  } else {
     std::unique_ptr<octomap::AbstractOcTree> abstract(
         octomap::AbstractOcTree::read(in));
     auto* octree = dynamic_cast<octomap::OcTree*>(abstract.get());
@@ -237,12 +227,6 @@ WorldModel WorldModel::Load(const std::string& path) {
                 "by OctoMap");
     abstract.release();
     tree.reset(octree);
-  } else {
-    VOLOHM_THROW_UNLESS(
-        false, path << ":1: '" << first_line.substr(0, 60)
-                    << "' is not an OctoMap header; expected '# Octomap "
-                       "OcTree binary file' (.bt) or '# Octomap OcTree file' "
-                       "(.ot)");
   }
   WorldModel model;
   model.impl_ = std::make_unique<Impl>(std::move(tree));

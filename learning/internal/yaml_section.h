@@ -38,6 +38,19 @@ inline YAML::Node ParseYaml(const std::string& text,
   return {};
 }
 
+// Runs `read` (which walks YAML nodes) and turns any yaml-cpp exception it
+// lets through into an InputError naming `source` and the line, so that no
+// input reaches the user as anything but a message (found by fuzz/nav_config).
+template <typename Read>
+void WithYamlErrors(const std::string& source, Read&& read) {
+  try {
+    read();
+  } catch (const YAML::Exception& e) {
+    VOLOHM_THROW_UNLESS(false, source << ":" << e.mark.line + 1
+                                      << ": unexpected YAML: " << e.msg);
+  }
+}
+
 // Reads one mapping, dispatching each key to its handler; unknown keys are
 // errors.
 class Section {
@@ -74,6 +87,11 @@ class Section {
   void Apply() {
     std::set<std::string> seen;
     for (const auto& item : node_) {
+      VOLOHM_THROW_UNLESS(
+          item.first.IsScalar(),
+          Where(source_, item.first)
+              << ": a key of '" << (prefix_.empty() ? "the file" : prefix_)
+              << "' is '" << YAML::Dump(item.first) << "'; expected a name");
       const std::string key = item.first.as<std::string>();
       const auto handler = handlers_.find(key);
       VOLOHM_THROW_UNLESS(handler != handlers_.end(),

@@ -93,9 +93,10 @@ TEST(WorldModel, RejectsCorruptFilesNamingThem) {
   const std::string truncated = TempPath("truncated.bt");
   std::ofstream(truncated)
       << "# Octomap OcTree binary file\nid OcTree\nsize 1000\nres 0.1\ndata\n";
-  EXPECT_THAT(
-      [&] { WorldModel::Load(truncated); },
-      ThrowsMessage<core::InputError>(HasSubstr("corrupt binary octree")));
+  EXPECT_THAT([&] { WorldModel::Load(truncated); },
+              ThrowsMessage<core::InputError>(
+                  HasSubstr("the node data end after 1 nodes; the header "
+                            "promises 1000")));
   // A real tree whose header lies about its size, and one of another octree
   // type.
   WorldModel model_to_corrupt;
@@ -112,17 +113,24 @@ TEST(WorldModel, RejectsCorruptFilesNamingThem) {
   const size_t size_end = text.find('\n', size_at);
   const std::string wrong_size = TempPath("size.bt");
   std::ofstream(wrong_size, std::ios::binary)
+      << text.substr(0, size_at) << "size 7" << text.substr(size_end);
+  EXPECT_THAT([&] { WorldModel::Load(wrong_size); },
+              ThrowsMessage<core::InputError>(
+                  HasSubstr("the data hold more than the header's 7 nodes")));
+  // A size beyond the memory cap is refused before OctoMap allocates.
+  std::ofstream(wrong_size, std::ios::binary)
       << text.substr(0, size_at) << "size 99999999" << text.substr(size_end);
-  EXPECT_THAT(
-      [&] { WorldModel::Load(wrong_size); },
-      ThrowsMessage<core::InputError>(HasSubstr("corrupt binary octree")));
+  EXPECT_THAT([&] { WorldModel::Load(wrong_size); },
+              ThrowsMessage<core::InputError>(
+                  HasSubstr("(99999999 octree nodes) needs about 7.45 GiB")));
   const size_t id_at = text.find("id OcTree");
   const std::string other_type = TempPath("type.bt");
   std::ofstream(other_type, std::ios::binary)
       << text.substr(0, id_at) << "id ColorOcTree" << text.substr(id_at + 9);
   EXPECT_THAT([&] { WorldModel::Load(other_type); },
               ThrowsMessage<core::InputError>(
-                  HasSubstr("'id ColorOcTree'; expected 'id OcTree'")));
+                  HasSubstr("the header's id is 'ColorOcTree'; expected 'id "
+                            "OcTree'")));
   EXPECT_THAT([&] { WorldModel::Load("/nonexistent.bt"); },
               ThrowsMessage<core::InputError>(
                   HasSubstr("/nonexistent.bt: cannot open")));

@@ -1,0 +1,5 @@
+%name: corrid 
+? grid: |
+  :
+  beaøs: 90
+start: [0, 0]
