@@ -83,62 +83,127 @@ nlohmann::json Invocation(const TuneFlags& f, int trials, int grid_search) {
           {"threads", f.threads}};
 }
 
-int Run(const CLI::App& command, const TuneFlags& flags) {
-  const auto start = std::chrono::steady_clock::now();
+void CheckFlags(const CLI::App& command, const TuneFlags& flags) {
   VOLOHM_THROW_UNLESS(flags.sweep != !flags.from.empty(),
                       "tune needs exactly one of --from DIR... (earlier "
                       "runs' outputs) and --sweep");
   VOLOHM_THROW_UNLESS(flags.sweep || flags.scenario.empty(),
                       "--scenario belongs to --sweep; --from reads the "
                       "scenarios from the logs");
+  VOLOHM_THROW_UNLESS(
+      flags.sweep ||
+          (!command.count("--grid") && !command.count("--map") &&
+           !command.count("--trials") && !command.count("--grid-search") &&
+           !command.count("--config")),
+      "--grid, --map, --trials, --grid-search and --config belong to "
+      "--sweep; --from reads them from the logs");
   VOLOHM_THROW_UNLESS(flags.validate >= 0,
                       "--validate " << flags.validate << ": expected >= 0");
   VOLOHM_THROW_UNLESS(flags.threads >= 1,
                       "--threads " << flags.threads << ": expected >= 1");
   CheckAgent(flags.agent);
+}
+
+// What a sweep runs: its rates, trials per rate and grid-search size.
+struct SweepPlan {
+  std::vector<double> rates;
+  int trials = 0;
+  int grid_search = 0;
+};
+
+SweepPlan PlanSweep(const TuneFlags& flags) {
+  SweepPlan plan;
+  if (!flags.sweep) return plan;
+  plan.rates = learning::ParseRateGrid(flags.grid, "--grid");
+  const bool navigation = !flags.scenario.empty();
+  plan.trials = flags.trials > 0
+                    ? flags.trials
+                    : (navigation ? kNavigationTrials : kFrozenLakeTrials);
+  plan.grid_search =
+      flags.grid_search >= 0
+          ? flags.grid_search
+          : (navigation
+                 ? 0
+                 : kGridSearchFactor * static_cast<int>(plan.rates.size()));
+  VOLOHM_THROW_UNLESS(
+      plan.grid_search == 0 || plan.grid_search >= 2,
+      "--grid-search " << plan.grid_search << ": expected 0 (none) or >= 2");
+  return plan;
+}
+
+// The sweep's runs, and the reference learner's traces when the target has
+// one.
+learning::TuneData RunSweep(const learning::TuneTarget& target,
+                            const SweepPlan& plan, const TuneFlags& flags) {
+  core::Progress progress(
+      "tune sweep",
+      static_cast<long>(plan.rates.size() + (target.reference ? 1 : 0)) *
+          plan.trials,
+      !flags.quiet);
+  const auto tick = [&] { progress.Tick(); };
+  learning::TuneData data = learning::RunRateSweep(
+      target, plan.rates, flags.seed, plan.trials, true, tick);
+  if (target.reference) {
+    for (auto& trace : target.reference(flags.seed, plan.trials, tick)) {
+      data.traces.push_back(std::move(trace));
+    }
+  }
+  return data;
+}
+
+learning::GridSearch RunGridSearch(const learning::TuneTarget& target,
+                                   const SweepPlan& plan,
+                                   const TuneFlags& flags,
+                                   const learning::SurfaceFit& surface) {
+  const std::vector<double> fine = learning::LogSpacedRates(
+      plan.rates.front(), plan.rates.back(), plan.grid_search);
+  core::Progress progress("tune grid search",
+                          static_cast<long>(fine.size()) * plan.trials,
+                          !flags.quiet);
+  return learning::SummarizeGridSearch(
+      learning::RunRateSweep(target, fine, flags.seed, plan.trials, false,
+                             [&] { progress.Tick(); }),
+      surface);
+}
+
+learning::Validation RunArms(const learning::TuneTarget& target,
+                             const learning::TuneOutcome& outcome,
+                             const TuneFlags& flags) {
+  std::vector<std::pair<std::string, double>> arms = {
+      {"default", outcome.default_rate},
+      {"tuned", outcome.tuned_rate},
+      {"grid-best", outcome.grid_search.best.rate}};
+  // The fixed learner's own settling rate, when it is in the same units (per
+  // episode) as the decay.
+  const double matched = learning::EntropyMatchedRate(outcome.analysis);
+  if (std::isfinite(matched) &&
+      outcome.data.decay == learning::VolitionalDecay::kMultiplicative) {
+    arms.push_back({"entropy-matched", matched});
+  }
+  core::Progress progress("tune validation",
+                          static_cast<long>(arms.size()) * flags.validate,
+                          !flags.quiet);
+  return learning::RunValidation(target, arms, flags.seed, flags.validate,
+                                 [&] { progress.Tick(); });
+}
+
+int Run(const CLI::App& command, const TuneFlags& flags) {
+  const auto start = std::chrono::steady_clock::now();
+  CheckFlags(command, flags);
   learning::TuneAnalysisOptions analysis;
   analysis.surface.model = learning::ParseSurfaceModel(flags.model);
   analysis.threads = flags.threads;
+  const SweepPlan plan = PlanSweep(flags);
 
+  // The target runs the sweep, the grid search and the validation; --from
+  // without --validate needs none.
   learning::TuneOutcome outcome;
   std::unique_ptr<learning::TuneTarget> target;
-  int trials = 0, grid_search = 0;
-  std::vector<double> rates;
   if (flags.sweep) {
-    rates = learning::ParseRateGrid(flags.grid, "--grid");
-    const bool navigation = !flags.scenario.empty();
-    trials = flags.trials > 0
-                 ? flags.trials
-                 : (navigation ? kNavigationTrials : kFrozenLakeTrials);
-    grid_search =
-        flags.grid_search >= 0
-            ? flags.grid_search
-            : (navigation ? 0
-                          : kGridSearchFactor * static_cast<int>(rates.size()));
-    VOLOHM_THROW_UNLESS(
-        grid_search == 0 || grid_search >= 2,
-        "--grid-search " << grid_search << ": expected 0 (none) or >= 2");
     target =
         std::make_unique<learning::TuneTarget>(SweepTarget(command, flags));
-    core::Progress progress(
-        "tune sweep",
-        static_cast<long>(rates.size() + (target->reference ? 1 : 0)) * trials,
-        !flags.quiet);
-    outcome.data = learning::RunRateSweep(*target, rates, flags.seed, trials,
-                                          true, [&] { progress.Tick(); });
-    if (target->reference) {
-      for (auto& trace :
-           target->reference(flags.seed, trials, [&] { progress.Tick(); })) {
-        outcome.data.traces.push_back(std::move(trace));
-      }
-    }
+    outcome.data = RunSweep(*target, plan, flags);
   } else {
-    VOLOHM_THROW_UNLESS(!command.count("--grid") && !command.count("--map") &&
-                            !command.count("--trials") &&
-                            !command.count("--grid-search") &&
-                            !command.count("--config"),
-                        "--grid, --map, --trials, --grid-search and --config "
-                        "belong to --sweep; --from reads them from the logs");
     outcome.data = learning::ReadTuneData(flags.from, flags.agent);
     if (flags.validate > 0) {
       target = std::make_unique<learning::TuneTarget>(
@@ -149,40 +214,14 @@ int Run(const CLI::App& command, const TuneFlags& flags) {
   outcome.analysis = learning::AnalyzeTune(outcome.data, analysis);
   outcome.tuned_rate = outcome.analysis.surface.optimum;
   outcome.default_rate = outcome.data.base_rate;
-
-  if (grid_search > 0) {
-    const std::vector<double> fine =
-        learning::LogSpacedRates(rates.front(), rates.back(), grid_search);
-    core::Progress progress("tune grid search",
-                            static_cast<long>(fine.size()) * trials,
-                            !flags.quiet);
-    const learning::TuneData fine_data = learning::RunRateSweep(
-        *target, fine, flags.seed, trials, false, [&] { progress.Tick(); });
+  if (plan.grid_search > 0) {
     outcome.grid_search =
-        learning::SummarizeGridSearch(fine_data, outcome.analysis.surface);
+        RunGridSearch(*target, plan, flags, outcome.analysis.surface);
   } else {
     outcome.grid_search.best = outcome.analysis.grid;
     outcome.grid_search.fit_evaluations = outcome.analysis.surface.runs;
   }
-
-  if (flags.validate > 0) {
-    std::vector<std::pair<std::string, double>> arms = {
-        {"default", outcome.default_rate},
-        {"tuned", outcome.tuned_rate},
-        {"grid-best", outcome.grid_search.best.rate}};
-    // The fixed learner's own settling rate, when it is in the same units
-    // (per episode) as the decay.
-    const double matched = learning::EntropyMatchedRate(outcome.analysis);
-    if (std::isfinite(matched) &&
-        outcome.data.decay == learning::VolitionalDecay::kMultiplicative) {
-      arms.push_back({"entropy-matched", matched});
-    }
-    core::Progress progress("tune validation",
-                            static_cast<long>(arms.size()) * flags.validate,
-                            !flags.quiet);
-    outcome.validation = learning::RunValidation(
-        *target, arms, flags.seed, flags.validate, [&] { progress.Tick(); });
-  }
+  if (flags.validate > 0) outcome.validation = RunArms(*target, outcome, flags);
   outcome.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
           .count();
@@ -190,7 +229,7 @@ int Run(const CLI::App& command, const TuneFlags& flags) {
   std::cout << learning::FormatTuneReport(outcome);
   if (!flags.out.empty()) {
     const auto written = WriteTuneOutputs(
-        flags.out, outcome, Invocation(flags, trials, grid_search));
+        flags.out, outcome, Invocation(flags, plan.trials, plan.grid_search));
     std::cout << "Wrote " << flags.out << "/";
     for (size_t i = 0; i < written.size(); ++i) {
       std::cout << (i ? ", " : "") << written[i];

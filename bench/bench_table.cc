@@ -9,6 +9,7 @@
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 namespace {
 
 struct Row {
+  std::string label;  // the benchmark's own label (a map's name, say)
   double real_ns = 0;
   double cpu_ns = 0;
   double items_per_second = NAN;
@@ -126,7 +128,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::ifstream in(argv[1]);
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  std::stringstream text;
+  text << in.rdbuf();
+  // Google Benchmark writes a counter that is not a number as a bare NaN or
+  // inf, which JSON has no words for.
+  const std::string json = std::regex_replace(
+      text.str(), std::regex(R"(:\s*-?(nan|NaN|inf|Infinity)\b)"), ": null");
+  const nlohmann::json j = nlohmann::json::parse(json, nullptr, false);
   if (j.is_discarded() || !j.contains("benchmarks")) {
     std::cerr << argv[1] << ": not Google Benchmark JSON output\n";
     return 2;
@@ -142,16 +150,18 @@ int main(int argc, char** argv) {
     const std::string unit = b.value("time_unit", "ns");
     r.real_ns = ToNs(b.value("real_time", 0.0), unit);
     r.cpu_ns = ToNs(b.value("cpu_time", 0.0), unit);
-    if (b.contains("items_per_second")) {
+    if (b.contains("label")) r.label = b["label"].get<std::string>();
+    if (b.contains("items_per_second") && b["items_per_second"].is_number()) {
       r.items_per_second = b["items_per_second"].get<double>();
     }
   }
-  std::cout
-      << "| benchmark | what it measures | wall time | CPU time | items |\n"
-         "|---|---|---|---|---|\n";
+  std::cout << "| benchmark | what it measures | wall time per iteration | CPU "
+               "time per iteration | items |\n"
+               "|---|---|---|---|---|\n";
   for (const std::string& name : order) {
     const Row& r = rows[name];
-    std::cout << "| `" << name << "` | " << Describe(name) << " | "
+    std::cout << "| `" << name << "` | " << Describe(name)
+              << (r.label.empty() ? "" : " (" + r.label + ")") << " | "
               << Time(r.real_ns) << " | " << Time(r.cpu_ns) << " | "
               << Rate(r.items_per_second) << " |\n";
   }

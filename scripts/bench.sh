@@ -3,14 +3,18 @@
 # Writes the table (with the machine it ran on) into README.md between the bench markers;
 # BENCH_README=0 leaves the README alone. Extra arguments go to volohm_bench
 # (--benchmark_filter=... for a subset; the README then shows that subset).
+# The table's date and version are those of the table, the figures those of bench.json.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh >&2
 BUILD_DIR="${BUILD_DIR:-build}"
 json="$BUILD_DIR/bench.json"
-"$BUILD_DIR/bin/volohm_bench" --benchmark_repetitions=5 \
-  --benchmark_report_aggregates_only=true \
-  --benchmark_out="$json" --benchmark_out_format=json "$@"
+# BENCH_TABLE_ONLY=1: rewrite the README's table from the last run's JSON.
+if [ "${BENCH_TABLE_ONLY:-0}" != "1" ]; then
+  "$BUILD_DIR/bin/volohm_bench" --benchmark_repetitions=5 \
+    --benchmark_report_aggregates_only=true \
+    --benchmark_out="$json" --benchmark_out_format=json "$@"
+fi
 [ "${BENCH_README:-1}" = "1" ] || exit 0
 
 table="$BUILD_DIR/bench_table.md"
