@@ -283,8 +283,8 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
                   "(default 4 x the grid's on FrozenLake, 0 = none on "
                   "navigation)");
   cmd->add_option("--validate", flags->validate,
-                  "held-out trials per arm (default, tuned, grid-best); 0: "
-                  "no validation")
+                  "held-out trials per arm (default, tuned, grid-best and, "
+                  "on FrozenLake, entropy-matched); 0: no validation")
       ->capture_default_str();
   cmd->add_option("--model", flags->model,
                   "surface model: inverse-linear (a/x + b x + c) or "

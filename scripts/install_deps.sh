@@ -4,7 +4,7 @@
 set -euo pipefail
 
 PACKAGES=(
-  build-essential cmake git ccache pkg-config clang
+  build-essential cmake git ccache pkg-config clang libclang-rt-14-dev
   libompl-dev libfcl-dev liboctomap-dev libceres-dev libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
