@@ -1,8 +1,12 @@
 #include "core/gnuplot.h"
 
+#include <stdio.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <string>
 
 #include "core/atomic_file.h"
 
@@ -17,19 +21,33 @@ bool GnuplotAvailable() {
 bool RenderGnuplot(const std::string& dir, const std::string& name,
                    const std::string& body, int width, int height) {
   const std::string png = name + ".png";
-  const std::string script =
+  const std::string terminal =
       "set terminal pngcairo size " + std::to_string(width) + "," +
-      std::to_string(height) + " font 'DejaVu Sans,10'\nset output '" + png +
-      ".tmp'\n" + body + "\nset output\n";
-  WriteFileAtomically(dir + "/" + name + ".gp", script);
+      std::to_string(height) + " font 'DejaVu Sans,10'\n";
+  const auto script = [&](const std::string& output) {
+    return terminal + "set output '" + output + "'\n" + body + "\nset output\n";
+  };
+  // The saved script renders NAME.png, for a user who runs it later.
+  WriteFileAtomically(dir + "/" + name + ".gp", script(png));
   if (!GnuplotAvailable()) return false;
+  // This process renders to a temporary of its own and renames it, so a
+  // killed run leaves no half-drawn PNG and two runs never share a file.
+  const std::string temporary = png + ".tmp." + std::to_string(::getpid());
   const std::filesystem::path directory(dir);
-  const std::string command = "cd \"" + directory.string() +
-                              "\" && gnuplot \"" + name +
-                              ".gp\" >/dev/null 2>&1";
-  if (std::system(command.c_str()) != 0) return false;
+  const std::string command =
+      "cd \"" + directory.string() + "\" && gnuplot >/dev/null 2>&1";
+  std::FILE* pipe = ::popen(command.c_str(), "w");
+  if (pipe == nullptr) return false;
+  const std::string text = script(temporary);
+  const bool written =
+      std::fwrite(text.data(), 1, text.size(), pipe) == text.size();
+  const int status = ::pclose(pipe);
   std::error_code error;
-  std::filesystem::rename(directory / (png + ".tmp"), directory / png, error);
+  if (!written || status != 0) {
+    std::filesystem::remove(directory / temporary, error);
+    return false;
+  }
+  std::filesystem::rename(directory / temporary, directory / png, error);
   return !error;
 }
 

@@ -10,9 +10,10 @@ namespace volohm::core {
 // True when a `gnuplot` executable is on PATH.
 bool GnuplotAvailable();
 
-// Writes `dir`/`name`.gp (a PNG terminal and output, then `body`) and, when
-// gnuplot is available, runs it from `dir`. The PNG is rendered to a temporary
-// name and renamed. Returns true when `dir`/`name`.png was rendered.
+// Writes `dir`/`name`.gp (a PNG terminal, output `name`.png, then `body`: it
+// renders the plot when run later) and, when gnuplot is available, renders it
+// from `dir` to `name`.png.tmp.PID and renames that to `name`.png. Returns
+// true when `dir`/`name`.png was rendered.
 bool RenderGnuplot(const std::string& dir, const std::string& name,
                    const std::string& body, int width = 900, int height = 540);
 

@@ -91,25 +91,36 @@ RunStore::RunStore(const std::string& dir, const CompareManifest& manifest,
   const std::string runs_path = dir + "/runs.jsonl";
   const bool has_runs = std::filesystem::exists(runs_path);
   if (resume && has_runs) {
-    const CompareManifest old = CompareManifest::Load(dir);
-    VOLOHM_THROW_UNLESS(old.SameSweep(manifest),
-                        dir << " holds another sweep (" << manifest_path
-                            << "); --resume continues the same suite, "
-                               "scenarios, controllers, trials, seed and "
-                               "episodes");
     finished_ = ReadRunLines(runs_path);
+    // A run killed while it set the directory up may leave runs.jsonl
+    // without a manifest; with no runs in it, there is nothing to check.
+    if (std::filesystem::exists(manifest_path)) {
+      const CompareManifest old = CompareManifest::Load(dir);
+      VOLOHM_THROW_UNLESS(old.SameSweep(manifest),
+                          dir << " holds another sweep (" << manifest_path
+                              << "); --resume continues the same suite, "
+                                 "scenarios, controllers, trials, seed and "
+                                 "episodes");
+    } else {
+      VOLOHM_THROW_UNLESS(finished_.empty(),
+                          runs_path << " holds runs but " << manifest_path
+                                    << " is missing, so they cannot be "
+                                       "checked against this sweep");
+    }
     // Rewrite the file without a torn last line before appending to it.
     std::ostringstream clean;
     for (const nlohmann::json& line : finished_) clean << line.dump() << "\n";
     core::WriteFileAtomically(runs_path, clean.str());
+    core::WriteJsonAtomically(manifest_path, manifest.ToJson());
   } else {
     VOLOHM_THROW_UNLESS(!has_runs, dir << " already holds runs (" << runs_path
                                        << "); pass --resume to continue "
                                           "them, or choose another --out");
     core::EnsureDirectory(dir);
+    // The manifest first: runs.jsonl never exists without it.
+    core::WriteJsonAtomically(manifest_path, manifest.ToJson());
     core::WriteFileAtomically(runs_path, "");
   }
-  core::WriteJsonAtomically(manifest_path, manifest.ToJson());
   out_.open(runs_path, std::ios::app);
   VOLOHM_THROW_UNLESS(out_.good(), "cannot append to " << runs_path);
 }

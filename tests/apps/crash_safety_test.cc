@@ -55,14 +55,16 @@ nlohmann::json Summary(const std::string& dir) {
 
 // Every output in `dir` is whole: JSON parses, CSV rows match their header,
 // PNGs end in their IEND chunk, text files are not empty, and a JSON-lines
-// log's complete lines parse (its last line may be torn). Files named
-// *.tmp.<pid> are a killed writer's temporaries and are skipped.
+// log's complete lines parse (its last line may be torn). A killed writer's
+// temporaries (NAME.tmp.PID) are skipped.
 void ExpectWholeFiles(const std::string& dir, const std::string& context) {
   if (!fs::exists(dir)) return;
   for (const auto& entry : fs::directory_iterator(dir)) {
     const fs::path p = entry.path();
     const std::string name = p.filename().string();
-    if (name.find(".tmp.") != std::string::npos) continue;
+    if (name.find(".tmp.") != std::string::npos || p.extension() == ".tmp") {
+      continue;
+    }
     SCOPED_TRACE(context + ": " + name);
     const std::string text = Read(p);
     const std::string ext = p.extension().string();

@@ -145,6 +145,38 @@ TEST(SummarizeCompare, ComparesAgainstTheVolitionalLearnerAndThePlanner) {
   EXPECT_DOUBLE_EQ(s.comparisons[1].probability_of_improvement, 0.0);
 }
 
+// A run killed after it created runs.jsonl but before the manifest (the old
+// order, found by the random-kill test) resumes as a fresh sweep when the log
+// is empty; with runs in it and no manifest, it is refused.
+TEST(RunStore, ResumesAnEmptyLogWithoutAManifestAndRefusesRunsWithoutOne) {
+  const std::string dir =
+      (std::filesystem::temp_directory_path() /
+       ("volohm_store_nomanifest_" + std::to_string(getpid())))
+          .string();
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/runs.jsonl").flush();
+  CompareManifest m;
+  m.suite = "builtin";
+  m.scenarios = {"builtin:x"};
+  m.controllers = "volitional";
+  m.trials = 1;
+  {
+    RunStore resumed(dir, m, true);
+    EXPECT_TRUE(resumed.finished().empty());
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir + "/manifest.json"));
+  std::filesystem::remove(dir + "/manifest.json");
+  std::ofstream(dir + "/runs.jsonl")
+      << RunRecordToJson(Record(0, "volitional", true, 1)).dump() << "\n";
+  EXPECT_THAT(
+      [&] { RunStore refused(dir, m, true); },
+      ThrowsMessage<core::InputError>(HasSubstr("holds runs but " + dir +
+                                                "/manifest.json is "
+                                                "missing")));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(RunStore, KeepsFinishedRunsDropsATornLineAndRefusesAnotherSweep) {
   const std::string dir = (std::filesystem::temp_directory_path() /
                            ("volohm_store_" + std::to_string(getpid())))
