@@ -15,4 +15,9 @@ nlohmann::json JsonNumber(double value) {
   return value;
 }
 
+nlohmann::json JsonInterval(const Interval& interval) {
+  return nlohmann::json::array(
+      {JsonNumber(interval.low), JsonNumber(interval.high)});
+}
+
 }  // namespace volohm::core

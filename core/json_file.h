@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "core/check.h"
+#include "core/statistics.h"
 
 namespace volohm::core {
 
@@ -17,6 +18,9 @@ void WriteJsonAtomically(const std::string& path, const nlohmann::json& value);
 
 // A JSON number, or null when `value` is NaN or infinite.
 nlohmann::json JsonNumber(double value);
+
+// [low, high], each through JsonNumber.
+nlohmann::json JsonInterval(const Interval& interval);
 
 // `j` as an integer of type T. Throws InputError "<what> is <j>; expected an
 // integer in [min, max]" unless `j` holds an integer in T's range (nlohmann's

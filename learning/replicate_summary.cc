@@ -211,11 +211,6 @@ std::vector<Claim> JudgeClaims(const ReplicateResult& result,
   return claims;
 }
 
-nlohmann::json IntervalJson(const core::Interval& ci) {
-  return nlohmann::json::array(
-      {core::JsonNumber(ci.low), core::JsonNumber(ci.high)});
-}
-
 }  // namespace
 
 nlohmann::json EpisodesSummaryToJson(const EpisodesSummary& s) {
@@ -226,7 +221,7 @@ nlohmann::json EpisodesSummaryToJson(const EpisodesSummary& s) {
           {"sd", core::JsonNumber(s.sd)},
           {"median", core::JsonNumber(s.median)},
           {"iqm", core::JsonNumber(s.iqm)},
-          {"ci95", IntervalJson(s.iqm_ci95)},
+          {"ci95", core::JsonInterval(s.iqm_ci95)},
           {"km_median", core::JsonNumber(s.km_median)}};
 }
 
