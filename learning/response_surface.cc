@@ -44,26 +44,6 @@ struct GroupResidual {
   double x, mean, sqrt_weight, center;
 };
 
-std::vector<SurfaceGroup> Group(const std::vector<SurfacePoint>& points) {
-  std::map<double, std::vector<const SurfacePoint*>> by_x;
-  for (const auto& p : points) by_x[p.x].push_back(&p);
-  std::vector<SurfaceGroup> groups;
-  for (const auto& [x, runs] : by_x) {
-    SurfaceGroup g;
-    g.x = x;
-    g.n = static_cast<int>(runs.size());
-    std::vector<double> costs;
-    for (const auto* r : runs) {
-      costs.push_back(r->cost);
-      g.censored += r->censored;
-    }
-    g.mean = core::Mean(costs);
-    g.sd = g.n > 1 ? core::StandardDeviation(costs) : 0;
-    groups.push_back(g);
-  }
-  return groups;
-}
-
 // Weights n / variance, the variance floored at a quarter of the pooled one.
 void Weigh(std::vector<SurfaceGroup>& groups) {
   double ss = 0;
@@ -159,6 +139,27 @@ void SurfaceOptions::Validate() const {
       "surface fit: confidence must lie in (0, 1), got " << confidence);
 }
 
+std::vector<SurfaceGroup> GroupSurfacePoints(
+    const std::vector<SurfacePoint>& points) {
+  std::map<double, std::vector<const SurfacePoint*>> by_x;
+  for (const auto& p : points) by_x[p.x].push_back(&p);
+  std::vector<SurfaceGroup> groups;
+  for (const auto& [x, runs] : by_x) {
+    SurfaceGroup g;
+    g.x = x;
+    g.n = static_cast<int>(runs.size());
+    std::vector<double> costs;
+    for (const auto* r : runs) {
+      costs.push_back(r->cost);
+      g.censored += r->censored;
+    }
+    g.mean = core::Mean(costs);
+    g.sd = g.n > 1 ? core::StandardDeviation(costs) : 0;
+    groups.push_back(g);
+  }
+  return groups;
+}
+
 double SurfaceFit::Predict(double x) const {
   return Model(model, params.data(), x, center);
 }
@@ -188,7 +189,7 @@ SurfaceFit FitResponseSurface(const std::vector<SurfacePoint>& points,
                              << " runs is censored: they bound the recovery "
                                 "cost from below only, so no surface can be "
                                 "fitted");
-  fit.groups = Group(points);
+  fit.groups = GroupSurfacePoints(points);
   VOLOHM_THROW_UNLESS(
       fit.groups.size() > kNumParams,
       source << ": a surface fit needs at least " << kNumParams + 1

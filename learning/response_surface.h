@@ -75,6 +75,11 @@ struct SurfaceFit {
   double Predict(double x) const;
 };
 
+// The runs grouped by x, ascending: n, censored, mean and SD of each group
+// (weight, fitted and residual are left 0: they belong to a fit).
+std::vector<SurfaceGroup> GroupSurfacePoints(
+    const std::vector<SurfacePoint>& points);
+
 // Throws InputError naming `source` when a point is not finite or x <= 0,
 // when fewer than 4 distinct x values are given, or when every run is
 // censored.

@@ -49,10 +49,18 @@ double EntropyMatchedRate(const TuneAnalysis& analysis) {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
-GridBest BestOfGrid(const SurfaceFit& surface) {
+std::vector<SurfacePoint> SurfacePointsOf(const TuneData& data) {
+  std::vector<SurfacePoint> points;
+  for (const TuneRun& r : data.runs) {
+    points.push_back({r.rate, r.cost, r.censored});
+  }
+  return points;
+}
+
+GridBest BestOfGroups(const std::vector<SurfaceGroup>& groups) {
   GridBest best;
   best.mean_cost = std::numeric_limits<double>::infinity();
-  for (const auto& g : surface.groups) {
+  for (const auto& g : groups) {
     best.evaluations += g.n;
     if (g.mean < best.mean_cost) {
       best.mean_cost = g.mean;
@@ -65,16 +73,14 @@ GridBest BestOfGrid(const SurfaceFit& surface) {
 TuneAnalysis AnalyzeTune(const TuneData& data,
                          const TuneAnalysisOptions& options) {
   TuneAnalysis a;
-  std::vector<SurfacePoint> points;
-  for (const TuneRun& r : data.runs)
-    points.push_back({r.rate, r.cost, r.censored});
+  const std::vector<SurfacePoint> points = SurfacePointsOf(data);
   VOLOHM_THROW_UNLESS(!points.empty(), "no runs of agent '"
                                            << data.agent
                                            << "' in the logs, so no surface "
                                               "can be fitted");
   a.surface = FitResponseSurface(points, options.surface,
                                  "the " + data.agent + " runs");
-  a.grid = BestOfGrid(a.surface);
+  a.grid = BestOfGroups(a.surface.groups);
 
   // Two fits per trace; each slot is written by one task.
   const auto start = std::chrono::steady_clock::now();

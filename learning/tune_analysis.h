@@ -62,7 +62,10 @@ TuneAnalysis AnalyzeTune(const TuneData& data,
 // learner's own settling rate, per episode); NaN when there are none.
 double EntropyMatchedRate(const TuneAnalysis& analysis);
 
-// The best group of a fitted surface's data (lowest mean cost).
-GridBest BestOfGrid(const SurfaceFit& surface);
+// The runs of `data` as surface points (rate, cost, censored).
+std::vector<SurfacePoint> SurfacePointsOf(const TuneData& data);
+
+// The group with the lowest mean cost, and the runs behind all groups.
+GridBest BestOfGroups(const std::vector<SurfaceGroup>& groups);
 
 }  // namespace volohm::learning

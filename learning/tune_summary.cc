@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
-#include <map>
 #include <sstream>
 
 #include "core/json_file.h"
@@ -16,14 +15,10 @@ namespace {
 using core::Fixed;
 using core::JsonNumber;
 
-nlohmann::json IntervalJson(const core::Interval& ci) {
-  return {JsonNumber(ci.low), JsonNumber(ci.high)};
-}
-
 nlohmann::json ParameterJson(const FittedParameter& p) {
   return {{"value", JsonNumber(p.value)},
           {"stderr", JsonNumber(p.std_error)},
-          {"ci", IntervalJson(p.ci)}};
+          {"ci", core::JsonInterval(p.ci)}};
 }
 
 nlohmann::json FitJson(const TraceFit& f) {
@@ -75,7 +70,7 @@ nlohmann::json SurfaceJson(const SurfaceFit& s, VolitionalDecay decay) {
                       {"stderr", stderrs},
                       {"optimum", JsonNumber(s.optimum)},
                       {"optimum_cost", JsonNumber(s.optimum_cost)},
-                      {"optimum_ci95", IntervalJson(s.optimum_ci)},
+                      {"optimum_ci95", core::JsonInterval(s.optimum_ci)},
                       {"interior", s.interior},
                       {"r2", JsonNumber(s.r2)},
                       {"chi2_dof", JsonNumber(s.chi2_dof)},
@@ -116,34 +111,18 @@ std::string RateWithFactor(double lambda, VolitionalDecay decay) {
 GridSearch SummarizeGridSearch(const TuneData& fine, const SurfaceFit& fitted) {
   GridSearch g;
   g.ran = true;
-  std::map<double, std::vector<const TuneRun*>> by_rate;
-  for (const TuneRun& r : fine.runs) by_rate[r.rate].push_back(&r);
+  g.groups = GroupSurfacePoints(SurfacePointsOf(fine));
+  g.best = BestOfGroups(g.groups);
+  g.fit_evaluations = fitted.runs;
   double nearest = INFINITY;
-  for (const auto& [rate, runs] : by_rate) {
-    SurfaceGroup group;
-    group.x = rate;
-    group.n = static_cast<int>(runs.size());
-    for (const TuneRun* r : runs) {
-      group.mean += r->cost / group.n;
-      group.censored += r->censored;
-    }
-    g.groups.push_back(group);
-    const double d = std::fabs(std::log(rate / fitted.optimum));
+  for (const SurfaceGroup& group : g.groups) {
+    const double d = std::fabs(std::log(group.x / fitted.optimum));
     if (d < nearest) {
       nearest = d;
-      g.rate_near_fitted = rate;
+      g.rate_near_fitted = group.x;
       g.cost_near_fitted = group.mean;
     }
   }
-  g.best.mean_cost = INFINITY;
-  for (const SurfaceGroup& group : g.groups) {
-    g.best.evaluations += group.n;
-    if (group.mean < g.best.mean_cost) {
-      g.best.mean_cost = group.mean;
-      g.best.rate = group.x;
-    }
-  }
-  g.fit_evaluations = fitted.runs;
   return g;
 }
 
@@ -164,11 +143,12 @@ nlohmann::json TuneSummaryToJson(const TuneOutcome& o,
   for (const TraceFit& f : o.analysis.fits) fits.push_back(FitJson(f));
   nlohmann::json rates = nlohmann::json::array();
   for (const EntropyRate& r : o.analysis.entropy_rates) {
-    rates.push_back({{"agent", r.agent},
-                     {"traces", r.traces},
-                     {"identifiable", r.identifiable},
-                     {"median_kappa", JsonNumber(r.median_kappa)},
-                     {"kappa_quartiles", IntervalJson(r.kappa_quartiles)}});
+    rates.push_back(
+        {{"agent", r.agent},
+         {"traces", r.traces},
+         {"identifiable", r.identifiable},
+         {"median_kappa", JsonNumber(r.median_kappa)},
+         {"kappa_quartiles", core::JsonInterval(r.kappa_quartiles)}});
   }
   const GridSearch& g = o.grid_search;
   nlohmann::json grid = {{"ran", g.ran},
