@@ -28,12 +28,7 @@ const std::string kSweep =
     "--controllers planner,hybrid,volitional";
 
 std::string Temp(const std::string& name) {
-  const std::string path =
-      (std::filesystem::temp_directory_path() /
-       ("volohm_compare_e2e_" + std::to_string(getpid()) + "_" + name))
-          .string();
-  std::filesystem::remove_all(path);
-  return path;
+  return volohm::testing::FreshTempPath("compare_e2e", name);
 }
 
 // summary.json without its one wall-clock figure.

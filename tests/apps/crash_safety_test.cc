@@ -30,12 +30,7 @@ using volohm::testing::Volohm;
 constexpr int kKills = 20;
 
 std::string Temp(const std::string& name) {
-  const std::string path =
-      (fs::temp_directory_path() /
-       ("volohm_crash_" + std::to_string(getpid()) + "_" + name))
-          .string();
-  fs::remove_all(path);
-  return path;
+  return volohm::testing::FreshTempPath("crash", name);
 }
 
 std::string Read(const fs::path& p) {

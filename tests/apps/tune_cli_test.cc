@@ -22,19 +22,12 @@ using volohm::testing::CommandRun;
 using volohm::testing::Volohm;
 
 std::string Temp(const std::string& name) {
-  const std::string path =
-      (std::filesystem::temp_directory_path() /
-       ("volohm_tune_e2e_" + std::to_string(getpid()) + "_" + name))
-          .string();
-  std::filesystem::remove_all(path);
-  return path;
+  return volohm::testing::FreshTempPath("tune_e2e", name);
 }
 
 nlohmann::json Json(const std::string& path) {
   return nlohmann::json::parse(volohm::core::ReadTextFile(path, "json"));
 }
-
-std::string Shared() { return std::string(VOLOHM_SHARED_DATA); }
 
 // One small sweep for the whole suite.
 class TuneCli : public ::testing::Test {
