@@ -18,9 +18,6 @@ using internal::Where;
 NavEvent Block(std::vector<core::Cell> cells) {
   return {NavEvent::Kind::kBlock, std::move(cells), 0};
 }
-NavEvent Unblock(std::vector<core::Cell> cells) {
-  return {NavEvent::Kind::kUnblock, std::move(cells), 0};
-}
 
 // Gymnasium's maps with holes as pillars ('#').
 std::vector<std::string> Lake(std::vector<std::string> rows) {

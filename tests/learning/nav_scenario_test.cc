@@ -49,9 +49,8 @@ TEST(BuiltinScenarios, GridEventsMatterAndKeepTheGoalReachable) {
     const auto r = planning::GridAStar(g, a, b, planning::Connectivity::kFour);
     return r.found ? r.length : -1.0;
   };
-  for (const std::string& name :
-       {"frozenlake4x4", "frozenlake8x8", "blocking-maze", "shortcut-maze",
-        "warehouse"}) {
+  for (const char* name : {"frozenlake4x4", "frozenlake8x8", "blocking-maze",
+                           "shortcut-maze", "warehouse"}) {
     const NavScenario s = BuiltinScenario(name, kData);
     core::Grid<uint8_t> blocked = BlockedOf(s);
     const double before = length(blocked, s.start, s.goal);
@@ -72,8 +71,9 @@ TEST(BuiltinScenarios, GridEventsMatterAndKeepTheGoalReachable) {
       EXPECT_LT(after, before);
     } else {
       EXPECT_TRUE(on_a_shortest_route) << name;
-      if (name != std::string("frozenlake4x4"))
+      if (name != std::string("frozenlake4x4")) {
         EXPECT_GT(after, before) << name;
+      }
     }
   }
 }
