@@ -29,12 +29,16 @@ void Expect(Parse&& parse) {
   }
 }
 
-// A scratch directory of this process (RAM-backed when /dev/shm exists).
-std::string Scratch() {
-  const std::string base =
-      std::filesystem::exists("/dev/shm") ? "/dev/shm" : "/tmp";
-  const std::string dir = base + "/volohm_fuzz_" + std::to_string(getpid());
-  std::filesystem::create_directories(dir);
+// A scratch directory of this process (RAM-backed when /dev/shm exists),
+// created once rather than on every input.
+const std::string& Scratch() {
+  static const std::string dir = [] {
+    const std::string base =
+        std::filesystem::exists("/dev/shm") ? "/dev/shm" : "/tmp";
+    const std::string d = base + "/volohm_fuzz_" + std::to_string(getpid());
+    std::filesystem::create_directories(d);
+    return d;
+  }();
   return dir;
 }
 
