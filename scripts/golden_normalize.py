@@ -22,6 +22,7 @@ TEXT_PATTERNS = [
     (re.compile(r"^version \S+$", re.M), "version *"),
     (re.compile(r" in [0-9.]+ s on "), " in * s on "),
     (re.compile(r"[0-9.]+ M steps/s"), "* M steps/s"),
+    (re.compile(r"[0-9.]+ ms for all fits"), "* ms for all fits"),
 ]
 CELL_SPLIT = re.compile(r"\s{2,}")
 
