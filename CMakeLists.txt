@@ -38,6 +38,8 @@ add_subdirectory(core)
 add_subdirectory(mapping)
 add_subdirectory(planning)
 add_subdirectory(learning)
+add_subdirectory(navigation)
+add_subdirectory(experiments)
 add_subdirectory(apps)
 add_subdirectory(fuzz)
 

@@ -11,5 +11,5 @@ add_executable(volohm
   replicate_report.cc
   tune_command.cc
   tune_report.cc)
-target_link_libraries(volohm PRIVATE volohm_learning volohm_planning volohm_mapping volohm_core CLI11::CLI11)
+target_link_libraries(volohm PRIVATE volohm_tune volohm_compare volohm_replicate volohm_navigation volohm_learning volohm_planning volohm_mapping volohm_core CLI11::CLI11)
 set_target_properties(volohm PROPERTIES OUTPUT_NAME volohm)

@@ -11,11 +11,11 @@
 #include "core/parallel.h"
 #include "core/progress.h"
 #include "core/split.h"
-#include "learning/compare_store.h"
-#include "learning/compare_summary.h"
-#include "learning/movingai_suite.h"
-#include "learning/nav_config.h"
-#include "learning/sutton_barto.h"
+#include "experiments/compare/compare_store.h"
+#include "experiments/compare/compare_summary.h"
+#include "experiments/compare/movingai_suite.h"
+#include "experiments/compare/sutton_barto_suite.h"
+#include "navigation/navigation_config.h"
 
 namespace volohm::apps {
 namespace {
@@ -30,7 +30,7 @@ struct CompareFlags {
   int episodes = 0;
   std::string shard = "1/1";
   std::vector<std::string> merge;
-  learning::MovingAiSuiteOptions movingai;
+  compare::MovingAiSuiteOptions movingai;
   std::string config;
   std::string data_dir = "../shared/data";
   std::string out;
@@ -69,7 +69,7 @@ void PrintWritten(const std::string& dir,
 // What differs between suites: the runs, and what their lines sum up to.
 struct SuiteDriver {
   std::vector<std::string> scenario_ids;
-  std::function<nlohmann::json(const learning::CompareRun&)> run;
+  std::function<nlohmann::json(const compare::CompareRun&)> run;
   // Prints the summary of `lines` and, with --out, writes it (set once the
   // manifest is complete: summary.json records it).
   std::function<void(const std::vector<nlohmann::json>&)> report;
@@ -78,38 +78,38 @@ struct SuiteDriver {
 
 // The report side of a suite, from what a manifest holds (for --merge too).
 std::function<void(const std::vector<nlohmann::json>&)> SuiteReport(
-    const CompareFlags& flags, const learning::CompareManifest& m) {
+    const CompareFlags& flags, const compare::CompareManifest& m) {
   const std::string out = flags.out;
   const nlohmann::json config = m.ToJson();
   if (m.suite == "sutton-barto") {
     const std::vector<std::string> agents = MazeAgents(m.controllers);
     return [out, agents, config](const std::vector<nlohmann::json>& lines) {
-      const learning::SuttonBartoSummary summary =
-          learning::SummarizeSuttonBarto(lines, agents);
-      std::cout << learning::FormatSuttonBartoReport(summary);
+      const compare::SuttonBartoSummary summary =
+          compare::SummarizeSuttonBarto(lines, agents);
+      std::cout << compare::FormatSuttonBartoReport(summary);
       if (!out.empty())
         PrintWritten(out, WriteSuttonBartoOutputs(out, summary, config));
     };
   }
-  const auto controllers = learning::ParseCompareControllers(m.controllers);
+  const auto controllers = compare::ParseCompareControllers(m.controllers);
   const std::string suite = m.suite;
   const uint64_t seed = m.seed;
   return [out, controllers, suite, seed,
           config](const std::vector<nlohmann::json>& lines) {
-    std::vector<learning::RunRecord> records;
+    std::vector<compare::RunRecord> records;
     for (const nlohmann::json& line : lines) {
-      records.push_back(learning::RunRecordFromJson(line, "runs.jsonl"));
+      records.push_back(compare::RunRecordFromJson(line, "runs.jsonl"));
     }
-    const learning::CompareSummary summary =
-        learning::SummarizeCompare(suite, controllers, records, seed);
-    std::cout << learning::FormatCompareReport(summary);
+    const compare::CompareSummary summary =
+        compare::SummarizeCompare(suite, controllers, records, seed);
+    std::cout << compare::FormatCompareReport(summary);
     if (!out.empty())
       PrintWritten(out, WriteCompareOutputs(out, summary, config));
   };
 }
 
 SuiteDriver MakeDriver(const CompareFlags& flags,
-                       const learning::CompareManifest& manifest) {
+                       const compare::CompareManifest& manifest) {
   SuiteDriver driver;
   if (manifest.suite == "sutton-barto") {
     VOLOHM_THROW_UNLESS(flags.config.empty(),
@@ -119,31 +119,31 @@ SuiteDriver MakeDriver(const CompareFlags& flags,
     const std::vector<learning::SuttonBartoMaze> mazes =
         learning::SuttonBartoMazes();
     for (const auto& m : mazes) driver.scenario_ids.push_back(m.name);
-    driver.run = [mazes, agents](const learning::CompareRun& run) {
-      return learning::RunSuttonBarto(run.index, mazes[run.scenario], run.trial,
-                                      run.seed, agents);
+    driver.run = [mazes, agents](const compare::CompareRun& run) {
+      return compare::RunSuttonBarto(run.index, mazes[run.scenario], run.trial,
+                                     run.seed, agents);
     };
     return driver;
   }
   // The cheap checks (controllers, --config) before the scenarios load.
   const auto controllers =
-      learning::ParseCompareControllers(manifest.controllers);
-  learning::NavOptions settings;
-  if (!flags.config.empty()) learning::LoadNavConfig(flags.config, settings);
+      compare::ParseCompareControllers(manifest.controllers);
+  navigation::NavOptions settings;
+  if (!flags.config.empty()) navigation::LoadNavConfig(flags.config, settings);
   settings.episodes = flags.episodes;
-  learning::MovingAiSuiteOptions movingai = flags.movingai;
+  compare::MovingAiSuiteOptions movingai = flags.movingai;
   movingai.seed = manifest.seed;
-  const auto scenarios = std::make_shared<std::vector<learning::SuiteScenario>>(
-      manifest.suite == "movingai" ? learning::MovingAiScenarios(movingai)
+  const auto scenarios = std::make_shared<std::vector<compare::SuiteScenario>>(
+      manifest.suite == "movingai" ? compare::MovingAiScenarios(movingai)
       : flags.scenarios.empty()
-          ? learning::SuiteScenarios(manifest.suite, flags.data_dir)
-          : learning::ScenarioList(core::SplitCommaList(flags.scenarios),
-                                   flags.data_dir));
+          ? compare::SuiteScenarios(manifest.suite, flags.data_dir)
+          : compare::ScenarioList(core::SplitCommaList(flags.scenarios),
+                                  flags.data_dir));
   for (const auto& s : *scenarios) driver.scenario_ids.push_back(s.id);
-  driver.settings = learning::NavConfigToJson(settings);
+  driver.settings = navigation::NavConfigToJson(settings);
   driver.run = [scenarios, controllers,
-                settings](const learning::CompareRun& run) {
-    return learning::RunRecordToJson(learning::RunCompareRun(
+                settings](const compare::CompareRun& run) {
+    return compare::RunRecordToJson(compare::RunCompareRun(
         run, (*scenarios)[run.scenario], controllers, settings));
   };
   return driver;
@@ -152,21 +152,20 @@ SuiteDriver MakeDriver(const CompareFlags& flags,
 // Combines the run stores of shards into one.
 int RunMerge(const CompareFlags& flags) {
   VOLOHM_THROW_UNLESS(!flags.out.empty(), "--merge needs --out DIR");
-  learning::CompareManifest manifest =
-      learning::CompareManifest::Load(flags.merge[0]);
+  compare::CompareManifest manifest =
+      compare::CompareManifest::Load(flags.merge[0]);
   std::map<int, nlohmann::json> lines;
   for (const std::string& dir : flags.merge) {
-    VOLOHM_THROW_UNLESS(
-        learning::CompareManifest::Load(dir).SameSweep(manifest),
-        dir << "/manifest.json is another sweep than " << flags.merge[0]
-            << "/manifest.json");
-    for (nlohmann::json& line : learning::ReadRunLines(dir + "/runs.jsonl")) {
+    VOLOHM_THROW_UNLESS(compare::CompareManifest::Load(dir).SameSweep(manifest),
+                        dir << "/manifest.json is another sweep than "
+                            << flags.merge[0] << "/manifest.json");
+    for (nlohmann::json& line : compare::ReadRunLines(dir + "/runs.jsonl")) {
       lines.emplace(line["run"].get<int>(), std::move(line));
     }
   }
   manifest.shard = "1/1";
   const auto report = SuiteReport(flags, manifest);
-  learning::RunStore store(flags.out, manifest, /*resume=*/false);
+  compare::RunStore store(flags.out, manifest, /*resume=*/false);
   std::vector<nlohmann::json> merged;
   for (auto& [index, line] : lines) {
     store.Append(line);
@@ -192,7 +191,7 @@ int RunCompare(const CompareFlags& flags) {
                       "--trials " << flags.trials << ": expected >= 1");
   VOLOHM_THROW_UNLESS(!flags.resume || !flags.out.empty(),
                       "--resume needs --out DIR");
-  learning::CompareManifest manifest;
+  compare::CompareManifest manifest;
   const bool movingai = !flags.movingai.map.empty() ||
                         !flags.movingai.scen.empty() ||
                         flags.suite == "movingai";
@@ -213,26 +212,26 @@ int RunCompare(const CompareFlags& flags) {
   manifest.seed = flags.seed;
   manifest.episodes = flags.episodes;
   manifest.shard = flags.shard;
-  const learning::Shard shard = learning::ParseShard(flags.shard);
+  const compare::Shard shard = compare::ParseShard(flags.shard);
   SuiteDriver driver = MakeDriver(flags, manifest);
   manifest.scenarios = driver.scenario_ids;
   manifest.settings = driver.settings;
   driver.report = SuiteReport(flags, manifest);
-  const std::vector<learning::CompareRun> all =
-      learning::RunList(driver.scenario_ids, flags.trials, flags.seed);
+  const std::vector<compare::CompareRun> all =
+      compare::RunList(driver.scenario_ids, flags.trials, flags.seed);
 
-  std::unique_ptr<learning::RunStore> store;
+  std::unique_ptr<compare::RunStore> store;
   std::vector<nlohmann::json> lines;
   std::set<int> done;
   if (!flags.out.empty()) {
     store =
-        std::make_unique<learning::RunStore>(flags.out, manifest, flags.resume);
+        std::make_unique<compare::RunStore>(flags.out, manifest, flags.resume);
     for (const nlohmann::json& line : store->finished()) {
       if (done.insert(line["run"].get<int>()).second) lines.push_back(line);
     }
   }
-  std::vector<learning::CompareRun> todo;
-  for (const learning::CompareRun& run : all) {
+  std::vector<compare::CompareRun> todo;
+  for (const compare::CompareRun& run : all) {
     if (shard.Contains(run) && !done.count(run.index)) todo.push_back(run);
   }
   if (!flags.quiet && !done.empty()) {

@@ -14,9 +14,9 @@ namespace {
 
 // One gnuplot data block per controller: the Kaplan-Meier steps, starting
 // at (0, 1).
-std::string KaplanMeierData(const learning::CompareSummary& summary) {
+std::string KaplanMeierData(const compare::CompareSummary& summary) {
   std::ostringstream dat;
-  for (const learning::ControllerStats& s : summary.controllers) {
+  for (const compare::ControllerStats& s : summary.controllers) {
     dat << "# " << s.name << "\n0 1\n";
     if (!s.times.time.empty()) {
       for (const core::SurvivalStep& step : core::KaplanMeier(s.times).steps) {
@@ -30,7 +30,7 @@ std::string KaplanMeierData(const learning::CompareSummary& summary) {
 
 // One column per controller, its times (censored ones at their censoring
 // time); missing cells are NaN.
-std::string BoxData(const learning::CompareSummary& summary) {
+std::string BoxData(const compare::CompareSummary& summary) {
   size_t rows = 0;
   for (const auto& s : summary.controllers) {
     rows = std::max(rows, s.time_values.size());
@@ -61,15 +61,15 @@ void WriteSummaryJson(const std::string& dir, nlohmann::json summary,
 }  // namespace
 
 std::vector<std::string> WriteCompareOutputs(
-    const std::string& dir, const learning::CompareSummary& summary,
+    const std::string& dir, const compare::CompareSummary& summary,
     const nlohmann::json& config) {
   std::vector<std::string> written;
-  WriteSummaryJson(dir, learning::CompareSummaryToJson(summary), config);
+  WriteSummaryJson(dir, compare::CompareSummaryToJson(summary), config);
   written.push_back("summary.json");
 
   std::ostringstream md;
   md << "# volohm compare\n\nversion " << core::Version() << "\n\n```\n"
-     << learning::FormatCompareReport(summary)
+     << compare::FormatCompareReport(summary)
      << "```\n\nFiles: `summary.json`, `runs.jsonl` (one line per run), "
         "`manifest.json` (what the sweep is, for --resume and --merge), "
         "`recovery_km.png` (share of runs not yet recovered against "
@@ -114,18 +114,18 @@ std::vector<std::string> WriteCompareOutputs(
 }
 
 std::vector<std::string> WriteSuttonBartoOutputs(
-    const std::string& dir, const learning::SuttonBartoSummary& summary,
+    const std::string& dir, const compare::SuttonBartoSummary& summary,
     const nlohmann::json& config) {
   std::vector<std::string> written;
-  WriteSummaryJson(dir, learning::SuttonBartoSummaryToJson(summary), config);
+  WriteSummaryJson(dir, compare::SuttonBartoSummaryToJson(summary), config);
   written.push_back("summary.json");
   std::ostringstream md;
   md << "# volohm compare --suite sutton-barto\n\nversion " << core::Version()
      << "\n\n```\n"
-     << learning::FormatSuttonBartoReport(summary)
+     << compare::FormatSuttonBartoReport(summary)
      << "```\n\nFiles: `summary.json`, `runs.jsonl` (each run's cumulative "
         "reward every "
-     << learning::kSuttonBartoSample
+     << compare::kSuttonBartoSample
      << " steps), `manifest.json`, and per maze `cumulative_MAZE.png` (mean "
         "cumulative reward against steps; the dashed line is the change).\n";
   core::WriteFileAtomically(dir + "/report.md", md.str());
@@ -133,10 +133,10 @@ std::vector<std::string> WriteSuttonBartoOutputs(
   for (const auto& m : summary.mazes) {
     const std::string name = "cumulative_" + m.maze.name;
     std::ostringstream dat;
-    for (const learning::MazeAgentStats& s : m.agents) {
+    for (const compare::MazeAgentStats& s : m.agents) {
       dat << "# " << s.agent << "\n0 0\n";
       for (size_t i = 0; i < s.curve.size(); ++i) {
-        dat << (i + 1) * learning::kSuttonBartoSample << " " << s.curve[i]
+        dat << (i + 1) * compare::kSuttonBartoSample << " " << s.curve[i]
             << "\n";
       }
       dat << "\n\n";

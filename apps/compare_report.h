@@ -9,22 +9,22 @@
 #include <string>
 #include <vector>
 
-#include "learning/compare_summary.h"
-#include "learning/sutton_barto.h"
+#include "experiments/compare/compare_summary.h"
+#include "experiments/compare/sutton_barto_suite.h"
 
 namespace volohm::apps {
 
 // Returns the names of the files written.
 // `config` (the sweep's manifest) goes into summary.json as it is.
 std::vector<std::string> WriteCompareOutputs(
-    const std::string& dir, const learning::CompareSummary& summary,
+    const std::string& dir, const compare::CompareSummary& summary,
     const nlohmann::json& config);
 
 // The sutton-barto suite: summary.json, report.md and, per maze,
 // cumulative_<maze>.png (mean cumulative reward against steps, the change
 // marked), the shape of the book's figures 8.4 and 8.5.
 std::vector<std::string> WriteSuttonBartoOutputs(
-    const std::string& dir, const learning::SuttonBartoSummary& summary,
+    const std::string& dir, const compare::SuttonBartoSummary& summary,
     const nlohmann::json& config);
 
 }  // namespace volohm::apps

@@ -8,8 +8,8 @@
 #include "core/atomic_file.h"
 #include "core/check.h"
 #include "core/progress.h"
-#include "learning/nav_config.h"
-#include "learning/nav_experiment.h"
+#include "navigation/navigation_config.h"
+#include "navigation/run_navigation.h"
 
 namespace volohm::apps {
 namespace {
@@ -32,10 +32,10 @@ struct NavigateFlags {
 
 int RunNavigate(const NavigateFlags& flags) {
   if (flags.list) {
-    for (const std::string& name : learning::BuiltinScenarioNames()) {
+    for (const std::string& name : navigation::BuiltinScenarioNames()) {
       try {
-        const learning::NavScenario s =
-            learning::BuiltinScenario(name, flags.data_dir);
+        const navigation::NavScenario s =
+            navigation::BuiltinScenario(name, flags.data_dir);
         std::cout << "builtin:" << name << "  " << s.rows << "x" << s.cols
                   << "  " << s.description << "\n";
       } catch (const core::InputError& e) {
@@ -45,12 +45,13 @@ int RunNavigate(const NavigateFlags& flags) {
     }
     return 0;
   }
-  learning::NavOptions options;
-  options.scenario = learning::ResolveScenario(flags.scenario, flags.data_dir);
-  if (!flags.config.empty()) learning::LoadNavConfig(flags.config, options);
+  navigation::NavOptions options;
+  options.scenario =
+      navigation::ResolveScenario(flags.scenario, flags.data_dir);
+  if (!flags.config.empty()) navigation::LoadNavConfig(flags.config, options);
   const bool no_config = flags.config.empty();
   if (no_config || flags.controllers_flag->count() > 0) {
-    options.controllers = learning::ParseNavControllers(flags.controllers);
+    options.controllers = navigation::ParseNavControllers(flags.controllers);
   }
   if (no_config || flags.seed_flag->count() > 0) options.seed = flags.seed;
   if (no_config || flags.episodes_flag->count() > 0) {
@@ -61,7 +62,7 @@ int RunNavigate(const NavigateFlags& flags) {
     options.belief_dir = flags.out;
   }
   options.Validate();
-  learning::NavResult result;
+  navigation::NavResult result;
   {
     const int budget =
         options.episodes > 0 ? options.episodes : options.scenario.episodes;
@@ -69,7 +70,7 @@ int RunNavigate(const NavigateFlags& flags) {
                             static_cast<long>(options.controllers.size()) *
                                 (budget + options.scenario.timing.max_episodes),
                             !flags.quiet);
-    result = learning::RunNavigation(options, [&] { progress.Tick(); });
+    result = navigation::RunNavigation(options, [&] { progress.Tick(); });
   }
   std::cout << FormatNavigateReport(result);
   if (!flags.out.empty()) {

@@ -11,14 +11,14 @@
 #include "core/json_file.h"
 #include "core/text_table.h"
 #include "core/version.h"
-#include "learning/nav_config.h"
-#include "learning/nav_world.h"
+#include "navigation/nav_world.h"
+#include "navigation/navigation_config.h"
 
 namespace volohm::apps {
 namespace {
 
-using learning::NavControllerResult;
-using learning::NavResult;
+using navigation::NavControllerResult;
+using navigation::NavResult;
 
 std::string Number(double value, int decimals) {
   return std::isfinite(value) ? core::Fixed(value, decimals) : "-";
@@ -39,7 +39,7 @@ nlohmann::json PathJson(const std::vector<Eigen::Vector2d>& path) {
 }  // namespace
 
 std::string FormatNavigateReport(const NavResult& r) {
-  const learning::NavScenario& s = r.options.scenario;
+  const navigation::NavScenario& s = r.options.scenario;
   std::ostringstream out;
   out << "volohm navigate " << s.name << ": " << s.rows << " x " << s.cols
       << " cells of " << s.cell_size << " m, seed " << r.options.seed
@@ -47,13 +47,13 @@ std::string FormatNavigateReport(const NavResult& r) {
       << "event " << Number(r.optimal_after, 2) << " m\n\n";
   for (const NavControllerResult& c : r.controllers) {
     out << c.controller.name << ":";
-    if (c.controller.kind != learning::NavControllerKind::kPlanner) {
+    if (c.controller.kind != navigation::NavControllerKind::kPlanner) {
       out << " pre-trained " << c.pre_episodes << " episodes ("
           << (c.mastered ? "mastered" : "not mastered") << ");";
     }
     out << "\n";
     int false_alarms = 0;
-    for (const learning::NavEventRecord& e : c.events) {
+    for (const navigation::NavEventRecord& e : c.events) {
       if (e.type == "false_alarm") {
         ++false_alarms;
         continue;
@@ -69,7 +69,7 @@ std::string FormatNavigateReport(const NavResult& r) {
           << " Om event(s) before the change, while the map was being "
              "learned\n";
     }
-    if (c.controller.kind == learning::NavControllerKind::kPlanner) {
+    if (c.controller.kind == navigation::NavControllerKind::kPlanner) {
       out << "  " << c.replans << " replan(s) after the change\n";
     }
     out << "  " << (c.recovered ? "recovered" : "did not recover");
@@ -112,11 +112,11 @@ std::string FormatNavigateReport(const NavResult& r) {
 }
 
 nlohmann::json NavigateSummaryJson(const NavResult& r) {
-  const learning::NavScenario& s = r.options.scenario;
+  const navigation::NavScenario& s = r.options.scenario;
   nlohmann::json events = nlohmann::json::array();
   nlohmann::json controllers = nlohmann::json::object();
   for (const NavControllerResult& c : r.controllers) {
-    for (const learning::NavEventRecord& e : c.events) {
+    for (const navigation::NavEventRecord& e : c.events) {
       events.push_back({{"controller", c.controller.name},
                         {"type", e.type},
                         {"source", e.source},
@@ -151,15 +151,15 @@ nlohmann::json NavigateSummaryJson(const NavResult& r) {
         {"route_after", PathJson(c.route_after)}};
   }
   nlohmann::json scenario_events = nlohmann::json::array();
-  for (const learning::NavEvent& e : s.events) {
-    scenario_events.push_back({{"type", learning::NavEventKindName(e.kind)},
+  for (const navigation::NavEvent& e : s.events) {
+    scenario_events.push_back({{"type", navigation::NavEventKindName(e.kind)},
                                {"cells", CellsJson(e.cells)}});
   }
   return {
       {"command", "navigate"},
       {"schema", core::kOutputSchema},
       {"version", core::Version()},
-      {"config", learning::NavConfigToJson(r.options)},
+      {"config", navigation::NavConfigToJson(r.options)},
       {"scenario",
        {{"name", s.name},
         {"spec", s.spec},
@@ -184,7 +184,7 @@ const char* const kRouteColourNames[] = {"red", "blue", "green", "purple"};
 size_t BeliefShown(const NavResult& r) {
   for (size_t i = 0; i < r.controllers.size(); ++i) {
     if (r.controllers[i].controller.kind !=
-        learning::NavControllerKind::kPlanner) {
+        navigation::NavControllerKind::kPlanner) {
       return i;
     }
   }
@@ -196,8 +196,8 @@ size_t BeliefShown(const NavResult& r) {
 // the event's cells, the routes before (grey) and after (a colour per
 // controller), the start (green) and the goal (magenta).
 void DrawMap(const std::string& path, const NavResult& r) {
-  const learning::NavScenario& s = r.options.scenario;
-  learning::NavWorld world(s, 0);
+  const navigation::NavScenario& s = r.options.scenario;
+  navigation::NavWorld world(s, 0);
   world.ApplyEvents();
   const core::Grid<uint8_t> truth = world.TrueBlockedCells();
   const int scale = std::max(8, 640 / std::max(s.rows, s.cols));
@@ -214,7 +214,8 @@ void DrawMap(const std::string& path, const NavResult& r) {
     }
   }
   if (!r.controllers.empty()) {
-    const learning::NavControllerResult& shown = r.controllers[BeliefShown(r)];
+    const navigation::NavControllerResult& shown =
+        r.controllers[BeliefShown(r)];
     const double px = shown.belief_column_size / s.cell_size * scale;
     const core::Grid<mapping::CellState>& belief = shown.belief_after;
     for (int i = 0; i < belief.size(); ++i) {
@@ -237,7 +238,7 @@ void DrawMap(const std::string& path, const NavResult& r) {
       }
     }
   }
-  for (const learning::NavEvent& e : s.events) {
+  for (const navigation::NavEvent& e : s.events) {
     for (const core::Cell& c : e.cells) {
       image.DrawDisc((c.col + 0.5) * scale, (c.row + 0.5) * scale, scale / 3.0,
                      {230, 120, 0});
@@ -278,12 +279,12 @@ std::vector<std::string> WriteNavigateOutputs(const std::string& dir,
   core::CsvTable episodes({"controller", "episode", "post_event", "return",
                            "steps", "epsilon", "outcome", "sim_time"});
   for (const NavControllerResult& c : r.controllers) {
-    for (const learning::NavTrajectoryPoint& p : c.trajectory) {
+    for (const navigation::NavTrajectoryPoint& p : c.trajectory) {
       trajectory.AddRow({c.controller.name, std::to_string(p.episode),
                          core::Fixed(p.time, 3), core::Fixed(p.position.x(), 3),
                          core::Fixed(p.position.y(), 3)});
     }
-    for (const learning::NavEpisodeRecord& e : c.episodes) {
+    for (const navigation::NavEpisodeRecord& e : c.episodes) {
       episodes.AddRow(
           {c.controller.name, std::to_string(e.index), e.post_event ? "1" : "0",
            core::Fixed(e.episode_return, 3), std::to_string(e.steps),
@@ -305,7 +306,7 @@ std::vector<std::string> WriteNavigateOutputs(const std::string& dir,
     if (c.episodes.empty()) continue;
     learners.push_back(c.controller.name);
     data << "# " << c.controller.name << "\n";
-    for (const learning::NavEpisodeRecord& e : c.episodes) {
+    for (const navigation::NavEpisodeRecord& e : c.episodes) {
       data << e.index - c.pre_episodes + 1 << " " << e.episode_return << " "
            << e.epsilon << "\n";
     }

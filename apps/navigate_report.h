@@ -6,15 +6,15 @@
 #include <string>
 #include <vector>
 
-#include "learning/nav_experiment.h"
+#include "navigation/run_navigation.h"
 
 namespace volohm::apps {
 
-std::string FormatNavigateReport(const learning::NavResult& result);
-nlohmann::json NavigateSummaryJson(const learning::NavResult& result);
+std::string FormatNavigateReport(const navigation::NavResult& result);
+nlohmann::json NavigateSummaryJson(const navigation::NavResult& result);
 // summary.json, trajectory.csv, episodes.csv, report.md, map.png and (with
 // gnuplot) traces.png into `dir`; returns the files written.
 std::vector<std::string> WriteNavigateOutputs(
-    const std::string& dir, const learning::NavResult& result);
+    const std::string& dir, const navigation::NavResult& result);
 
 }  // namespace volohm::apps

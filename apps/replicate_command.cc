@@ -5,9 +5,9 @@
 
 #include "apps/replicate_report.h"
 #include "core/progress.h"
-#include "learning/replicate_config.h"
-#include "learning/replicate_experiment.h"
-#include "learning/replicate_summary.h"
+#include "experiments/replicate/replicate_config.h"
+#include "experiments/replicate/replicate_experiment.h"
+#include "experiments/replicate/replicate_summary.h"
 
 namespace volohm::apps {
 namespace {
@@ -42,9 +42,9 @@ std::vector<std::string> SplitAgents(const std::string& text) {
 }
 
 int Run(const CLI::App& command, const ReplicateFlags& flags) {
-  learning::ReplicateOptions options;
+  replicate::ReplicateOptions options;
   if (!flags.config.empty())
-    learning::LoadReplicateConfig(flags.config, options);
+    replicate::LoadReplicateConfig(flags.config, options);
   const auto given = [&](const char* name) { return command.count(name) > 0; };
   if (given("--map")) options.map = flags.map;
   if (given("--slippery")) options.slippery = flags.slippery;
@@ -53,24 +53,24 @@ int Run(const CLI::App& command, const ReplicateFlags& flags) {
   if (given("--seed")) options.seed = flags.seed;
   if (given("--threads")) options.threads = flags.threads;
   if (given("--protocol"))
-    options.protocol = learning::ParseProtocol(flags.protocol);
+    options.protocol = replicate::ParseProtocol(flags.protocol);
   if (given("--criterion"))
-    options.criterion = learning::ParseCriterion(flags.criterion);
+    options.criterion = replicate::ParseCriterion(flags.criterion);
   if (given("--budget")) options.budget = flags.budget;
   if (given("--no-traces")) options.keep_traces = false;
   if (given("--event")) {
-    options.event = learning::ParseEventSpec(
-        flags.event, learning::LoadReplicateMap(options.map));
+    options.event = replicate::ParseEventSpec(
+        flags.event, replicate::LoadReplicateMap(options.map));
   }
   options.Validate();
 
   const long total = static_cast<long>(options.agents.size()) * options.trials;
-  learning::ReplicateResult result;
+  replicate::ReplicateResult result;
   {
     core::Progress progress("replicate", total, !flags.quiet);
-    result = learning::RunReplicate(options, [&] { progress.Tick(); });
+    result = replicate::RunReplicate(options, [&] { progress.Tick(); });
   }
-  const learning::ReplicateSummary summary = learning::Summarize(result);
+  const replicate::ReplicateSummary summary = replicate::Summarize(result);
   std::cout << FormatReplicateReport(result, summary);
   if (!flags.out.empty()) {
     const auto plots = WriteReplicateOutputs(flags.out, result, summary);

@@ -14,14 +14,14 @@
 namespace volohm::apps {
 namespace {
 
-using learning::Criterion;
-using learning::ReplicateResult;
-using learning::ReplicateSummary;
+using replicate::Criterion;
+using replicate::ReplicateResult;
+using replicate::ReplicateSummary;
 
 std::string F(double v, int d = 2) { return core::Fixed(v, d); }
 
-const learning::PaperFigures::Row* PaperRow(const std::string& agent) {
-  for (const auto& row : learning::PaperFigures::Rows()) {
+const replicate::PaperFigures::Row* PaperRow(const std::string& agent) {
+  for (const auto& row : replicate::PaperFigures::Rows()) {
     if (agent == row.agent) return &row;
   }
   return nullptr;
@@ -31,7 +31,7 @@ std::string Describe(const ReplicateResult& r) {
   const auto& o = r.options;
   std::ostringstream s;
   s << "FrozenLake " << o.map << (o.slippery ? " slippery" : " deterministic")
-    << ", " << learning::ProtocolName(o.protocol) << " protocol (ties "
+    << ", " << replicate::ProtocolName(o.protocol) << " protocol (ties "
     << (o.ResolvedLearner().tie_break == learning::TieBreak::kFirst ? "first"
                                                                     : "random")
     << ", terminals "
@@ -113,26 +113,26 @@ std::string FormatReplicateReport(const ReplicateResult& r,
   const Criterion c = r.options.criterion;
   std::ostringstream out;
   out << Describe(r) << "\n\n";
-  out << "Post-event episodes to convergence, " << learning::CriterionName(c)
+  out << "Post-event episodes to convergence, " << replicate::CriterionName(c)
       << " criterion (headline; censored runs count at the budget)\n"
       << EpisodesTable(s, c, true) << "\n";
-  out << "The same trials, " << learning::CriterionName(Other(c))
+  out << "The same trials, " << replicate::CriterionName(Other(c))
       << " criterion\n"
       << EpisodesTable(s, Other(c), false) << "\n";
   if (!s.comparisons.empty()) {
-    out << "Comparisons, " << learning::CriterionName(c)
+    out << "Comparisons, " << replicate::CriterionName(c)
         << " criterion (d < 0: volitional needs fewer episodes)\n"
         << ComparisonTable(s, c) << "\n";
   }
   out << "Paper claims (paper: 50 trials per agent; t(98) = 15.98, d = 3.18)\n";
   for (const auto& claim : s.claims) {
-    out << "  [" << learning::VerdictName(claim.verdict) << "] "
+    out << "  [" << replicate::VerdictName(claim.verdict) << "] "
         << claim.statement << "\n      measured: " << claim.measured << "\n";
   }
   int supported = 0, refuted = 0;
   for (const auto& claim : s.claims) {
-    supported += claim.verdict == learning::Verdict::kSupported;
-    refuted += claim.verdict == learning::Verdict::kNotSupported;
+    supported += claim.verdict == replicate::Verdict::kSupported;
+    refuted += claim.verdict == replicate::Verdict::kNotSupported;
   }
   out << "This run supports " << supported
       << " of the paper's claims and does not support " << refuted << "; "
@@ -174,9 +174,8 @@ void WriteTrials(const std::string& dir, const ReplicateResult& r) {
 }
 
 void WriteEpisodes(const std::string& dir, const ReplicateResult& r) {
-  core::CsvTable t(
-      {"agent", "trial", "episode", "return", "steps", "epsilon", "sampen",
-       "policy_entropy"});
+  core::CsvTable t({"agent", "trial", "episode", "return", "steps", "epsilon",
+                    "sampen", "policy_entropy"});
   for (const auto& trial : r.trials) {
     for (const auto& e : trial.trace) {
       t.AddRow({trial.agent, std::to_string(trial.trial),
@@ -290,7 +289,7 @@ std::vector<std::string> WritePlots(const std::string& dir,
 
   std::ostringstream km;
   km << "set title 'Kaplan-Meier: share not yet converged ("
-     << learning::CriterionName(r.options.criterion)
+     << replicate::CriterionName(r.options.criterion)
      << " criterion)'\nset xlabel 'post-event episodes'\nset ylabel 'not "
         "converged'\n"
      << "set yrange [0:1.05]\nset grid\nset key top right\nplot ";
@@ -328,7 +327,7 @@ std::vector<std::string> WriteReplicateOutputs(const std::string& dir,
                                                const ReplicateSummary& s) {
   core::EnsureDirectory(dir);
   core::WriteJsonAtomically(dir + "/summary.json",
-                            learning::SummaryToJson(r, s));
+                            replicate::SummaryToJson(r, s));
   WriteTrials(dir, r);
   if (r.options.keep_traces) WriteEpisodes(dir, r);
   const auto plots =

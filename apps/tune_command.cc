@@ -9,10 +9,10 @@
 #include "core/check.h"
 #include "core/progress.h"
 #include "core/split.h"
-#include "learning/nav_config.h"
-#include "learning/nav_scenario.h"
-#include "learning/replicate_config.h"
-#include "learning/tune_summary.h"
+#include "experiments/replicate/replicate_config.h"
+#include "experiments/tune/tune_summary.h"
+#include "navigation/navigation_config.h"
+#include "navigation/scenario.h"
 
 namespace volohm::apps {
 namespace {
@@ -47,24 +47,23 @@ void CheckAgent(const std::string& agent) {
                                     "expected volitional or volitional-local");
 }
 
-learning::TuneTarget SweepTarget(const CLI::App& command,
-                                 const TuneFlags& flags) {
+tune::TuneTarget SweepTarget(const CLI::App& command, const TuneFlags& flags) {
   if (!flags.scenario.empty()) {
-    learning::NavOptions options;
-    if (!flags.config.empty()) learning::LoadNavConfig(flags.config, options);
-    std::vector<learning::NavScenario> scenarios;
+    navigation::NavOptions options;
+    if (!flags.config.empty()) navigation::LoadNavConfig(flags.config, options);
+    std::vector<navigation::NavScenario> scenarios;
     for (const std::string& spec : core::SplitCommaList(flags.scenario)) {
-      scenarios.push_back(learning::ResolveScenario(spec, flags.data_dir));
+      scenarios.push_back(navigation::ResolveScenario(spec, flags.data_dir));
     }
-    return learning::NavigationTarget(options, scenarios, flags.agent,
-                                      flags.threads);
+    return tune::NavigationTarget(options, scenarios, flags.agent,
+                                  flags.threads);
   }
-  learning::ReplicateOptions options;
+  replicate::ReplicateOptions options;
   if (!flags.config.empty())
-    learning::LoadReplicateConfig(flags.config, options);
+    replicate::LoadReplicateConfig(flags.config, options);
   if (command.count("--map")) options.map = flags.map;
   options.threads = flags.threads;
-  return learning::FrozenLakeTarget(options, flags.agent);
+  return tune::FrozenLakeTarget(options, flags.agent);
 }
 
 nlohmann::json Invocation(const TuneFlags& f, int trials, int grid_search) {
@@ -114,7 +113,7 @@ struct SweepPlan {
 SweepPlan PlanSweep(const TuneFlags& flags) {
   SweepPlan plan;
   if (!flags.sweep) return plan;
-  plan.rates = learning::ParseRateGrid(flags.grid, "--grid");
+  plan.rates = tune::ParseRateGrid(flags.grid, "--grid");
   const bool navigation = !flags.scenario.empty();
   plan.trials = flags.trials > 0
                     ? flags.trials
@@ -133,16 +132,16 @@ SweepPlan PlanSweep(const TuneFlags& flags) {
 
 // The sweep's runs, and the reference learner's traces when the target has
 // one.
-learning::TuneData RunSweep(const learning::TuneTarget& target,
-                            const SweepPlan& plan, const TuneFlags& flags) {
+tune::TuneData RunSweep(const tune::TuneTarget& target, const SweepPlan& plan,
+                        const TuneFlags& flags) {
   core::Progress progress(
       "tune sweep",
       static_cast<long>(plan.rates.size() + (target.reference ? 1 : 0)) *
           plan.trials,
       !flags.quiet);
   const auto tick = [&] { progress.Tick(); };
-  learning::TuneData data = learning::RunRateSweep(
-      target, plan.rates, flags.seed, plan.trials, true, tick);
+  tune::TuneData data = tune::RunRateSweep(target, plan.rates, flags.seed,
+                                           plan.trials, true, tick);
   if (target.reference) {
     for (auto& trace : target.reference(flags.seed, plan.trials, tick)) {
       data.traces.push_back(std::move(trace));
@@ -151,31 +150,30 @@ learning::TuneData RunSweep(const learning::TuneTarget& target,
   return data;
 }
 
-learning::GridSearch RunGridSearch(const learning::TuneTarget& target,
-                                   const SweepPlan& plan,
-                                   const TuneFlags& flags,
-                                   const learning::SurfaceFit& surface) {
-  const std::vector<double> fine = learning::LogSpacedRates(
+tune::GridSearch RunGridSearch(const tune::TuneTarget& target,
+                               const SweepPlan& plan, const TuneFlags& flags,
+                               const tune::SurfaceFit& surface) {
+  const std::vector<double> fine = tune::LogSpacedRates(
       plan.rates.front(), plan.rates.back(), plan.grid_search);
   core::Progress progress("tune grid search",
                           static_cast<long>(fine.size()) * plan.trials,
                           !flags.quiet);
-  return learning::SummarizeGridSearch(
-      learning::RunRateSweep(target, fine, flags.seed, plan.trials, false,
-                             [&] { progress.Tick(); }),
+  return tune::SummarizeGridSearch(
+      tune::RunRateSweep(target, fine, flags.seed, plan.trials, false,
+                         [&] { progress.Tick(); }),
       surface);
 }
 
-learning::Validation RunArms(const learning::TuneTarget& target,
-                             const learning::TuneOutcome& outcome,
-                             const TuneFlags& flags) {
+tune::Validation RunArms(const tune::TuneTarget& target,
+                         const tune::TuneOutcome& outcome,
+                         const TuneFlags& flags) {
   std::vector<std::pair<std::string, double>> arms = {
       {"default", outcome.default_rate},
       {"tuned", outcome.tuned_rate},
       {"grid-best", outcome.grid_search.best.rate}};
   // The fixed learner's own settling rate, when it is in the same units (per
   // episode) as the decay.
-  const double matched = learning::EntropyMatchedRate(outcome.analysis);
+  const double matched = tune::EntropyMatchedRate(outcome.analysis);
   if (std::isfinite(matched) &&
       outcome.data.decay == learning::VolitionalDecay::kMultiplicative) {
     arms.push_back({"entropy-matched", matched});
@@ -183,35 +181,34 @@ learning::Validation RunArms(const learning::TuneTarget& target,
   core::Progress progress("tune validation",
                           static_cast<long>(arms.size()) * flags.validate,
                           !flags.quiet);
-  return learning::RunValidation(target, arms, flags.seed, flags.validate,
-                                 [&] { progress.Tick(); });
+  return tune::RunValidation(target, arms, flags.seed, flags.validate,
+                             [&] { progress.Tick(); });
 }
 
 int Run(const CLI::App& command, const TuneFlags& flags) {
   const auto start = std::chrono::steady_clock::now();
   CheckFlags(command, flags);
-  learning::TuneAnalysisOptions analysis;
-  analysis.surface.model = learning::ParseSurfaceModel(flags.model);
+  tune::TuneAnalysisOptions analysis;
+  analysis.surface.model = tune::ParseSurfaceModel(flags.model);
   analysis.threads = flags.threads;
   const SweepPlan plan = PlanSweep(flags);
 
   // The target runs the sweep, the grid search and the validation; --from
   // without --validate needs none.
-  learning::TuneOutcome outcome;
-  std::unique_ptr<learning::TuneTarget> target;
+  tune::TuneOutcome outcome;
+  std::unique_ptr<tune::TuneTarget> target;
   if (flags.sweep) {
-    target =
-        std::make_unique<learning::TuneTarget>(SweepTarget(command, flags));
+    target = std::make_unique<tune::TuneTarget>(SweepTarget(command, flags));
     outcome.data = RunSweep(*target, plan, flags);
   } else {
-    outcome.data = learning::ReadTuneData(flags.from, flags.agent);
+    outcome.data = tune::ReadTuneData(flags.from, flags.agent);
     if (flags.validate > 0) {
-      target = std::make_unique<learning::TuneTarget>(
-          learning::TargetOfLogs(outcome.data, flags.data_dir, flags.threads));
+      target = std::make_unique<tune::TuneTarget>(
+          tune::TargetOfLogs(outcome.data, flags.data_dir, flags.threads));
     }
   }
   outcome.target = target ? target->label : outcome.data.kind + " logs";
-  outcome.analysis = learning::AnalyzeTune(outcome.data, analysis);
+  outcome.analysis = tune::AnalyzeTune(outcome.data, analysis);
   outcome.tuned_rate = outcome.analysis.surface.optimum;
   outcome.default_rate = outcome.data.base_rate;
   if (plan.grid_search > 0) {
@@ -226,7 +223,7 @@ int Run(const CLI::App& command, const TuneFlags& flags) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
           .count();
 
-  std::cout << learning::FormatTuneReport(outcome);
+  std::cout << tune::FormatTuneReport(outcome);
   if (!flags.out.empty()) {
     const auto written = WriteTuneOutputs(
         flags.out, outcome, Invocation(flags, plan.trials, plan.grid_search));

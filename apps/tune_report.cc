@@ -12,11 +12,11 @@
 namespace volohm::apps {
 namespace {
 
-using learning::TraceFit;
+using tune::TraceFit;
 
 constexpr int kSampleTraces = 6;  // traces drawn in each decay-fit plot
 
-void WriteFitsCsv(const std::string& dir, const learning::TuneOutcome& o) {
+void WriteFitsCsv(const std::string& dir, const tune::TuneOutcome& o) {
   core::CsvTable t({"source", "agent", "curve", "start", "fitted", "n", "y0",
                     "y0_se", "y_inf", "y_inf_se", "kappa", "kappa_se",
                     "kappa_ci_low", "kappa_ci_high", "r2", "outliers",
@@ -40,8 +40,8 @@ void WriteFitsCsv(const std::string& dir, const learning::TuneOutcome& o) {
 
 // surface.dat: index 0 the group means with their standard errors, index 1
 // the fitted curve, index 2 the fine grid's means (when it ran).
-bool PlotSurface(const std::string& dir, const learning::TuneOutcome& o) {
-  const learning::SurfaceFit& s = o.analysis.surface;
+bool PlotSurface(const std::string& dir, const tune::TuneOutcome& o) {
+  const tune::SurfaceFit& s = o.analysis.surface;
   std::ostringstream dat;
   dat << "# rate mean se censored\n";
   for (const auto& g : s.groups) {
@@ -62,8 +62,8 @@ bool PlotSurface(const std::string& dir, const learning::TuneOutcome& o) {
 
   std::ostringstream gp;
   gp << "set title 'Recovery cost against the decay rate ("
-     << learning::SurfaceModelName(s.model) << ", R^2 = " << s.r2
-     << ")'\nset xlabel '" << learning::DecayRateName(o.data.decay)
+     << tune::SurfaceModelName(s.model) << ", R^2 = " << s.r2
+     << ")'\nset xlabel '" << tune::DecayRateName(o.data.decay)
      << "'\nset ylabel 'post-event episodes to recovery'\nset logscale x\n"
      << "set grid\nset key top center\n"
      << "set arrow from " << s.optimum << ", graph 0 to " << s.optimum
@@ -89,7 +89,7 @@ bool PlotSurface(const std::string& dir, const learning::TuneOutcome& o) {
 
 // `curve`'s fits: up to kSampleTraces identifiable ones of the tuned agent
 // (spread over the list), their points and fitted curves.
-bool PlotFits(const std::string& dir, const learning::TuneOutcome& o,
+bool PlotFits(const std::string& dir, const tune::TuneOutcome& o,
               const std::string& curve) {
   std::vector<const TraceFit*> pool;
   for (const TraceFit& f : o.analysis.fits) {
@@ -135,24 +135,24 @@ bool PlotFits(const std::string& dir, const learning::TuneOutcome& o,
 }  // namespace
 
 std::vector<std::string> WriteTuneOutputs(const std::string& dir,
-                                          const learning::TuneOutcome& outcome,
+                                          const tune::TuneOutcome& outcome,
                                           const nlohmann::json& invocation) {
   core::EnsureDirectory(dir);
   std::vector<std::string> written;
   core::WriteJsonAtomically(dir + "/tuned.json",
-                            learning::TunedConfigJson(outcome));
+                            tune::TunedConfigJson(outcome));
   written.push_back("tuned.json");
   core::WriteJsonAtomically(dir + "/summary.json",
-                            learning::TuneSummaryToJson(outcome, invocation));
+                            tune::TuneSummaryToJson(outcome, invocation));
   written.push_back("summary.json");
   WriteFitsCsv(dir, outcome);
   written.push_back("fits.csv");
   std::ostringstream md;
   md << "# volohm tune\n\nversion " << core::Version() << "\n\n```\n"
-     << learning::FormatTuneReport(outcome) << "```\n\n"
+     << tune::FormatTuneReport(outcome) << "```\n\n"
      << "`tuned.json` (for `volohm replicate`, `navigate` or `compare "
         "--config`):\n\n```json\n"
-     << learning::TunedConfigJson(outcome).dump(2) << "\n```\n\n"
+     << tune::TunedConfigJson(outcome).dump(2) << "\n```\n\n"
      << "Plots: `surface.png` (the data, the fitted model, the optimum and "
         "its interval, the default), `entropy_fits.png` and "
         "`return_fits.png` (sample traces and their decay fits). Every fit "

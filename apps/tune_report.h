@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
-#include "learning/tune_summary.h"
+#include "experiments/tune/tune_summary.h"
 
 namespace volohm::apps {
 
 // Writes every file; returns the names written, in order.
 std::vector<std::string> WriteTuneOutputs(const std::string& dir,
-                                          const learning::TuneOutcome& outcome,
+                                          const tune::TuneOutcome& outcome,
                                           const nlohmann::json& invocation);
 
 }  // namespace volohm::apps

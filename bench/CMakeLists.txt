@@ -10,7 +10,7 @@ add_executable(volohm_bench
   tune_bench.cc)
 find_package(octomap REQUIRED)
 # octomap is linked here only for the raw-OctoMap reference of mapping_bench.cc.
-target_link_libraries(volohm_bench PRIVATE volohm_learning volohm_planning volohm_mapping volohm_core octomap
+target_link_libraries(volohm_bench PRIVATE volohm_tune volohm_compare volohm_replicate volohm_navigation volohm_learning volohm_planning volohm_mapping volohm_core octomap
                       octomath benchmark::benchmark)
 get_filename_component(VOLOHM_SHARED_DATA "${VOLOHM_ROOT}/../shared/data" ABSOLUTE)
 target_compile_definitions(volohm_bench PRIVATE VOLOHM_SHARED_DATA="${VOLOHM_SHARED_DATA}")

@@ -5,10 +5,10 @@
 #include <vector>
 
 #include "core/frozen_lake_map.h"
+#include "experiments/replicate/replicate_experiment.h"
 #include "learning/agent_factory.h"
 #include "learning/episode.h"
 #include "learning/frozen_lake.h"
-#include "learning/replicate_experiment.h"
 
 namespace volohm {
 namespace {
@@ -104,12 +104,12 @@ BENCHMARK(BM_ReferenceStepWithQUpdate);
 // Whole replicate runs of the default experiment (three agents), one thread, no
 // traces: trials per second as `items`.
 void BM_ReplicateTrials(benchmark::State& state) {
-  learning::ReplicateOptions options;
+  replicate::ReplicateOptions options;
   options.trials = static_cast<int>(state.range(0));
   options.keep_traces = false;
   int64_t trials = 0;
   for (auto _ : state) {
-    const auto result = learning::RunReplicate(options);
+    const auto result = replicate::RunReplicate(options);
     trials += static_cast<int64_t>(result.trials.size());
     benchmark::DoNotOptimize(result.trials.data());
   }

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "learning/nav_world.h"
+#include "navigation/nav_world.h"
 
 namespace volohm {
 namespace {
@@ -13,7 +13,8 @@ const std::string kData = VOLOHM_SHARED_DATA;
 
 // Items are scans, from the warehouse start after the map is known.
 void BM_NavWorldScanWarehouse(benchmark::State& state) {
-  learning::NavWorld world(learning::BuiltinScenario("warehouse", kData), 1);
+  navigation::NavWorld world(navigation::BuiltinScenario("warehouse", kData),
+                             1);
   for (int i = 0; i < 5; ++i) world.Scan();
   for (auto _ : state) benchmark::DoNotOptimize(world.Scan());
   state.SetItemsProcessed(state.iterations());
@@ -23,7 +24,8 @@ BENCHMARK(BM_NavWorldScanWarehouse)->Unit(benchmark::kMicrosecond);
 // Items are one-cell motions along the bottom aisle and back, each checked on
 // the belief, executed against the truth and followed by a scan.
 void BM_NavWorldSubgoalMotionWarehouse(benchmark::State& state) {
-  learning::NavWorld world(learning::BuiltinScenario("warehouse", kData), 1);
+  navigation::NavWorld world(navigation::BuiltinScenario("warehouse", kData),
+                             1);
   world.Scan();
   int col = 10, step = 1;
   for (auto _ : state) {

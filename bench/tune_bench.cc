@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "core/rng.h"
-#include "learning/decay_fit.h"
-#include "learning/response_surface.h"
-#include "learning/tune_analysis.h"
-#include "learning/tune_target.h"
+#include "experiments/tune/decay_fit.h"
+#include "experiments/tune/response_surface.h"
+#include "experiments/tune/tune_analysis.h"
+#include "experiments/tune/tune_target.h"
 
 namespace volohm {
 namespace {
@@ -28,7 +28,7 @@ void BM_DecayFit1000SyntheticTraces(benchmark::State& state) {
   int64_t fits = 0;
   for (auto _ : state) {
     for (const auto& y : ys) {
-      benchmark::DoNotOptimize(learning::FitDecay(t, y, {}, "bench"));
+      benchmark::DoNotOptimize(tune::FitDecay(t, y, {}, "bench"));
       ++fits;
     }
   }
@@ -39,12 +39,12 @@ BENCHMARK(BM_DecayFit1000SyntheticTraces)->Unit(benchmark::kMillisecond);
 // AnalyzeTune on a FrozenLake sweep of 7 rates x 143 trials (1,001 traces:
 // an entropy and a return fit each, and the surface), one thread.
 void BM_AnalyzeTune1000Traces(benchmark::State& state) {
-  const learning::TuneData data = learning::RunRateSweep(
-      learning::FrozenLakeTarget(learning::ReplicateOptions(), "volitional"),
-      learning::LogSpacedRates(0.005, 0.5, 7), 20250831, 143, true);
+  const tune::TuneData data = tune::RunRateSweep(
+      tune::FrozenLakeTarget(replicate::ReplicateOptions(), "volitional"),
+      tune::LogSpacedRates(0.005, 0.5, 7), 20250831, 143, true);
   int64_t traces = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(learning::AnalyzeTune(data, {}));
+    benchmark::DoNotOptimize(tune::AnalyzeTune(data, {}));
     traces += static_cast<int64_t>(data.traces.size());
   }
   state.SetItemsProcessed(traces);
@@ -54,7 +54,7 @@ BENCHMARK(BM_AnalyzeTune1000Traces)->Unit(benchmark::kMillisecond);
 // One inverse-linear surface over 8 rates x 30 runs.
 void BM_ResponseSurfaceFit(benchmark::State& state) {
   core::Rng rng(2);
-  std::vector<learning::SurfacePoint> points;
+  std::vector<tune::SurfacePoint> points;
   for (int i = 0; i < 8; ++i) {
     const double x = 0.01 * std::pow(100.0, i / 7.0);
     for (int k = 0; k < 30; ++k) {
@@ -62,7 +62,7 @@ void BM_ResponseSurfaceFit(benchmark::State& state) {
     }
   }
   for (auto _ : state) {
-    benchmark::DoNotOptimize(learning::FitResponseSurface(points, {}, "bench"));
+    benchmark::DoNotOptimize(tune::FitResponseSurface(points, {}, "bench"));
   }
 }
 BENCHMARK(BM_ResponseSurfaceFit)->Unit(benchmark::kMicrosecond);

@@ -3,7 +3,7 @@
 # binary per entry (clang; scripts/fuzz.sh builds and runs them).
 add_library(volohm_fuzz_entries fuzz_entries.cc)
 target_link_libraries(volohm_fuzz_entries
-  PUBLIC volohm_learning volohm_planning volohm_mapping volohm_core)
+  PUBLIC volohm_tune volohm_compare volohm_replicate volohm_navigation volohm_learning volohm_planning volohm_mapping volohm_core)
 
 if(VOLOHM_BUILD_FUZZERS)
   set(VOLOHM_FUZZ_TARGETS

@@ -8,14 +8,14 @@
 
 #include "core/check.h"
 #include "core/frozen_lake_map.h"
-#include "learning/compare_runs.h"
-#include "learning/compare_store.h"
-#include "learning/nav_config.h"
-#include "learning/nav_scenario.h"
-#include "learning/replicate_config.h"
-#include "learning/tune_data.h"
+#include "experiments/compare/compare_runs.h"
+#include "experiments/compare/compare_store.h"
+#include "experiments/replicate/replicate_config.h"
+#include "experiments/tune/tune_data.h"
 #include "mapping/movingai.h"
 #include "mapping/world_model.h"
+#include "navigation/navigation_config.h"
+#include "navigation/scenario.h"
 
 namespace volohm::fuzz {
 namespace {
@@ -63,21 +63,21 @@ void MovingAiScenario(std::string_view data) {
 
 void ScenarioYaml(std::string_view data) {
   Expect(
-      [&] { learning::ParseScenario(std::string(data), "fuzz").Validate(); });
+      [&] { navigation::ParseScenario(std::string(data), "fuzz").Validate(); });
 }
 
 void ReplicateConfig(std::string_view data) {
   Expect([&] {
-    learning::ReplicateOptions options;
-    learning::ApplyReplicateConfig(std::string(data), "fuzz", options);
+    replicate::ReplicateOptions options;
+    replicate::ApplyReplicateConfig(std::string(data), "fuzz", options);
     options.Validate();
   });
 }
 
 void NavConfig(std::string_view data) {
   Expect([&] {
-    learning::NavOptions options;
-    learning::ApplyNavConfig(std::string(data), "fuzz", options);
+    navigation::NavOptions options;
+    navigation::ApplyNavConfig(std::string(data), "fuzz", options);
     options.ValidateSettings();
   });
 }
@@ -85,8 +85,8 @@ void NavConfig(std::string_view data) {
 void CompareLogs(std::string_view data) {
   const nlohmann::json j = nlohmann::json::parse(data, nullptr, false);
   if (j.is_discarded()) return;
-  Expect([&] { learning::CompareManifest::FromJson(j, "fuzz"); });
-  Expect([&] { learning::RunRecordFromJson(j, "fuzz"); });
+  Expect([&] { compare::CompareManifest::FromJson(j, "fuzz"); });
+  Expect([&] { compare::RunRecordFromJson(j, "fuzz"); });
 }
 
 void OctreeFile(std::string_view data) {
@@ -105,7 +105,7 @@ void TuneLogs(std::string_view data) {
     Write(dir + "/" + name, data.substr(0, end));
     data.remove_prefix(std::min(end + 1, data.size()));
   }
-  Expect([&] { learning::ReadTuneData({dir}, "volitional"); });
+  Expect([&] { tune::ReadTuneData({dir}, "volitional"); });
 }
 
 const std::vector<NamedEntry>& Entries() {

@@ -1,41 +1,21 @@
+# The RL kit: environments, Q-learning, the exploration rules, Om detectors,
+# the Dyna model. It links core alone: an include of mapping, planning or
+# navigation here is a link error (and tests/layering fails on it).
 add_library(volohm_learning
   agent.cc
   agent_config_json.cc
-  compare_runs.cc
-  compare_store.cc
-  compare_summary.cc
-  decay_fit.cc
+  agent_config_yaml.cc
   agent_factory.cc
   dyna_model.cc
   frozen_lake.cc
   frozen_lake_values.cc
-  internal/agent_config_keys.cc
-  internal/quiet_ceres.cc
   local_volitional_rule.cc
   maze_env.cc
-  movingai_suite.cc
-  nav_config.cc
-  nav_experiment.cc
-  nav_scenario.cc
-  nav_world.cc
   page_hinkley.cc
   ph_reset_rule.cc
   q_learner.cc
-  replicate_config.cc
-  replicate_experiment.cc
-  replicate_options.cc
-  replicate_summary.cc
-  response_surface.cc
   simple_rules.cc
-  subgoal_nav_env.cc
   sutton_barto.cc
-  tune_analysis.cc
-  tune_data.cc
-  tune_summary.cc
-  tune_target.cc
-  value_prior.cc
   vdbe_rule.cc
   volitional_rule.cc)
-target_link_libraries(volohm_learning
-  PUBLIC volohm_planning volohm_mapping volohm_core
-  PRIVATE yaml-cpp Threads::Threads Ceres::ceres)
+target_link_libraries(volohm_learning PUBLIC volohm_core)

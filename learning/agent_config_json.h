@@ -1,5 +1,5 @@
 // The agent's settings as the JSON blocks that `--config` reads back
-// (learning/internal/agent_config_keys.h): learner, fixed, random,
+// (learning/agent_config_yaml.h): learner, fixed, random,
 // volitional, vdbe, ph_reset, dyna.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The `sutton-barto` suite of `volohm compare`: Sutton and Barto's blocking
+// Sutton and Barto's blocking
 // and shortcut mazes (2nd ed., examples 8.2 and 8.3, figures 8.4 and 8.5),
 // run step-wise as in the book: one long run of steps, the agent back at
 // the start after each goal, cumulative reward (goals reached) counted per
@@ -14,12 +14,10 @@
 #pragma once
 
 #include <cstdint>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "core/grid.h"
-#include "core/statistics.h"
 #include "learning/agent_factory.h"
 
 namespace volohm::learning {
@@ -40,48 +38,5 @@ std::string SuttonBartoDefaultAgents();
 // Cumulative reward after each of the maze's steps.
 std::vector<int> RunMazeStepwise(const SuttonBartoMaze& maze,
                                  const std::string& agent, uint64_t seed);
-
-// Every `kSuttonBartoSample` steps, the cumulative reward: what a run line
-// keeps.
-constexpr int kSuttonBartoSample = 10;
-
-// One run: every agent on one maze with one seed; a runs.jsonl line.
-nlohmann::json RunSuttonBarto(int run, const SuttonBartoMaze& maze, int trial,
-                              uint64_t seed,
-                              const std::vector<std::string>& agents);
-
-struct MazeAgentStats {
-  std::string agent;
-  int n = 0;
-  double final_mean = NAN;
-  double final_sd = NAN;
-  double at_change_mean = NAN;
-  std::vector<double> curve;  // mean cumulative reward per sample
-  std::vector<double> finals;
-};
-
-struct MazeComparison {
-  std::string maze, agent, against;
-  double mann_whitney_p = NAN;
-  double probability_of_more = NAN;  // P(agent ends with more reward)
-};
-
-struct SuttonBartoSummary {
-  int runs = 0;
-  struct Maze {
-    SuttonBartoMaze maze;
-    std::vector<MazeAgentStats> agents;
-  };
-  std::vector<Maze> mazes;
-  // Each agent against dyna-q and against volitional, per maze.
-  std::vector<MazeComparison> comparisons;
-};
-
-// `lines` in any order. Throws InputError on a line without an agent.
-SuttonBartoSummary SummarizeSuttonBarto(
-    const std::vector<nlohmann::json>& lines,
-    const std::vector<std::string>& agents);
-nlohmann::json SuttonBartoSummaryToJson(const SuttonBartoSummary& summary);
-std::string FormatSuttonBartoReport(const SuttonBartoSummary& summary);
 
 }  // namespace volohm::learning

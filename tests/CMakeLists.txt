@@ -5,11 +5,16 @@ include(GoogleTest)
 get_filename_component(VOLOHM_SHARED_DATA "${VOLOHM_ROOT}/../shared/data" ABSOLUTE)
 set(VOLOHM_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
-# volohm_test(name [LABEL label] sources...)
+# volohm_test(name [LABEL label] [LIB target] sources...): LIB
+# defaults to volohm_core; a test links the layer it tests (and what that
+# layer links).
 function(volohm_test name)
-  cmake_parse_arguments(ARG "" "LABEL" "" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL;LIB" "" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE volohm_learning volohm_planning volohm_mapping volohm_core
+  if(NOT ARG_LIB)
+    set(ARG_LIB volohm_core)
+  endif()
+  target_link_libraries(${name} PRIVATE ${ARG_LIB}
                         GTest::gtest GTest::gtest_main
                         GTest::gmock)
   target_compile_definitions(${name} PRIVATE
@@ -24,7 +29,7 @@ function(volohm_test name)
   endif()
 endfunction()
 
-volohm_test(core_tests
+volohm_test(core_tests LIB volohm_core
   core/atomic_file_test.cc
   core/csv_table_test.cc
   core/frozen_lake_map_test.cc
@@ -38,7 +43,7 @@ volohm_test(core_tests
   core/split_test.cc
   core/text_table_test.cc)
 
-volohm_test(mapping_tests
+volohm_test(mapping_tests LIB volohm_mapping
   mapping/change_detector_test.cc
   mapping/grid_abstraction_test.cc
   mapping/map_files_test.cc
@@ -47,7 +52,7 @@ volohm_test(mapping_tests
   mapping/range_sensor_test.cc
   mapping/world_model_test.cc)
 
-volohm_test(planning_tests
+volohm_test(planning_tests LIB volohm_planning
   planning/grid_astar_movingai_test.cc
   planning/grid_astar_test.cc
   planning/plan_job_test.cc
@@ -57,38 +62,47 @@ volohm_test(planning_tests
 
 # Every Moving AI problem (about 2 minutes on one core): label `slow`, left
 # out of the sanitizer run.
-volohm_test(planning_slow_tests LABEL slow
+volohm_test(planning_slow_tests LABEL slow LIB volohm_planning
   planning/grid_astar_movingai_test.cc)
 target_compile_definitions(planning_slow_tests PRIVATE VOLOHM_EVERY_PROBLEM)
 
-volohm_test(learning_slow_tests LABEL slow
-  learning/nav_hybrid_seeds_test.cc)
-
-volohm_test(learning_tests
+volohm_test(learning_tests LIB volohm_learning
   learning/agent_factory_test.cc
-  learning/compare_test.cc
-  learning/decay_fit_test.cc
   learning/dyna_model_test.cc
   learning/exploration_rules_test.cc
   learning/frozen_lake_test.cc
   learning/frozen_lake_values_test.cc
-  learning/nav_experiment_test.cc
-  learning/nav_scenario_test.cc
-  learning/nav_world_test.cc
   learning/page_hinkley_test.cc
   learning/q_learner_test.cc
-  learning/subgoal_nav_env_test.cc
   learning/sutton_barto_test.cc
-  learning/tune_test.cc
-  learning/value_prior_test.cc
-  learning/replicate_config_test.cc
-  learning/replicate_experiment_test.cc
-  learning/replicate_options_test.cc
-  learning/replicate_summary_test.cc
-  learning/response_surface_test.cc
   learning/volitional_rule_test.cc)
 
-volohm_test(apps_tests
+volohm_test(navigation_tests LIB volohm_navigation
+  navigation/nav_world_test.cc
+  navigation/run_navigation_test.cc
+  navigation/scenario_test.cc
+  navigation/subgoal_nav_env_test.cc
+  navigation/value_prior_test.cc)
+
+volohm_test(navigation_slow_tests LABEL slow LIB volohm_navigation
+  navigation/hybrid_seeds_test.cc)
+
+volohm_test(replicate_tests LIB volohm_replicate
+  experiments/replicate/replicate_config_test.cc
+  experiments/replicate/replicate_experiment_test.cc
+  experiments/replicate/replicate_options_test.cc
+  experiments/replicate/replicate_summary_test.cc)
+
+volohm_test(compare_tests LIB volohm_compare
+  experiments/compare/compare_test.cc
+  experiments/compare/sutton_barto_suite_test.cc)
+
+volohm_test(tune_tests LIB volohm_tune
+  experiments/tune/decay_fit_test.cc
+  experiments/tune/response_surface_test.cc
+  experiments/tune/tune_test.cc)
+
+volohm_test(apps_tests LIB volohm_core
   apps/compare_cli_test.cc
   apps/map_cli_test.cc
   apps/navigate_cli_test.cc
@@ -101,7 +115,10 @@ add_dependencies(apps_tests volohm)
 volohm_test(apps_slow_tests LABEL slow apps/crash_safety_test.cc)
 add_dependencies(apps_slow_tests volohm)
 
-volohm_test(fuzz_regression_tests fuzz/fuzz_regression_test.cc)
-target_link_libraries(fuzz_regression_tests PRIVATE volohm_fuzz_entries)
+volohm_test(fuzz_regression_tests LIB volohm_fuzz_entries fuzz/fuzz_regression_test.cc)
 target_compile_definitions(fuzz_regression_tests PRIVATE
   VOLOHM_FUZZ_DIR="${VOLOHM_ROOT}/fuzz")
+
+# DESIGN.md's layers on the source tree (reads the checkout).
+volohm_test(layering_tests layering_test.cc)
+target_compile_definitions(layering_tests PRIVATE VOLOHM_ROOT="${VOLOHM_ROOT}")

@@ -1,0 +1,165 @@
+// Reading YAML (and JSON, which YAML reads too) into options: one mapping at a
+// time, each key dispatched to its handler. Unknown keys, missing required
+// keys and values of the wrong type are InputErrors that name the file, the
+// line and what was expected. Internal to learning/: included from .cc files
+// only, so that yaml-cpp stays out of the public headers.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <functional>
+#include <map>
+#include <set>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "core/check.h"
+
+namespace volohm::core {
+
+// "file:line" of a node (yaml-cpp counts lines from 0), or the file alone
+// when the node has no position.
+inline std::string Where(const std::string& source, const YAML::Node& node) {
+  const int line = node.Mark().line;
+  return line >= 0 ? source + ":" + std::to_string(line + 1) : source;
+}
+
+// Parses `text`; a syntax error names the line.
+inline YAML::Node ParseYaml(const std::string& text,
+                            const std::string& source) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    VOLOHM_THROW_UNLESS(false, source << ":" << e.mark.line + 1
+                                      << ": not valid YAML or JSON: " << e.msg);
+  }
+  return {};
+}
+
+// Runs `read` (which walks YAML nodes) and turns any yaml-cpp exception it
+// lets through into an InputError naming `source` and the line, so that no
+// input reaches the user as anything but a message (found by fuzz/nav_config).
+template <typename Read>
+void WithYamlErrors(const std::string& source, Read&& read) {
+  try {
+    read();
+  } catch (const YAML::Exception& e) {
+    VOLOHM_THROW_UNLESS(false, source << ":" << e.mark.line + 1
+                                      << ": unexpected YAML: " << e.msg);
+  }
+}
+
+// Reads one mapping, dispatching each key to its handler; unknown keys are
+// errors.
+class Section {
+ public:
+  Section(const YAML::Node& node, std::string source, std::string prefix)
+      : node_(node), source_(std::move(source)), prefix_(std::move(prefix)) {
+    VOLOHM_THROW_UNLESS(node_.IsMap(),
+                        Where(source_, node_)
+                            << ": "
+                            << (prefix_.empty() ? "the document" : prefix_)
+                            << " is not a mapping; expected key: value pairs");
+  }
+
+  // Keys that must be present; Apply() names the first one missing.
+  Section& Require(std::initializer_list<const char*> keys) {
+    for (const char* key : keys) required_.insert(key);
+    return *this;
+  }
+
+  template <typename T>
+  Section& Field(const std::string& key, T& target) {
+    handlers_[key] = [this, key, &target](const YAML::Node& value) {
+      target = As<T>(value, key);
+    };
+    return *this;
+  }
+
+  Section& Custom(const std::string& key,
+                  std::function<void(const YAML::Node&)> handler) {
+    handlers_[key] = std::move(handler);
+    return *this;
+  }
+
+  void Apply() {
+    std::set<std::string> seen;
+    for (const auto& item : node_) {
+      VOLOHM_THROW_UNLESS(
+          item.first.IsScalar(),
+          Where(source_, item.first)
+              << ": a key of '" << (prefix_.empty() ? "the file" : prefix_)
+              << "' is '" << YAML::Dump(item.first) << "'; expected a name");
+      const std::string key = item.first.as<std::string>();
+      const auto handler = handlers_.find(key);
+      VOLOHM_THROW_UNLESS(handler != handlers_.end(),
+                          Where(source_, item.first)
+                              << ": unknown key '" << Path(key)
+                              << "'; expected one of " << KnownKeys());
+      handler->second(item.second);
+      seen.insert(key);
+    }
+    for (const std::string& key : required_) {
+      VOLOHM_THROW_UNLESS(seen.count(key), Where(source_, node_)
+                                               << ": missing key '" << Path(key)
+                                               << "'");
+    }
+  }
+
+  std::string Path(const std::string& key) const {
+    return prefix_.empty() ? key : prefix_ + "." + key;
+  }
+  const std::string& source() const { return source_; }
+
+  template <typename T>
+  T As(const YAML::Node& value, const std::string& key) const {
+    try {
+      return value.as<T>();
+    } catch (const YAML::Exception&) {
+      VOLOHM_THROW_UNLESS(false, Where(source_, value)
+                                     << ": key '" << Path(key)
+                                     << "' has the value '" << YAML::Dump(value)
+                                     << "'; expected " << TypeName<T>());
+    }
+  }
+
+ private:
+  template <typename T>
+  static const char* TypeName() {
+    if constexpr (std::is_same_v<T, bool>) return "true or false";
+    if constexpr (std::is_integral_v<T>) return "an integer";
+    if constexpr (std::is_floating_point_v<T>) return "a number";
+    if constexpr (std::is_same_v<T, std::string>) return "a string";
+    return "a list of strings";
+  }
+
+  std::string KnownKeys() const {
+    std::string out;
+    for (const auto& [k, h] : handlers_) out += (out.empty() ? "" : ", ") + k;
+    return out;
+  }
+
+  const YAML::Node& node_;
+  std::string source_;
+  std::string prefix_;
+  std::map<std::string, std::function<void(const YAML::Node&)>> handlers_;
+  std::set<std::string> required_;
+};
+
+template <typename Enum>
+inline Enum Choose(const Section& s, const std::string& key,
+                   const std::string& value,
+                   const std::vector<std::pair<std::string, Enum>>& choices) {
+  std::string names;
+  for (const auto& [name, e] : choices) {
+    if (name == value) return e;
+    names += (names.empty() ? "" : ", ") + name;
+  }
+  VOLOHM_THROW_UNLESS(false, s.source() << ": key '" << s.Path(key)
+                                        << "' has the value '" << value
+                                        << "'; expected one of " << names);
+}
+
+}  // namespace volohm::core

@@ -1,0 +1,224 @@
+#include "experiments/compare/compare_runs.h"
+
+#include <glob.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/check.h"
+#include "core/json_file.h"
+#include "core/rng.h"
+#include "core/split.h"
+
+namespace volohm::compare {
+namespace {
+
+double NumberOr(const nlohmann::json& j, const char* key) {
+  const auto it = j.find(key);
+  return it == j.end() || it->is_null() ? NAN : it->get<double>();
+}
+
+std::vector<std::string> Glob(const std::string& pattern) {
+  glob_t found{};
+  std::vector<std::string> paths;
+  if (glob(pattern.c_str(), 0, nullptr, &found) == 0) {
+    for (size_t i = 0; i < found.gl_pathc; ++i)
+      paths.push_back(found.gl_pathv[i]);
+  }
+  globfree(&found);
+  std::sort(paths.begin(), paths.end());
+  return paths;
+}
+
+}  // namespace
+
+std::vector<std::string> KnownSuiteNames() {
+  return {"builtin", "movingai", "sutton-barto"};
+}
+
+std::vector<SuiteScenario> SuiteScenarios(const std::string& suite,
+                                          const std::string& data_dir) {
+  if (suite == "builtin") {
+    std::vector<std::string> specs;
+    for (const std::string& name : navigation::BuiltinScenarioNames()) {
+      specs.push_back("builtin:" + name);
+    }
+    return ScenarioList(specs, data_dir);
+  }
+  std::string known;
+  for (const std::string& name : KnownSuiteNames()) known += " " + name;
+  VOLOHM_THROW_UNLESS(
+      false, "unknown suite '" << suite << "'; expected one of:" << known);
+  return {};
+}
+
+std::vector<SuiteScenario> ScenarioList(const std::vector<std::string>& specs,
+                                        const std::string& data_dir) {
+  std::vector<SuiteScenario> scenarios;
+  for (const std::string& spec : specs) {
+    if (spec.find_first_of("*?[") == std::string::npos) {
+      scenarios.push_back({spec, navigation::ResolveScenario(spec, data_dir)});
+      continue;
+    }
+    const std::vector<std::string> paths = Glob(spec);
+    VOLOHM_THROW_UNLESS(!paths.empty(),
+                        "scenario pattern '" << spec << "' matches no file");
+    for (const std::string& path : paths) {
+      scenarios.push_back({path, navigation::LoadScenarioFile(path)});
+    }
+  }
+  VOLOHM_THROW_UNLESS(!scenarios.empty(), "no scenario chosen");
+  return scenarios;
+}
+
+std::vector<navigation::NavController> ParseCompareControllers(
+    const std::string& list) {
+  std::vector<navigation::NavController> controllers;
+  const std::vector<std::string>& rules = learning::KnownAgentNames();
+  for (const std::string& item : core::SplitCommaList(list)) {
+    const bool is_rule =
+        std::find(rules.begin(), rules.end(), item) != rules.end();
+    const bool is_other = item == "planner" || item.rfind("hybrid", 0) == 0;
+    VOLOHM_THROW_UNLESS(is_rule || is_other,
+                        "unknown controller '"
+                            << item
+                            << "'; expected planner, hybrid[:RULE] or a "
+                               "learner's rule: fixed, random, volitional, "
+                               "volitional-local, vdbe, ph-reset, dyna-q, "
+                               "dyna-q-plus");
+    navigation::NavController c =
+        navigation::ParseNavControllers(is_rule ? "learner:" + item : item)
+            .front();
+    c.name = item;
+    for (const navigation::NavController& other : controllers) {
+      VOLOHM_THROW_UNLESS(other.name != c.name,
+                          "controller '" << item << "' is listed twice");
+    }
+    controllers.push_back(c);
+  }
+  VOLOHM_THROW_UNLESS(!controllers.empty(),
+                      "no controller in '" << list << "'");
+  return controllers;
+}
+
+std::vector<CompareRun> RunList(const std::vector<std::string>& scenario_ids,
+                                int trials, uint64_t seed) {
+  VOLOHM_THROW_UNLESS(trials >= 1, "trials = " << trials << ", expected >= 1");
+  std::vector<CompareRun> runs;
+  for (int s = 0; s < static_cast<int>(scenario_ids.size()); ++s) {
+    for (int t = 0; t < trials; ++t) {
+      CompareRun run;
+      run.index = static_cast<int>(runs.size());
+      run.scenario = s;
+      run.trial = t;
+      run.seed = core::DeriveSeed(seed, "compare", scenario_ids[s],
+                                  static_cast<uint64_t>(t));
+      runs.push_back(run);
+    }
+  }
+  return runs;
+}
+
+Shard ParseShard(const std::string& text) {
+  Shard shard;
+  char slash = 0;
+  std::istringstream in(text);
+  const bool parsed = static_cast<bool>(in >> shard.k >> slash >> shard.n) &&
+                      slash == '/' && in.peek() == EOF;
+  VOLOHM_THROW_UNLESS(
+      parsed && shard.n >= 1 && shard.k >= 1 && shard.k <= shard.n,
+      "--shard '" << text << "': expected K/N with 1 <= K <= N, as 1/4");
+  return shard;
+}
+
+RunRecord RunCompareRun(
+    const CompareRun& run, const SuiteScenario& scenario,
+    const std::vector<navigation::NavController>& controllers,
+    const navigation::NavOptions& settings) {
+  navigation::NavOptions options = settings;
+  options.scenario = scenario.scenario;
+  options.controllers = controllers;
+  options.seed = run.seed;
+  const int episodes = options.episodes;
+  const navigation::NavResult result = navigation::RunNavigation(options);
+  RunRecord record;
+  record.run = run;
+  record.scenario_id = scenario.id;
+  const int budget = episodes > 0 ? episodes : scenario.scenario.episodes;
+  for (const navigation::NavControllerResult& c : result.controllers) {
+    ControllerOutcome o;
+    o.name = c.controller.name;
+    o.recovered = c.recovered;
+    o.recovery_time = c.recovery_time;
+    o.post_time = c.post_time;
+    o.recovery_episodes = c.recovery_episodes;
+    o.episode_budget =
+        c.controller.kind == navigation::NavControllerKind::kPlanner ? 0
+                                                                     : budget;
+    o.hazards = c.hazards;
+    o.collisions = c.collisions;
+    o.path_length = c.path_length;
+    o.optimal_length = c.optimal_length;
+    o.compute_ms = c.compute_ms;
+    record.controllers.push_back(o);
+  }
+  return record;
+}
+
+nlohmann::json RunRecordToJson(const RunRecord& r) {
+  nlohmann::json controllers = nlohmann::json::object();
+  for (const ControllerOutcome& o : r.controllers) {
+    controllers[o.name] = {
+        {"recovered", o.recovered},
+        {"recovery_time", core::JsonNumber(o.recovery_time)},
+        {"post_time", core::JsonNumber(o.post_time)},
+        {"recovery_episodes", o.recovery_episodes},
+        {"episode_budget", o.episode_budget},
+        {"hazards", o.hazards},
+        {"collisions", o.collisions},
+        {"path_length", core::JsonNumber(o.path_length)},
+        {"optimal_length", core::JsonNumber(o.optimal_length)},
+        {"compute_ms", o.compute_ms}};
+  }
+  return {{"run", r.run.index},
+          {"scenario", r.scenario_id},
+          {"trial", r.run.trial},
+          {"seed", r.run.seed},
+          {"controllers", controllers}};
+}
+
+RunRecord RunRecordFromJson(const nlohmann::json& j,
+                            const std::string& source) {
+  try {
+    RunRecord r;
+    r.run.index = core::JsonInteger<int>(j.at("run"), source + ": run");
+    r.run.trial = core::JsonInteger<int>(j.at("trial"), source + ": trial");
+    r.run.seed = core::JsonInteger<uint64_t>(j.at("seed"), source + ": seed");
+    r.scenario_id = j.at("scenario").get<std::string>();
+    for (const auto& [name, c] : j.at("controllers").items()) {
+      ControllerOutcome o;
+      o.name = name;
+      o.recovered = c.at("recovered").get<bool>();
+      o.recovery_time = NumberOr(c, "recovery_time");
+      o.post_time = NumberOr(c, "post_time");
+      o.recovery_episodes = core::JsonInteger<int>(
+          c.at("recovery_episodes"), source + ": recovery_episodes");
+      o.episode_budget = core::JsonInteger<int>(c.at("episode_budget"),
+                                                source + ": episode_budget");
+      o.hazards = core::JsonInteger<int>(c.at("hazards"), source + ": hazards");
+      o.collisions =
+          core::JsonInteger<long>(c.at("collisions"), source + ": collisions");
+      o.path_length = NumberOr(c, "path_length");
+      o.optimal_length = NumberOr(c, "optimal_length");
+      o.compute_ms = c.at("compute_ms").get<double>();
+      r.controllers.push_back(o);
+    }
+    return r;
+  } catch (const nlohmann::json::exception& e) {
+    VOLOHM_THROW_UNLESS(false, source << ": not a run record: " << e.what());
+  }
+  return {};
+}
+
+}  // namespace volohm::compare

@@ -1,0 +1,11 @@
+# The navigation stack: scenarios and built-ins, NavWorld, the subgoal
+# environment, the value prior, the controllers and RunNavigation.
+add_library(volohm_navigation
+  nav_world.cc
+  navigation_config.cc
+  run_navigation.cc
+  scenario.cc
+  subgoal_nav_env.cc
+  value_prior.cc)
+target_link_libraries(volohm_navigation
+  PUBLIC volohm_learning volohm_planning volohm_mapping volohm_core)

@@ -1,0 +1,146 @@
+// `volohm navigate` as a library call: one scenario, its Om event, and the
+// controllers that must recover from it, each on its own copy of the world
+// with the same seed and sensor.
+//  - planner: OMPL RRTConnect from start to goal on the belief, the remaining
+//    path re-checked after every scan and replanned when it became invalid
+//    (planning/replanner.h); the world changes once the robot has covered
+//    `timing.route_fraction` of its first route.
+//  - learner: subgoal Q-learning over the abstract cells with an exploration
+//    rule (default volitional, triggered by the map's Om events;
+//    volitional-local spikes only within `local_radius` cells of the
+//    event's); pre-trained
+//    to mastery, then the world changes and the episodes to re-converge are
+//    counted.
+//  - hybrid: the learner, but after the first Om event after the change the
+//    planner's new route over the belief re-seeds the learner's values: a
+//    value prior (learning/value_prior.h) that lowers every value the belief
+//    no longer allows and puts the greedy policy on the route; learning goes
+//    on from there.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/grid.h"
+#include "learning/agent_factory.h"
+#include "navigation/scenario.h"
+#include "navigation/subgoal_nav_env.h"
+
+namespace volohm::navigation {
+
+enum class NavControllerKind { kPlanner, kLearner, kHybrid };
+
+struct NavController {
+  NavControllerKind kind = NavControllerKind::kLearner;
+  std::string rule = "volitional";  // learners and hybrids: MakeAgent's names
+  std::string name;                 // "planner", "learner", "hybrid", ...
+};
+
+// "planner,learner,hybrid"; a learner or hybrid may name its rule,
+// "learner:vdbe". Throws InputError naming the entry and the known names.
+std::vector<NavController> ParseNavControllers(const std::string& list);
+
+struct NavOptions {
+  NavScenario scenario;
+  std::vector<NavController> controllers =
+      ParseNavControllers("planner,learner,hybrid");
+  uint64_t seed = 1;
+  int episodes = 0;  // post-event budget; 0: the scenario's
+  learning::AgentConfig agent = DefaultNavAgentConfig();
+  SubgoalNavOptions rewards;
+  double planner_time_limit = 1.0;  // seconds per OMPL call (a guard)
+  long planner_iterations = 20000;  // per OMPL call: the budget that repeats
+  // volitional-local: the cells (Chebyshev distance) around an event's cells
+  // where its spike applies.
+  int local_radius = 2;
+  // When set, each controller's belief is saved there before and after the
+  // event: <controller>_belief_before.bt and _after.bt (octovis opens them).
+  std::string belief_dir;
+  void Validate() const;
+  // Everything but the scenario.
+  void ValidateSettings() const;
+
+  static learning::AgentConfig DefaultNavAgentConfig();
+};
+
+struct NavEpisodeRecord {
+  int index = 0;  // counted from the first episode
+  bool post_event = false;
+  double episode_return = 0;
+  int steps = 0;
+  double epsilon = 0;
+  std::string outcome;  // how it ended: goal, a hazard, truncated
+  double sim_time = 0;  // simulated seconds at its end
+};
+
+struct NavEventRecord {
+  std::string type;    // the scenario's event kinds, or "false_alarm"
+  std::string source;  // "map": the change detector
+  double true_time = NAN;
+  double detected_time = NAN;
+  double latency = NAN;  // simulated seconds
+  std::vector<core::Cell> cells;
+};
+
+struct NavTrajectoryPoint {
+  double time = 0;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  int episode = -1;  // -1 for the planner
+};
+
+struct NavControllerResult {
+  NavController controller;
+  bool mastered = false;  // learners: before the event (the planner: true)
+  int pre_episodes = 0;
+  bool recovered = false;
+  double recovery_time = NAN;  // simulated seconds from the true change
+  // Simulated seconds from the true change to the end of the run: the
+  // censoring time of a run that did not recover (NaN if the change never
+  // came).
+  double post_time = NAN;
+  int recovery_episodes = -1;  // learners; -1 when not recovered
+  int hazards = 0;             // during recovery
+  long collisions = 0;         // during recovery
+  // Metres, after recovery: learners, the greedy route from the start against
+  // A* on the changed true cells (their own neighbours); the planner, its new
+  // path from where it recovered against the octile optimum from that cell.
+  double path_length = NAN;
+  double optimal_length = NAN;
+  double compute_ms = 0;
+  // Where compute_ms went (NavWorld::Timings), planning (OMPL calls and path
+  // re-checks), and the rest: learning and bookkeeping.
+  double sensing_ms = 0;
+  double mapping_ms = 0;
+  double checking_ms = 0;
+  double planning_ms = 0;
+  double learning_ms() const {
+    return compute_ms - sensing_ms - mapping_ms - checking_ms - planning_ms;
+  }
+  int decisions = 0;  // subgoals chosen (learners), pieces driven (planner)
+  int replans = 0;    // planner: replans after the change
+  std::vector<NavEventRecord> events;
+  std::vector<NavEpisodeRecord> episodes;
+  std::vector<NavTrajectoryPoint> trajectory;
+  std::vector<Eigen::Vector2d> route_before;  // world metres
+  std::vector<Eigen::Vector2d> route_after;
+  // The belief at the end, projected onto the floor (GridAbstraction's
+  // columns, `belief_column_size` metres each, from the scenario's origin).
+  core::Grid<mapping::CellState> belief_after;
+  double belief_column_size = 0;
+};
+
+struct NavResult {
+  NavOptions options;
+  double optimal_before = NAN;  // metres, A* on the true cells
+  double optimal_after = NAN;
+  std::vector<NavControllerResult> controllers;
+};
+
+// `progress()` is called after every episode (and planner step).
+NavResult RunNavigation(const NavOptions& options,
+                        const std::function<void()>& progress = {});
+
+}  // namespace volohm::navigation

@@ -1,0 +1,492 @@
+#include "navigation/scenario.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "core/check.h"
+#include "core/text_file.h"
+#include "core/yaml_section.h"
+#include "learning/sutton_barto.h"
+
+namespace volohm::navigation {
+namespace {
+
+using core::Section;
+using core::Where;
+
+NavEvent Block(std::vector<core::Cell> cells) {
+  return {NavEvent::Kind::kBlock, std::move(cells), 0};
+}
+
+// Gymnasium's maps with holes as pillars ('#').
+std::vector<std::string> Lake(std::vector<std::string> rows) {
+  for (std::string& row : rows) {
+    for (char& c : row) c = c == 'H' ? '#' : '.';
+  }
+  return rows;
+}
+
+// One of Sutton and Barto's mazes (learning/sutton_barto.h) as a grid
+// world: its layout before the change, and the change as events (cells that
+// turn walls block, cells that open unblock).
+NavScenario MazeScenario(const std::string& name,
+                         const std::string& description,
+                         const learning::SuttonBartoMaze& maze) {
+  std::vector<core::Cell> blocked, opened;
+  for (int r = 0; r < static_cast<int>(maze.before.size()); ++r) {
+    for (int c = 0; c < static_cast<int>(maze.before[r].size()); ++c) {
+      const bool was = maze.before[r][c] == '#', is = maze.after[r][c] == '#';
+      if (!was && is) blocked.push_back({r, c});
+      if (was && !is) opened.push_back({r, c});
+    }
+  }
+  std::vector<NavEvent> events;
+  if (!blocked.empty()) events.push_back({NavEvent::Kind::kBlock, blocked, 0});
+  if (!opened.empty()) events.push_back({NavEvent::Kind::kUnblock, opened, 0});
+  return GridNavScenario(name, description, maze.before, maze.start, maze.goal,
+                         events);
+}
+
+NavScenario Geb079(const std::string& data_dir) {
+  NavScenario s;
+  s.name = "geb079";
+  s.description =
+      "OctoMap's scanned building floor (0.08 m voxels), its corridor in "
+      "0.5 m cells; a 1 m box is dropped into the corridor on the route";
+  s.octree = data_dir + "/octomap/geb079.bt";
+  // The corridor's band, 5 m wide and centred on its axis (y = 0), in 0.5 m
+  // cells: 1 m cells inflated by the robot's radius leave the corridor a
+  // single cell wide and broken by door frames, so no box could be passed.
+  s.origin = {-8.0, -2.5};
+  s.rows = 10;
+  s.cols = 78;
+  s.cell_size = 0.5;
+  s.voxel_size = 0.08;
+  s.robot_radius = 0.2;
+  s.z_min = 0.2;
+  s.z_max = 1.5;
+  s.obstacle_height = 1.5;
+  s.lidar.beams = 720;  // 0.5 degrees: with 360 the box went unseen
+  s.lidar.max_range = 8.0;
+  s.lidar.mount_height = 0.5;
+  s.lidar.range_noise_sd = 0.02;
+  s.start = {5, 25};  // x = 4.75
+  s.goal = {5, 57};   // x = 20.75
+  // x in [12.5, 13.5], y in [-0.5, 0.5]: the middle of the corridor.
+  s.events = {Block({{4, 41}, {4, 42}, {5, 41}, {5, 42}})};
+  return s;
+}
+
+core::Cell CellOf(const YAML::Node& node, const std::string& source,
+                  const std::string& key) {
+  VOLOHM_THROW_UNLESS(node.IsSequence() && node.size() == 2,
+                      core::Where(source, node)
+                          << ": key '" << key << "' has the value '"
+                          << YAML::Dump(node) << "'; expected [row, col]");
+  try {
+    return {node[0].as<int>(), node[1].as<int>()};
+  } catch (const YAML::Exception&) {
+    VOLOHM_THROW_UNLESS(false, core::Where(source, node)
+                                   << ": key '" << key << "' has the value '"
+                                   << YAML::Dump(node)
+                                   << "'; expected [row, col] integers");
+  }
+  return {};
+}
+
+std::vector<core::Cell> CellsOf(const YAML::Node& node,
+                                const std::string& source,
+                                const std::string& key) {
+  // One cell, or a list of them.
+  if (node.IsSequence() && node.size() > 0 && node[0].IsScalar()) {
+    return {CellOf(node, source, key)};
+  }
+  VOLOHM_THROW_UNLESS(node.IsSequence() && node.size() > 0,
+                      core::Where(source, node)
+                          << ": key '" << key << "' has the value '"
+                          << YAML::Dump(node)
+                          << "'; expected [row, col] or a list of them");
+  std::vector<core::Cell> cells;
+  for (const YAML::Node& cell : node)
+    cells.push_back(CellOf(cell, source, key));
+  return cells;
+}
+
+std::vector<std::string> GridRows(const YAML::Node& node,
+                                  const std::string& source) {
+  std::vector<std::string> rows;
+  if (node.IsScalar()) {
+    std::istringstream in(node.as<std::string>());
+    std::string line;
+    while (std::getline(in, line)) {
+      if (!line.empty()) rows.push_back(line);
+    }
+  } else if (node.IsSequence()) {
+    for (const YAML::Node& row : node) rows.push_back(row.as<std::string>());
+  }
+  VOLOHM_THROW_UNLESS(!rows.empty(), core::Where(source, node)
+                                         << ": key 'world.grid' is empty; "
+                                            "expected rows of '.' and '#'");
+  for (size_t r = 0; r < rows.size(); ++r) {
+    VOLOHM_THROW_UNLESS(rows[r].size() == rows[0].size(),
+                        core::Where(source, node)
+                            << ": world.grid row " << r << " has "
+                            << rows[r].size() << " cells, row 0 has "
+                            << rows[0].size() << "; expected equal rows");
+    for (char c : rows[r]) {
+      VOLOHM_THROW_UNLESS(c == '.' || c == '#',
+                          core::Where(source, node)
+                              << ": world.grid row " << r << " has '" << c
+                              << "'; expected '.' (free) or '#' (obstacle)");
+    }
+  }
+  return rows;
+}
+
+std::string CellText(core::Cell cell) {
+  return "[" + std::to_string(cell.row) + ", " + std::to_string(cell.col) + "]";
+}
+
+}  // namespace
+
+NavScenario GridNavScenario(std::string name, std::string description,
+                            std::vector<std::string> grid, core::Cell start,
+                            core::Cell goal, std::vector<NavEvent> events) {
+  NavScenario s;
+  s.name = std::move(name);
+  s.description = std::move(description);
+  s.grid = std::move(grid);
+  s.rows = static_cast<int>(s.grid.size());
+  s.cols = s.grid.empty() ? 0 : static_cast<int>(s.grid[0].size());
+  s.start = start;
+  s.goal = goal;
+  s.events = std::move(events);
+  // 1 m cells: 0.2 m voxels and 90 beams (4 degrees: 0.56 m apart at the 8 m
+  // range, so every face of a cell within range takes a hit) keep a scan
+  // near a quarter of a millisecond; one scan per 1 m subgoal, on arrival.
+  s.voxel_size = 0.2;
+  s.lidar.beams = 90;
+  s.lidar.max_range = 8.0;
+  s.scan_spacing = 1.0;
+  s.lidar.mount_height = 0.3;
+  // Noise-free hits on a face that lies on a voxel boundary all land on one
+  // side of it, where the abstraction cannot tell them from an obstacle in
+  // the neighbouring cell; a real lidar's 2 cm spreads them.
+  s.lidar.range_noise_sd = 0.02;
+  return s;
+}
+
+const char* NavEventKindName(NavEvent::Kind kind) {
+  switch (kind) {
+    case NavEvent::Kind::kBlock:
+      return "block";
+    case NavEvent::Kind::kUnblock:
+      return "unblock";
+    case NavEvent::Kind::kMoveGoal:
+      return "move_goal";
+  }
+  return "?";
+}
+
+void NavEventTiming::Validate() const {
+  VOLOHM_THROW_UNLESS(min_episodes >= 0 && max_episodes >= min_episodes,
+                      "timing: min_episodes = "
+                          << min_episodes << ", max_episodes = " << max_episodes
+                          << "; expected 0 <= min <= max");
+  VOLOHM_THROW_UNLESS(
+      mastery_streak >= 1,
+      "timing: mastery_streak = " << mastery_streak << "; expected >= 1");
+  VOLOHM_THROW_UNLESS(
+      route_fraction >= 0 && route_fraction < 1,
+      "timing: route_fraction = " << route_fraction << "; expected in [0, 1)");
+}
+
+bool NavScenario::Blocked(core::Cell cell) const {
+  if (grid.empty()) return false;
+  return grid[cell.row][cell.col] == '#';
+}
+
+void NavScenario::Validate() const {
+  const std::string where = "scenario '" + name + "'";
+  VOLOHM_THROW_UNLESS(rows > 0 && cols > 0,
+                      where << ": the grid is " << rows << " x " << cols
+                            << " cells; expected at least 1 x 1");
+  VOLOHM_THROW_UNLESS(
+      grid.empty() || (static_cast<int>(grid.size()) == rows &&
+                       static_cast<int>(grid[0].size()) == cols),
+      where << ": the grid's text does not match rows x cols");
+  VOLOHM_THROW_UNLESS(!grid.empty() || !octree.empty(),
+                      where << ": no world; expected world.grid or "
+                               "world.octree");
+  // Checked here, not when a robot first needs it minutes into a sweep.
+  VOLOHM_THROW_UNLESS(
+      octree.empty() || std::filesystem::is_regular_file(octree),
+      where << ": the octree " << octree
+            << " is not a readable file (built-ins read "
+               "../shared/data; see --data-dir)");
+  const auto positive = [&](double value, const char* key) {
+    VOLOHM_THROW_UNLESS(
+        value > 0 && std::isfinite(value),
+        where << ": " << key << " = " << value << "; expected > 0");
+  };
+  positive(cell_size, "world.cell_size");
+  positive(obstacle_height, "world.obstacle_height");
+  positive(voxel_size, "world.voxel_size");
+  positive(robot_radius, "robot.radius");
+  positive(speed, "robot.speed");
+  positive(scan_spacing, "sensor.scan_spacing");
+  VOLOHM_THROW_UNLESS(robot_radius < cell_size / 2,
+                      where << ": robot.radius = " << robot_radius
+                            << " does not fit a cell of " << cell_size
+                            << " m; expected < half the cell");
+  VOLOHM_THROW_UNLESS(z_max > z_min, where << ": robot band [" << z_min << ", "
+                                           << z_max
+                                           << "]; expected z_min < z_max");
+  lidar.Validate();
+  timing.Validate();
+  VOLOHM_THROW_UNLESS(
+      episodes >= 1, where << ": episodes = " << episodes << "; expected >= 1");
+  VOLOHM_THROW_UNLESS(max_steps >= 1, where << ": max_steps = " << max_steps
+                                            << "; expected >= 1");
+  const auto inside = [&](core::Cell c) {
+    return c.row >= 0 && c.row < rows && c.col >= 0 && c.col < cols;
+  };
+  const auto line = [](int n) {
+    return n > 0 ? " (line " + std::to_string(n) + ")" : std::string();
+  };
+  VOLOHM_THROW_UNLESS(inside(start), where << ": start " << CellText(start)
+                                           << line(start_line)
+                                           << " is outside the " << rows
+                                           << " x " << cols << " grid");
+  VOLOHM_THROW_UNLESS(inside(goal), where << ": goal " << CellText(goal)
+                                          << line(goal_line)
+                                          << " is outside the " << rows << " x "
+                                          << cols << " grid");
+  VOLOHM_THROW_UNLESS(!Blocked(start), where << ": start " << CellText(start)
+                                             << line(start_line)
+                                             << " is inside an obstacle");
+  VOLOHM_THROW_UNLESS(!Blocked(goal), where << ": goal " << CellText(goal)
+                                            << line(goal_line)
+                                            << " is inside an obstacle");
+  VOLOHM_THROW_UNLESS(!(start == goal),
+                      where << ": start and goal are the same cell");
+  for (const NavEvent& event : events) {
+    const std::string at = line(event.line);
+    VOLOHM_THROW_UNLESS(!event.cells.empty(),
+                        where << ": a " << NavEventKindName(event.kind)
+                              << " event" << at << " has no cell");
+    VOLOHM_THROW_UNLESS(
+        event.kind != NavEvent::Kind::kMoveGoal || event.cells.size() == 1,
+        where << ": a move_goal event" << at << " takes one cell");
+    for (const core::Cell& cell : event.cells) {
+      VOLOHM_THROW_UNLESS(inside(cell),
+                          where << ": the " << NavEventKindName(event.kind)
+                                << " event" << at << " at " << CellText(cell)
+                                << " is outside the " << rows << " x " << cols
+                                << " grid");
+      VOLOHM_THROW_UNLESS(
+          event.kind != NavEvent::Kind::kBlock || !(cell == start),
+          where << ": the block event" << at << " covers the start");
+    }
+  }
+}
+
+std::vector<std::string> BuiltinScenarioNames() {
+  return {"frozenlake4x4", "frozenlake8x8", "blocking-maze",
+          "shortcut-maze", "warehouse",     "geb079"};
+}
+
+NavScenario BuiltinScenario(const std::string& name,
+                            const std::string& data_dir) {
+  NavScenario s;
+  if (name == "frozenlake4x4") {
+    s = GridNavScenario(
+        name,
+        "the paper's 4x4 lake lifted into 3D (1 m cells, pillars for holes); "
+        "state 9 becomes a pillar",
+        Lake({"SFFF", "FHFH", "FFFH", "HFFG"}), {0, 0}, {3, 3},
+        {Block({{2, 1}})});
+  } else if (name == "frozenlake8x8") {
+    // The two cells whose blocking lengthens every shortest route (14 -> 16
+    // moves) while the goal stays reachable.
+    s = GridNavScenario(name,
+                        "Gymnasium's 8x8 lake lifted into 3D; two pillars cut "
+                        "every shortest route",
+                        Lake({"SFFFFFFF", "FFFFFFFF", "FFFHFFFF", "FFFFFHFF",
+                              "FFFHFFFF", "FHHFFFHF", "FHFFHFHF", "FFFHFFFG"}),
+                        {0, 0}, {7, 7}, {Block({{4, 4}, {6, 7}})});
+  } else if (name == "blocking-maze") {
+    s = MazeScenario(name,
+                     "Sutton and Barto's blocking maze (example 8.2): the gap "
+                     "in the wall moves from the right end to the left",
+                     learning::SuttonBartoMazes()[0]);
+  } else if (name == "shortcut-maze") {
+    s = MazeScenario(name,
+                     "Sutton and Barto's shortcut maze (example 8.3): a "
+                     "shorter gap opens at the right end of the wall",
+                     learning::SuttonBartoMazes()[1]);
+  } else if (name == "warehouse") {
+    s = GridNavScenario(
+        name,
+        "a 22 x 13 m warehouse of shelf rows with three cross aisles; a "
+        "pallet blocks the central one on the route",
+        {"......................", "......................",
+         ".######.##..##.######.", ".######.##..##.######.",
+         "......................", ".######.##..##.######.",
+         ".######.##..##.######.", "......................",
+         ".######.##..##.######.", ".######.##..##.######.",
+         "......................", "......................",
+         "......................"},
+        {12, 10}, {0, 11}, {Block({{5, 10}, {5, 11}})});
+  } else if (name == "geb079") {
+    s = Geb079(data_dir);
+  } else {
+    std::string known;
+    for (const std::string& n : BuiltinScenarioNames()) known += " " + n;
+    VOLOHM_THROW_UNLESS(false, "unknown built-in scenario '"
+                                   << name << "'; expected one of:" << known);
+  }
+  s.Validate();
+  return s;
+}
+
+NavScenario ParseScenario(const std::string& text, const std::string& source) {
+  const YAML::Node root = core::ParseYaml(text, source);
+  VOLOHM_THROW_UNLESS(!root.IsNull(), source << ": the scenario is empty");
+  NavScenario s;
+  s.name = std::filesystem::path(source).stem().string();
+  s.lidar.beams = 360;
+  core::Section top(root, source, "");
+  top.Require({"world", "start", "goal"})
+      .Field("name", s.name)
+      .Field("description", s.description)
+      .Custom("world",
+              [&](const YAML::Node& node) {
+                core::Section world(node, source, "world");
+                world
+                    .Custom("grid",
+                            [&](const YAML::Node& g) {
+                              s.grid = GridRows(g, source);
+                            })
+                    .Field("octree", s.octree)
+                    .Custom("origin",
+                            [&](const YAML::Node& o) {
+                              VOLOHM_THROW_UNLESS(
+                                  o.IsSequence() && o.size() == 2,
+                                  core::Where(source, o)
+                                      << ": key 'world.origin' expects [x, y]");
+                              s.origin = {o[0].as<double>(), o[1].as<double>()};
+                            })
+                    .Field("rows", s.rows)
+                    .Field("cols", s.cols)
+                    .Field("cell_size", s.cell_size)
+                    .Field("obstacle_height", s.obstacle_height)
+                    .Field("voxel_size", s.voxel_size)
+                    .Apply();
+              })
+      .Custom("robot",
+              [&](const YAML::Node& node) {
+                core::Section(node, source, "robot")
+                    .Field("radius", s.robot_radius)
+                    .Field("z_min", s.z_min)
+                    .Field("z_max", s.z_max)
+                    .Field("speed", s.speed)
+                    .Apply();
+              })
+      .Custom("sensor",
+              [&](const YAML::Node& node) {
+                core::Section(node, source, "sensor")
+                    .Field("beams", s.lidar.beams)
+                    .Field("field_of_view", s.lidar.field_of_view)
+                    .Field("max_range", s.lidar.max_range)
+                    .Field("mount_height", s.lidar.mount_height)
+                    .Field("range_noise_sd", s.lidar.range_noise_sd)
+                    .Field("dropout", s.lidar.dropout)
+                    .Field("scan_spacing", s.scan_spacing)
+                    .Apply();
+              })
+      .Custom("start",
+              [&](const YAML::Node& n) {
+                s.start = CellOf(n, source, "start");
+                s.start_line = n.Mark().line + 1;
+              })
+      .Custom("goal",
+              [&](const YAML::Node& n) {
+                s.goal = CellOf(n, source, "goal");
+                s.goal_line = n.Mark().line + 1;
+              })
+      .Custom("events",
+              [&](const YAML::Node& node) {
+                VOLOHM_THROW_UNLESS(node.IsSequence(),
+                                    core::Where(source, node)
+                                        << ": key 'events' expects a list");
+                for (const YAML::Node& item : node) {
+                  NavEvent event;
+                  event.line = item.Mark().line + 1;
+                  int kinds = 0;
+                  core::Section e(item, source, "events[]");
+                  const auto kind = [&](NavEvent::Kind k, const char* key) {
+                    e.Custom(key, [&, k, key](const YAML::Node& cells) {
+                      event.kind = k;
+                      event.cells = CellsOf(cells, source, key);
+                      ++kinds;
+                    });
+                  };
+                  kind(NavEvent::Kind::kBlock, "block");
+                  kind(NavEvent::Kind::kUnblock, "unblock");
+                  kind(NavEvent::Kind::kMoveGoal, "move_goal");
+                  e.Apply();
+                  VOLOHM_THROW_UNLESS(
+                      kinds == 1,
+                      core::Where(source, item)
+                          << ": an event needs exactly one of block, unblock, "
+                             "move_goal");
+                  s.events.push_back(event);
+                }
+              })
+      .Custom("timing",
+              [&](const YAML::Node& node) {
+                core::Section(node, source, "timing")
+                    .Field("min_episodes", s.timing.min_episodes)
+                    .Field("max_episodes", s.timing.max_episodes)
+                    .Field("mastery_streak", s.timing.mastery_streak)
+                    .Field("route_fraction", s.timing.route_fraction)
+                    .Apply();
+              })
+      .Field("episodes", s.episodes)
+      .Field("max_steps", s.max_steps)
+      .Field("eight_connected", s.eight_connected);
+  core::WithYamlErrors(source, [&] { top.Apply(); });
+  if (!s.grid.empty()) {
+    s.rows = static_cast<int>(s.grid.size());
+    s.cols = static_cast<int>(s.grid[0].size());
+  }
+  if (!s.octree.empty() && std::filesystem::path(s.octree).is_relative()) {
+    s.octree =
+        (std::filesystem::path(source).parent_path() / s.octree).string();
+  }
+  try {
+    s.Validate();
+  } catch (const core::InputError& e) {
+    throw core::InputError(source + ": " + e.what());
+  }
+  return s;
+}
+
+NavScenario LoadScenarioFile(const std::string& path) {
+  return ParseScenario(core::ReadTextFile(path, "scenario"), path);
+}
+
+NavScenario ResolveScenario(const std::string& spec,
+                            const std::string& data_dir) {
+  const std::string prefix = "builtin:";
+  NavScenario scenario =
+      spec.rfind(prefix, 0) == 0
+          ? BuiltinScenario(spec.substr(prefix.size()), data_dir)
+          : LoadScenarioFile(spec);
+  scenario.spec = spec;
+  return scenario;
+}
+
+}  // namespace volohm::navigation

@@ -1,0 +1,42 @@
+// The hybrid's value prior (nav_experiment.h): what the planner tells the
+// learner after an Om event. Two parts, applied in this order:
+//  1. A bound. On the belief's cells (unknown counts as free, so no true
+//     route is shorter), the fewest subgoals from each cell to the goal give
+//     the best discounted return any policy can still earn from there; every
+//     value above that bound is lowered to it. This is what clears the values
+//     the event made impossible: the old route's cells, which otherwise
+//     decay one discount factor per visit.
+//  2. The route. Along the planner's new route, each step's action gets the
+//     return of following the route from there, and the other actions of a
+//     route cell are kept a discount factor below it, so the greedy policy
+//     starts on the route; learning goes on from there.
+// The bound needs step_reward <= 0 <= goal_reward (otherwise a longer route
+// could earn more and no bound by distance holds); CapValuesByBelief then
+// does nothing.
+#pragma once
+
+#include <vector>
+
+#include "core/grid.h"
+#include "learning/q_learner.h"
+#include "navigation/subgoal_nav_env.h"
+
+namespace volohm::navigation {
+
+// Subgoals from every cell to the goal over the cells the belief does not
+// know to be blocked, with the environment's actions; -1 where the goal
+// cannot be reached.
+core::Grid<int> SubgoalsToGoal(const SubgoalNavEnv& env);
+
+// The discounted return of reaching the goal in `subgoals` subgoals (>= 1).
+double RouteReturn(int subgoals, double gamma, const SubgoalNavOptions& r);
+
+// Part 1; returns how many values it lowered.
+int CapValuesByBelief(learning::QLearner& q, const SubgoalNavEnv& env);
+
+// Part 2. `route` is the cells from the start to the goal, each a neighbour
+// of the one before (an action's target); returns the steps seeded.
+int SeedRoute(learning::QLearner& q, const SubgoalNavEnv& env,
+              const std::vector<core::Cell>& route);
+
+}  // namespace volohm::navigation

@@ -1,0 +1,275 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "core/check.h"
+#include "experiments/compare/compare_runs.h"
+#include "experiments/compare/compare_store.h"
+#include "experiments/compare/compare_summary.h"
+#include "experiments/compare/movingai_suite.h"
+#include "planning/grid_astar.h"
+
+namespace volohm::compare {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+TEST(ParseCompareControllers, NamesLearnersByTheirRule) {
+  const auto c = ParseCompareControllers("planner,hybrid,fixed,volitional");
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_EQ(c[0].kind, navigation::NavControllerKind::kPlanner);
+  EXPECT_EQ(c[1].kind, navigation::NavControllerKind::kHybrid);
+  EXPECT_EQ(c[1].rule, "volitional");
+  EXPECT_EQ(c[2].kind, navigation::NavControllerKind::kLearner);
+  EXPECT_EQ(c[2].rule, "fixed");
+  EXPECT_EQ(c[2].name, "fixed");
+  EXPECT_EQ(ParseCompareControllers("hybrid:vdbe")[0].rule, "vdbe");
+  EXPECT_THAT([] { ParseCompareControllers("fixed,fixed"); },
+              ThrowsMessage<core::InputError>(HasSubstr("listed twice")));
+  EXPECT_THAT([] { ParseCompareControllers("learner"); },
+              ThrowsMessage<core::InputError>(
+                  HasSubstr("unknown controller 'learner'")));
+}
+
+TEST(RunList, SeedsDependOnTheScenarioAndTrialAlone) {
+  const std::vector<std::string> two = {"builtin:frozenlake4x4",
+                                        "builtin:blocking-maze"};
+  const std::vector<std::string> one = {"builtin:blocking-maze"};
+  const auto a = RunList(two, 3, 9);
+  const auto b = RunList(one, 3, 9);
+  ASSERT_EQ(a.size(), 6u);
+  for (int t = 0; t < 3; ++t) {
+    EXPECT_EQ(a[3 + t].seed, b[t].seed);  // the maze's runs, either list
+    EXPECT_NE(a[t].seed, a[3 + t].seed);
+  }
+  EXPECT_NE(RunList(one, 1, 10)[0].seed, b[0].seed);
+}
+
+TEST(Shard, SlicesPartitionTheRuns) {
+  EXPECT_THAT([] { ParseShard("3/2"); },
+              ThrowsMessage<core::InputError>(HasSubstr("1 <= K <= N")));
+  EXPECT_THROW(ParseShard("1/0"), core::InputError);
+  EXPECT_THROW(ParseShard("1/2x"), core::InputError);
+  const auto runs = RunList({"builtin:frozenlake4x4"}, 7, 1);
+  const Shard a = ParseShard("1/3"), b = ParseShard("2/3"),
+              c = ParseShard("3/3");
+  for (const CompareRun& r : runs) {
+    EXPECT_EQ(a.Contains(r) + b.Contains(r) + c.Contains(r), 1);
+  }
+}
+
+RunRecord Record(int index, const std::string& name, bool recovered,
+                 double time) {
+  RunRecord r;
+  r.run.index = index;
+  r.run.trial = index;
+  r.run.seed = 100 + index;
+  r.scenario_id = "builtin:x";
+  ControllerOutcome o;
+  o.name = name;
+  o.recovered = recovered;
+  o.recovery_time = recovered ? time : NAN;
+  o.post_time = time;
+  o.recovery_episodes = recovered ? index + 1 : -1;
+  o.episode_budget = 10;
+  o.path_length = 11;
+  o.optimal_length = 10;
+  r.controllers.push_back(o);
+  return r;
+}
+
+TEST(RunRecord, RoundTripsThroughJson) {
+  const RunRecord r = Record(3, "volitional", false, 42.5);
+  const RunRecord back = RunRecordFromJson(RunRecordToJson(r), "test");
+  EXPECT_EQ(back.run.index, 3);
+  EXPECT_EQ(back.run.seed, 103u);
+  ASSERT_EQ(back.controllers.size(), 1u);
+  EXPECT_FALSE(back.controllers[0].recovered);
+  EXPECT_TRUE(std::isnan(back.controllers[0].recovery_time));
+  EXPECT_EQ(back.controllers[0].post_time, 42.5);
+  EXPECT_THAT(
+      [] {
+        RunRecordFromJson({{"run", 1}}, "runs.jsonl:4");
+      },
+      ThrowsMessage<core::InputError>(
+          HasSubstr("runs.jsonl:4: not a run record")));
+}
+
+// Censored runs count at their post time and past the episode budget; the
+// summary does not depend on the records' order.
+TEST(SummarizeCompare, CountsCensoredRunsAsLowerBounds) {
+  const auto controllers = ParseCompareControllers("volitional");
+  std::vector<RunRecord> records = {Record(0, "volitional", true, 10),
+                                    Record(1, "volitional", true, 30),
+                                    Record(2, "volitional", false, 50)};
+  const CompareSummary s = SummarizeCompare("x", controllers, records, 1);
+  ASSERT_EQ(s.controllers.size(), 1u);
+  const ControllerStats& v = s.controllers[0];
+  EXPECT_EQ(v.n, 3);
+  EXPECT_EQ(v.recovered, 2);
+  EXPECT_DOUBLE_EQ(v.time_median, 30);
+  EXPECT_DOUBLE_EQ(v.episodes_median, 2);  // 1, 2 and the censored 11
+  EXPECT_DOUBLE_EQ(v.path_ratio_median, 1.1);
+  EXPECT_EQ(v.times.observed, (std::vector<bool>{true, true, false}));
+  std::swap(records[0], records[2]);
+  EXPECT_EQ(
+      CompareSummaryToJson(SummarizeCompare("x", controllers, records, 1)),
+      CompareSummaryToJson(s));
+  EXPECT_THAT(
+      [&] {
+        SummarizeCompare("x", ParseCompareControllers("fixed"), records, 1);
+      },
+      ThrowsMessage<core::InputError>(HasSubstr("no controller 'fixed'")));
+}
+
+TEST(SummarizeCompare, ComparesAgainstTheVolitionalLearnerAndThePlanner) {
+  std::vector<RunRecord> records;
+  for (int i = 0; i < 8; ++i) {
+    RunRecord r = Record(i, "volitional", true, 100 + i);
+    r.controllers.push_back(Record(i, "planner", true, 1 + i).controllers[0]);
+    r.controllers.push_back(Record(i, "fixed", true, 200 + i).controllers[0]);
+    records.push_back(r);
+  }
+  const CompareSummary s = SummarizeCompare(
+      "x", ParseCompareControllers("planner,fixed,volitional"), records, 1);
+  ASSERT_EQ(s.comparisons.size(), 4u);  // 2 against volitional, 2 the planner
+  EXPECT_EQ(s.comparisons[0].controller, "planner");
+  EXPECT_EQ(s.comparisons[0].against, "volitional");
+  EXPECT_DOUBLE_EQ(s.comparisons[0].probability_of_improvement, 1.0);
+  EXPECT_LT(s.comparisons[0].mann_whitney_p, 0.01);
+  EXPECT_DOUBLE_EQ(s.comparisons[1].probability_of_improvement, 0.0);
+}
+
+// A run killed after it created runs.jsonl but before the manifest (the old
+// order, found by the random-kill test) resumes as a fresh sweep when the log
+// is empty; with runs in it and no manifest, it is refused.
+TEST(RunStore, ResumesAnEmptyLogWithoutAManifestAndRefusesRunsWithoutOne) {
+  const std::string dir =
+      (std::filesystem::temp_directory_path() /
+       ("volohm_store_nomanifest_" + std::to_string(getpid())))
+          .string();
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/runs.jsonl").flush();
+  CompareManifest m;
+  m.suite = "builtin";
+  m.scenarios = {"builtin:x"};
+  m.controllers = "volitional";
+  m.trials = 1;
+  {
+    RunStore resumed(dir, m, true);
+    EXPECT_TRUE(resumed.finished().empty());
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir + "/manifest.json"));
+  std::filesystem::remove(dir + "/manifest.json");
+  std::ofstream(dir + "/runs.jsonl")
+      << RunRecordToJson(Record(0, "volitional", true, 1)).dump() << "\n";
+  EXPECT_THAT(
+      [&] { RunStore refused(dir, m, true); },
+      ThrowsMessage<core::InputError>(HasSubstr("holds runs but " + dir +
+                                                "/manifest.json is "
+                                                "missing")));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RunStore, KeepsFinishedRunsDropsATornLineAndRefusesAnotherSweep) {
+  const std::string dir = (std::filesystem::temp_directory_path() /
+                           ("volohm_store_" + std::to_string(getpid())))
+                              .string();
+  std::filesystem::remove_all(dir);
+  CompareManifest m;
+  m.suite = "builtin";
+  m.scenarios = {"builtin:x"};
+  m.controllers = "volitional";
+  m.trials = 3;
+  {
+    RunStore store(dir, m, false);
+    store.Append(RunRecordToJson(Record(0, "volitional", true, 1)));
+    store.Append(RunRecordToJson(Record(1, "volitional", true, 2)));
+  }
+  std::ofstream(dir + "/runs.jsonl", std::ios::app) << "{\"run\": 2, \"sc";
+  EXPECT_THAT([&] { RunStore again(dir, m, false); },
+              ThrowsMessage<core::InputError>(HasSubstr("pass --resume")));
+  {
+    RunStore resumed(dir, m, true);
+    EXPECT_EQ(resumed.finished().size(), 2u);
+  }
+  EXPECT_EQ(ReadRunRecords(dir + "/runs.jsonl").size(), 2u);
+  CompareManifest other = m;
+  other.trials = 4;
+  EXPECT_THAT([&] { RunStore wrong(dir, other, true); },
+              ThrowsMessage<core::InputError>(HasSubstr("another sweep")));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace volohm::compare
+
+namespace volohm::compare {
+namespace {
+
+const std::string kMovingAi = std::string(VOLOHM_SHARED_DATA) + "/movingai";
+
+core::Grid<uint8_t> CellsOf(const navigation::NavScenario& s, bool after) {
+  core::Grid<uint8_t> cells(s.rows, s.cols, 0);
+  for (int i = 0; i < cells.size(); ++i) cells[i] = s.Blocked(cells.CellOf(i));
+  if (after) {
+    for (const navigation::NavEvent& e : s.events) {
+      for (const core::Cell& c : e.cells) cells.at(c) = 1;
+    }
+  }
+  return cells;
+}
+
+// Each problem's obstacle lands on a shortest route of its abstracted map
+// and leaves the goal reachable; the same seed gives the same scenarios.
+TEST(MovingAiScenarios, DropAnObstacleOnTheRouteThatKeepsTheGoalReachable) {
+  MovingAiSuiteOptions o;
+  o.map = kMovingAi + "/dao/arena.map";
+  o.scen = kMovingAi + "/dao/arena.map.scen";
+  o.problems = 4;
+  o.cell_size = 4;
+  const std::vector<SuiteScenario> a = MovingAiScenarios(o);
+  ASSERT_EQ(a.size(), 4u);
+  for (const SuiteScenario& s : a) {
+    EXPECT_THAT(s.id, HasSubstr("movingai:arena:"));
+    EXPECT_EQ(s.scenario.rows, 13);  // 49 map cells / 4, rounded up
+    ASSERT_EQ(s.scenario.events.size(), 1u);
+    const auto before =
+        planning::GridAStar(CellsOf(s.scenario, false), s.scenario.start,
+                            s.scenario.goal, planning::Connectivity::kFour);
+    const auto after =
+        planning::GridAStar(CellsOf(s.scenario, true), s.scenario.start,
+                            s.scenario.goal, planning::Connectivity::kFour);
+    ASSERT_TRUE(before.found);
+    ASSERT_TRUE(after.found) << s.id;
+    const core::Cell block = s.scenario.events[0].cells[0];
+    EXPECT_NE(std::find(before.path.begin(), before.path.end(), block),
+              before.path.end())
+        << s.id;
+  }
+  const std::vector<SuiteScenario> b = MovingAiScenarios(o);
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].id, b[i].id);
+    EXPECT_EQ(a[i].scenario.events[0].cells, b[i].scenario.events[0].cells);
+  }
+}
+
+TEST(MovingAiScenarios, RejectsAScenarioFileOfAnotherMap) {
+  MovingAiSuiteOptions o;
+  o.map = kMovingAi + "/dao/arena.map";
+  o.scen = kMovingAi + "/room/8room_000.map.scen";
+  EXPECT_THAT([&] { MovingAiScenarios(o); },
+              ThrowsMessage<core::InputError>(HasSubstr("8room_000.map.scen")));
+  o.scen.clear();
+  EXPECT_THAT([&] { MovingAiScenarios(o); },
+              ThrowsMessage<core::InputError>(HasSubstr("needs --map FILE")));
+}
+
+}  // namespace
+}  // namespace volohm::compare

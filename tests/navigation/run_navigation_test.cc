@@ -1,0 +1,187 @@
+#include "navigation/run_navigation.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "planning/path_check.h"
+
+namespace volohm::navigation {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+const std::string kData = VOLOHM_SHARED_DATA;
+
+NavResult Navigate(const std::string& scenario, const std::string& controllers,
+                   uint64_t seed, int episodes = 0) {
+  NavOptions options;
+  options.scenario = BuiltinScenario(scenario, kData);
+  options.controllers = ParseNavControllers(controllers);
+  options.seed = seed;
+  options.episodes = episodes;
+  return RunNavigation(options);
+}
+
+// Whether every segment of `path` is clear of the ground truth's obstacles,
+// checked every centimetre.
+bool ClearOnTruth(const std::vector<Eigen::Vector2d>& path,
+                  const NavScenario& s, bool events_applied) {
+  NavWorld world(s, 0);
+  if (events_applied) world.ApplyEvents();
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    if (!planning::IsMotionValid(world.truth_checker(), path[i], path[i + 1],
+                                 0.01)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+TEST(ParseNavControllers, NamesRulesAndRejectsUnknowns) {
+  const auto c = ParseNavControllers("planner,learner:vdbe,hybrid");
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_EQ(c[0].kind, NavControllerKind::kPlanner);
+  EXPECT_EQ(c[1].rule, "vdbe");
+  EXPECT_EQ(c[1].name, "learner:vdbe");
+  EXPECT_EQ(c[2].rule, "volitional");
+  EXPECT_THAT([] { ParseNavControllers("oracle"); },
+              ThrowsMessage<core::InputError>(HasSubstr(
+                  "unknown controller 'oracle'; expected planner, learner")));
+  EXPECT_THAT(
+      [] { ParseNavControllers("learner:greedy"); },
+      ThrowsMessage<core::InputError>(HasSubstr("unknown rule 'greedy'")));
+}
+
+// The lifted lake: the pillar on state 9 is found by the robots' scans, and
+// all three controllers recover.
+TEST(RunNavigation, FrozenLake4x4EventsAreDetectedFromScansAndAllRecover) {
+  const NavResult r = Navigate("frozenlake4x4", "planner,learner,hybrid", 3);
+  EXPECT_DOUBLE_EQ(r.optimal_before, 6.0);
+  EXPECT_DOUBLE_EQ(r.optimal_after, 6.0);  // routes avoiding 9 remain
+  for (const NavControllerResult& c : r.controllers) {
+    SCOPED_TRACE(c.controller.name);
+    EXPECT_TRUE(c.recovered);
+    EXPECT_TRUE(c.mastered);
+    for (const NavEventRecord& e : c.events) {
+      if (e.type == "false_alarm") continue;
+      EXPECT_EQ(e.type, "block");
+      EXPECT_EQ(e.source, "map");
+      // Never from the schedule: a detection comes after the change, from a
+      // later scan.
+      EXPECT_GT(e.latency, 0);
+      EXPECT_GE(e.detected_time, e.true_time);
+    }
+  }
+  const NavControllerResult& learner = r.controllers[1];
+  EXPECT_GT(learner.pre_episodes, 0);
+  EXPECT_GT(learner.recovery_episodes, 0);
+  EXPECT_DOUBLE_EQ(learner.path_length, 6.0);
+  EXPECT_FALSE(learner.episodes.empty());
+}
+
+// The warehouse's pallet cuts the central aisle: the planner sees it, replans
+// around the shelves, and its new path is clear on the ground truth.
+TEST(RunNavigation, WarehousePlannerReplansAroundThePalletOnAValidPath) {
+  const NavResult r = Navigate("warehouse", "planner", 3);
+  EXPECT_DOUBLE_EQ(r.optimal_before, 13.0);
+  EXPECT_DOUBLE_EQ(r.optimal_after, 19.0);
+  const NavControllerResult& planner = r.controllers[0];
+  ASSERT_TRUE(planner.recovered);
+  EXPECT_GT(planner.recovery_time, 0);
+  EXPECT_GE(planner.replans, 1);
+  EXPECT_EQ(planner.collisions, 0);
+  bool detected = false;
+  for (const NavEventRecord& e : planner.events) detected |= e.type == "block";
+  EXPECT_TRUE(detected);
+  EXPECT_TRUE(ClearOnTruth(planner.route_after,
+                           BuiltinScenario("warehouse", kData), true));
+  EXPECT_FALSE(ClearOnTruth(planner.route_before,
+                            BuiltinScenario("warehouse", kData), true));
+  // Around the shelves from where it stood, near the octile optimum. That
+  // optimum runs from the centre of the robot's cell (up to half a cell
+  // diagonal away), and an any-angle path is up to 8% shorter than an octile
+  // one (1.0824 at 22.5 degrees).
+  const double half_diagonal = 0.5 * std::sqrt(2.0);
+  EXPECT_GT(planner.path_length,
+            (planner.optimal_length - half_diagonal) / 1.0824);
+  EXPECT_LT(planner.path_length, 1.25 * planner.optimal_length);
+}
+
+TEST(RunNavigation, TheSameSeedGivesTheSameRun) {
+  const NavResult a = Navigate("frozenlake4x4", "learner,hybrid", 8);
+  const NavResult b = Navigate("frozenlake4x4", "learner,hybrid", 8);
+  for (size_t i = 0; i < a.controllers.size(); ++i) {
+    const auto& x = a.controllers[i];
+    const auto& y = b.controllers[i];
+    EXPECT_EQ(x.pre_episodes, y.pre_episodes);
+    EXPECT_EQ(x.recovery_episodes, y.recovery_episodes);
+    EXPECT_EQ(x.recovery_time, y.recovery_time);
+    ASSERT_EQ(x.episodes.size(), y.episodes.size());
+    for (size_t k = 0; k < x.episodes.size(); ++k) {
+      EXPECT_EQ(x.episodes[k].episode_return, y.episodes[k].episode_return);
+      EXPECT_EQ(x.episodes[k].steps, y.episodes[k].steps);
+    }
+  }
+}
+
+// The event walls the goal in: nobody can recover, and every controller says
+// so within its budget.
+TEST(RunNavigation, AGoalCutOffIsReportedAsNotRecovered) {
+  NavOptions options;
+  options.scenario = ParseScenario(R"(world:
+  grid: |
+    .....
+    .....
+    .....
+start: [0, 0]
+goal: [2, 4]
+events:
+  - block: [[1, 4], [2, 3], [1, 3]]
+episodes: 15
+max_steps: 20
+timing:
+  min_episodes: 5
+  max_episodes: 40
+)",
+                                   "walled.yaml");
+  options.seed = 2;
+  const NavResult r = RunNavigation(options);
+  EXPECT_TRUE(std::isnan(r.optimal_after));
+  for (const NavControllerResult& c : r.controllers) {
+    SCOPED_TRACE(c.controller.name);
+    EXPECT_FALSE(c.recovered);
+    EXPECT_TRUE(std::isnan(c.recovery_time));
+  }
+}
+
+// The issue's example: a 4096 x 4096 abstraction with 8 actions is refused
+// before anything is allocated, with the estimate in the message.
+TEST(NavOptions, RefusesAScenarioOverTheMemoryCap) {
+  NavOptions options;
+  options.scenario =
+      GridNavScenario("huge", "4096 x 4096 open cells",
+                      std::vector<std::string>(4096, std::string(4096, '.')),
+                      {0, 0}, {4095, 4095}, {});
+  options.scenario.eight_connected = true;
+  EXPECT_THAT([&] { options.Validate(); },
+              ::testing::ThrowsMessage<core::InputError>(::testing::AllOf(
+                  ::testing::HasSubstr("scenario huge (4096 x 4096 cells, 8 "
+                                       "actions, 3 controllers"),
+                  ::testing::HasSubstr("more than the memory cap of 2.00 "
+                                       "GiB"))));
+}
+
+TEST(NavOptions, RefusesAnUnboundedPlanner) {
+  NavOptions options;
+  options.planner_time_limit = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(options.ValidateSettings(), core::InputError);
+  options.planner_time_limit = 1;
+  options.planner_iterations = 0;
+  EXPECT_THROW(options.ValidateSettings(), core::InputError);
+}
+
+}  // namespace
+}  // namespace volohm::navigation

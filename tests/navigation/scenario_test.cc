@@ -1,0 +1,179 @@
+#include "navigation/scenario.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "planning/grid_astar.h"
+
+namespace volohm::navigation {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+const std::string kData = VOLOHM_SHARED_DATA;
+
+core::Grid<uint8_t> BlockedOf(const NavScenario& s) {
+  core::Grid<uint8_t> blocked(s.rows, s.cols, 0);
+  for (int r = 0; r < s.rows; ++r) {
+    for (int c = 0; c < s.cols; ++c) blocked.at({r, c}) = s.Blocked({r, c});
+  }
+  return blocked;
+}
+
+void Apply(const NavEvent& event, core::Grid<uint8_t>& blocked) {
+  for (const core::Cell& cell : event.cells) {
+    blocked.at(cell) = event.kind == NavEvent::Kind::kBlock ? 1 : 0;
+  }
+}
+
+TEST(BuiltinScenarios, AllLoadAndValidate) {
+  for (const std::string& name : BuiltinScenarioNames()) {
+    const NavScenario s = BuiltinScenario(name, kData);
+    EXPECT_EQ(s.name, name);
+    EXPECT_FALSE(s.description.empty()) << name;
+    EXPECT_FALSE(s.events.empty()) << name;
+  }
+  EXPECT_THAT([] { BuiltinScenario("mall", kData); },
+              ThrowsMessage<core::InputError>(HasSubstr(
+                  "unknown built-in scenario 'mall'; expected one of: "
+                  "frozenlake4x4")));
+}
+
+// Every grid built-in's event keeps the goal reachable and matters: a
+// blocked cell lies on a shortest route before it; the optimum grows where
+// every shortest route is cut, and shrinks where the shortcut opens.
+TEST(BuiltinScenarios, GridEventsMatterAndKeepTheGoalReachable) {
+  const auto length = [](const core::Grid<uint8_t>& g, core::Cell a,
+                         core::Cell b) {
+    const auto r = planning::GridAStar(g, a, b, planning::Connectivity::kFour);
+    return r.found ? r.length : -1.0;
+  };
+  for (const char* name : {"frozenlake4x4", "frozenlake8x8", "blocking-maze",
+                           "shortcut-maze", "warehouse"}) {
+    const NavScenario s = BuiltinScenario(name, kData);
+    core::Grid<uint8_t> blocked = BlockedOf(s);
+    const double before = length(blocked, s.start, s.goal);
+    bool on_a_shortest_route = false;
+    for (const NavEvent& event : s.events) {
+      if (event.kind != NavEvent::Kind::kBlock) continue;
+      for (const core::Cell& cell : event.cells) {
+        on_a_shortest_route |=
+            length(blocked, s.start, cell) + length(blocked, cell, s.goal) ==
+            before;
+      }
+    }
+    for (const NavEvent& event : s.events) Apply(event, blocked);
+    const double after = length(blocked, s.start, s.goal);
+    ASSERT_GT(before, 0) << name;
+    ASSERT_GT(after, 0) << name;
+    if (name == std::string("shortcut-maze")) {
+      EXPECT_LT(after, before);
+    } else {
+      EXPECT_TRUE(on_a_shortest_route) << name;
+      if (name != std::string("frozenlake4x4")) {
+        EXPECT_GT(after, before) << name;
+      }
+    }
+  }
+}
+
+TEST(BuiltinScenarios, MatchTheirSources) {
+  const NavScenario lake = BuiltinScenario("frozenlake4x4", kData);
+  EXPECT_EQ(lake.events[0].cells, (std::vector<core::Cell>{{2, 1}}));  // 9
+  EXPECT_TRUE(lake.Blocked({1, 1}));                                   // hole 5
+  const NavScenario maze = BuiltinScenario("blocking-maze", kData);
+  EXPECT_EQ(maze.rows, 6);
+  EXPECT_EQ(maze.cols, 9);
+  const NavScenario warehouse = BuiltinScenario("warehouse", kData);
+  EXPECT_GE(warehouse.cols, 20);
+  EXPECT_GE(warehouse.rows, 12);
+  const NavScenario geb = BuiltinScenario("geb079", kData);
+  EXPECT_THAT(geb.octree, HasSubstr("octomap/geb079.bt"));
+}
+
+const char* kScenario = R"(name: corridor
+description: a corridor with a door
+world:
+  grid: |
+    ......
+    .####.
+    ......
+  cell_size: 1.0
+robot:
+  radius: 0.3
+sensor:
+  beams: 90
+start: [0, 0]
+goal: [2, 5]
+events:
+  - block: [0, 3]
+  - unblock: [[1, 2], [1, 3]]
+episodes: 50
+)";
+
+TEST(ParseScenario, ReadsEveryPart) {
+  const NavScenario s = ParseScenario(kScenario, "corridor.yaml");
+  EXPECT_EQ(s.name, "corridor");
+  EXPECT_EQ(s.rows, 3);
+  EXPECT_EQ(s.cols, 6);
+  EXPECT_TRUE(s.Blocked({1, 1}));
+  EXPECT_DOUBLE_EQ(s.robot_radius, 0.3);
+  EXPECT_EQ(s.lidar.beams, 90);
+  EXPECT_EQ(s.goal, (core::Cell{2, 5}));
+  ASSERT_EQ(s.events.size(), 2u);
+  EXPECT_EQ(s.events[0].kind, NavEvent::Kind::kBlock);
+  EXPECT_EQ(s.events[1].cells.size(), 2u);
+  EXPECT_EQ(s.events[1].line, 17);
+  EXPECT_EQ(s.episodes, 50);
+}
+
+std::string Replace(std::string text, const std::string& from,
+                    const std::string& to) {
+  text.replace(text.find(from), from.size(), to);
+  return text;
+}
+
+struct BadScenario {
+  const char* from;
+  const char* to;
+  const char* message;
+};
+
+class ParseScenarioRejects : public ::testing::TestWithParam<BadScenario> {};
+
+TEST_P(ParseScenarioRejects, NamingTheFileTheLineAndTheExpectation) {
+  const std::string text = Replace(kScenario, GetParam().from, GetParam().to);
+  EXPECT_THAT([&] { ParseScenario(text, "bad.yaml"); },
+              ThrowsMessage<core::InputError>(HasSubstr(GetParam().message)));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    BadFiles, ParseScenarioRejects,
+    ::testing::Values(
+        BadScenario{"goal: [2, 5]\n", "", "bad.yaml:1: missing key 'goal'"},
+        BadScenario{"  radius: 0.3", "  radius: wide",
+                    "bad.yaml:10: key 'robot.radius' has the value 'wide'; "
+                    "expected a number"},
+        BadScenario{"start: [0, 0]", "start: [1, 1]",
+                    "start [1, 1] (line 13) is inside an obstacle"},
+        BadScenario{"  - block: [0, 3]", "  - block: [0, 9]",
+                    "the block event (line 16) at [0, 9] is outside the 3 x 6 "
+                    "grid"},
+        BadScenario{"  beams: 90", "  beems: 90",
+                    "bad.yaml:12: unknown key 'sensor.beems'"},
+        BadScenario{"goal: [2, 5]", "goal: 7",
+                    "bad.yaml:14: key 'goal' has the value '7'; expected "
+                    "[row, col]"},
+        BadScenario{"    .####.", "    .#x##.",
+                    "world.grid row 1 has 'x'; expected '.' (free) or '#'"}));
+
+TEST(ResolveScenario, TakesBuiltinsByNameAndFilesByPath) {
+  EXPECT_EQ(ResolveScenario("builtin:warehouse", kData).name, "warehouse");
+  EXPECT_THAT(
+      [] { ResolveScenario("/nonexistent/s.yaml", kData); },
+      ThrowsMessage<core::InputError>(HasSubstr("/nonexistent/s.yaml")));
+}
+
+}  // namespace
+}  // namespace volohm::navigation
