@@ -135,15 +135,14 @@ bool PlotFits(const std::string& dir, const tune::TuneOutcome& o,
 }  // namespace
 
 std::vector<std::string> WriteTuneOutputs(const std::string& dir,
-                                          const tune::TuneOutcome& outcome,
-                                          const nlohmann::json& invocation) {
+                                          const tune::TuneOutcome& outcome) {
   core::EnsureDirectory(dir);
   std::vector<std::string> written;
   core::WriteJsonAtomically(dir + "/tuned.json",
                             tune::TunedConfigJson(outcome));
   written.push_back("tuned.json");
   core::WriteJsonAtomically(dir + "/summary.json",
-                            tune::TuneSummaryToJson(outcome, invocation));
+                            tune::TuneSummaryToJson(outcome));
   written.push_back("summary.json");
   WriteFitsCsv(dir, outcome);
   written.push_back("fits.csv");

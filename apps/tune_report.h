@@ -13,7 +13,6 @@ namespace volohm::apps {
 
 // Writes every file; returns the names written, in order.
 std::vector<std::string> WriteTuneOutputs(const std::string& dir,
-                                          const tune::TuneOutcome& outcome,
-                                          const nlohmann::json& invocation);
+                                          const tune::TuneOutcome& outcome);
 
 }  // namespace volohm::apps

@@ -41,7 +41,7 @@ BENCHMARK(BM_DecayFit1000SyntheticTraces)->Unit(benchmark::kMillisecond);
 void BM_AnalyzeTune1000Traces(benchmark::State& state) {
   const tune::TuneData data = tune::RunRateSweep(
       tune::FrozenLakeTarget(replicate::ReplicateOptions(), "volitional"),
-      tune::LogSpacedRates(0.005, 0.5, 7), 20250831, 143, true);
+      tune::LogSpacedRates(0.005, 0.5, 7), 20250831, 143, tune::Traces::kKeep);
   int64_t traces = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(tune::AnalyzeTune(data, {}));

@@ -7,6 +7,7 @@ add_library(volohm_tune
   response_surface.cc
   tune_analysis.cc
   tune_data.cc
+  tune_pipeline.cc
   tune_summary.cc
   tune_target.cc)
 target_link_libraries(volohm_tune

@@ -138,8 +138,7 @@ nlohmann::json TunedConfigJson(const TuneOutcome& o) {
   return {{"volitional", volitional}};
 }
 
-nlohmann::json TuneSummaryToJson(const TuneOutcome& o,
-                                 const nlohmann::json& invocation) {
+nlohmann::json TuneSummaryToJson(const TuneOutcome& o) {
   nlohmann::json fits = nlohmann::json::array();
   for (const TraceFit& f : o.analysis.fits) fits.push_back(FitJson(f));
   nlohmann::json rates = nlohmann::json::array();
@@ -164,7 +163,7 @@ nlohmann::json TuneSummaryToJson(const TuneOutcome& o,
       {"command", "tune"},
       {"schema", core::kOutputSchema},
       {"version", core::Version()},
-      {"invocation", invocation},
+      {"invocation", o.invocation},
       {"data",
        {{"kind", o.data.kind},
         {"target", o.target},

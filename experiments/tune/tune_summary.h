@@ -29,8 +29,9 @@ struct TuneOutcome {
   TuneAnalysis analysis;
   GridSearch grid_search;
   std::optional<Validation> validation;
-  double default_rate = 0;  // lambda of the base configuration
-  double tuned_rate = 0;    // the surface's optimum over the swept range
+  double default_rate = 0;    // lambda of the base configuration
+  double tuned_rate = 0;      // the surface's optimum over the swept range
+  nlohmann::json invocation;  // the options that ran, as resolved
   double wall_seconds = 0;
 };
 
@@ -42,10 +43,10 @@ GridSearch SummarizeGridSearch(const TuneData& fine, const SurfaceFit& fitted);
 // --config`, `navigate --config` and `compare --config` accept it as it is.
 nlohmann::json TunedConfigJson(const TuneOutcome& outcome);
 
-// summary.json: command, schema, version, `invocation` (the resolved flags),
-// data, fits[], entropy_rates, surface, grid_search, validation, tuned.
-nlohmann::json TuneSummaryToJson(const TuneOutcome& outcome,
-                                 const nlohmann::json& invocation);
+// summary.json: command, schema, version, `invocation` (the resolved
+// options), data, fits[], entropy_rates, surface, grid_search, validation,
+// tuned.
+nlohmann::json TuneSummaryToJson(const TuneOutcome& outcome);
 
 // The terminal report (also the body of report.md).
 std::string FormatTuneReport(const TuneOutcome& outcome);

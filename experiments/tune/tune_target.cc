@@ -56,13 +56,13 @@ TuneTarget FrozenLakeTarget(const replicate::ReplicateOptions& base,
   t.decay = base.agent.volitional.decay;
   t.default_rate = DecayRateOf(base.agent.volitional);
   t.config = replicate::ConfigToJson(base);
-  t.run = [base, agent](double rate, uint64_t seed, int trials, bool traces,
+  t.run = [base, agent](double rate, uint64_t seed, int trials, Traces traces,
                         const Tick& tick) {
     replicate::ReplicateOptions o = base;
     o.agents = {agent};
     o.seed = seed;
     o.trials = trials;
-    o.keep_traces = traces;
+    o.keep_traces = traces == Traces::kKeep;
     SetDecayRate(rate, o.agent.volitional);
     TuneData data;
     AppendReplicate(replicate::RunReplicate(o, tick), agent, rate,
@@ -102,7 +102,7 @@ TuneTarget NavigationTarget(
   const std::vector<navigation::NavController> learner =
       navigation::ParseNavControllers("learner:" + agent);
   t.run = [base, scenarios, agent, learner, threads](double rate, uint64_t seed,
-                                                     int trials, bool traces,
+                                                     int trials, Traces traces,
                                                      const Tick& tick) {
     std::vector<TuneRun> runs(trials);
     std::vector<TuneTrace> trace(trials);
@@ -121,7 +121,7 @@ TuneTarget NavigationTarget(
                  c.recovered ? static_cast<double>(c.recovery_episodes)
                              : static_cast<double>(budget),
                  !c.recovered};
-      if (traces) {
+      if (traces == Traces::kKeep) {
         trace[i].source = source;
         trace[i].agent = agent;
         for (const navigation::NavEpisodeRecord& e : c.episodes) {
@@ -132,7 +132,7 @@ TuneTarget NavigationTarget(
     });
     TuneData data;
     data.runs = std::move(runs);
-    if (traces) data.traces = std::move(trace);
+    if (traces == Traces::kKeep) data.traces = std::move(trace);
     return data;
   };
   return t;
@@ -213,7 +213,7 @@ std::vector<double> ParseRateGrid(const std::string& text,
 
 TuneData RunRateSweep(const TuneTarget& target,
                       const std::vector<double>& rates, uint64_t seed,
-                      int trials, bool traces, const Tick& tick) {
+                      int trials, Traces traces, const Tick& tick) {
   TuneData data;
   data.kind = target.kind;
   data.agent = target.agent;
@@ -245,7 +245,7 @@ Validation RunValidation(
     arm.name = name;
     arm.rate = rate;
     // The same seeds for every arm: the arms are paired.
-    arm.runs = target.run(rate, v.seed, trials, false, tick).runs;
+    arm.runs = target.run(rate, v.seed, trials, Traces::kDrop, tick).runs;
     core::Rng rng(core::DeriveSeed(v.seed, "tune-bootstrap", name, 0));
     arm.summary = replicate::SummarizeEpisodeCounts(SampleOf(arm.runs),
                                                     kBootstrapResamples, rng);

@@ -22,6 +22,10 @@ namespace volohm::tune {
 
 using Tick = std::function<void()>;
 
+// Whether a sweep keeps each run's post-event traces (the fits need them;
+// a grid search, only the runs' costs).
+enum class Traces { kKeep, kDrop };
+
 struct TuneTarget {
   std::string kind;   // "replicate" or "navigate"
   std::string label;  // "FrozenLake 4x4", "builtin:warehouse", ...
@@ -33,7 +37,7 @@ struct TuneTarget {
   // `seed`, calling `tick` once per trial (possibly from several threads);
   // traces are kept when `traces` is true. The result does not depend on the
   // thread count.
-  std::function<TuneData(double rate, uint64_t seed, int trials, bool traces,
+  std::function<TuneData(double rate, uint64_t seed, int trials, Traces traces,
                          const Tick& tick)>
       run;
   // The traces of a learner with no spike (the fixed-epsilon agent), whose
@@ -78,7 +82,7 @@ std::vector<double> ParseRateGrid(const std::string& text,
 // The target at every rate (trials each, the same seeds), merged.
 TuneData RunRateSweep(const TuneTarget& target,
                       const std::vector<double>& rates, uint64_t seed,
-                      int trials, bool traces, const Tick& tick = {});
+                      int trials, Traces traces, const Tick& tick = {});
 
 struct ValidationArm {
   std::string name;  // default, tuned, grid-best

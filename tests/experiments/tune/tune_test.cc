@@ -53,10 +53,10 @@ TEST(DecayRate, MapsToTheFactorOrTheRate) {
 // tune layer fits from it.
 TEST(TuneSweep, FitsASweepAndDoesNotDependOnThreads) {
   const std::vector<double> rates = {0.01, 0.04, 0.16, 0.64};
-  const TuneData one =
-      RunRateSweep(FrozenLakeTarget(Lake(1), "volitional"), rates, 7, 6, true);
-  const TuneData two =
-      RunRateSweep(FrozenLakeTarget(Lake(2), "volitional"), rates, 7, 6, true);
+  const TuneData one = RunRateSweep(FrozenLakeTarget(Lake(1), "volitional"),
+                                    rates, 7, 6, Traces::kKeep);
+  const TuneData two = RunRateSweep(FrozenLakeTarget(Lake(2), "volitional"),
+                                    rates, 7, 6, Traces::kKeep);
   ASSERT_EQ(one.runs.size(), 24u);
   ASSERT_EQ(one.traces.size(), 24u);
   for (size_t i = 0; i < one.runs.size(); ++i) {
@@ -78,7 +78,7 @@ TEST(TuneSweep, RatesShareTheirTrialSeeds) {
   // At one rate twice, the runs are identical: every rate sees the same
   // seeds, so the sweep compares rates, not luck.
   const TuneData d = RunRateSweep(FrozenLakeTarget(Lake(), "volitional"),
-                                  {0.05, 0.05}, 3, 5, false);
+                                  {0.05, 0.05}, 3, 5, Traces::kDrop);
   for (int i = 0; i < 5; ++i) EXPECT_EQ(d.runs[i].cost, d.runs[i + 5].cost);
 }
 
