@@ -9,6 +9,7 @@
 #include "core/check.h"
 #include "core/progress.h"
 #include "navigation/navigation_config.h"
+#include "navigation/navigation_summary.h"
 #include "navigation/run_navigation.h"
 
 namespace volohm::apps {
@@ -57,10 +58,7 @@ int RunNavigate(const NavigateFlags& flags) {
   if (no_config || flags.episodes_flag->count() > 0) {
     options.episodes = flags.episodes;
   }
-  if (!flags.out.empty()) {
-    core::EnsureDirectory(flags.out);
-    options.belief_dir = flags.out;
-  }
+  options.keep_beliefs = !flags.out.empty();
   options.Validate();
   navigation::NavResult result;
   {
@@ -72,7 +70,7 @@ int RunNavigate(const NavigateFlags& flags) {
                             !flags.quiet);
     result = navigation::RunNavigation(options, [&] { progress.Tick(); });
   }
-  std::cout << FormatNavigateReport(result);
+  std::cout << navigation::FormatNavigateReport(result);
   if (!flags.out.empty()) {
     std::cout << "Wrote " << flags.out << "/";
     const auto files = WriteNavigateOutputs(flags.out, result);

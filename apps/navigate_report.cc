@@ -11,167 +11,13 @@
 #include "core/json_file.h"
 #include "core/text_table.h"
 #include "core/version.h"
-#include "navigation/nav_world.h"
-#include "navigation/navigation_config.h"
+#include "navigation/navigation_summary.h"
 
 namespace volohm::apps {
 namespace {
 
 using navigation::NavControllerResult;
 using navigation::NavResult;
-
-std::string Number(double value, int decimals) {
-  return std::isfinite(value) ? core::Fixed(value, decimals) : "-";
-}
-
-nlohmann::json CellsJson(const std::vector<core::Cell>& cells) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const core::Cell& c : cells) out.push_back({c.row, c.col});
-  return out;
-}
-
-nlohmann::json PathJson(const std::vector<Eigen::Vector2d>& path) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const Eigen::Vector2d& p : path) out.push_back({p.x(), p.y()});
-  return out;
-}
-
-}  // namespace
-
-std::string FormatNavigateReport(const NavResult& r) {
-  const navigation::NavScenario& s = r.options.scenario;
-  std::ostringstream out;
-  out << "volohm navigate " << s.name << ": " << s.rows << " x " << s.cols
-      << " cells of " << s.cell_size << " m, seed " << r.options.seed
-      << "; shortest route " << Number(r.optimal_before, 2) << " m, after the "
-      << "event " << Number(r.optimal_after, 2) << " m\n\n";
-  for (const NavControllerResult& c : r.controllers) {
-    out << c.controller.name << ":";
-    if (c.controller.kind != navigation::NavControllerKind::kPlanner) {
-      out << " pre-trained " << c.pre_episodes << " episodes ("
-          << (c.mastered ? "mastered" : "not mastered") << ");";
-    }
-    out << "\n";
-    int false_alarms = 0;
-    for (const navigation::NavEventRecord& e : c.events) {
-      if (e.type == "false_alarm") {
-        ++false_alarms;
-        continue;
-      }
-      out << "  t=" << Number(e.true_time, 1) << " s  world changes (" << e.type
-          << "); detected t=" << Number(e.detected_time, 1) << " s from the "
-          << e.source << " (latency " << Number(e.latency, 1) << " s, "
-          << e.cells.size() << " cell" << (e.cells.size() == 1 ? "" : "s")
-          << ")\n";
-    }
-    if (false_alarms > 0) {
-      out << "  " << false_alarms
-          << " Om event(s) before the change, while the map was being "
-             "learned\n";
-    }
-    if (c.controller.kind == navigation::NavControllerKind::kPlanner) {
-      out << "  " << c.replans << " replan(s) after the change\n";
-    }
-    out << "  " << (c.recovered ? "recovered" : "did not recover");
-    if (c.recovered) {
-      out << " " << Number(c.recovery_time, 1) << " s after the change";
-      if (c.recovery_episodes > 0) {
-        out << ", in " << c.recovery_episodes << " episodes";
-      }
-    }
-    out << "\n";
-  }
-  core::TextTable table({"controller", "recovered", "time s", "episodes",
-                         "hazards", "collisions", "path m", "optimum m",
-                         "compute ms"});
-  for (const NavControllerResult& c : r.controllers) {
-    table.AddRow(
-        {c.controller.name, c.recovered ? "yes" : "no",
-         Number(c.recovery_time, 1),
-         c.recovery_episodes > 0 ? std::to_string(c.recovery_episodes) : "-",
-         std::to_string(c.hazards), std::to_string(c.collisions),
-         Number(c.path_length, 2), Number(c.optimal_length, 2),
-         Number(c.compute_ms, 0)});
-  }
-  out << "\n" << table.Render();
-  core::TextTable profile({"controller", "decisions", "decisions/s", "sensing",
-                           "mapping", "checking", "planning",
-                           "learning + rest"});
-  for (const NavControllerResult& c : r.controllers) {
-    const auto share = [&](double ms) {
-      return c.compute_ms > 0 ? Number(100 * ms / c.compute_ms, 0) + "%" : "-";
-    };
-    profile.AddRow(
-        {c.controller.name, std::to_string(c.decisions),
-         Number(c.compute_ms > 0 ? 1000 * c.decisions / c.compute_ms : NAN, 0),
-         share(c.sensing_ms), share(c.mapping_ms), share(c.checking_ms),
-         share(c.planning_ms), share(c.learning_ms())});
-  }
-  out << "\nwhere the compute time went (wall clock)\n" << profile.Render();
-  return out.str();
-}
-
-nlohmann::json NavigateSummaryJson(const NavResult& r) {
-  const navigation::NavScenario& s = r.options.scenario;
-  nlohmann::json events = nlohmann::json::array();
-  nlohmann::json controllers = nlohmann::json::object();
-  for (const NavControllerResult& c : r.controllers) {
-    for (const navigation::NavEventRecord& e : c.events) {
-      events.push_back({{"controller", c.controller.name},
-                        {"type", e.type},
-                        {"source", e.source},
-                        {"true_time", core::JsonNumber(e.true_time)},
-                        {"detected_time", core::JsonNumber(e.detected_time)},
-                        {"latency", core::JsonNumber(e.latency)},
-                        {"cells", CellsJson(e.cells)}});
-    }
-    controllers[c.controller.name] = {
-        {"rule", c.controller.rule},
-        {"mastered", c.mastered},
-        {"pre_episodes", c.pre_episodes},
-        {"recovered", c.recovered},
-        {"recovery_time", core::JsonNumber(c.recovery_time)},
-        {"recovery_episodes", c.recovery_episodes > 0
-                                  ? nlohmann::json(c.recovery_episodes)
-                                  : nlohmann::json()},
-        {"hazards", c.hazards},
-        {"collisions", c.collisions},
-        {"path_length", core::JsonNumber(c.path_length)},
-        {"optimal_length", core::JsonNumber(c.optimal_length)},
-        {"compute_ms", c.compute_ms},
-        {"profile_ms",
-         {{"sensing", c.sensing_ms},
-          {"mapping", c.mapping_ms},
-          {"checking", c.checking_ms},
-          {"planning", c.planning_ms},
-          {"learning_and_rest", c.learning_ms()}}},
-        {"decisions", c.decisions},
-        {"replans", c.replans},
-        {"route_before", PathJson(c.route_before)},
-        {"route_after", PathJson(c.route_after)}};
-  }
-  nlohmann::json scenario_events = nlohmann::json::array();
-  for (const navigation::NavEvent& e : s.events) {
-    scenario_events.push_back({{"type", navigation::NavEventKindName(e.kind)},
-                               {"cells", CellsJson(e.cells)}});
-  }
-  return {
-      {"command", "navigate"},
-      {"schema", core::kOutputSchema},
-      {"version", core::Version()},
-      {"config", navigation::NavConfigToJson(r.options)},
-      {"scenario",
-       {{"name", s.name},
-        {"spec", s.spec},
-        {"episodes", r.options.episodes > 0 ? r.options.episodes : s.episodes},
-        {"events", scenario_events}}},
-      {"optimal_before", core::JsonNumber(r.optimal_before)},
-      {"optimal_after", core::JsonNumber(r.optimal_after)},
-      {"events", events},
-      {"controllers", controllers}};
-}
-
-namespace {
 
 // The colours of the routes after the event, by controller, and their names
 // for the report.
@@ -197,9 +43,7 @@ size_t BeliefShown(const NavResult& r) {
 // controller), the start (green) and the goal (magenta).
 void DrawMap(const std::string& path, const NavResult& r) {
   const navigation::NavScenario& s = r.options.scenario;
-  navigation::NavWorld world(s, 0);
-  world.ApplyEvents();
-  const core::Grid<uint8_t> truth = world.TrueBlockedCells();
+  const core::Grid<uint8_t>& truth = r.truth_after;
   const int scale = std::max(8, 640 / std::max(s.rows, s.cols));
   core::Image image(s.cols * scale, s.rows * scale);
   for (int row = 0; row < s.rows; ++row) {
@@ -259,8 +103,8 @@ void DrawMap(const std::string& path, const NavResult& r) {
     draw(r.controllers[i].route_before, {170, 170, 170}, 2);
     draw(r.controllers[i].route_after, kRouteColours[i % 4], 3);
   }
-  const Eigen::Vector2d start = pixel(world.Centre(s.start));
-  const Eigen::Vector2d goal = pixel(world.Centre(world.goal()));
+  const Eigen::Vector2d start = pixel(r.start_point);
+  const Eigen::Vector2d goal = pixel(r.goal_point);
   image.DrawDisc(start.x(), start.y(), scale / 4.0, {0, 160, 0});
   image.DrawDisc(goal.x(), goal.y(), scale / 4.0, {200, 0, 200});
   image.WritePng(path);
@@ -272,7 +116,8 @@ std::vector<std::string> WriteNavigateOutputs(const std::string& dir,
                                               const NavResult& r) {
   core::EnsureDirectory(dir);
   std::vector<std::string> written;
-  core::WriteJsonAtomically(dir + "/summary.json", NavigateSummaryJson(r));
+  core::WriteJsonAtomically(dir + "/summary.json",
+                            navigation::NavigateSummaryJson(r));
   written.push_back("summary.json");
 
   core::CsvTable trajectory({"controller", "episode", "time", "x", "y"});
@@ -343,7 +188,7 @@ std::vector<std::string> WriteNavigateOutputs(const std::string& dir,
                                 : r.controllers[BeliefShown(r)].controller.name;
   std::ostringstream md;
   md << "# volohm navigate\n\nversion " << core::Version() << "\n\n```\n"
-     << FormatNavigateReport(r)
+     << navigation::FormatNavigateReport(r)
      << "```\n\nFiles: `summary.json`, `trajectory.csv`, `episodes.csv`, "
         "`map.png` (the ground truth after the event, obstacles dark; the "
      << shown
@@ -356,6 +201,12 @@ std::vector<std::string> WriteNavigateOutputs(const std::string& dir,
         "`.bt` files (octovis opens them).\n";
   core::WriteFileAtomically(dir + "/report.md", md.str());
   written.push_back("report.md");
+  for (const NavControllerResult& c : r.controllers) {
+    const std::string stem = dir + "/" + c.controller.name + "_belief_";
+    if (c.belief_octree_before)
+      c.belief_octree_before->Save(stem + "before.bt");
+    if (c.belief_octree_after) c.belief_octree_after->Save(stem + "after.bt");
+  }
   return written;
 }
 

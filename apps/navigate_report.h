@@ -1,8 +1,7 @@
-// What `volohm navigate` prints and writes: the timeline, the recovery table,
-// summary.json, trajectory.csv, episodes.csv and the pictures.
+// What `volohm navigate --out` writes besides the summary: the CSV tables,
+// the pictures, the report and the beliefs.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -10,10 +9,10 @@
 
 namespace volohm::apps {
 
-std::string FormatNavigateReport(const navigation::NavResult& result);
-nlohmann::json NavigateSummaryJson(const navigation::NavResult& result);
-// summary.json, trajectory.csv, episodes.csv, report.md, map.png and (with
-// gnuplot) traces.png into `dir`; returns the files written.
+// summary.json, trajectory.csv, episodes.csv, map.png, (with gnuplot)
+// traces.png, report.md and the beliefs the result kept
+// (<controller>_belief_before.bt, _after.bt) into `dir`; returns the files
+// written but the beliefs.
 std::vector<std::string> WriteNavigateOutputs(
     const std::string& dir, const navigation::NavResult& result);
 

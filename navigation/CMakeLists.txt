@@ -3,6 +3,7 @@
 add_library(volohm_navigation
   nav_world.cc
   navigation_config.cc
+  navigation_summary.cc
   run_navigation.cc
   scenario.cc
   subgoal_nav_env.cc

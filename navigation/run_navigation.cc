@@ -149,11 +149,11 @@ NavEventRecord Record(const mapping::OmEvent& event, const NavWorld& world) {
   return record;
 }
 
-void SaveBelief(const NavOptions& options, const NavController& controller,
-                const NavWorld& world, const char* when) {
-  if (options.belief_dir.empty()) return;
-  world.belief().Save(options.belief_dir + "/" + controller.name + "_belief_" +
-                      when + ".bt");
+// A copy of the world's belief when the options keep them, else null.
+std::shared_ptr<const mapping::WorldModel> KeptBelief(const NavOptions& options,
+                                                      const NavWorld& world) {
+  if (!options.keep_beliefs) return nullptr;
+  return std::make_shared<const mapping::WorldModel>(world.belief());
 }
 
 planning::OmplPlannerOptions PlannerOptions(const NavOptions& options,
@@ -260,7 +260,7 @@ class LearnerRun {
     const NavScenario& s = options_.scenario;
     NavControllerResult& result = result_;
     result.controller = controller;
-    SaveBelief(options_, controller, *world_, "before");
+    result.belief_octree_before = KeptBelief(options_, *world_);
     world_->ApplyEvents();
     const double change_time = world_->time();
     const long collisions_before = world_->collisions();
@@ -288,7 +288,7 @@ class LearnerRun {
     }
     result.collisions = world_->collisions() - collisions_before;
     result.post_time = world_->time() - change_time;
-    SaveBelief(options_, controller, *world_, "after");
+    result.belief_octree_after = KeptBelief(options_, *world_);
     CopyFinalState(*world_, result);
     result.compute_ms = pretrain_ms_ + (Now() - t0);
     return result;
@@ -434,7 +434,7 @@ NavControllerResult RunPlanner(const NavOptions& options,
          (world.position() - goal).norm() > 1e-6) {
     if (!world.events_applied() &&
         driven >= s.timing.route_fraction * route_length) {
-      SaveBelief(options, controller, world, "before");
+      result.belief_octree_before = KeptBelief(options, world);
       world.ApplyEvents();
       change_time = world.time();
       collisions_before = world.collisions();
@@ -497,7 +497,7 @@ NavControllerResult RunPlanner(const NavOptions& options,
   }
   result.collisions = world.collisions() - collisions_before;
   result.post_time = world.time() - change_time;
-  SaveBelief(options, controller, world, "after");
+  result.belief_octree_after = KeptBelief(options, world);
   CopyFinalState(world, result);
   result.compute_ms = Now() - t0;
   return result;
@@ -606,8 +606,12 @@ NavResult RunNavigation(const NavOptions& options,
   {
     NavWorld world(options.scenario, 0);
     result.optimal_before = OptimalLength(world);
+    result.truth_before = world.TrueBlockedCells();
+    result.start_point = world.Centre(options.scenario.start);
     world.ApplyEvents();
     result.optimal_after = OptimalLength(world);
+    result.truth_after = world.TrueBlockedCells();
+    result.goal_point = world.Centre(world.goal());
   }
   // One pre-trained run per rule; every learner and hybrid recovers on a
   // fork of its rule's.

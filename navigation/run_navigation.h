@@ -21,11 +21,13 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/grid.h"
 #include "learning/agent_factory.h"
+#include "mapping/world_model.h"
 #include "navigation/scenario.h"
 #include "navigation/subgoal_nav_env.h"
 
@@ -56,9 +58,9 @@ struct NavOptions {
   // volitional-local: the cells (Chebyshev distance) around an event's cells
   // where its spike applies.
   int local_radius = 2;
-  // When set, each controller's belief is saved there before and after the
-  // event: <controller>_belief_before.bt and _after.bt (octovis opens them).
-  std::string belief_dir;
+  // Whether each controller's result keeps copies of its belief just before
+  // the change and at the end (NavControllerResult::belief_before, _after).
+  bool keep_beliefs = false;
   void Validate() const;
   // Everything but the scenario.
   void ValidateSettings() const;
@@ -130,12 +132,22 @@ struct NavControllerResult {
   // columns, `belief_column_size` metres each, from the scenario's origin).
   core::Grid<mapping::CellState> belief_after;
   double belief_column_size = 0;
+  // The whole beliefs (octrees) just before the change and at the end, when
+  // NavOptions::keep_beliefs asks for them; null otherwise.
+  std::shared_ptr<const mapping::WorldModel> belief_octree_before;
+  std::shared_ptr<const mapping::WorldModel> belief_octree_after;
 };
 
 struct NavResult {
   NavOptions options;
   double optimal_before = NAN;  // metres, A* on the true cells
   double optimal_after = NAN;
+  // The true blocked cells before and after the change (1 = blocked), and
+  // the centres of the start and of the goal after it, world metres.
+  core::Grid<uint8_t> truth_before;
+  core::Grid<uint8_t> truth_after;
+  Eigen::Vector2d start_point = Eigen::Vector2d::Zero();
+  Eigen::Vector2d goal_point = Eigen::Vector2d::Zero();
   std::vector<NavControllerResult> controllers;
 };
 
