@@ -62,8 +62,7 @@ int RunNavigate(const NavigateFlags& flags) {
   options.Validate();
   navigation::NavResult result;
   {
-    const int budget =
-        options.episodes > 0 ? options.episodes : options.scenario.episodes;
+    const int budget = options.EpisodeBudget();
     core::Progress progress("navigate",
                             static_cast<long>(options.controllers.size()) *
                                 (budget + options.scenario.timing.max_episodes),

@@ -1,9 +1,12 @@
 # The navigation stack: scenarios and built-ins, NavWorld, the subgoal
 # environment, the value prior, the controllers and RunNavigation.
 add_library(volohm_navigation
+  internal/controller_support.cc
+  learner_controller.cc
   nav_world.cc
   navigation_config.cc
   navigation_summary.cc
+  planner_controller.cc
   run_navigation.cc
   scenario.cc
   subgoal_nav_env.cc

@@ -146,20 +146,19 @@ nlohmann::json NavigateSummaryJson(const NavResult& r) {
     scenario_events.push_back(
         {{"type", NavEventKindName(e.kind)}, {"cells", CellsJson(e.cells)}});
   }
-  return {
-      {"command", "navigate"},
-      {"schema", core::kOutputSchema},
-      {"version", core::Version()},
-      {"config", NavConfigToJson(r.options)},
-      {"scenario",
-       {{"name", s.name},
-        {"spec", s.spec},
-        {"episodes", r.options.episodes > 0 ? r.options.episodes : s.episodes},
-        {"events", scenario_events}}},
-      {"optimal_before", core::JsonNumber(r.optimal_before)},
-      {"optimal_after", core::JsonNumber(r.optimal_after)},
-      {"events", events},
-      {"controllers", controllers}};
+  return {{"command", "navigate"},
+          {"schema", core::kOutputSchema},
+          {"version", core::Version()},
+          {"config", NavConfigToJson(r.options)},
+          {"scenario",
+           {{"name", s.name},
+            {"spec", s.spec},
+            {"episodes", r.options.EpisodeBudget()},
+            {"events", scenario_events}}},
+          {"optimal_before", core::JsonNumber(r.optimal_before)},
+          {"optimal_after", core::JsonNumber(r.optimal_after)},
+          {"events", events},
+          {"controllers", controllers}};
 }
 
 }  // namespace volohm::navigation

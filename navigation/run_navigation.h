@@ -1,21 +1,7 @@
 // `volohm navigate` as a library call: one scenario, its Om event, and the
-// controllers that must recover from it, each on its own copy of the world
+// controllers that must recover from it (navigation/controller.h: the
+// planner, the learners and the hybrid), each on its own copy of the world
 // with the same seed and sensor.
-//  - planner: OMPL RRTConnect from start to goal on the belief, the remaining
-//    path re-checked after every scan and replanned when it became invalid
-//    (planning/replanner.h); the world changes once the robot has covered
-//    `timing.route_fraction` of its first route.
-//  - learner: subgoal Q-learning over the abstract cells with an exploration
-//    rule (default volitional, triggered by the map's Om events;
-//    volitional-local spikes only within `local_radius` cells of the
-//    event's); pre-trained
-//    to mastery, then the world changes and the episodes to re-converge are
-//    counted.
-//  - hybrid: the learner, but after the first Om event after the change the
-//    planner's new route over the belief re-seeds the learner's values: a
-//    value prior (learning/value_prior.h) that lowers every value the belief
-//    no longer allows and puts the greedy policy on the route; learning goes
-//    on from there.
 #pragma once
 
 #include <Eigen/Core>
@@ -64,6 +50,8 @@ struct NavOptions {
   void Validate() const;
   // Everything but the scenario.
   void ValidateSettings() const;
+  // Post-event episodes allowed: `episodes`, or the scenario's when 0.
+  int EpisodeBudget() const;
 
   static learning::AgentConfig DefaultNavAgentConfig();
 };

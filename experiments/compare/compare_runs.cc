@@ -140,12 +140,11 @@ RunRecord RunCompareRun(
   options.scenario = scenario.scenario;
   options.controllers = controllers;
   options.seed = run.seed;
-  const int episodes = options.episodes;
   const navigation::NavResult result = navigation::RunNavigation(options);
   RunRecord record;
   record.run = run;
   record.scenario_id = scenario.id;
-  const int budget = episodes > 0 ? episodes : scenario.scenario.episodes;
+  const int budget = options.EpisodeBudget();
   for (const navigation::NavControllerResult& c : result.controllers) {
     ControllerOutcome o;
     o.name = c.controller.name;

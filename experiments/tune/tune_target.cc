@@ -114,7 +114,7 @@ TuneTarget NavigationTarget(
       SetDecayRate(rate, o.agent.volitional);
       const navigation::NavResult result = navigation::RunNavigation(o);
       const navigation::NavControllerResult& c = result.controllers.front();
-      const int budget = o.episodes > 0 ? o.episodes : o.scenario.episodes;
+      const int budget = o.EpisodeBudget();
       const std::string source = RateLabel(rate) + ": " + o.scenario.spec +
                                  " trial " + std::to_string(i);
       runs[i] = {source, rate,

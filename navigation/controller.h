@@ -1,0 +1,29 @@
+// The one shape of the three controllers of `volohm navigate`: each runs on
+// its own copy of the world from where it stands (the start, or mastery for
+// a learner) through the scenario's change to recovery or the budget, and
+// returns what it did.
+//  - PlannerController (navigation/planner_controller.h): OMPL on the
+//    belief, the remaining path re-checked after every scan and replanned
+//    when it turns invalid.
+//  - LearnerController (navigation/learner_controller.h): subgoal Q-learning
+//    with an exploration rule, pre-trained to mastery.
+//  - HybridController (the same header): a learner whose values the
+//    planner's new route re-seeds at the first Om event after the change.
+#pragma once
+
+#include <functional>
+
+#include "navigation/run_navigation.h"
+
+namespace volohm::navigation {
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  // `progress()` is called after every episode (and planner step). `spec`
+  // names the controller in the result.
+  virtual NavControllerResult Run(const NavController& spec,
+                                  const std::function<void()>& progress) = 0;
+};
+
+}  // namespace volohm::navigation

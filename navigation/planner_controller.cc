@@ -1,0 +1,142 @@
+#include "navigation/planner_controller.h"
+
+#include <cmath>
+
+#include "core/rng.h"
+#include "navigation/internal/controller_support.h"
+#include "navigation/nav_world.h"
+#include "planning/ompl_planner.h"
+#include "planning/path_check.h"
+#include "planning/replanner.h"
+
+namespace volohm::navigation {
+namespace {
+
+// Whether the rest of `path`, from `position` through waypoint `from` on, is
+// clear on the ground truth at the motion resolution.
+bool ValidOnTruth(const std::vector<Eigen::Vector2d>& path, size_t from,
+                  const Eigen::Vector2d& position, const NavWorld& world) {
+  return !planning::FirstInvalidWaypoint(world.truth_checker(), path, from,
+                                         position, world.motion_resolution());
+}
+
+}  // namespace
+
+NavControllerResult PlannerController::Run(
+    const NavController& controller, const std::function<void()>& progress) {
+  const NavOptions& options = options_;
+  const double t0 = internal::Now();
+  NavControllerResult result;
+  result.controller = controller;
+  result.mastered = true;
+  const NavScenario& s = options.scenario;
+  NavWorld world(s, core::DeriveSeed(options.seed, "navigate", "sensor", 0));
+  planning::OmplPlanner planner(
+      world.checker(),
+      internal::PlannerOptions(
+          options, world,
+          core::DeriveSeed(options.seed, "navigate", controller.name, 0)));
+  planning::Replanner replanner(planner, world.checker(), {});
+  const Eigen::Vector2d goal = world.Centre(world.goal());
+  if (auto event = world.Scan())
+    result.events.push_back(internal::Record(*event, world));
+  const planning::PlanResult first = internal::Timed(result.planning_ms, [&] {
+    return replanner.Start({world.position(), goal}, 0.0);
+  });
+  const double route_length = first.length;
+  result.route_before = replanner.path();
+  const int budget = options.EpisodeBudget();
+  const double time_budget =
+      budget * s.max_steps * s.cell_size / s.speed;  // as many subgoal moves
+  double driven = 0, change_time = NAN;
+  long collisions_before = 0;
+  size_t next = 1;
+  int attempts = 0;  // plans and replans, bounded by the budget
+  const auto replan_from_here = [&] {
+    ++attempts;
+    if (world.events_applied()) ++result.replans;
+    next = 1;
+    return internal::Timed(
+               result.planning_ms,
+               [&] {
+                 return replanner.Start({world.position(), goal}, world.time());
+               })
+        .solved();
+  };
+  bool have_route = first.solved();
+  while (have_route && world.time() < time_budget && attempts <= budget &&
+         (world.position() - goal).norm() > 1e-6) {
+    if (!world.events_applied() &&
+        driven >= s.timing.route_fraction * route_length) {
+      result.belief_octree_before = internal::KeptBelief(options, world);
+      world.ApplyEvents();
+      change_time = world.time();
+      collisions_before = world.collisions();
+      if (ValidOnTruth(replanner.path(), next, world.position(), world)) {
+        // The change missed the route: nothing to recover from.
+        result.recovered = true;
+        result.recovery_time = 0;
+        result.route_after = replanner.path();
+        result.path_length = route_length;
+        result.optimal_length =
+            internal::OctileLengthFrom(world, world.Centre(s.start));
+      }
+    }
+    if (next >= replanner.path().size()) {
+      have_route = replan_from_here();
+      continue;
+    }
+    // The next piece: at most a cell towards the next waypoint.
+    const Eigen::Vector2d target = replanner.path()[next];
+    const Eigen::Vector2d to = target - world.position();
+    const Eigen::Vector2d stop =
+        to.norm() <= s.cell_size
+            ? target
+            : Eigen::Vector2d(world.position() + to.normalized() * s.cell_size);
+    const MoveResult move = world.MoveTo(stop);
+    driven += move.distance;
+    for (const mapping::OmEvent& e : move.events) {
+      result.events.push_back(internal::Record(e, world));
+    }
+    result.trajectory.push_back({world.time(), world.position(), -1});
+    if (progress) progress();
+    if (move.outcome == MoveResult::Outcome::kArrived && stop == target) ++next;
+    bool replanned = false;
+    ++result.decisions;
+    if (const auto record = internal::Timed(result.planning_ms, [&] {
+          return replanner.Update(world.time(), world.position(), next);
+        })) {
+      ++attempts;
+      if (world.events_applied()) ++result.replans;
+      next = 1;
+      replanned = true;
+      have_route = record->status == planning::PlanStatus::kExact;
+    } else if (move.outcome != MoveResult::Outcome::kArrived) {
+      // Refused or stopped where the path looked clear: plan afresh.
+      have_route = replan_from_here();
+      replanned = true;
+    }
+    if (replanned && have_route && world.events_applied() &&
+        !result.recovered &&
+        ValidOnTruth(replanner.path(), 1, world.position(), world)) {
+      result.recovered = true;
+      result.recovery_time = world.time() - change_time;
+      result.route_after = replanner.path();
+      result.path_length = planning::PathLength(replanner.path());
+      result.optimal_length =
+          internal::OctileLengthFrom(world, world.position());
+    }
+  }
+  if (result.route_after.empty()) result.route_after = replanner.path();
+  if (result.recovered && std::isnan(result.path_length)) {
+    result.path_length = planning::PathLength(result.route_after);
+  }
+  result.collisions = world.collisions() - collisions_before;
+  result.post_time = world.time() - change_time;
+  result.belief_octree_after = internal::KeptBelief(options, world);
+  internal::CopyFinalState(world, result);
+  result.compute_ms = internal::Now() - t0;
+  return result;
+}
+
+}  // namespace volohm::navigation
