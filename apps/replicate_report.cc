@@ -50,8 +50,12 @@ std::string Describe(const ReplicateResult& r) {
   return s.str();
 }
 
+// Whether the episodes table carries the paper's columns.
+enum class PaperColumns { kShown, kLeftOut };
+
 std::string EpisodesTable(const ReplicateSummary& s, Criterion c,
-                          bool with_paper) {
+                          PaperColumns paper) {
+  const bool with_paper = paper == PaperColumns::kShown;
   std::vector<std::string> header = {
       "agent", "n",      "mastered",     "converged", "censored", "mean",
       "SD",    "median", "IQM [95% CI]", "MI bits",   "SampEn"};
@@ -115,10 +119,10 @@ std::string FormatReplicateReport(const ReplicateResult& r,
   out << Describe(r) << "\n\n";
   out << "Post-event episodes to convergence, " << replicate::CriterionName(c)
       << " criterion (headline; censored runs count at the budget)\n"
-      << EpisodesTable(s, c, true) << "\n";
+      << EpisodesTable(s, c, PaperColumns::kShown) << "\n";
   out << "The same trials, " << replicate::CriterionName(Other(c))
       << " criterion\n"
-      << EpisodesTable(s, Other(c), false) << "\n";
+      << EpisodesTable(s, Other(c), PaperColumns::kLeftOut) << "\n";
   if (!s.comparisons.empty()) {
     out << "Comparisons, " << replicate::CriterionName(c)
         << " criterion (d < 0: volitional needs fewer episodes)\n"

@@ -100,7 +100,7 @@ void BM_RrtConnectReplan(benchmark::State& state) {
   auto world = planning::PlanningWorld::Load(s.map, s.world);
   // The box in the belief, as the world model would hold it after the scans
   // that saw it.
-  world.mutable_model().FillBox(s.box, true);
+  world.mutable_model().FillBox(s.box, mapping::WorldModel::Fill::kOccupied);
   const planning::OctreeCollisionChecker checker(world.model(), s.world.robot);
   planning::PlanJobOptions job;
   job.world = s.world;
@@ -162,7 +162,7 @@ void BM_RemainingPathCheckGeb079(benchmark::State& state) {
       planning::OmplOptionsFor(job, world, planning::PlannerKind::kRrtConnect);
   planning::OmplPlanner planner(checker, options);
   const auto path = planner.Plan({s.robot, s.goal}).path;
-  world.mutable_model().FillBox(s.box, true);
+  world.mutable_model().FillBox(s.box, mapping::WorldModel::Fill::kOccupied);
   long invalid = 0;
   for (auto _ : state) {
     invalid += planning::FirstInvalidWaypoint(checker, path, 1, s.robot,

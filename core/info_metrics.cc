@@ -83,13 +83,17 @@ void SampleEntropyOptions::Validate() const {
 
 namespace {
 
-double StandardDeviationWithDivisor(const std::vector<double>& x, bool sample) {
+// The population SD divides by n, the sample SD by n - 1.
+enum class SdDivisor { kPopulation, kSample };
+
+double StandardDeviationWithDivisor(const std::vector<double>& x,
+                                    SdDivisor divisor) {
   const double n = static_cast<double>(x.size());
   if (x.size() < 2) return 0;
   const double mean = std::accumulate(x.begin(), x.end(), 0.0) / n;
   double ss = 0;
   for (const double v : x) ss += (v - mean) * (v - mean);
-  return std::sqrt(ss / (sample ? n - 1 : n));
+  return std::sqrt(ss / (divisor == SdDivisor::kSample ? n - 1 : n));
 }
 
 bool AllIntegers(const std::vector<double>& x) {
@@ -204,10 +208,12 @@ SampleEntropyResult SampleEntropy(const std::vector<double>& x,
       result.tolerance = options.r;
       break;
     case ToleranceRule::kSdPopulation:
-      result.tolerance = options.r * StandardDeviationWithDivisor(x, false);
+      result.tolerance =
+          options.r * StandardDeviationWithDivisor(x, SdDivisor::kPopulation);
       break;
     case ToleranceRule::kSdSample:
-      result.tolerance = options.r * StandardDeviationWithDivisor(x, true);
+      result.tolerance =
+          options.r * StandardDeviationWithDivisor(x, SdDivisor::kSample);
       break;
   }
   const bool strict = options.comparison == MatchComparison::kStrict;

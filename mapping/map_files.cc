@@ -219,8 +219,8 @@ WorldModel GridToOctree(const core::Grid<uint8_t>& blocked,
   for (int i = 0; i < blocked.size(); ++i) {
     boxes[blocked[i] != 0].push_back(CellBox(blocked.CellOf(i), world));
   }
-  model.FillBoxes(boxes[0], false);
-  model.FillBoxes(boxes[1], true);
+  model.FillBoxes(boxes[0], WorldModel::Fill::kFree);
+  model.FillBoxes(boxes[1], WorldModel::Fill::kOccupied);
   return model;
 }
 

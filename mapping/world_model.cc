@@ -100,15 +100,13 @@ VoxelChanges WorldModel::Insert(const Scan& scan) {
   return changes;
 }
 
-void WorldModel::FillBox(const Box& box, bool occupied) {
-  FillBoxes({box}, occupied);
-}
+void WorldModel::FillBox(const Box& box, Fill fill) { FillBoxes({box}, fill); }
 
-void WorldModel::FillBoxes(const std::vector<Box>& boxes, bool occupied) {
+void WorldModel::FillBoxes(const std::vector<Box>& boxes, Fill fill) {
   octomap::OcTree& tree = *impl_->tree;
   const double res = tree.getResolution();
-  const float value =
-      occupied ? tree.getClampingThresMaxLog() : tree.getClampingThresMinLog();
+  const float value = fill == Fill::kOccupied ? tree.getClampingThresMaxLog()
+                                              : tree.getClampingThresMinLog();
   // Voxel centres sit at (k + 0.5) * res.
   const auto first = [&](double lo) { return std::ceil(lo / res - 0.5); };
   for (const Box& box : boxes) {

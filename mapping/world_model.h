@@ -62,12 +62,13 @@ class WorldModel {
   // and returns the changes; the change set is reset afterwards.
   VoxelChanges Insert(const Scan& scan);
 
-  // Sets every voxel whose centre lies in `box` to the clamped occupied or free
-  // value, as a ground truth would be (used to turn grids into octrees). No
-  // change is reported.
-  void FillBox(const Box& box, bool occupied);
+  // What FillBox sets a voxel to: the clamped occupied or free value.
+  enum class Fill { kFree, kOccupied };
+  // Sets every voxel whose centre lies in `box` to `fill`, as a ground truth
+  // would be (used to turn grids into octrees). No change is reported.
+  void FillBox(const Box& box, Fill fill);
   // The same for many boxes, with one pass over the inner nodes at the end.
-  void FillBoxes(const std::vector<Box>& boxes, bool occupied);
+  void FillBoxes(const std::vector<Box>& boxes, Fill fill);
 
   // Distance from `origin` along the unit `direction` to the first occupied
   // voxel within `max_range` (OctoMap's castRay; unknown space counts as free),

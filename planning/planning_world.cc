@@ -53,7 +53,7 @@ PlanningWorld PlanningWorld::Load(const std::string& path,
     mapping::WorldModelOptions model;
     model.resolution = options.cell_size;
     world.model_ = std::make_unique<mapping::WorldModel>(model);
-    world.model_->FillBoxes(obstacles, true);
+    world.model_->FillBoxes(obstacles, mapping::WorldModel::Fill::kOccupied);
     world.top_down_ = mapping::LoadTopDown(path, band);
     world.top_down_.cell_size = options.cell_size;
     world.astar_frame_.cell_size = options.cell_size;

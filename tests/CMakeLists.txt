@@ -69,6 +69,7 @@ target_compile_definitions(planning_slow_tests PRIVATE VOLOHM_EVERY_PROBLEM)
 volohm_test(learning_tests LIB volohm_learning
   learning/agent_factory_test.cc
   learning/dyna_model_test.cc
+  learning/environment_contract_test.cc
   learning/exploration_rules_test.cc
   learning/frozen_lake_test.cc
   learning/frozen_lake_values_test.cc
@@ -81,6 +82,7 @@ volohm_test(navigation_tests LIB volohm_navigation
   navigation/nav_world_test.cc
   navigation/run_navigation_test.cc
   navigation/scenario_test.cc
+  navigation/subgoal_nav_env_contract_test.cc
   navigation/subgoal_nav_env_test.cc
   navigation/value_prior_test.cc)
 

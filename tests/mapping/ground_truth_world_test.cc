@@ -105,7 +105,7 @@ TEST(GroundTruthWorld, CylinderCollidesWithBoxesInItsBandOnly) {
 
 TEST(GroundTruthWorld, CylinderCollidesWithTheStaticOctree) {
   auto octree = std::make_shared<WorldModel>();
-  octree->FillBox({{3, 0, 0}, {3.3, 1, 1}}, true);
+  octree->FillBox({{3, 0, 0}, {3.3, 1, 1}}, WorldModel::Fill::kOccupied);
   GroundTruthWorld world;
   world.SetStaticOctree(octree);
   EXPECT_TRUE(world.Collides({2.9, 0.5}, 0.2, 0.1, 0.9));

@@ -64,7 +64,8 @@ TEST(OctreeCollisionChecker, SeesWorldModelChangesWithoutRebuilding) {
   auto model = OctreeOf(ParseGrid({"...", "...", "..."}));
   const OctreeCollisionChecker checker(model, RobotShape{});
   EXPECT_TRUE(checker.IsValid({1.5, 1.5}));
-  model.FillBox(mapping::CellBox({1, 1}, mapping::GridWorldOptions{}), true);
+  model.FillBox(mapping::CellBox({1, 1}, mapping::GridWorldOptions{}),
+                mapping::WorldModel::Fill::kOccupied);
   EXPECT_FALSE(checker.IsValid({1.5, 1.5}));
 }
 
