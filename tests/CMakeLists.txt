@@ -80,6 +80,7 @@ volohm_test(learning_tests LIB volohm_learning
 
 volohm_test(navigation_tests LIB volohm_navigation
   navigation/nav_world_test.cc
+  navigation/navigation_config_test.cc
   navigation/run_navigation_test.cc
   navigation/scenario_test.cc
   navigation/subgoal_nav_env_contract_test.cc
@@ -96,12 +97,14 @@ volohm_test(replicate_tests LIB volohm_replicate
   experiments/replicate/replicate_summary_test.cc)
 
 volohm_test(compare_tests LIB volohm_compare
+  experiments/compare/compare_sweep_test.cc
   experiments/compare/compare_test.cc
   experiments/compare/sutton_barto_suite_test.cc)
 
 volohm_test(tune_tests LIB volohm_tune
   experiments/tune/decay_fit_test.cc
   experiments/tune/response_surface_test.cc
+  experiments/tune/tune_data_test.cc
   experiments/tune/tune_test.cc)
 
 volohm_test(apps_tests LIB volohm_core

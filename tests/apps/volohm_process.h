@@ -6,8 +6,9 @@
 
 #include <array>
 #include <cstdio>
-#include <filesystem>
 #include <string>
+
+#include "tests/temp_path.h"
 
 namespace volohm::testing {
 
@@ -27,19 +28,6 @@ inline CommandRun Volohm(const std::string& args) {
     output.append(buffer.data(), n);
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
-// A path in the temporary directory, "volohm_<prefix>_<pid>_<name>", with
-// nothing left there from an earlier run (the pid keeps ctest -j processes
-// apart).
-inline std::string FreshTempPath(const std::string& prefix,
-                                 const std::string& name) {
-  const std::string path =
-      (std::filesystem::temp_directory_path() /
-       ("volohm_" + prefix + "_" + std::to_string(getpid()) + "_" + name))
-          .string();
-  std::filesystem::remove_all(path);
-  return path;
 }
 
 }  // namespace volohm::testing
