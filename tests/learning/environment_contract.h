@@ -10,6 +10,7 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,11 @@ struct EnvironmentCase {
   std::function<std::shared_ptr<Environment>()> make;
   int step_cap = 0;
 };
+
+// gtest prints a case by its name.
+inline void PrintTo(const EnvironmentCase& c, std::ostream* out) {
+  *out << c.name;
+}
 
 inline std::string CaseName(
     const ::testing::TestParamInfo<EnvironmentCase>& info) {

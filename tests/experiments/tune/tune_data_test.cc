@@ -47,7 +47,9 @@ TEST(ReadTuneData, ReadsACompareRunStore) {
     EXPECT_DOUBLE_EQ(run.rate, kDefaultRate);
     EXPECT_GE(run.cost, 1);
     EXPECT_LE(run.cost, 30);
-    if (run.censored) EXPECT_EQ(run.cost, 30);  // at the budget
+    if (run.censored) {
+      EXPECT_EQ(run.cost, 30);  // at the budget
+    }
   }
   EXPECT_DOUBLE_EQ(d.base_rate, kDefaultRate);
   EXPECT_EQ(d.config.at("episodes"), 30);
