@@ -9,6 +9,21 @@
 
 namespace volohm::core {
 
+const EnumNames<ToleranceRule>& ToleranceRuleNames() {
+  static const auto* names = new EnumNames<ToleranceRule>{
+      {"sd-population", ToleranceRule::kSdPopulation},
+      {"sd-sample", ToleranceRule::kSdSample},
+      {"absolute", ToleranceRule::kAbsolute}};
+  return *names;
+}
+
+const EnumNames<MatchComparison>& MatchComparisonNames() {
+  static const auto* names = new EnumNames<MatchComparison>{
+      {"strict", MatchComparison::kStrict},
+      {"inclusive", MatchComparison::kInclusive}};
+  return *names;
+}
+
 double EntropyBits(const std::vector<double>& counts) {
   double total = 0;
   for (const double c : counts) {

@@ -6,6 +6,8 @@
 #include <deque>
 #include <vector>
 
+#include "core/serialize.h"
+
 namespace volohm::core {
 
 // Shannon entropy, in bits, of the distribution proportional to `counts`
@@ -55,11 +57,16 @@ enum class ToleranceRule {
                   // MATLAB)
 };
 
+// Their names in a config: sd-population, sd-sample, absolute.
+const EnumNames<ToleranceRule>& ToleranceRuleNames();
+
 enum class MatchComparison {
   kStrict,     // |x_i - x_j| < tolerance (PhysioNet sampen.c, nolds, antropy's
                // Numba path)
   kInclusive,  // |x_i - x_j| <= tolerance (EntropyHub, antropy's KD-tree path)
 };
+// Their names in a config: strict, inclusive.
+const EnumNames<MatchComparison>& MatchComparisonNames();
 
 struct SampleEntropyOptions {
   int m = 2;       // template length, >= 0

@@ -9,6 +9,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <type_traits>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "core/check.h"
+#include "core/serialize.h"
 
 namespace volohm::core {
 
@@ -161,5 +163,101 @@ inline Enum Choose(const Section& s, const std::string& key,
                                         << "' has the value '" << value
                                         << "'; expected one of " << names);
 }
+
+// A YAML (or JSON) node as JSON: mappings and sequences as they are; a
+// quoted scalar is a string, an unquoted one the first of an integer, a
+// number, true or false, and a string that it reads as.
+inline nlohmann::json YamlToJson(const YAML::Node& node) {
+  if (node.IsMap()) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& item : node) {
+      out[item.first.as<std::string>()] = YamlToJson(item.second);
+    }
+    return out;
+  }
+  if (node.IsSequence()) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& item : node) out.push_back(YamlToJson(item));
+    return out;
+  }
+  if (!node.IsScalar()) return nullptr;
+  const std::string text = node.Scalar();
+  if (node.Tag() == "!") return text;  // quoted
+  long long integer = 0;
+  double number = 0;
+  bool flag = false;
+  if (YAML::convert<long long>::decode(node, integer)) return integer;
+  if (YAML::convert<double>::decode(node, number)) return number;
+  if (YAML::convert<bool>::decode(node, flag)) return flag;
+  return text;
+}
+
+// Reads the keys of an options struct's Serialize (core/serialize.h) from
+// one mapping: each key registers its handler on `section`, which the caller
+// applies (so unknown and mistyped keys name the file and the line).
+class YamlReader {
+ public:
+  explicit YamlReader(Section& section) : section_(section) {}
+
+  template <typename T>
+  void Visit(const char* key, T& value) {
+    section_.Field(key, value);
+  }
+  template <typename T>
+  void Visit(const char* key, std::optional<T>& value) {
+    section_.Custom(key, [this, key, &value](const YAML::Node& node) {
+      value = section_.As<T>(node, key);
+    });
+  }
+  template <typename Enum>
+  void Visit(const char* key, Enum& value, const EnumNames<Enum>& names) {
+    section_.Custom(key, [this, key, &value, names](const YAML::Node& node) {
+      value = ChooseName(key, node, names);
+    });
+  }
+  template <typename Enum>
+  void Visit(const char* key, std::optional<Enum>& value,
+             const EnumNames<Enum>& names) {
+    section_.Custom(key, [this, key, &value, names](const YAML::Node& node) {
+      value = ChooseName(key, node, names);
+    });
+  }
+  template <typename T>
+  void InputOnly(const char* key, T& value) {
+    Visit(key, value);
+  }
+  template <typename Fill>
+  void Group(const char* key, Fill fill) {
+    section_.Custom(key, [this, key, fill](const YAML::Node& node) {
+      Section group(node, section_.source(), section_.Path(key));
+      YamlReader reader(group);
+      fill(&reader);
+      group.Apply();
+    });
+  }
+  template <typename Write, typename Read>
+  void Custom(const char* key, Write&&, Read read) {
+    section_.Custom(key, [this, key, read](const YAML::Node& node) {
+      try {
+        read(YamlToJson(node));
+      } catch (const InputError& e) {
+        throw InputError(Where(section_.source(), node) + ": key '" +
+                         section_.Path(key) + "': " + e.what());
+      }
+    });
+  }
+
+ private:
+  template <typename Enum>
+  Enum ChooseName(const char* key, const YAML::Node& node,
+                  const EnumNames<Enum>& names) const {
+    std::vector<std::pair<std::string, Enum>> choices;
+    for (const auto& [name, e] : names) choices.emplace_back(name, e);
+    return Choose<Enum>(section_, key, section_.As<std::string>(node, key),
+                        choices);
+  }
+
+  Section& section_;
+};
 
 }  // namespace volohm::core

@@ -3,8 +3,6 @@
 # navigation here is a link error (and tests/layering fails on it).
 add_library(volohm_learning
   agent.cc
-  agent_config_json.cc
-  agent_config_yaml.cc
   agent_factory.cc
   dyna_model.cc
   frozen_lake.cc

@@ -6,6 +6,12 @@
 
 namespace volohm::learning {
 
+const core::EnumNames<TieBreak>& TieBreakNames() {
+  static const auto* names = new core::EnumNames<TieBreak>{
+      {"random", TieBreak::kRandom}, {"first", TieBreak::kFirst}};
+  return *names;
+}
+
 void QLearnerOptions::Validate() const {
   VOLOHM_THROW_UNLESS(
       std::isfinite(alpha) && alpha > 0 && alpha <= 1,

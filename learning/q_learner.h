@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/rng.h"
+#include "core/serialize.h"
 
 namespace volohm::learning {
 
@@ -11,6 +12,8 @@ enum class TieBreak {
   kRandom,  // uniform among the maximal actions
   kFirst,   // the lowest maximal index (numpy's argmax)
 };
+// Their names in a config: random, first.
+const core::EnumNames<TieBreak>& TieBreakNames();
 
 struct QLearnerOptions {
   double alpha = 0.5;   // learning rate, in (0, 1]

@@ -6,6 +6,21 @@
 
 namespace volohm::learning {
 
+const core::EnumNames<VolitionalTrigger>& VolitionalTriggerNames() {
+  static const auto* names = new core::EnumNames<VolitionalTrigger>{
+      {"drop", VolitionalTrigger::kDrop},
+      {"om-event", VolitionalTrigger::kOmEvent},
+      {"both", VolitionalTrigger::kBoth}};
+  return *names;
+}
+
+const core::EnumNames<VolitionalDecay>& VolitionalDecayNames() {
+  static const auto* names = new core::EnumNames<VolitionalDecay>{
+      {"multiplicative", VolitionalDecay::kMultiplicative},
+      {"exponential", VolitionalDecay::kExponential}};
+  return *names;
+}
+
 void VolitionalOptions::Validate() const {
   VOLOHM_THROW_UNLESS(
       std::isfinite(floor) && floor >= 0 && floor <= 1,

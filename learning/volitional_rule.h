@@ -4,6 +4,7 @@
 
 #include <deque>
 
+#include "core/serialize.h"
 #include "learning/exploration_rule.h"
 
 namespace volohm::learning {
@@ -22,6 +23,10 @@ enum class VolitionalDecay {
   kExponential,  // epsilon(t) = floor + (spike - floor) * exp(-rate * t), t in
                  // steps
 };
+
+// Their names in a config, in the order messages list them.
+const core::EnumNames<VolitionalTrigger>& VolitionalTriggerNames();
+const core::EnumNames<VolitionalDecay>& VolitionalDecayNames();
 
 struct VolitionalOptions {
   double spike = 1.0;

@@ -108,6 +108,14 @@ void NavOptions::ValidateSettings() const {
                       "local_radius = " << local_radius << ", expected >= 0");
 }
 
+std::string NavOptions::ControllerList() const {
+  std::string list;
+  for (const NavController& c : controllers) {
+    list += (list.empty() ? "" : ",") + c.name;
+  }
+  return list;
+}
+
 int NavOptions::EpisodeBudget() const {
   return episodes > 0 ? episodes : scenario.episodes;
 }

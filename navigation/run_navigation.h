@@ -8,9 +8,11 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "core/check.h"
 #include "core/grid.h"
 #include "learning/agent_factory.h"
 #include "mapping/world_model.h"
@@ -52,6 +54,36 @@ struct NavOptions {
   void ValidateSettings() const;
   // Post-event episodes allowed: `episodes`, or the scenario's when 0.
   int EpisodeBudget() const;
+  // "planner,learner,hybrid": the controllers' names, comma-separated.
+  std::string ControllerList() const;
+
+  // The keys of `navigate --config` and of the `config` block of its
+  // summary.json (core/serialize.h); the scenario is not among them.
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("seed", seed);
+    a->Visit("episodes", episodes);
+    a->Custom(
+        "controllers", [&] { return nlohmann::json(ControllerList()); },
+        [&](const nlohmann::json& j) {
+          VOLOHM_THROW_UNLESS(j.is_string(),
+                              "expected a comma-separated list of "
+                              "controllers, got "
+                                  << j.dump());
+          controllers = ParseNavControllers(j.get<std::string>());
+        });
+    a->Visit("local_radius", local_radius);
+    a->Group("rewards", [&](auto* g) {
+      g->Visit("goal", rewards.goal_reward);
+      g->Visit("hazard", rewards.hazard_reward);
+      g->Visit("step", rewards.step_reward);
+    });
+    a->Group("planner", [&](auto* g) {
+      g->Visit("time_limit", planner_time_limit);
+      g->Visit("iterations", planner_iterations);
+    });
+    agent.Serialize(a);
+  }
 
   static learning::AgentConfig DefaultNavAgentConfig();
 };

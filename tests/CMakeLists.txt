@@ -38,6 +38,7 @@ volohm_test(core_tests LIB volohm_core
   core/memory_budget_test.cc
   core/parallel_test.cc
   core/rng_test.cc
+  core/serialize_test.cc
   core/sample_entropy_cases_test.cc
   core/statistics_test.cc
   core/split_test.cc

@@ -9,12 +9,66 @@
 
 namespace volohm::replicate {
 
+const core::EnumNames<Protocol>& ProtocolNames() {
+  static const auto* names = new core::EnumNames<Protocol>{
+      {"corrected", Protocol::kCorrected}, {"released", Protocol::kReleased}};
+  return *names;
+}
+
+const core::EnumNames<Criterion>& CriterionNames() {
+  static const auto* names = new core::EnumNames<Criterion>{
+      {"behaviour", Criterion::kBehaviour}, {"greedy", Criterion::kGreedy}};
+  return *names;
+}
+
 const char* ProtocolName(Protocol protocol) {
-  return protocol == Protocol::kReleased ? "released" : "corrected";
+  return core::NameOf(protocol, ProtocolNames());
 }
 
 const char* CriterionName(Criterion criterion) {
-  return criterion == Criterion::kGreedy ? "greedy" : "behaviour";
+  return core::NameOf(criterion, CriterionNames());
+}
+
+std::vector<std::string> AgentsFromJson(const nlohmann::json& j) {
+  if (j == "all") return learning::KnownAgentNames();
+  const bool names =
+      j.is_array() && std::all_of(j.begin(), j.end(),
+                                  [](const auto& e) { return e.is_string(); });
+  VOLOHM_THROW_UNLESS(
+      names, "expected all or a list of agent names, got " << j.dump());
+  return j.get<std::vector<std::string>>();
+}
+
+nlohmann::json EventSpec::ToJson() const {
+  return automatic ? nlohmann::json("auto") : nlohmann::json(cells);
+}
+
+EventSpec EventSpec::FromJson(const nlohmann::json& j) {
+  EventSpec spec;
+  if (j == "auto") {
+    spec.automatic = true;
+    spec.cells.clear();
+    return spec;
+  }
+  const bool cells =
+      j.is_array() && std::all_of(j.begin(), j.end(), [](const auto& e) {
+        return e.is_number_integer();
+      });
+  VOLOHM_THROW_UNLESS(cells,
+                      "expected a list of cells or auto, got " << j.dump());
+  spec.cells = j.get<std::vector<int>>();
+  return spec;
+}
+
+ReplicateOptions ReplicateOptions::ResolvedConfig() const {
+  ReplicateOptions r = *this;
+  const learning::QLearnerOptions learner = ResolvedLearner();
+  r.max_episode_steps = ResolvedEnvironment().max_episode_steps;
+  r.budget = ResolvedBudget();
+  r.tie_break = learner.tie_break;
+  r.mask_terminals = learner.mask_terminals;
+  r.agent.learner = learner;
+  return r;
 }
 
 Protocol ParseProtocol(const std::string& text) {

@@ -4,12 +4,14 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/frozen_lake_map.h"
 #include "core/info_metrics.h"
+#include "core/serialize.h"
 #include "learning/agent_factory.h"
 #include "learning/frozen_lake.h"
 
@@ -32,12 +34,24 @@ enum class Criterion {
                // released rule)
 };
 
+// Their names in a config, in the order messages list them.
+const core::EnumNames<Protocol>& ProtocolNames();
+const core::EnumNames<Criterion>& CriterionNames();
+// `agents` of a config: "all" or a list of agent names; throws InputError
+// on anything else.
+std::vector<std::string> AgentsFromJson(const nlohmann::json& j);
+
 struct EventSpec {
   // true: a cell on the agent's learned greedy route, drawn per trial (`auto`).
   bool automatic = false;
   // Cells (state indices) that become holes; the released event is state 9,
   // cell (2,1).
   std::vector<int> cells = {9};
+
+  // "auto" or the list of cells. FromJson throws InputError on anything
+  // else.
+  nlohmann::json ToJson() const;
+  static EventSpec FromJson(const nlohmann::json& j);
 };
 
 struct MasteryOptions {
@@ -96,6 +110,63 @@ struct ReplicateOptions {
 
   void Validate() const;
 
+  // The keys of `replicate --config` and of the `config` block of its
+  // summary.json (core/serialize.h). The summary writes the settings as
+  // resolved (ResolvedConfig) and leaves out `threads`, on which no result
+  // depends.
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("map", map);
+    a->Visit("slippery", slippery);
+    a->Visit("success_rate", success_rate);
+    a->Visit("max_episode_steps", max_episode_steps);
+    a->Custom(
+        "agents", [&] { return nlohmann::json(agents); },
+        [&](const nlohmann::json& j) { agents = AgentsFromJson(j); });
+    a->Visit("trials", trials);
+    a->Visit("seed", seed);
+    a->InputOnly("threads", threads);
+    a->Visit("protocol", protocol, ProtocolNames());
+    a->Visit("criterion", criterion, CriterionNames());
+    a->Visit("budget", budget);
+    a->Visit("tie_break", tie_break, learning::TieBreakNames());
+    a->Visit("mask_terminals", mask_terminals);
+    a->Custom(
+        "event", [&] { return event.ToJson(); },
+        [&](const nlohmann::json& j) { event = EventSpec::FromJson(j); });
+    a->Group("mastery", [&](auto* g) {
+      g->Visit("k", mastery.k);
+      g->Visit("min_episodes", mastery.min_episodes);
+      g->Visit("max_episodes", mastery.max_episodes);
+    });
+    a->Group("greedy", [&](auto* g) {
+      g->Visit("k", greedy_k);
+      g->Visit("tolerance", greedy_tolerance);
+    });
+    a->Group("behaviour", [&](auto* g) {
+      g->Visit("window", behaviour_window);
+      g->Visit("threshold", behaviour_threshold);
+    });
+    a->Group("metrics", [&](auto* g) {
+      g->Visit("mi_window", mi_window);
+      g->Visit("sampen_window", sampen_window);
+      g->Visit("entropy_window", entropy_window);
+      g->Group("sampen", [&](auto* e) {
+        e->Visit("m", sampen.m);
+        e->Visit("r", sampen.r);
+        e->Visit("tolerance", sampen.tolerance, core::ToleranceRuleNames());
+        e->Visit("comparison", sampen.comparison, core::MatchComparisonNames());
+      });
+    });
+    a->Visit("min_post_episodes", min_post_episodes);
+    a->Visit("pre_trace_episodes", pre_trace_episodes);
+    a->Visit("bootstrap_resamples", bootstrap_resamples);
+    agent.Serialize(a);
+  }
+
+  // The options with the protocol's defaults filled in: what ran.
+  ReplicateOptions ResolvedConfig() const;
+
   // The settings after the protocol's defaults are applied.
   int ResolvedBudget() const;
   learning::QLearnerOptions ResolvedLearner() const;
@@ -104,6 +175,7 @@ struct ReplicateOptions {
 
 const char* ProtocolName(Protocol protocol);
 const char* CriterionName(Criterion criterion);
+
 Protocol ParseProtocol(const std::string& text);    // throws InputError
 Criterion ParseCriterion(const std::string& text);  // throws InputError
 

@@ -8,7 +8,6 @@
 #include "core/parallel.h"
 #include "core/text_table.h"
 #include "core/version.h"
-#include "learning/agent_config_json.h"
 
 namespace volohm::replicate {
 namespace {
@@ -340,58 +339,7 @@ ReplicateSummary Summarize(const ReplicateResult& result) {
 }
 
 nlohmann::json ConfigToJson(const ReplicateOptions& o) {
-  const learning::QLearnerOptions learner = o.ResolvedLearner();
-  nlohmann::json event = o.event.automatic ? nlohmann::json("auto")
-                                           : nlohmann::json(o.event.cells);
-  const auto tolerance_name = [](core::ToleranceRule rule) {
-    switch (rule) {
-      case core::ToleranceRule::kAbsolute:
-        return "absolute";
-      case core::ToleranceRule::kSdSample:
-        return "sd-sample";
-      default:
-        return "sd-population";
-    }
-  };
-  nlohmann::json config = {
-      {"map", o.map},
-      {"slippery", o.slippery},
-      {"success_rate", o.success_rate},
-      {"max_episode_steps", o.ResolvedEnvironment().max_episode_steps},
-      {"agents", o.agents},
-      {"trials", o.trials},
-      {"seed", o.seed},
-      {"protocol", ProtocolName(o.protocol)},
-      {"criterion", CriterionName(o.criterion)},
-      {"budget", o.ResolvedBudget()},
-      {"tie_break",
-       learner.tie_break == learning::TieBreak::kFirst ? "first" : "random"},
-      {"mask_terminals", learner.mask_terminals},
-      {"event", event},
-      {"mastery",
-       {{"k", o.mastery.k},
-        {"min_episodes", o.mastery.min_episodes},
-        {"max_episodes", o.mastery.max_episodes}}},
-      {"greedy", {{"k", o.greedy_k}, {"tolerance", o.greedy_tolerance}}},
-      {"behaviour",
-       {{"window", o.behaviour_window}, {"threshold", o.behaviour_threshold}}},
-      {"metrics",
-       {{"mi_window", o.mi_window},
-        {"sampen_window", o.sampen_window},
-        {"entropy_window", o.entropy_window},
-        {"sampen",
-         {{"m", o.sampen.m},
-          {"r", o.sampen.r},
-          {"tolerance", tolerance_name(o.sampen.tolerance)},
-          {"comparison", o.sampen.comparison == core::MatchComparison::kStrict
-                             ? "strict"
-                             : "inclusive"}}}}},
-      {"min_post_episodes", o.min_post_episodes},
-      {"pre_trace_episodes", o.pre_trace_episodes},
-      {"bootstrap_resamples", o.bootstrap_resamples},
-  };
-  config.update(learning::AgentConfigToJson(o.agent, learner));
-  return config;
+  return core::ToJson(o.ResolvedConfig());
 }
 
 nlohmann::json SummaryToJson(const ReplicateResult& result,

@@ -170,7 +170,7 @@ INSTANTIATE_TEST_SUITE_P(
                 ":3: unknown key 'learner.gama'; expected one of alpha, "
                 "gamma, initial_q"},
         BadFile{"bad_controller", "--config", "controllers: planner,robot\n",
-                ":1: unknown controller 'robot'"},
+                ":1: key 'controllers': unknown controller 'robot'"},
         BadFile{"out_of_range", "--config", "volitional:\n  spike: 2.0\n",
                 "volitional.spike = 2 is invalid"}),
     [](const ::testing::TestParamInfo<BadFile>& info) {

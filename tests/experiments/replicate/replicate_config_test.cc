@@ -47,6 +47,31 @@ TEST(ReplicateConfig, SummaryConfigRoundTrips) {
   EXPECT_EQ(ConfigToJson(loaded), ConfigToJson(original));
 }
 
+TEST(ReplicateConfig, ThreadsAreReadButNeverWritten) {
+  ReplicateOptions o;
+  ApplyReplicateConfig("threads: 2\n", "c.yaml", o);
+  EXPECT_EQ(o.threads, 2);
+  EXPECT_FALSE(ConfigToJson(o).contains("threads"));
+}
+
+TEST(ReplicateConfig, AgentsAndEventTakeTheirOwnSpellings) {
+  ReplicateOptions o;
+  ApplyReplicateConfig("agents: all\nevent: auto\n", "c.yaml", o);
+  EXPECT_EQ(o.agents, learning::KnownAgentNames());
+  EXPECT_TRUE(o.event.automatic);
+  EXPECT_EQ(ConfigToJson(o).at("event"), "auto");
+  EXPECT_THAT(
+      [&] { ApplyReplicateConfig("\nevent: somewhere\n", "c.yaml", o); },
+      ThrowsMessage<core::InputError>(
+          HasSubstr("c.yaml:2: key 'event': expected a list of cells or "
+                    "auto, got \"somewhere\"")));
+  EXPECT_THAT(
+      [&] { ApplyReplicateConfig("agents: [fixed, 3]\n", "c.yaml", o); },
+      ThrowsMessage<core::InputError>(
+          HasSubstr("key 'agents': expected all or a list of agent "
+                    "names")));
+}
+
 TEST(ReplicateConfig, UnknownKeyIsNamedWithTheKnownOnes) {
   ReplicateOptions o;
   EXPECT_THAT(
