@@ -59,7 +59,6 @@ int RunNavigate(const NavigateFlags& flags) {
     options.episodes = flags.episodes;
   }
   options.keep_beliefs = !flags.out.empty();
-  options.Validate();
   navigation::NavResult result;
   {
     const int budget = options.EpisodeBudget();

@@ -62,8 +62,6 @@ int Run(const CLI::App& command, const ReplicateFlags& flags) {
     options.event = replicate::ParseEventSpec(
         flags.event, replicate::LoadReplicateMap(options.map));
   }
-  options.Validate();
-
   const long total = static_cast<long>(options.agents.size()) * options.trials;
   replicate::ReplicateResult result;
   {

@@ -14,7 +14,8 @@ Progress::Progress(std::string label, long total, bool enabled)
       last_draw_(start_) {}
 
 Progress::~Progress() {
-  if (shown_) Draw(done_.load(), true);
+  // A run that failed before its first tick leaves no line.
+  if (shown_ && done_.load() > 0) Draw(done_.load(), true);
 }
 
 void Progress::Tick(long count) {
