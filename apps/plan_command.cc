@@ -1,6 +1,5 @@
 #include "apps/plan_command.h"
 
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -9,9 +8,8 @@
 #include "core/check.h"
 #include "core/progress.h"
 #include "core/split.h"
-#include "mapping/movingai.h"
-#include "planning/ompl_benchmark.h"
-#include "planning/plan_job.h"
+#include "planning/plan_run.h"
+#include "planning/plan_summary.h"
 
 namespace volohm::apps {
 namespace {
@@ -58,114 +56,41 @@ std::vector<planning::PlannerKind> ParsePlanners(const std::string& list) {
   return kinds;
 }
 
-// The map a scenario names: its file name beside the scenario.
-std::string MapBesideScenario(const std::string& scen,
-                              const std::vector<mapping::ScenarioProblem>& p) {
-  VOLOHM_THROW_UNLESS(!p.empty(), scen << ": no problems in the scenario");
-  const std::filesystem::path beside =
-      std::filesystem::path(scen).parent_path() /
-      std::filesystem::path(p.front().map).filename();
-  VOLOHM_THROW_UNLESS(std::filesystem::exists(beside),
-                      scen << " names map '" << p.front().map << "', but "
-                           << beside.string()
-                           << " does not exist; pass it with --map");
-  return beside.string();
-}
-
 int RunPlan(const PlanFlags& flags) {
-  PlanRun run;
-  run.map = flags.map;
-  run.scenario = flags.scen;
-  if (run.scenario.empty() &&
-      mapping::DetectMapFormat(run.map) == mapping::MapFormat::kFrozenLake &&
-      run.map.size() > 5 && run.map.substr(run.map.size() - 5) == ".scen") {
-    run.scenario = run.map;  // --map names a scenario
-    run.map.clear();
-  }
-  const bool by_points = !flags.start.empty() || !flags.goal.empty();
-  VOLOHM_THROW_UNLESS(by_points != !run.scenario.empty(),
-                      "expected either --start and --goal, or --scen (a "
-                      "Moving AI .scen file), not "
-                          << (by_points ? "both" : "neither"));
-  std::vector<mapping::ScenarioProblem> scenario;
-  if (!run.scenario.empty()) {
-    scenario = mapping::LoadMovingAiScenario(run.scenario);
-    if (run.map.empty()) run.map = MapBesideScenario(run.scenario, scenario);
-  }
-  VOLOHM_THROW_UNLESS(!run.map.empty(), "--map is required");
+  planning::PlanRunOptions o;
+  o.map = flags.map;
+  o.scenario = flags.scen;
+  if (!flags.start.empty()) o.start = ParsePoint(flags.start, "--start");
+  if (!flags.goal.empty()) o.goal = ParsePoint(flags.goal, "--goal");
+  o.problems = flags.problems;
+  planning::PlanJobOptions& job = o.job;
+  job.planners = ParsePlanners(flags.planners);
+  job.ompl.space = planning::ParseStateSpaceKind(flags.space);
+  job.ompl.time_limit = flags.time_limit;
+  job.ompl.max_iterations = flags.iterations;
+  job.ompl.seed = flags.seed;
+  job.ompl.motion_resolution = flags.motion_resolution;
+  job.ompl.range = flags.range;
+  job.ompl.simplify = !flags.no_simplify;
+  job.world = flags.world;
+  o.benchmark_runs = flags.benchmark_runs;
+  if (!flags.out.empty()) o.benchmark_log = flags.out + "/benchmark.log";
 
-  planning::PlanJobOptions& options = run.options;
-  options.planners = ParsePlanners(flags.planners);
-  options.ompl.space = planning::ParseStateSpaceKind(flags.space);
-  options.ompl.time_limit = flags.time_limit;
-  options.ompl.max_iterations = flags.iterations;
-  options.ompl.seed = flags.seed;
-  options.ompl.motion_resolution = flags.motion_resolution;
-  options.ompl.range = flags.range;
-  options.ompl.simplify = !flags.no_simplify;
-  options.world = flags.world;
-  options.Validate();
-  planning::SeedOmplProcess(flags.seed);
-
-  const planning::PlanningWorld world =
-      planning::PlanningWorld::Load(run.map, options.world);
-  if (!scenario.empty()) {
-    VOLOHM_THROW_UNLESS(
-        mapping::DetectMapFormat(run.map) == mapping::MapFormat::kMovingAi,
-        run.scenario << ": a scenario needs a Moving AI .map, and " << run.map
-                     << " is not one");
-    mapping::CheckScenarioAgainstMap(
-        scenario, mapping::LoadMovingAiMap(run.map), run.scenario);
-    run.problems = planning::ProblemsFromScenario(scenario, flags.problems);
-  } else {
-    VOLOHM_THROW_UNLESS(!flags.start.empty() && !flags.goal.empty(),
-                        "--start and --goal go together; got only "
-                            << (flags.start.empty() ? "--goal" : "--start"));
-    run.problems.push_back({0, ParsePoint(flags.start, "--start"),
-                            ParsePoint(flags.goal, "--goal")});
-  }
-  run.motion_resolution = planning::MotionResolution(options, world);
-
-  {
-    core::Progress progress(
-        "plan",
-        static_cast<long>(options.planners.size() * run.problems.size()),
-        !flags.quiet);
-    run.rows = planning::RunPlanJob(world, options, run.problems,
-                                    [&](size_t, size_t) { progress.Tick(); });
-  }
-  if (flags.benchmark_runs > 0) {
-    VOLOHM_THROW_UNLESS(!flags.out.empty(),
-                        "--benchmark writes its log into --out DIR; give one");
-    std::vector<planning::PlannerKind> ompl_planners;
-    for (planning::PlannerKind kind : options.planners) {
-      if (kind != planning::PlannerKind::kAStar) ompl_planners.push_back(kind);
-    }
-    VOLOHM_THROW_UNLESS(!ompl_planners.empty(),
-                        "--benchmark needs an OMPL planner in --planner");
-    const planning::OmplPlannerOptions base =
-        planning::OmplOptionsFor(options, world, ompl_planners.front());
-    planning::OmplBenchmarkOptions bench;
-    bench.runs = flags.benchmark_runs;
-    bench.experiment = "volohm plan " + run.map;
-    const planning::OctreeCollisionChecker checker(world.model(),
-                                                   options.world.robot);
-    const planning::PlanProblem& first = run.problems.front();
-    if (!flags.quiet) {
-      std::cerr << "benchmark: " << ompl_planners.size() << " planner(s) x "
-                << bench.runs << " runs of up to " << base.time_limit
-                << " s on problem " << first.id << "\n";
-    }
-    std::filesystem::create_directories(flags.out);
-    run.benchmark_log = "benchmark.log";
-    planning::RunOmplBenchmark(
-        checker, base, ompl_planners,
-        {world.ToWorld(first.start), world.ToWorld(first.goal)}, bench,
-        flags.out + "/" + run.benchmark_log);
-  }
-  std::cout << FormatPlanReport(world, run);
+  std::unique_ptr<core::Progress> progress;
+  planning::PlanHooks hooks;
+  hooks.start = [&](long rows) {
+    progress = std::make_unique<core::Progress>("plan", rows, !flags.quiet);
+  };
+  hooks.row_finished = [&] { progress->Tick(); };
+  hooks.notice = [&](const std::string& notice) {
+    progress.reset();
+    if (!flags.quiet) std::cerr << notice << "\n";
+  };
+  const planning::PlanRun run = planning::RunPlan(o, hooks);
+  progress.reset();
+  std::cout << planning::FormatPlanReport(run);
   if (!flags.out.empty()) {
-    WritePlanOutputs(flags.out, world, run);
+    WritePlanOutputs(flags.out, run);
     std::cout << "Wrote " << flags.out
               << "/results.csv, paths.csv, summary.json, report.md, paths.png"
               << (run.benchmark_log.empty() ? "" : ", " + run.benchmark_log)

@@ -9,6 +9,7 @@
 #include "core/text_table.h"
 #include "core/version.h"
 #include "mapping/map_files.h"
+#include "planning/plan_summary.h"
 
 namespace volohm::apps {
 namespace {
@@ -18,11 +19,6 @@ using planning::PlanStatusName;
 
 // Pictures with more paths than this show the first ones only.
 constexpr size_t kMaxDrawnPaths = 200;
-constexpr size_t kMaxPrintedRows = 20;
-
-std::string Number(double value, int decimals) {
-  return std::isfinite(value) ? core::Fixed(value, decimals) : "-";
-}
 
 // Full precision for files.
 std::string Exact(double value) {
@@ -42,98 +38,8 @@ core::Rgb PlannerColour(size_t index) {
 
 }  // namespace
 
-std::string FormatPlanReport(const planning::PlanningWorld& world,
-                             const PlanRun& run) {
-  std::ostringstream out;
-  const planning::RobotShape& robot = run.options.world.robot;
-  out << "volohm plan " << run.map << ": " << world.astar_grid().cols() << " x "
-      << world.astar_grid().rows()
-      << (world.grid_units() ? " cells" : " columns") << ", voxel "
-      << world.resolution() << " m; robot radius " << robot.radius
-      << " m, band [" << robot.z_min << ", " << robot.z_max
-      << "] m; motion checks every " << run.motion_resolution << " m\n";
-  out << run.problems.size() << " problem(s)"
-      << (run.scenario.empty() ? "" : " from " + run.scenario)
-      << "; lengths in " << world.units() << "\n\n";
-  if (run.rows.size() <= kMaxPrintedRows) {
-    core::TextTable table({"planner", "id", "start", "goal", "status", "length",
-                           "optimum", "ratio", "plan ms"});
-    for (const planning::PlanRow& row : run.rows) {
-      const auto point = [](const Eigen::Vector2d& p) {
-        return Number(p.x(), 2) + "," + Number(p.y(), 2);
-      };
-      table.AddRow({PlannerKindName(row.planner),
-                    std::to_string(row.problem.id), point(row.problem.start),
-                    point(row.problem.goal), PlanStatusName(row.result.status),
-                    Number(row.length, 3), Number(row.optimum(), 3),
-                    Number(row.ratio(), 3),
-                    Number(row.result.stats.plan_ms, 2)});
-    }
-    out << table.Render() << "\n";
-  }
-  core::TextTable summary({"planner", "solved", "median ms", "median ratio",
-                           "max ratio", "checks/s"});
-  for (const planning::PlannerSummary& s :
-       planning::SummarizePlanJob(run.rows)) {
-    summary.AddRow({PlannerKindName(s.planner),
-                    std::to_string(s.solved) + "/" + std::to_string(s.problems),
-                    Number(s.median_plan_ms, 2), Number(s.median_ratio, 3),
-                    Number(s.max_ratio, 3), Number(s.checks_per_second, 0)});
-  }
-  out << summary.Render()
-      << "ratio: length over the optimum (the scenario's, else A* on the "
-         "grid); checks/s: validity checks per second of planning.\n";
-  return out.str();
-}
-
-nlohmann::json PlanSummaryJson(const planning::PlanningWorld& world,
-                               const PlanRun& run) {
-  const planning::PlanJobOptions& o = run.options;
-  nlohmann::json planners = nlohmann::json::array();
-  for (planning::PlannerKind kind : o.planners) {
-    planners.push_back(PlannerKindName(kind));
-  }
-  nlohmann::json config = {
-      {"map", run.map},
-      {"scenario", run.scenario},
-      {"planners", planners},
-      {"space", planning::StateSpaceKindName(o.ompl.space)},
-      {"time_limit_s", o.ompl.time_limit},
-      {"max_iterations", o.ompl.max_iterations},
-      {"motion_resolution_m", run.motion_resolution},
-      {"range_m", o.ompl.range},
-      {"simplify", o.ompl.simplify},
-      {"seed", o.ompl.seed},
-      {"robot",
-       {{"radius_m", o.world.robot.radius},
-        {"z_min_m", o.world.robot.z_min},
-        {"z_max_m", o.world.robot.z_max}}},
-      {"cell_size_m", o.world.cell_size}};
-  nlohmann::json results = nlohmann::json::object();
-  for (const planning::PlannerSummary& s :
-       planning::SummarizePlanJob(run.rows)) {
-    results[PlannerKindName(s.planner)] = {
-        {"problems", s.problems},
-        {"solved", s.solved},
-        {"median_plan_ms", core::JsonNumber(s.median_plan_ms)},
-        {"median_length_ratio", core::JsonNumber(s.median_ratio)},
-        {"max_length_ratio", core::JsonNumber(s.max_ratio)},
-        {"validity_checks", s.validity_checks},
-        {"checks_per_second", core::JsonNumber(s.checks_per_second)},
-        {"repeatable", s.repeatable}};
-  }
-  return {{"command", "plan"},
-          {"version", core::Version()},
-          {"config", config},
-          {"units", world.units()},
-          {"problems", run.problems.size()},
-          {"planners", results},
-          {"benchmark_log", run.benchmark_log}};
-}
-
-void WritePlanOutputs(const std::string& dir,
-                      const planning::PlanningWorld& world,
-                      const PlanRun& run) {
+void WritePlanOutputs(const std::string& dir, const planning::PlanRun& run) {
+  const planning::PlanningWorld& world = *run.world;
   core::EnsureDirectory(dir);
   std::vector<std::string> header = {"id",     "start_x", "start_y",
                                      "goal_x", "goal_y",  "optimal",
@@ -165,7 +71,8 @@ void WritePlanOutputs(const std::string& dir,
     }
   }
   paths.WriteAtomically(dir + "/paths.csv");
-  core::WriteJsonAtomically(dir + "/summary.json", PlanSummaryJson(world, run));
+  core::WriteJsonAtomically(dir + "/summary.json",
+                            planning::PlanSummaryJson(run));
 
   mapping::TopDownPicture picture = mapping::DrawTopDown(world.top_down());
   const double stroke = std::max(1.0, picture.image.width() / 400.0);
@@ -195,7 +102,7 @@ void WritePlanOutputs(const std::string& dir,
 
   std::ostringstream md;
   md << "# volohm plan\n\nversion " << core::Version() << "\n\n```\n"
-     << FormatPlanReport(world, run) << "```\n\n"
+     << planning::FormatPlanReport(run) << "```\n\n"
      << "Files: `results.csv` (one row per problem and planner), "
         "`paths.csv` (their waypoints, world metres), "
         "`summary.json` (the configuration and the figures above), "

@@ -8,6 +8,8 @@ add_library(volohm_planning
   ompl_planner.cc
   path_check.cc
   plan_job.cc
+  plan_run.cc
+  plan_summary.cc
   planner.cc
   planning_world.cc
   replanner.cc

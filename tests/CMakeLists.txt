@@ -57,6 +57,7 @@ volohm_test(planning_tests LIB volohm_planning
   planning/grid_astar_movingai_test.cc
   planning/grid_astar_test.cc
   planning/plan_job_test.cc
+  planning/plan_run_test.cc
   planning/planner_contract_test.cc
   planning/replanner_test.cc
   planning/state_validity_test.cc)
