@@ -7,6 +7,7 @@
 #include "core/progress.h"
 #include "experiments/replicate/replicate_config.h"
 #include "experiments/replicate/replicate_experiment.h"
+#include "experiments/replicate/replicate_report.h"
 #include "experiments/replicate/replicate_summary.h"
 
 namespace volohm::apps {
@@ -69,7 +70,7 @@ int Run(const CLI::App& command, const ReplicateFlags& flags) {
     result = replicate::RunReplicate(options, [&] { progress.Tick(); });
   }
   const replicate::ReplicateSummary summary = replicate::Summarize(result);
-  std::cout << FormatReplicateReport(result, summary);
+  std::cout << replicate::FormatReplicateReport(result, summary);
   if (!flags.out.empty()) {
     const auto plots = WriteReplicateOutputs(flags.out, result, summary);
     std::cout << "Wrote " << flags.out << "/summary.json, trials.csv"

@@ -10,6 +10,7 @@
 #include "core/json_file.h"
 #include "core/text_table.h"
 #include "core/version.h"
+#include "experiments/replicate/replicate_report.h"
 
 namespace volohm::apps {
 namespace {
@@ -17,140 +18,6 @@ namespace {
 using replicate::Criterion;
 using replicate::ReplicateResult;
 using replicate::ReplicateSummary;
-
-std::string F(double v, int d = 2) { return core::Fixed(v, d); }
-
-const replicate::PaperFigures::Row* PaperRow(const std::string& agent) {
-  for (const auto& row : replicate::PaperFigures::Rows()) {
-    if (agent == row.agent) return &row;
-  }
-  return nullptr;
-}
-
-std::string Describe(const ReplicateResult& r) {
-  const auto& o = r.options;
-  std::ostringstream s;
-  s << "FrozenLake " << o.map << (o.slippery ? " slippery" : " deterministic")
-    << ", " << replicate::ProtocolName(o.protocol) << " protocol (ties "
-    << (o.ResolvedLearner().tie_break == learning::TieBreak::kFirst ? "first"
-                                                                    : "random")
-    << ", terminals "
-    << (o.ResolvedLearner().mask_terminals ? "masked" : "not masked")
-    << ", budget " << o.ResolvedBudget() << "), " << o.trials
-    << " trials per agent, seed " << o.seed << "\nOm event: ";
-  if (o.event.automatic) {
-    s << "auto (a cell on each agent's greedy route)";
-  } else {
-    for (size_t i = 0; i < o.event.cells.size(); ++i) {
-      s << (i ? ", " : "") << "state " << o.event.cells[i] << " "
-        << r.map.CellOf(o.event.cells[i]);
-    }
-    s << " becomes a hole";
-  }
-  return s.str();
-}
-
-// Whether the episodes table carries the paper's columns.
-enum class PaperColumns { kShown, kLeftOut };
-
-std::string EpisodesTable(const ReplicateSummary& s, Criterion c,
-                          PaperColumns paper) {
-  const bool with_paper = paper == PaperColumns::kShown;
-  std::vector<std::string> header = {
-      "agent", "n",      "mastered",     "converged", "censored", "mean",
-      "SD",    "median", "IQM [95% CI]", "MI bits",   "SampEn"};
-  if (with_paper) {
-    for (const char* h : {"| paper mean", "paper SD", "paper MI"})
-      header.push_back(h);
-  }
-  core::TextTable table(header);
-  for (const auto& a : s.agents) {
-    const auto& e = a.by(c);
-    std::vector<std::string> row = {a.name,
-                                    std::to_string(a.n),
-                                    std::to_string(a.mastered),
-                                    std::to_string(e.converged),
-                                    std::to_string(e.censored),
-                                    F(e.mean),
-                                    F(e.sd),
-                                    F(e.median, 1),
-                                    F(e.iqm, 1) + " [" + F(e.iqm_ci95.low, 1) +
-                                        ", " + F(e.iqm_ci95.high, 1) + "]",
-                                    F(a.mi_bits.mean, 3),
-                                    F(a.sampen.mean, 3)};
-    if (with_paper) {
-      const auto* p = PaperRow(a.name);
-      row.push_back(p ? "| " + F(p->mean) : "| -");
-      row.push_back(p ? F(p->sd) : "-");
-      row.push_back(p ? F(p->mi) : "-");
-    }
-    table.AddRow(row);
-  }
-  return table.Render();
-}
-
-std::string ComparisonTable(const ReplicateSummary& s, Criterion c) {
-  core::TextTable table({"volitional vs", "Student t(df)", "p", "Welch t(df)",
-                         "p", "Cohen's d", "Mann-Whitney p", "P(vol fewer)",
-                         "log-rank p"});
-  for (const auto& cmp : s.comparisons) {
-    if (cmp.criterion != c) continue;
-    table.AddRow({cmp.b, F(cmp.student.t) + " (" + F(cmp.student.df, 0) + ")",
-                  core::FormatPValue(cmp.student.p),
-                  F(cmp.welch.t) + " (" + F(cmp.welch.df, 1) + ")",
-                  core::FormatPValue(cmp.welch.p), F(cmp.cohens_d),
-                  core::FormatPValue(cmp.mann_whitney.p),
-                  F(cmp.mann_whitney.prob_a_less),
-                  core::FormatPValue(cmp.logrank.p)});
-  }
-  return table.Render();
-}
-
-Criterion Other(Criterion c) {
-  return c == Criterion::kGreedy ? Criterion::kBehaviour : Criterion::kGreedy;
-}
-
-}  // namespace
-
-std::string FormatReplicateReport(const ReplicateResult& r,
-                                  const ReplicateSummary& s) {
-  const Criterion c = r.options.criterion;
-  std::ostringstream out;
-  out << Describe(r) << "\n\n";
-  out << "Post-event episodes to convergence, " << replicate::CriterionName(c)
-      << " criterion (headline; censored runs count at the budget)\n"
-      << EpisodesTable(s, c, PaperColumns::kShown) << "\n";
-  out << "The same trials, " << replicate::CriterionName(Other(c))
-      << " criterion\n"
-      << EpisodesTable(s, Other(c), PaperColumns::kLeftOut) << "\n";
-  if (!s.comparisons.empty()) {
-    out << "Comparisons, " << replicate::CriterionName(c)
-        << " criterion (d < 0: volitional needs fewer episodes)\n"
-        << ComparisonTable(s, c) << "\n";
-  }
-  out << "Paper claims (paper: 50 trials per agent; t(98) = 15.98, d = 3.18)\n";
-  for (const auto& claim : s.claims) {
-    out << "  [" << replicate::VerdictName(claim.verdict) << "] "
-        << claim.statement << "\n      measured: " << claim.measured << "\n";
-  }
-  int supported = 0, refuted = 0;
-  for (const auto& claim : s.claims) {
-    supported += claim.verdict == replicate::Verdict::kSupported;
-    refuted += claim.verdict == replicate::Verdict::kNotSupported;
-  }
-  out << "This run supports " << supported
-      << " of the paper's claims and does not support " << refuted << "; "
-      << s.claims.size() - supported - refuted << " cannot be tested.\n";
-  const double steps = static_cast<double>(r.TotalSteps());
-  out << "Ran " << r.trials.size() << " trials (" << F(steps / 1e6, 2)
-      << " M environment steps) in " << F(r.wall_seconds, 3) << " s on "
-      << r.options.threads << " thread(s), "
-      << F(steps / r.wall_seconds / 1e6, 1)
-      << " M steps/s with every check and metric.\n";
-  return out.str();
-}
-
-namespace {
 
 void WriteTrials(const std::string& dir, const ReplicateResult& r) {
   core::CsvTable t(
@@ -338,7 +205,7 @@ std::vector<std::string> WriteReplicateOutputs(const std::string& dir,
       r.options.keep_traces ? WritePlots(dir, r) : std::vector<std::string>{};
   std::ostringstream md;
   md << "# volohm replicate\n\nversion " << core::Version() << "\n\n```\n"
-     << FormatReplicateReport(r, s) << "```\n\n";
+     << replicate::FormatReplicateReport(r, s) << "```\n\n";
   md << "Files: `summary.json` (complete, machine-readable), `trials.csv` (one "
         "row per trial), "
         "`episodes.csv` (per-episode traces around the event)";
