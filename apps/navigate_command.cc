@@ -8,6 +8,7 @@
 #include "core/atomic_file.h"
 #include "core/check.h"
 #include "core/progress.h"
+#include "navigation/builtin_scenarios.h"
 #include "navigation/navigation_config.h"
 #include "navigation/navigation_summary.h"
 #include "navigation/run_navigation.h"
@@ -33,17 +34,7 @@ struct NavigateFlags {
 
 int RunNavigate(const NavigateFlags& flags) {
   if (flags.list) {
-    for (const std::string& name : navigation::BuiltinScenarioNames()) {
-      try {
-        const navigation::NavScenario s =
-            navigation::BuiltinScenario(name, flags.data_dir);
-        std::cout << "builtin:" << name << "  " << s.rows << "x" << s.cols
-                  << "  " << s.description << "\n";
-      } catch (const core::InputError& e) {
-        std::cout << "builtin:" << name << "  unavailable: " << e.what()
-                  << "\n";
-      }
-    }
+    std::cout << navigation::DescribeBuiltinScenarios(flags.data_dir);
     return 0;
   }
   navigation::NavOptions options;

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "navigation/builtin_scenarios.h"
 #include "navigation/nav_world.h"
 
 namespace volohm {

@@ -1,6 +1,7 @@
 # The navigation stack: scenarios and built-ins, NavWorld, the subgoal
 # environment, the value prior, the controllers and RunNavigation.
 add_library(volohm_navigation
+  builtin_scenarios.cc
   internal/controller_support.cc
   learner_controller.cc
   nav_world.cc

@@ -98,14 +98,6 @@ NavScenario GridNavScenario(std::string name, std::string description,
                             std::vector<std::string> grid, core::Cell start,
                             core::Cell goal, std::vector<NavEvent> events);
 
-// "frozenlake4x4", "frozenlake8x8", "blocking-maze", "shortcut-maze",
-// "warehouse", "geb079".
-std::vector<std::string> BuiltinScenarioNames();
-// `data_dir` is where ../shared/data lies (geb079 reads octomap/geb079.bt
-// from it). Throws InputError for an unknown name, listing the known ones.
-NavScenario BuiltinScenario(const std::string& name,
-                            const std::string& data_dir);
-
 // Parses a scenario file; errors name the file, the line and what was
 // expected. A relative `octree` path is taken from the file's directory.
 NavScenario ParseScenario(const std::string& text, const std::string& source);

@@ -10,6 +10,7 @@
 #include "core/json_file.h"
 #include "core/rng.h"
 #include "core/split.h"
+#include "navigation/builtin_scenarios.h"
 
 namespace volohm::compare {
 namespace {

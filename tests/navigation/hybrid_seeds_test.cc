@@ -6,6 +6,7 @@
 
 #include "core/parallel.h"
 #include "core/statistics.h"
+#include "navigation/builtin_scenarios.h"
 #include "navigation/run_navigation.h"
 
 namespace volohm::navigation {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <memory>
 
+#include "navigation/builtin_scenarios.h"
 #include "planning/grid_astar.h"
 
 namespace volohm::navigation {

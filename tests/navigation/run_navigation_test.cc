@@ -5,6 +5,7 @@
 
 #include <limits>
 
+#include "navigation/builtin_scenarios.h"
 #include "planning/path_check.h"
 
 namespace volohm::navigation {

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "navigation/builtin_scenarios.h"
 #include "planning/grid_astar.h"
 
 namespace volohm::navigation {

@@ -1,5 +1,6 @@
 // The environment contract (tests/learning/environment_contract.h) over the
 // subgoal navigation environment, on two built-in worlds.
+#include "navigation/builtin_scenarios.h"
 #include "navigation/nav_world.h"
 #include "navigation/scenario.h"
 #include "navigation/subgoal_nav_env.h"

@@ -4,6 +4,7 @@
 
 #include "learning/agent_factory.h"
 #include "learning/episode.h"
+#include "navigation/builtin_scenarios.h"
 
 namespace volohm::navigation {
 namespace {
