@@ -260,4 +260,18 @@ class YamlReader {
   Section& section_;
 };
 
+// Applies the keys `text` holds over `options` (an options struct with a
+// Serialize, core/serialize.h); keys left out keep their values. Errors
+// name `source`, the line and the key.
+template <typename Options>
+void ReadYamlInto(const std::string& text, const std::string& source,
+                  Options& options) {
+  const YAML::Node root = ParseYaml(text, source);
+  if (root.IsNull()) return;
+  Section top(root, source, "");
+  YamlReader reader(top);
+  options.Serialize(&reader);
+  WithYamlErrors(source, [&] { top.Apply(); });
+}
+
 }  // namespace volohm::core

@@ -7,12 +7,7 @@ namespace volohm::navigation {
 
 void ApplyNavConfig(const std::string& text, const std::string& source,
                     NavOptions& o) {
-  const YAML::Node root = core::ParseYaml(text, source);
-  if (root.IsNull()) return;
-  core::Section top(root, source, "");
-  core::YamlReader reader(top);
-  o.Serialize(&reader);
-  core::WithYamlErrors(source, [&] { top.Apply(); });
+  core::ReadYamlInto(text, source, o);
   try {
     o.ValidateSettings();
   } catch (const core::InputError& e) {

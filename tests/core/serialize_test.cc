@@ -45,11 +45,7 @@ struct Toy {
 };
 
 void Read(const std::string& text, Toy& toy) {
-  const YAML::Node root = ParseYaml(text, "toy.yaml");
-  Section top(root, "toy.yaml", "");
-  YamlReader reader(top);
-  toy.Serialize(&reader);
-  WithYamlErrors("toy.yaml", [&] { top.Apply(); });
+  ReadYamlInto(text, "toy.yaml", toy);
 }
 
 TEST(JsonWriter, WritesEveryKeyButTheInputOnlyOnes) {
