@@ -50,6 +50,8 @@ int RunNavigate(const NavigateFlags& flags) {
     options.episodes = flags.episodes;
   }
   options.keep_beliefs = !flags.out.empty();
+  // A directory that cannot be made fails now, not after the run.
+  if (!flags.out.empty()) core::EnsureDirectory(flags.out);
   navigation::NavResult result;
   {
     const int budget = options.EpisodeBudget();
@@ -61,8 +63,8 @@ int RunNavigate(const NavigateFlags& flags) {
   }
   std::cout << navigation::FormatNavigateReport(result);
   if (!flags.out.empty()) {
-    std::cout << "Wrote " << flags.out << "/";
     const auto files = WriteNavigateOutputs(flags.out, result);
+    std::cout << "Wrote " << flags.out << "/";
     for (size_t i = 0; i < files.size(); ++i) {
       std::cout << (i ? ", " : "") << files[i];
     }

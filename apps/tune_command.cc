@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "apps/tune_report.h"
+#include "core/progress.h"
 #include "experiments/tune/tune_pipeline.h"
 
 namespace volohm::apps {
@@ -29,8 +30,16 @@ int Run(const CLI::App& command, TuneFlags flags) {
   if (command.count("--trials")) o.trials = flags.trials;
   if (command.count("--grid-search")) o.grid_search = flags.grid_search;
   if (command.count("--config")) o.config = flags.config;
-  o.show_progress = !flags.quiet;
-  const tune::TuneOutcome outcome = tune::RunTune(o);
+  std::unique_ptr<core::Progress> progress;
+  tune::TuneHooks hooks;
+  hooks.phase = [&](const std::string& phase, long runs) {
+    progress.reset();  // the last phase's final line
+    progress =
+        std::make_unique<core::Progress>("tune " + phase, runs, !flags.quiet);
+  };
+  hooks.run_finished = [&] { progress->Tick(); };
+  const tune::TuneOutcome outcome = tune::RunTune(o, hooks);
+  progress.reset();
   std::cout << tune::FormatTuneReport(outcome);
   if (!flags.out.empty()) {
     const auto written = WriteTuneOutputs(flags.out, outcome);

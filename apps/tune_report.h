@@ -3,7 +3,6 @@
 // and return_fits.png: decay fits of sample traces).
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 

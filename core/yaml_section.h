@@ -1,8 +1,8 @@
 // Reading YAML (and JSON, which YAML reads too) into options: one mapping at a
 // time, each key dispatched to its handler. Unknown keys, missing required
 // keys and values of the wrong type are InputErrors that name the file, the
-// line and what was expected. Internal to learning/: included from .cc files
-// only, so that yaml-cpp stays out of the public headers.
+// line and what was expected. Include it from .cc files only (the layers'
+// config readers), so that yaml-cpp stays out of their public headers.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -65,6 +65,9 @@ class Section {
                             << (prefix_.empty() ? "the document" : prefix_)
                             << " is not a mapping; expected key: value pairs");
   }
+  // Its handlers point at it until Apply().
+  Section(const Section&) = delete;
+  Section& operator=(const Section&) = delete;
 
   // Keys that must be present; Apply() names the first one missing.
   Section& Require(std::initializer_list<const char*> keys) {
@@ -198,15 +201,23 @@ inline nlohmann::json YamlToJson(const YAML::Node& node) {
 class YamlReader {
  public:
   explicit YamlReader(Section& section) : section_(section) {}
+  // Its handlers point at it until the section is applied.
+  YamlReader(const YamlReader&) = delete;
+  YamlReader& operator=(const YamlReader&) = delete;
 
   template <typename T>
   void Visit(const char* key, T& value) {
     section_.Field(key, value);
   }
+  // An unset optional is written as null, and null reads back as unset.
   template <typename T>
   void Visit(const char* key, std::optional<T>& value) {
     section_.Custom(key, [this, key, &value](const YAML::Node& node) {
-      value = section_.As<T>(node, key);
+      if (node.IsNull()) {
+        value.reset();
+      } else {
+        value = section_.As<T>(node, key);
+      }
     });
   }
   template <typename Enum>
@@ -219,7 +230,11 @@ class YamlReader {
   void Visit(const char* key, std::optional<Enum>& value,
              const EnumNames<Enum>& names) {
     section_.Custom(key, [this, key, &value, names](const YAML::Node& node) {
-      value = ChooseName(key, node, names);
+      if (node.IsNull()) {
+        value.reset();
+      } else {
+        value = ChooseName(key, node, names);
+      }
     });
   }
   template <typename T>

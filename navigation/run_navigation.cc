@@ -70,7 +70,8 @@ void NavOptions::Validate() const {
   ValidateSettings();
   // What grows with the scenario: two agents per learner or hybrid (its
   // pre-training and its recovering fork), and one belief per controller,
-  // filled over the map's whole height band (about 28 bytes per leaf voxel).
+  // filled over the map's whole height band (about 28 bytes per leaf voxel),
+  // three with keep_beliefs (the copies before and after the change).
   const double states = static_cast<double>(scenario.rows) * scenario.cols;
   const int actions = scenario.eight_connected ? 8 : 4;
   double bytes = 0;
@@ -82,7 +83,8 @@ void NavOptions::Validate() const {
   const double side = scenario.cell_size / scenario.voxel_size;
   const double layers =
       std::max(1.0, (scenario.z_max - scenario.z_min) / scenario.voxel_size);
-  bytes += controllers.size() * states * side * side * layers * 28;
+  const int beliefs = keep_beliefs ? 3 : 1;
+  bytes += beliefs * controllers.size() * states * side * side * layers * 28;
   std::ostringstream what;
   what << "scenario " << scenario.name << " (" << scenario.rows << " x "
        << scenario.cols << " cells, " << actions << " actions, "

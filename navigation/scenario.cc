@@ -12,9 +12,6 @@
 namespace volohm::navigation {
 namespace {
 
-using core::Section;
-using core::Where;
-
 core::Cell CellOf(const YAML::Node& node, const std::string& source,
                   const std::string& key) {
   VOLOHM_THROW_UNLESS(node.IsSequence() && node.size() == 2,

@@ -25,16 +25,17 @@ std::string MapBesideScenario(const std::string& scen,
   return beside.string();
 }
 
+std::vector<PlannerKind> OmplPlanners(const PlanJobOptions& job) {
+  std::vector<PlannerKind> ompl;
+  for (PlannerKind kind : job.planners) {
+    if (kind != PlannerKind::kAStar) ompl.push_back(kind);
+  }
+  return ompl;
+}
+
 void RunBenchmark(const PlanRunOptions& o, PlanRun& run,
                   const PlanHooks& hooks) {
-  VOLOHM_THROW_UNLESS(!o.benchmark_log.empty(),
-                      "--benchmark writes its log into --out DIR; give one");
-  std::vector<PlannerKind> ompl_planners;
-  for (PlannerKind kind : run.options.planners) {
-    if (kind != PlannerKind::kAStar) ompl_planners.push_back(kind);
-  }
-  VOLOHM_THROW_UNLESS(!ompl_planners.empty(),
-                      "--benchmark needs an OMPL planner in --planner");
+  const std::vector<PlannerKind> ompl_planners = OmplPlanners(run.options);
   const PlanningWorld& world = *run.world;
   const OmplPlannerOptions base =
       OmplOptionsFor(run.options, world, ompl_planners.front());
@@ -62,6 +63,15 @@ void RunBenchmark(const PlanRunOptions& o, PlanRun& run,
 
 }  // namespace
 
+void PlanRunOptions::Validate() const {
+  job.Validate();
+  if (benchmark_runs <= 0) return;
+  VOLOHM_THROW_UNLESS(!benchmark_log.empty(),
+                      "--benchmark writes its log into --out DIR; give one");
+  VOLOHM_THROW_UNLESS(!OmplPlanners(job).empty(),
+                      "--benchmark needs an OMPL planner in --planner");
+}
+
 PlanRun RunPlan(const PlanRunOptions& o, const PlanHooks& hooks) {
   PlanRun run;
   run.map = o.map;
@@ -83,8 +93,8 @@ PlanRun RunPlan(const PlanRunOptions& o, const PlanHooks& hooks) {
     if (run.map.empty()) run.map = MapBesideScenario(run.scenario, scenario);
   }
   VOLOHM_THROW_UNLESS(!run.map.empty(), "--map is required");
+  o.Validate();
   run.options = o.job;
-  run.options.Validate();
   SeedOmplProcess(run.options.ompl.seed);
 
   run.world = std::make_unique<PlanningWorld>(

@@ -26,6 +26,10 @@ struct PlanRunOptions {
   // planner on the first problem, its log at `benchmark_log` (a path).
   int benchmark_runs = 0;
   std::string benchmark_log;
+
+  // What needs no file: the job's options, and a benchmark's log path and
+  // OMPL planner. Throws InputError naming the flag.
+  void Validate() const;
 };
 
 struct PlanRun {

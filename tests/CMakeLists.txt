@@ -107,6 +107,7 @@ volohm_test(tune_tests LIB volohm_tune
   experiments/tune/decay_fit_test.cc
   experiments/tune/response_surface_test.cc
   experiments/tune/tune_data_test.cc
+  experiments/tune/tune_pipeline_test.cc
   experiments/tune/tune_test.cc)
 
 volohm_test(apps_tests LIB volohm_core

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -52,7 +54,9 @@ EventSpec EventSpec::FromJson(const nlohmann::json& j) {
   }
   const bool cells =
       j.is_array() && std::all_of(j.begin(), j.end(), [](const auto& e) {
-        return e.is_number_integer();
+        return e.is_number_integer() &&
+               e.template get<int64_t>() >= std::numeric_limits<int>::min() &&
+               e.template get<int64_t>() <= std::numeric_limits<int>::max();
       });
   VOLOHM_THROW_UNLESS(cells,
                       "expected a list of cells or auto, got " << j.dump());
@@ -72,16 +76,19 @@ ReplicateOptions ReplicateOptions::ResolvedConfig() const {
 }
 
 Protocol ParseProtocol(const std::string& text) {
-  if (text == "released") return Protocol::kReleased;
-  if (text == "corrected") return Protocol::kCorrected;
+  for (const auto& [name, protocol] : ProtocolNames()) {
+    if (text == name) return protocol;
+  }
   VOLOHM_THROW_UNLESS(
       false,
       "protocol '" << text << "' is unknown; expected corrected or released");
 }
 
 Criterion ParseCriterion(const std::string& text) {
-  if (text == "greedy") return Criterion::kGreedy;
-  if (text == "behaviour" || text == "behavior") return Criterion::kBehaviour;
+  for (const auto& [name, criterion] : CriterionNames()) {
+    if (text == name) return criterion;
+  }
+  if (text == "behavior") return Criterion::kBehaviour;  // the flag's alias
   VOLOHM_THROW_UNLESS(
       false,
       "criterion '" << text << "' is unknown; expected greedy or behaviour");

@@ -23,8 +23,7 @@ std::string Describe(const ReplicateResult& r) {
   std::ostringstream s;
   s << "FrozenLake " << o.map << (o.slippery ? " slippery" : " deterministic")
     << ", " << ProtocolName(o.protocol) << " protocol (ties "
-    << (o.ResolvedLearner().tie_break == learning::TieBreak::kFirst ? "first"
-                                                                    : "random")
+    << core::NameOf(o.ResolvedLearner().tie_break, learning::TieBreakNames())
     << ", terminals "
     << (o.ResolvedLearner().mask_terminals ? "masked" : "not masked")
     << ", budget " << o.ResolvedBudget() << "), " << o.trials

@@ -5,7 +5,6 @@
 #include <memory>
 
 #include "core/check.h"
-#include "core/progress.h"
 #include "core/split.h"
 #include "experiments/replicate/replicate_config.h"
 #include "navigation/navigation_config.h"
@@ -81,14 +80,20 @@ nlohmann::json Invocation(const TuneOptions& o, const SweepPlan& plan) {
 
 // The sweep's runs, and the reference learner's traces when the target has
 // one.
+// Starts a phase of `hooks` and returns its tick.
+Tick StartPhase(const TuneHooks& hooks, const std::string& phase, long runs) {
+  if (hooks.phase) hooks.phase(phase, runs);
+  return [&hooks] {
+    if (hooks.run_finished) hooks.run_finished();
+  };
+}
+
 TuneData RunSweep(const TuneTarget& target, const SweepPlan& plan,
-                  const TuneOptions& o) {
-  core::Progress progress(
-      "tune sweep",
+                  const TuneOptions& o, const TuneHooks& hooks) {
+  const Tick tick = StartPhase(
+      hooks, "sweep",
       static_cast<long>(plan.rates.size() + (target.reference ? 1 : 0)) *
-          plan.trials,
-      o.show_progress);
-  const auto tick = [&] { progress.Tick(); };
+          plan.trials);
   TuneData data = RunRateSweep(target, plan.rates, o.seed, plan.trials,
                                Traces::kKeep, tick);
   if (target.reference) {
@@ -100,20 +105,19 @@ TuneData RunSweep(const TuneTarget& target, const SweepPlan& plan,
 }
 
 GridSearch RunGridSearch(const TuneTarget& target, const SweepPlan& plan,
-                         const TuneOptions& o, const SurfaceFit& surface) {
+                         const TuneOptions& o, const SurfaceFit& surface,
+                         const TuneHooks& hooks) {
   const std::vector<double> fine =
       LogSpacedRates(plan.rates.front(), plan.rates.back(), plan.grid_search);
-  core::Progress progress("tune grid search",
-                          static_cast<long>(fine.size()) * plan.trials,
-                          o.show_progress);
+  const Tick tick = StartPhase(hooks, "grid search",
+                               static_cast<long>(fine.size()) * plan.trials);
   return SummarizeGridSearch(
-      RunRateSweep(target, fine, o.seed, plan.trials, Traces::kDrop,
-                   [&] { progress.Tick(); }),
+      RunRateSweep(target, fine, o.seed, plan.trials, Traces::kDrop, tick),
       surface);
 }
 
 Validation RunArms(const TuneTarget& target, const TuneOutcome& outcome,
-                   const TuneOptions& o) {
+                   const TuneOptions& o, const TuneHooks& hooks) {
   std::vector<std::pair<std::string, double>> arms = {
       {"default", outcome.default_rate},
       {"tuned", outcome.tuned_rate},
@@ -125,11 +129,9 @@ Validation RunArms(const TuneTarget& target, const TuneOutcome& outcome,
       outcome.data.decay == learning::VolitionalDecay::kMultiplicative) {
     arms.push_back({"entropy-matched", matched});
   }
-  core::Progress progress("tune validation",
-                          static_cast<long>(arms.size()) * o.validate,
-                          o.show_progress);
-  return RunValidation(target, arms, o.seed, o.validate,
-                       [&] { progress.Tick(); });
+  const Tick tick = StartPhase(hooks, "validation",
+                               static_cast<long>(arms.size()) * o.validate);
+  return RunValidation(target, arms, o.seed, o.validate, tick);
 }
 
 }  // namespace
@@ -155,7 +157,7 @@ void TuneOptions::Validate() const {
                                     "expected volitional or volitional-local");
 }
 
-TuneOutcome RunTune(const TuneOptions& o) {
+TuneOutcome RunTune(const TuneOptions& o, const TuneHooks& hooks) {
   const auto start = std::chrono::steady_clock::now();
   o.Validate();
   TuneAnalysisOptions analysis;
@@ -169,7 +171,7 @@ TuneOutcome RunTune(const TuneOptions& o) {
   std::unique_ptr<TuneTarget> target;
   if (o.sweep) {
     target = std::make_unique<TuneTarget>(SweepTarget(o));
-    outcome.data = RunSweep(*target, plan, o);
+    outcome.data = RunSweep(*target, plan, o, hooks);
   } else {
     outcome.data = ReadTuneData(o.from, o.agent);
     if (o.validate > 0) {
@@ -183,12 +185,12 @@ TuneOutcome RunTune(const TuneOptions& o) {
   outcome.default_rate = outcome.data.base_rate;
   if (plan.grid_search > 0) {
     outcome.grid_search =
-        RunGridSearch(*target, plan, o, outcome.analysis.surface);
+        RunGridSearch(*target, plan, o, outcome.analysis.surface, hooks);
   } else {
     outcome.grid_search.best = outcome.analysis.grid;
     outcome.grid_search.fit_evaluations = outcome.analysis.surface.runs;
   }
-  if (o.validate > 0) outcome.validation = RunArms(*target, outcome, o);
+  if (o.validate > 0) outcome.validation = RunArms(*target, outcome, o, hooks);
   outcome.invocation = Invocation(o, plan);
   outcome.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)

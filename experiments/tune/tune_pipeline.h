@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -35,10 +36,18 @@ struct TuneOptions {
   std::string model = "inverse-linear";  // or log-quadratic
   int threads = 1;                       // results do not depend on it
   std::string data_dir = "../shared/data";
-  bool show_progress = false;  // a progress line per phase on stderr
 
-  // Throws InputError naming the option and what was expected.
+  // Throws InputError naming the option and what was expected. The default
+  // is not valid: it names no source (neither `from` nor `sweep`).
   void Validate() const;
+};
+
+struct TuneHooks {
+  // At the start of each phase that runs trials ("sweep", "grid search",
+  // "validation"): its name and its number of runs.
+  std::function<void(const std::string& phase, long runs)> phase;
+  // After every run, from the thread that ran it.
+  std::function<void()> run_finished;
 };
 
 // The grid when `grid` is unset: seven log-spaced rates over two decades.
@@ -46,6 +55,6 @@ constexpr const char* kDefaultTuneGrid = "0.005:0.5:7";
 
 // Runs the whole pipeline; `invocation` in the outcome is the options as
 // resolved (the trials and grid-search size that ran).
-TuneOutcome RunTune(const TuneOptions& options);
+TuneOutcome RunTune(const TuneOptions& options, const TuneHooks& hooks = {});
 
 }  // namespace volohm::tune

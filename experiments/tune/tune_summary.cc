@@ -128,12 +128,12 @@ GridSearch SummarizeGridSearch(const TuneData& fine, const SurfaceFit& fitted) {
 }
 
 nlohmann::json TunedConfigJson(const TuneOutcome& o) {
-  nlohmann::json volitional;
+  nlohmann::json volitional = {
+      {"decay", core::NameOf(o.data.decay, learning::VolitionalDecayNames())}};
   if (o.data.decay == learning::VolitionalDecay::kMultiplicative) {
-    volitional = {{"decay", "multiplicative"},
-                  {"factor", std::exp(-o.tuned_rate)}};
+    volitional["factor"] = std::exp(-o.tuned_rate);
   } else {
-    volitional = {{"decay", "exponential"}, {"rate", o.tuned_rate}};
+    volitional["rate"] = o.tuned_rate;
   }
   return {{"volitional", volitional}};
 }

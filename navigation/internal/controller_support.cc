@@ -5,6 +5,14 @@
 #include <string>
 
 namespace volohm::navigation::internal {
+namespace {
+
+planning::Connectivity ConnectivityOf(const NavScenario& s) {
+  return s.eight_connected ? planning::Connectivity::kEight
+                           : planning::Connectivity::kFour;
+}
+
+}  // namespace
 
 void CopyFinalState(const NavWorld& world, NavControllerResult& result) {
   result.sensing_ms = world.timings().sensing_ms;
@@ -12,11 +20,6 @@ void CopyFinalState(const NavWorld& world, NavControllerResult& result) {
   result.checking_ms = world.timings().checking_ms;
   result.belief_after = world.abstraction().projection();
   result.belief_column_size = world.abstraction().column_size();
-}
-
-planning::Connectivity ConnectivityOf(const NavScenario& s) {
-  return s.eight_connected ? planning::Connectivity::kEight
-                           : planning::Connectivity::kFour;
 }
 
 double OptimalLength(const NavWorld& world) {

@@ -43,8 +43,6 @@ auto Timed(double& total_ms, F&& f) {
 // The world's timings and its belief at the end.
 void CopyFinalState(const NavWorld& world, NavControllerResult& result);
 
-planning::Connectivity ConnectivityOf(const NavScenario& s);
-
 // A* on the true cells, metres; NaN when the goal is cut off.
 double OptimalLength(const NavWorld& world);
 

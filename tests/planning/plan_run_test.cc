@@ -23,6 +23,10 @@ PlanRunOptions AStarOnArena() {
   return o;
 }
 
+TEST(PlanRunOptions, DefaultIsValid) {
+  EXPECT_NO_THROW(PlanRunOptions().Validate());
+}
+
 TEST(RunPlan, SolvesAScenariosProblemsAtTheirOptimum) {
   long announced = 0;
   int finished = 0;
