@@ -54,9 +54,10 @@ EventSpec EventSpec::FromJson(const nlohmann::json& j) {
   }
   const bool cells =
       j.is_array() && std::all_of(j.begin(), j.end(), [](const auto& e) {
-        return e.is_number_integer() &&
-               e.template get<int64_t>() >= std::numeric_limits<int>::min() &&
-               e.template get<int64_t>() <= std::numeric_limits<int>::max();
+        constexpr int64_t kMax = std::numeric_limits<int>::max();
+        if (e.is_number_unsigned()) return e.template get<uint64_t>() <= kMax;
+        return e.is_number_integer() && e.template get<int64_t>() <= kMax &&
+               e.template get<int64_t>() >= std::numeric_limits<int>::min();
       });
   VOLOHM_THROW_UNLESS(cells,
                       "expected a list of cells or auto, got " << j.dump());

@@ -65,6 +65,13 @@ TEST(ReplicateConfig, AgentsAndEventTakeTheirOwnSpellings) {
       ThrowsMessage<core::InputError>(
           HasSubstr("c.yaml:2: key 'event': expected a list of cells or "
                     "auto, got \"somewhere\"")));
+  for (const char* big : {"event: [4294967305]\n", "event: [-4294967296]\n",
+                          "event: [18446744073709551615]\n"}) {
+    EXPECT_THAT([&] { ApplyReplicateConfig(big, "c.yaml", o); },
+                ThrowsMessage<core::InputError>(
+                    HasSubstr("expected a list of cells or auto")))
+        << big;
+  }
   EXPECT_THAT(
       [&] { ApplyReplicateConfig("agents: [fixed, 3]\n", "c.yaml", o); },
       ThrowsMessage<core::InputError>(
