@@ -41,6 +41,12 @@ const char* NameOf(Enum value, const EnumNames<Enum>& names) {
   return "";
 }
 
+// `j` as text for a message: bytes that are not UTF-8 (a config may hold
+// any) become U+FFFD instead of throwing.
+inline std::string JsonText(const nlohmann::json& j) {
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 // Writes the keys into a JSON object.
 class JsonWriter {
  public:

@@ -258,6 +258,10 @@ class YamlReader {
       } catch (const InputError& e) {
         throw InputError(Where(section_.source(), node) + ": key '" +
                          section_.Path(key) + "': " + e.what());
+      } catch (const nlohmann::json::exception& e) {
+        throw InputError(Where(section_.source(), node) + ": key '" +
+                         section_.Path(key) +
+                         "': unexpected value: " + e.what());
       }
     });
   }

@@ -69,7 +69,7 @@ struct NavOptions {
           VOLOHM_THROW_UNLESS(j.is_string(),
                               "expected a comma-separated list of "
                               "controllers, got "
-                                  << j.dump());
+                                  << core::JsonText(j));
           controllers = ParseNavControllers(j.get<std::string>());
         });
     a->Visit("local_radius", local_radius);

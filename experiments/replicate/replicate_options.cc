@@ -36,8 +36,8 @@ std::vector<std::string> AgentsFromJson(const nlohmann::json& j) {
   const bool names =
       j.is_array() && std::all_of(j.begin(), j.end(),
                                   [](const auto& e) { return e.is_string(); });
-  VOLOHM_THROW_UNLESS(
-      names, "expected all or a list of agent names, got " << j.dump());
+  VOLOHM_THROW_UNLESS(names, "expected all or a list of agent names, got "
+                                 << core::JsonText(j));
   return j.get<std::vector<std::string>>();
 }
 
@@ -59,8 +59,8 @@ EventSpec EventSpec::FromJson(const nlohmann::json& j) {
         return e.is_number_integer() && e.template get<int64_t>() <= kMax &&
                e.template get<int64_t>() >= std::numeric_limits<int>::min();
       });
-  VOLOHM_THROW_UNLESS(cells,
-                      "expected a list of cells or auto, got " << j.dump());
+  VOLOHM_THROW_UNLESS(
+      cells, "expected a list of cells or auto, got " << core::JsonText(j));
   spec.cells = j.get<std::vector<int>>();
   return spec;
 }
