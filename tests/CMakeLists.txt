@@ -33,6 +33,7 @@ volohm_test(core_tests LIB volohm_core
   core/atomic_file_test.cc
   core/csv_table_test.cc
   core/frozen_lake_map_test.cc
+  core/gnuplot_test.cc
   core/image_test.cc
   core/info_metrics_test.cc
   core/memory_budget_test.cc
