@@ -1,5 +1,6 @@
 #include "core/atomic_file.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -13,10 +14,31 @@
 
 namespace volohm::core {
 
+namespace {
+
+// Creates a temporary beside `path` that did not exist before (O_EXCL, and
+// O_NOFOLLOW: a link planted under the name is refused, never followed).
+std::FILE* CreateTemporary(const std::string& path, std::string& temporary) {
+  const std::string stem = path + ".tmp." + std::to_string(::getpid()) + ".";
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    temporary = stem + std::to_string(attempt);
+    const int fd =
+        ::open(temporary.c_str(),
+               O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd >= 0) return ::fdopen(fd, "wb");
+    if (errno != EEXIST) break;
+  }
+  throw std::runtime_error(
+      path + ": cannot create a temporary beside it: " + std::strerror(errno));
+}
+
+}  // namespace
+
 void WriteFileAtomically(const std::string& path, const std::string& contents) {
-  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
-  std::FILE* file = std::fopen(temporary.c_str(), "wb");
+  std::string temporary;
+  std::FILE* file = CreateTemporary(path, temporary);
   if (file == nullptr) {
+    std::remove(temporary.c_str());
     throw std::runtime_error(
         path + ": cannot open for writing: " + std::strerror(errno));
   }

@@ -6,8 +6,11 @@
 
 namespace volohm::core {
 
-// Writes `contents` to `path` atomically. Throws std::runtime_error naming the
-// path on failure.
+// Writes `contents` to `path` atomically: to a new temporary beside it
+// (created exclusively, never through a link planted under its name), every
+// write, the flush, fsync and close checked, then renamed over `path`.
+// Throws std::runtime_error naming the path on failure (a full disk
+// included), leaving `path` as it was.
 void WriteFileAtomically(const std::string& path, const std::string& contents);
 
 // Creates `dir` and its parents if needed. Throws InputError naming the path on

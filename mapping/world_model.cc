@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/check.h"
 #include "mapping/internal/octree_file_check.h"
 
@@ -189,13 +190,13 @@ void WorldModel::Save(const std::string& path) const {
   VOLOHM_THROW_UNLESS(
       binary || full,
       path << ": unknown octree extension; expected .bt or .ot");
-  const std::string temporary = path + ".tmp";
-  const bool ok = binary ? impl_->tree->writeBinaryConst(temporary)
-                         : impl_->tree->write(temporary);
-  if (!ok || std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw std::runtime_error(path + ": cannot write the octree");
-  }
+  // Serialized in memory, then written through the one checked, exclusive,
+  // atomic writer (a fixed temporary name could be another user's symlink).
+  std::ostringstream data(std::ios::binary);
+  const bool ok =
+      binary ? impl_->tree->writeBinaryConst(data) : impl_->tree->write(data);
+  if (!ok) throw std::runtime_error(path + ": cannot serialize the octree");
+  core::WriteFileAtomically(path, data.str());
 }
 
 WorldModel WorldModel::Load(const std::string& path) {

@@ -1,6 +1,7 @@
 #include "core/atomic_file.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -24,6 +25,27 @@ std::string Read(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// Issue 21's symlink attack: another user plants a link where the
+// temporary would go. The writer neither follows it nor fails.
+TEST(AtomicFile, APlantedLinkIsNeitherFollowedNorOverwritten) {
+  namespace fs = std::filesystem;
+  const std::string dir = TempDir("atomic_link");
+  const std::string victim = dir + "/victim";
+  WriteFileAtomically(victim, "precious");
+  const std::string target = dir + "/out.bt";
+  for (const std::string& planted :
+       {target + ".tmp",
+        target + ".tmp." + std::to_string(::getpid()) + ".0"}) {
+    fs::create_symlink(victim, planted);
+  }
+  WriteFileAtomically(target, "new");
+  EXPECT_EQ(Read(target), "new");
+  EXPECT_EQ(Read(victim), "precious");
+  EXPECT_TRUE(
+      fs::is_symlink(target + ".tmp." + std::to_string(::getpid()) + ".0"));
+  fs::remove_all(dir);
 }
 
 TEST(AtomicFile, WritesContentsAndLeavesNoTemporary) {

@@ -75,6 +75,27 @@ TEST(WorldModel, SavesAndLoadsBothFormats) {
   }
 }
 
+// Issue 21: `map convert 4x4 out.bt` overwrote whatever another user's
+// `out.bt.tmp` link pointed at. Now the link is left alone.
+TEST(WorldModel, SavingNeverFollowsALinkAtTheOldTemporaryName) {
+  WorldModel model;
+  core::Rng rng(3);
+  model.Insert(WallScan(rng));
+  const std::string victim = TempPath("victim.txt");
+  { std::ofstream(victim) << "precious"; }
+  const std::string path = TempPath("linked.bt");
+  std::filesystem::remove(path + ".tmp");
+  std::filesystem::create_symlink(victim, path + ".tmp");
+  model.Save(path);
+  std::ifstream in(victim);
+  std::string text;
+  std::getline(in, text);
+  EXPECT_EQ(text, "precious");
+  EXPECT_EQ(WorldModel::Load(path).num_occupied_leaves(),
+            model.num_occupied_leaves());
+  std::filesystem::remove(path + ".tmp");
+}
+
 // OctoMap's own sample: a scanned building floor at 0.08 m.
 TEST(WorldModel, LoadsGeb079) {
   const WorldModel model =
