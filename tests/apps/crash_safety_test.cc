@@ -51,7 +51,7 @@ nlohmann::json Summary(const std::string& dir) {
 // Every output in `dir` is whole: JSON parses, CSV rows match their header,
 // PNGs end in their IEND chunk, text files are not empty, and a JSON-lines
 // log's complete lines parse (its last line may be torn). A killed writer's
-// temporaries (NAME.tmp.PID) are skipped.
+// temporaries (NAME.tmp.PID.N) are skipped.
 void ExpectWholeFiles(const std::string& dir, const std::string& context) {
   if (!fs::exists(dir)) return;
   for (const auto& entry : fs::directory_iterator(dir)) {
