@@ -47,6 +47,16 @@ inline std::string JsonText(const nlohmann::json& j) {
   return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
+// The value named `name`, or none.
+template <typename Enum>
+std::optional<Enum> ValueNamed(const std::string& name,
+                               const EnumNames<Enum>& names) {
+  for (const auto& [n, e] : names) {
+    if (name == n) return e;
+  }
+  return std::nullopt;
+}
+
 // Writes the keys into a JSON object.
 class JsonWriter {
  public:

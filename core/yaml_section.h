@@ -155,12 +155,11 @@ class Section {
 
 template <typename Enum>
 inline Enum Choose(const Section& s, const std::string& key,
-                   const std::string& value,
-                   const std::vector<std::pair<std::string, Enum>>& choices) {
+                   const std::string& value, const EnumNames<Enum>& choices) {
+  if (const std::optional<Enum> e = ValueNamed(value, choices)) return *e;
   std::string names;
   for (const auto& [name, e] : choices) {
-    if (name == value) return e;
-    names += (names.empty() ? "" : ", ") + name;
+    names += (names.empty() ? "" : ", ") + std::string(name);
   }
   VOLOHM_THROW_UNLESS(false, s.source() << ": key '" << s.Path(key)
                                         << "' has the value '" << value
@@ -270,10 +269,7 @@ class YamlReader {
   template <typename Enum>
   Enum ChooseName(const char* key, const YAML::Node& node,
                   const EnumNames<Enum>& names) const {
-    std::vector<std::pair<std::string, Enum>> choices;
-    for (const auto& [name, e] : names) choices.emplace_back(name, e);
-    return Choose<Enum>(section_, key, section_.As<std::string>(node, key),
-                        choices);
+    return Choose(section_, key, section_.As<std::string>(node, key), names);
   }
 
   Section& section_;

@@ -77,8 +77,8 @@ ReplicateOptions ReplicateOptions::ResolvedConfig() const {
 }
 
 Protocol ParseProtocol(const std::string& text) {
-  for (const auto& [name, protocol] : ProtocolNames()) {
-    if (text == name) return protocol;
+  if (const auto protocol = core::ValueNamed(text, ProtocolNames())) {
+    return *protocol;
   }
   VOLOHM_THROW_UNLESS(
       false,
@@ -86,8 +86,8 @@ Protocol ParseProtocol(const std::string& text) {
 }
 
 Criterion ParseCriterion(const std::string& text) {
-  for (const auto& [name, criterion] : CriterionNames()) {
-    if (text == name) return criterion;
+  if (const auto criterion = core::ValueNamed(text, CriterionNames())) {
+    return *criterion;
   }
   if (text == "behavior") return Criterion::kBehaviour;  // the flag's alias
   VOLOHM_THROW_UNLESS(
