@@ -2,6 +2,7 @@ add_executable(volohm
   compare_command.cc
   compare_report.cc
   main.cc
+  strict_numbers.cc
   map_command.cc
   navigate_command.cc
   navigate_report.cc

@@ -9,6 +9,7 @@
 #include "apps/navigate_command.h"
 #include "apps/plan_command.h"
 #include "apps/replicate_command.h"
+#include "apps/strict_numbers.h"
 #include "apps/tune_command.h"
 #include "core/check.h"
 #include "core/version.h"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   const auto navigate = volohm::apps::AddNavigateCommand(app);
   const auto compare = volohm::apps::AddCompareCommand(app);
   const auto tune = volohm::apps::AddTuneCommand(app);
+  volohm::apps::MakeNumbersStrict(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -58,7 +58,7 @@ int Run(const CLI::App& command, const ReplicateFlags& flags) {
   if (given("--criterion"))
     options.criterion = replicate::ParseCriterion(flags.criterion);
   if (given("--budget")) options.budget = flags.budget;
-  if (given("--no-traces")) options.keep_traces = false;
+  if (given("--no-traces")) options.keep_traces = !flags.no_traces;
   if (given("--event")) {
     options.event = replicate::ParseEventSpec(
         flags.event, replicate::LoadReplicateMap(options.map));
@@ -107,15 +107,8 @@ std::function<int()> AddReplicateCommand(CLI::App& app) {
                   "dyna-q, dyna-q-plus (default: fixed,random,volitional)");
   cmd->add_option("--trials", flags->trials, "trials per agent (default 50)");
   cmd->add_option(
-         "--seed", flags->seed,
-         "base seed, >= 0; trial seeds derive from it (default 20250831)")
-      ->check(CLI::Validator(
-          [](std::string& value) {
-            return !value.empty() && value[0] == '-'
-                       ? "expected a seed >= 0, got " + value
-                       : std::string();
-          },
-          "SEED >= 0"));
+      "--seed", flags->seed,
+      "base seed, >= 0; trial seeds derive from it (default 20250831)");
   cmd->add_option("--threads", flags->threads,
                   "worker threads; results do not depend on it")
       ->capture_default_str();

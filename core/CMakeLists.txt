@@ -2,6 +2,7 @@ add_library(volohm_core
   atomic_file.cc
   check.cc
   csv_table.cc
+  decimal.cc
   frozen_lake_map.cc
   gnuplot.cc
   info_metrics.cc

@@ -16,6 +16,13 @@ namespace volohm::core {
 // has no NaN).
 void WriteJsonAtomically(const std::string& path, const nlohmann::json& value);
 
+// `text` (from `source`, a path) as a JSON object. Throws InputError naming
+// `source` when it is not valid JSON, not an object, or holds a key twice in
+// one object (nlohmann alone keeps the last).
+nlohmann::json ParseJsonObject(const std::string& text,
+                               const std::string& source,
+                               const std::string& what);
+
 // A JSON number, or null when `value` is NaN or infinite.
 nlohmann::json JsonNumber(double value);
 

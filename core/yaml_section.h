@@ -7,7 +7,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -17,6 +19,7 @@
 #include <vector>
 
 #include "core/check.h"
+#include "core/decimal.h"
 #include "core/serialize.h"
 
 namespace volohm::core {
@@ -51,6 +54,41 @@ void WithYamlErrors(const std::string& source, Read&& read) {
     VOLOHM_THROW_UNLESS(false, source << ":" << e.mark.line + 1
                                       << ": unexpected YAML: " << e.msg);
   }
+}
+
+// The number a YAML scalar holds, read strictly (core/decimal.h: decimal
+// only, finite) and checked against T's range. yaml-cpp alone reads "010"
+// as octal and ".nan" as a number. `key` names the value in the error.
+template <typename T>
+T YamlNumber(const YAML::Node& value, const std::string& source,
+             const std::string& key) {
+  static_assert(std::is_arithmetic_v<T> && !std::is_same_v<T, bool>);
+  using Limits = std::numeric_limits<T>;
+  const std::string text = value.IsScalar() ? value.Scalar() : "";
+  std::ostringstream expected;
+  if constexpr (std::is_floating_point_v<T>) {
+    if (const auto v = ParseDecimalReal(text);
+        v && std::abs(*v) <= Limits::max()) {
+      return static_cast<T>(*v);
+    }
+    expected << "a number: finite, in decimal";
+  } else if constexpr (std::is_unsigned_v<T>) {
+    if (const auto v = ParseDecimalCount(text); v && *v <= Limits::max()) {
+      return static_cast<T>(*v);
+    }
+    expected << "an integer in [0, " << +Limits::max() << "], in decimal";
+  } else {
+    if (const auto v = ParseDecimalInteger(text);
+        v && *v >= Limits::min() && *v <= Limits::max()) {
+      return static_cast<T>(*v);
+    }
+    expected << "an integer in [" << +Limits::min() << ", " << +Limits::max()
+             << "], in decimal";
+  }
+  VOLOHM_THROW_UNLESS(false, Where(source, value)
+                                 << ": key '" << key << "' has the value '"
+                                 << YAML::Dump(value) << "'; expected "
+                                 << expected.str());
 }
 
 // Reads one mapping, dispatching each key to its handler; unknown keys are
@@ -90,7 +128,7 @@ class Section {
   }
 
   void Apply() {
-    std::set<std::string> seen;
+    std::map<std::string, YAML::Node> seen;
     for (const auto& item : node_) {
       VOLOHM_THROW_UNLESS(
           item.first.IsScalar(),
@@ -98,13 +136,19 @@ class Section {
               << ": a key of '" << (prefix_.empty() ? "the file" : prefix_)
               << "' is '" << YAML::Dump(item.first) << "'; expected a name");
       const std::string key = item.first.as<std::string>();
+      const auto first = seen.find(key);
+      VOLOHM_THROW_UNLESS(
+          first == seen.end(),
+          Where(source_, item.first)
+              << ": key '" << Path(key) << "' appears again (first at line "
+              << first->second.Mark().line + 1 << "); expected each key once");
       const auto handler = handlers_.find(key);
       VOLOHM_THROW_UNLESS(handler != handlers_.end(),
                           Where(source_, item.first)
                               << ": unknown key '" << Path(key)
                               << "'; expected one of " << KnownKeys());
+      seen.emplace(key, item.first);
       handler->second(item.second);
-      seen.insert(key);
     }
     for (const std::string& key : required_) {
       VOLOHM_THROW_UNLESS(seen.count(key), Where(source_, node_)
@@ -120,6 +164,9 @@ class Section {
 
   template <typename T>
   T As(const YAML::Node& value, const std::string& key) const {
+    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+      return YamlNumber<T>(value, source_, Path(key));
+    }
     try {
       return value.as<T>();
     } catch (const YAML::Exception&) {
@@ -134,8 +181,6 @@ class Section {
   template <typename T>
   static const char* TypeName() {
     if constexpr (std::is_same_v<T, bool>) return "true or false";
-    if constexpr (std::is_integral_v<T>) return "an integer";
-    if constexpr (std::is_floating_point_v<T>) return "a number";
     if constexpr (std::is_same_v<T, std::string>) return "a string";
     return "a list of strings";
   }
@@ -167,13 +212,22 @@ inline Enum Choose(const Section& s, const std::string& key,
 }
 
 // A YAML (or JSON) node as JSON: mappings and sequences as they are; a
-// quoted scalar is a string, an unquoted one the first of an integer, a
-// number, true or false, and a string that it reads as.
+// quoted scalar is a string, an unquoted one the first of a decimal integer,
+// a finite decimal number, true or false, and a string that it reads as (so
+// "010" and ".nan" stay strings, and a reader expecting a number refuses
+// them).
 inline nlohmann::json YamlToJson(const YAML::Node& node) {
   if (node.IsMap()) {
     nlohmann::json out = nlohmann::json::object();
+    std::map<std::string, int> lines;
     for (const auto& item : node) {
-      out[item.first.as<std::string>()] = YamlToJson(item.second);
+      const std::string key = item.first.as<std::string>();
+      const int line = item.first.Mark().line + 1;
+      const auto [first, fresh] = lines.emplace(key, line);
+      VOLOHM_THROW_UNLESS(fresh, "'" << key << "' appears on line "
+                                     << first->second << " and again on line "
+                                     << line << "; expected each key once");
+      out[key] = YamlToJson(item.second);
     }
     return out;
   }
@@ -185,11 +239,10 @@ inline nlohmann::json YamlToJson(const YAML::Node& node) {
   if (!node.IsScalar()) return nullptr;
   const std::string text = node.Scalar();
   if (node.Tag() == "!") return text;  // quoted
-  long long integer = 0;
-  double number = 0;
+  if (const auto integer = ParseDecimalInteger(text)) return *integer;
+  if (const auto count = ParseDecimalCount(text)) return *count;
+  if (const auto number = ParseDecimalReal(text)) return *number;
   bool flag = false;
-  if (YAML::convert<long long>::decode(node, integer)) return integer;
-  if (YAML::convert<double>::decode(node, number)) return number;
   if (YAML::convert<bool>::decode(node, flag)) return flag;
   return text;
 }

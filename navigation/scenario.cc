@@ -18,15 +18,8 @@ core::Cell CellOf(const YAML::Node& node, const std::string& source,
                       core::Where(source, node)
                           << ": key '" << key << "' has the value '"
                           << YAML::Dump(node) << "'; expected [row, col]");
-  try {
-    return {node[0].as<int>(), node[1].as<int>()};
-  } catch (const YAML::Exception&) {
-    VOLOHM_THROW_UNLESS(false, core::Where(source, node)
-                                   << ": key '" << key << "' has the value '"
-                                   << YAML::Dump(node)
-                                   << "'; expected [row, col] integers");
-  }
-  return {};
+  return {core::YamlNumber<int>(node[0], source, key + "[0]"),
+          core::YamlNumber<int>(node[1], source, key + "[1]")};
 }
 
 std::vector<core::Cell> CellsOf(const YAML::Node& node,
@@ -251,7 +244,10 @@ NavScenario ParseScenario(const std::string& text, const std::string& source) {
                                   o.IsSequence() && o.size() == 2,
                                   core::Where(source, o)
                                       << ": key 'world.origin' expects [x, y]");
-                              s.origin = {o[0].as<double>(), o[1].as<double>()};
+                              s.origin = {core::YamlNumber<double>(
+                                              o[0], source, "world.origin[0]"),
+                                          core::YamlNumber<double>(
+                                              o[1], source, "world.origin[1]")};
                             })
                     .Field("rows", s.rows)
                     .Field("cols", s.cols)

@@ -32,6 +32,7 @@ endfunction()
 volohm_test(core_tests LIB volohm_core
   core/atomic_file_test.cc
   core/csv_table_test.cc
+  core/decimal_test.cc
   core/frozen_lake_map_test.cc
   core/gnuplot_test.cc
   core/image_test.cc

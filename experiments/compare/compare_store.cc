@@ -46,8 +46,8 @@ CompareManifest CompareManifest::FromJson(const nlohmann::json& j,
 
 CompareManifest CompareManifest::Load(const std::string& dir) {
   const std::string path = dir + "/manifest.json";
-  return FromJson(nlohmann::json::parse(core::ReadTextFile(path, "manifest"),
-                                        nullptr, false),
+  return FromJson(core::ParseJsonObject(core::ReadTextFile(path, "manifest"),
+                                        path, "manifest"),
                   path);
 }
 

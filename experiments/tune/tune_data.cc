@@ -19,11 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 nlohmann::json ReadJson(const std::string& path, const std::string& what) {
-  const std::string text = core::ReadTextFile(path, what);
-  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-  VOLOHM_THROW_UNLESS(!j.is_discarded() && j.is_object(),
-                      path << ": the " << what << " is not a JSON object");
-  return j;
+  return core::ParseJsonObject(core::ReadTextFile(path, what), path, what);
 }
 
 void RequireSchema(const nlohmann::json& j, const std::string& path) {

@@ -47,9 +47,8 @@ SweepPlan PlanSweep(const TuneOptions& o) {
   if (!o.sweep) return plan;
   plan.rates = ParseRateGrid(o.grid.value_or(kDefaultTuneGrid), "--grid");
   const bool navigation = !o.scenario.empty();
-  plan.trials = o.trials.value_or(0) > 0
-                    ? *o.trials
-                    : (navigation ? kNavigationTrials : kFrozenLakeTrials);
+  plan.trials =
+      o.trials.value_or(navigation ? kNavigationTrials : kFrozenLakeTrials);
   plan.grid_search =
       o.grid_search.value_or(-1) >= 0
           ? *o.grid_search
@@ -147,6 +146,8 @@ void TuneOptions::Validate() const {
       sweep || (!grid && !map && !trials && !grid_search && !config),
       "--grid, --map, --trials, --grid-search and --config belong to "
       "--sweep; --from reads them from the logs");
+  VOLOHM_THROW_UNLESS(!trials || *trials >= 1,
+                      "--trials " << *trials << ": expected >= 1");
   VOLOHM_THROW_UNLESS(validate >= 0,
                       "--validate " << validate << ": expected >= 0");
   VOLOHM_THROW_UNLESS(threads >= 1,

@@ -176,9 +176,23 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"flag", "replicate --trails 5", "--trails"},
         BadInput{"zero_trials", "replicate --trials 0",
                  "trials = 0 is invalid"},
-        BadInput{"text_trials", "replicate --trials abc", "--trials = abc"},
+        BadInput{"text_trials", "replicate --trials abc",
+                 "--trials: 'abc': expected an integer in decimal"},
+        BadInput{"octal_trials", "replicate --trials 010",
+                 "--trials: '010': expected an integer in decimal (no "
+                 "leading zero)"},
+        BadInput{"hex_trials", "replicate --trials 0x10",
+                 "--trials: '0x10': expected an integer"},
+        BadInput{"fraction_trials", "replicate --trials 2.5",
+                 "--trials: '2.5': expected an integer"},
         BadInput{"negative_seed", "replicate --seed -1",
-                 "--seed: expected a seed >= 0, got -1"},
+                 "--seed: '-1': expected an integer >= 0"},
+        BadInput{"empty_seed", "replicate --seed ''",
+                 "--seed: '': expected an integer >= 0"},
+        BadInput{"overflowing_seed", "replicate --seed 18446744073709551616",
+                 "at most 2^64 - 1"},
+        BadInput{"overflowing_trials", "replicate --trials 2147483648",
+                 "--trials"},
         BadInput{"zero_threads", "replicate --threads 0",
                  "threads = 0 is invalid"},
         BadInput{"negative_budget", "replicate --budget -5",
@@ -203,7 +217,17 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"nan_config",
                  "replicate --config " +
                      WriteFile("nan.yaml", "volitional: {factor: .nan}\n"),
-                 "volitional.factor = nan is invalid"},
+                 "nan.yaml:1: key 'volitional.factor' has the value '.nan'; "
+                 "expected a number: finite, in decimal"},
+        BadInput{
+            "octal_config",
+            "replicate --config " + WriteFile("octal.yaml", "trials: 010\n"),
+            "octal.yaml:1: key 'trials' has the value '010'"},
+        BadInput{"duplicate_key",
+                 "replicate --config " +
+                     WriteFile("twice.yaml", "trials: 3\nseed: 1\ntrials: 4\n"),
+                 "twice.yaml:3: key 'trials' appears again (first at line "
+                 "1); expected each key once"},
         BadInput{"zero_alpha",
                  "replicate --config " +
                      WriteFile("alpha.yaml", "learner: {alpha: 0}\n"),

@@ -91,9 +91,37 @@ TEST(YamlReader, NamesTheKeyTheLineAndWhatWasExpected) {
                   "toy.yaml:3: key 'cells': expected a list, got 5")));
 }
 
+TEST(YamlReader, NumbersAreDecimalFiniteAndInRange) {
+  Toy toy;
+  for (const char* text : {"count: 010\n", "count: 0x1f\n", "count: 1e3\n",
+                           "count: \n", "count: 99999999999\n", "limit: .nan\n",
+                           "limit: .inf\n", "limit: 0x1p3\n", "limit: [1]\n"}) {
+    EXPECT_THAT([&] { Read(text, toy); },
+                ThrowsMessage<InputError>(HasSubstr(": key '")))
+        << text;
+  }
+  Read("count: -3\nlimit: 2.5e-1\n", toy);
+  EXPECT_EQ(toy.count, -3);
+  EXPECT_EQ(toy.limit, 0.25);
+}
+
+TEST(YamlReader, ADuplicateKeyNamesBothLines) {
+  Toy toy;
+  EXPECT_THAT(
+      [&] { Read("count: 1\ninner: {gain: 2, gain: 3}\n", toy); },
+      ThrowsMessage<InputError>(HasSubstr(
+          "toy.yaml:2: key 'inner.gain' appears again (first at line 2)")));
+  EXPECT_THAT(
+      [] { YamlToJson(YAML::Load("a: 1\nb: 2\na: 3\n")); },
+      ThrowsMessage<InputError>(HasSubstr(
+          "'a' appears on line 1 and again on line 3; expected each key "
+          "once")));
+}
+
 TEST(YamlToJson, QuotedScalarsStayStrings) {
-  EXPECT_EQ(YamlToJson(YAML::Load("[3, '3', 2.5, true, auto]")),
-            nlohmann::json::parse(R"([3, "3", 2.5, true, "auto"])"));
+  EXPECT_EQ(
+      YamlToJson(YAML::Load("[3, '3', 2.5, true, auto, 010, .nan]")),
+      nlohmann::json::parse(R"([3, "3", 2.5, true, "auto", "010", ".nan"])"));
 }
 
 }  // namespace
