@@ -25,8 +25,8 @@ void RequireMemory(double bytes, const std::string& what) {
   VOLOHM_THROW_UNLESS(
       bytes <= cap, what << " needs about " << FormatBytes(bytes)
                          << ", more than the memory cap of " << FormatBytes(cap)
-                         << "; use a coarser abstraction (or fewer "
-                            "threads), or raise the cap with "
+                         << "; make the input smaller or coarser (or use "
+                            "fewer threads), or raise the cap with "
                             "VOLOHM_MEMORY_CAP_MB");
 }
 

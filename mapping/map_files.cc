@@ -7,7 +7,9 @@
 #include "core/atomic_file.h"
 #include "core/check.h"
 #include "core/frozen_lake_map.h"
+#include "core/memory_budget.h"
 #include "core/png_file.h"
+#include "core/text_table.h"
 #include "mapping/grid_abstraction.h"
 #include "mapping/movingai.h"
 #include "mapping/world_model.h"
@@ -209,9 +211,40 @@ void RenderTopDown(const TopDownMap& map, const std::string& png_path,
   DrawTopDown(map, max_side).image.WritePng(png_path);
 }
 
+void RequireGridFitsOctree(int rows, int cols, const GridWorldOptions& world,
+                           double resolution) {
+  const double half = OctreeHalfExtent(resolution);
+  const double width = cols * world.cell_size, depth = rows * world.cell_size;
+  const double top = world.floor_z + world.obstacle_height;
+  VOLOHM_THROW_UNLESS(
+      std::max(width, depth) < half && std::abs(world.floor_z) < half &&
+          std::abs(top) < half,
+      "a grid of " << rows << " x " << cols << " cells of " << world.cell_size
+                   << " m, " << world.obstacle_height << " m high, spans [0, "
+                   << std::max(width, depth) << "] x [" << world.floor_z << ", "
+                   << top << "] m; an octree of " << resolution
+                   << " m voxels holds only (-" << half << ", " << half
+                   << ") m on each axis (2^16 voxels); expected a coarser "
+                      "resolution, smaller cells or lower obstacles");
+  // Every voxel of the grid's height is set before the octree is pruned.
+  const auto per_cell = [&](double metres) {
+    return std::ceil(metres / resolution);
+  };
+  const double voxels = static_cast<double>(rows) * cols *
+                        per_cell(world.cell_size) * per_cell(world.cell_size) *
+                        per_cell(world.obstacle_height);
+  std::ostringstream what;
+  what << "an octree of " << rows << " x " << cols << " cells of "
+       << world.cell_size << " m, " << world.obstacle_height << " m high, at "
+       << resolution << " m voxels (" << core::Fixed(voxels, 0) << " voxels)";
+  core::RequireMemory(voxels * kBytesPerOctreeVoxel, what.str());
+}
+
 WorldModel GridToOctree(const core::Grid<uint8_t>& blocked,
                         const GridWorldOptions& world, double resolution) {
   world.Validate();
+  CheckOctreeResolution(resolution, "the octree resolution");
+  RequireGridFitsOctree(blocked.rows(), blocked.cols(), world, resolution);
   WorldModelOptions options;
   options.resolution = resolution;
   WorldModel model(options);

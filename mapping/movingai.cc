@@ -102,6 +102,11 @@ MovingAiMap ParseMovingAiMap(std::string_view text, const std::string& source) {
   VOLOHM_THROW_UNLESS(lines[3] == "map", source
                                              << ":4: '" << lines[3]
                                              << "'; expected the line 'map'");
+  // The rows must be there before the grid is allocated: a header may claim
+  // any size.
+  VOLOHM_THROW_UNLESS(lines.size() - 4 >= static_cast<size_t>(height),
+                      source << ": the map has " << lines.size() - 4
+                             << " rows; the header declares height " << height);
   map.cells = core::Grid<char>(height, width, '@');
   int rows = 0;
   for (size_t i = 4; i < lines.size(); ++i) {

@@ -41,8 +41,13 @@ void Beam(const GroundTruthWorld& world, const Eigen::Vector3d& direction,
 }  // namespace
 
 void LidarOptions::Validate() const {
-  VOLOHM_THROW_UNLESS(beams > 0,
-                      "lidar.beams = " << beams << " is invalid; expected > 0");
+  VOLOHM_THROW_UNLESS(beams > 0 && beams <= kMaxLidarBeams,
+                      "lidar.beams = " << beams << " is invalid; expected [1, "
+                                       << kMaxLidarBeams << "]");
+  VOLOHM_THROW_UNLESS(std::isfinite(mount_height),
+                      "lidar.mount_height = " << mount_height
+                                              << " is invalid; expected "
+                                                 "finite metres");
   VOLOHM_THROW_UNLESS(
       std::isfinite(field_of_view) && field_of_view > 0 &&
           field_of_view <= 2 * M_PI,
@@ -53,8 +58,15 @@ void LidarOptions::Validate() const {
 
 void DepthCameraOptions::Validate() const {
   VOLOHM_THROW_UNLESS(
-      rows > 0 && cols > 0,
-      "depth.rows x cols = " << rows << " x " << cols << " is invalid");
+      rows > 0 && cols > 0 && static_cast<long>(rows) * cols <= kMaxDepthPixels,
+      "depth.rows x cols = " << rows << " x " << cols
+                             << " is invalid; expected at least 1 x 1 and at "
+                                "most "
+                             << kMaxDepthPixels << " pixels");
+  VOLOHM_THROW_UNLESS(std::isfinite(mount_height),
+                      "depth.mount_height = " << mount_height
+                                              << " is invalid; expected "
+                                                 "finite metres");
   VOLOHM_THROW_UNLESS(vertical_fov > 0 && vertical_fov < M_PI &&
                           horizontal_fov > 0 && horizontal_fov < M_PI,
                       "depth fields of view "

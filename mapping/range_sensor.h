@@ -27,6 +27,12 @@ struct Scan {
   double max_range = 0;
 };
 
+// Bounds on a scan's size (each beam is a ray cast and a ray through the
+// octree): ten times the beams of a dense real lidar sweep, and of a
+// 1280 x 720 depth image.
+inline constexpr int kMaxLidarBeams = 100000;
+inline constexpr long kMaxDepthPixels = 10 * 1280 * 720;
+
 struct LidarOptions {
   int beams = 180;
   double field_of_view = 2 * M_PI;  // radians, centred on the heading

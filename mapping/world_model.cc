@@ -4,19 +4,32 @@
 #include <octomap/OcTree.h>
 
 #include <cmath>
-#include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "core/atomic_file.h"
 #include "core/check.h"
+#include "core/text_file.h"
 #include "mapping/internal/octree_file_check.h"
 
 namespace volohm::mapping {
 
+double OctreeHalfExtent(double resolution) {
+  constexpr double kKeysPerHalfAxis = 32768;  // OctoMap's tree_max_val
+  return kKeysPerHalfAxis * resolution;
+}
+
+void CheckOctreeResolution(double resolution, const std::string& what) {
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(resolution) && resolution >= kMinOctreeResolution &&
+          resolution <= kMaxOctreeResolution,
+      what << " = " << resolution << " m is outside [" << kMinOctreeResolution
+           << ", " << kMaxOctreeResolution
+           << "] m; expected an octree resolution in it");
+}
+
 void WorldModelOptions::Validate() const {
-  VOLOHM_THROW_UNLESS(std::isfinite(resolution) && resolution > 0,
-                      "world_model.resolution = "
-                          << resolution << " is invalid; expected metres > 0");
+  CheckOctreeResolution(resolution, "world_model.resolution");
   VOLOHM_THROW_UNLESS(prob_hit > 0.5 && prob_hit < 1,
                       "world_model.prob_hit = "
                           << prob_hit << " is invalid; expected (0.5, 1)");
@@ -45,6 +58,32 @@ Eigen::Vector3d ToEigen(const octomap::point3d& p) {
 octomap::point3d ToOctomap(const Eigen::Vector3d& p) {
   return octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
                           static_cast<float>(p.z()));
+}
+
+// Holds std::cerr's output for its lifetime (and drops it). Not for threads
+// that write to std::cerr meanwhile: loads run before any progress line.
+class QuietCerr {
+ public:
+  QuietCerr() : saved_(std::cerr.rdbuf(sink_.rdbuf())) {}
+  ~QuietCerr() { std::cerr.rdbuf(saved_); }
+  QuietCerr(const QuietCerr&) = delete;
+  QuietCerr& operator=(const QuietCerr&) = delete;
+
+ private:
+  std::ostringstream sink_;
+  std::streambuf* saved_;
+};
+
+// `box` cut to the octree's key range (a margin of a hundredth of a voxel
+// keeps float rounding inside it); empty when it lies wholly outside.
+// OctoMap's box iterators are undefined for corners outside the range.
+std::optional<Box> ClipToOctree(const Box& box, double resolution) {
+  const double h = OctreeHalfExtent(resolution) - resolution / 100;
+  Box clipped;
+  clipped.min = box.min.cwiseMax(Eigen::Vector3d::Constant(-h));
+  clipped.max = box.max.cwiseMin(Eigen::Vector3d::Constant(h));
+  if ((clipped.min.array() > clipped.max.array()).any()) return std::nullopt;
+  return clipped;
 }
 
 }  // namespace
@@ -110,7 +149,10 @@ void WorldModel::FillBoxes(const std::vector<Box>& boxes, Fill fill) {
                                               : tree.getClampingThresMinLog();
   // Voxel centres sit at (k + 0.5) * res.
   const auto first = [&](double lo) { return std::ceil(lo / res - 0.5); };
-  for (const Box& box : boxes) {
+  for (const Box& unclipped : boxes) {
+    const std::optional<Box> clipped = ClipToOctree(unclipped, res);
+    if (!clipped) continue;
+    const Box& box = *clipped;
     for (double i = first(box.min.x()); (i + 0.5) * res <= box.max.x(); ++i) {
       for (double j = first(box.min.y()); (j + 0.5) * res <= box.max.y(); ++j) {
         for (double k = first(box.min.z()); (k + 0.5) * res <= box.max.z();
@@ -154,7 +196,9 @@ void WorldModel::ForEachLeaf(
     const std::function<void(const Eigen::Vector3d&, double, bool)>& visit)
     const {
   const octomap::OcTree& tree = *impl_->tree;
-  for (auto it = tree.begin_leafs_bbx(ToOctomap(min), ToOctomap(max)),
+  const std::optional<Box> box = ClipToOctree({min, max}, resolution());
+  if (!box) return;
+  for (auto it = tree.begin_leafs_bbx(ToOctomap(box->min), ToOctomap(box->max)),
             end = tree.end_leafs_bbx();
        it != end; ++it) {
     visit(ToEigen(it.getCoordinate()), it.getSize(), tree.isNodeOccupied(*it));
@@ -200,16 +244,15 @@ void WorldModel::Save(const std::string& path) const {
 }
 
 WorldModel WorldModel::Load(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  VOLOHM_THROW_UNLESS(
-      in.good(), path << ": cannot open the octree file; expected a readable "
-                         ".bt or .ot file");
+  std::istringstream in(core::ReadTextFile(path, "octree file"));
   // OctoMap's readers trust their input (see octree_file_check.h): only a
   // file that passes the check reaches them.
   const internal::OctreeFileFacts facts = internal::CheckOctreeFile(in, path);
   in.clear();
   in.seekg(0);
   std::unique_ptr<octomap::OcTree> tree;
+  // OctoMap announces every read on std::cerr; a checked file needs no news.
+  const QuietCerr quiet;
   if (facts.binary) {
     tree = std::make_unique<octomap::OcTree>(facts.resolution);
     VOLOHM_THROW_UNLESS(

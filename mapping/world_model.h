@@ -19,6 +19,27 @@ class OcTree;
 
 namespace volohm::mapping {
 
+// The resolutions an octree may have, metres: OctoMap computes in floats, and
+// outside these its keys and coordinates lose their meaning.
+inline constexpr double kMinOctreeResolution = 1e-4;
+inline constexpr double kMaxOctreeResolution = 1e3;
+
+// The peak memory of an octree per voxel set or observed at full resolution,
+// before pruning: the leaf, its share of the inner nodes and child arrays
+// above it, the allocator's overhead, and its entry in the change-detection
+// map. About 77 bytes measured (map convert of 8x8 at 0.05 and 0.025 m);
+// tests/apps/memory_estimate_test.cc holds the estimates above the peak.
+inline constexpr double kBytesPerOctreeVoxel = 96;
+
+// OctoMap addresses 2^16 voxels per axis, centred on the origin: an octree of
+// this resolution holds coordinates in [-h, h) on every axis, h the half
+// extent. Queries and fills are clipped to it; nothing lies outside.
+double OctreeHalfExtent(double resolution);
+
+// Throws InputError "<what> = R m is outside [1e-04, 1e+03] m ..." unless
+// `resolution` is one an octree may have.
+void CheckOctreeResolution(double resolution, const std::string& what);
+
 // OctoMap's defaults.
 struct WorldModelOptions {
   double resolution = 0.1;  // metres per voxel

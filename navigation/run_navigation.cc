@@ -70,7 +70,7 @@ void NavOptions::Validate() const {
   ValidateSettings();
   // What grows with the scenario: two agents per learner or hybrid (its
   // pre-training and its recovering fork), and one belief per controller,
-  // filled over the map's whole height band (about 28 bytes per leaf voxel),
+  // filled over the map's whole height band (mapping::kBytesPerOctreeVoxel),
   // three with keep_beliefs (the copies before and after the change).
   const double states = static_cast<double>(scenario.rows) * scenario.cols;
   const int actions = scenario.eight_connected ? 8 : 4;
@@ -84,7 +84,8 @@ void NavOptions::Validate() const {
   const double layers =
       std::max(1.0, (scenario.z_max - scenario.z_min) / scenario.voxel_size);
   const int beliefs = keep_beliefs ? 3 : 1;
-  bytes += beliefs * controllers.size() * states * side * side * layers * 28;
+  bytes += beliefs * controllers.size() * states * side * side * layers *
+           mapping::kBytesPerOctreeVoxel;
   std::ostringstream what;
   what << "scenario " << scenario.name << " (" << scenario.rows << " x "
        << scenario.cols << " cells, " << actions << " actions, "

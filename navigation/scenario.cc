@@ -7,7 +7,9 @@
 #include "core/check.h"
 #include "core/text_file.h"
 #include "core/yaml_section.h"
+#include "mapping/world_model.h"
 #include "navigation/builtin_scenarios.h"
+#include "planning/state_validity.h"
 
 namespace volohm::navigation {
 namespace {
@@ -163,6 +165,28 @@ void NavScenario::Validate() const {
   positive(robot_radius, "robot.radius");
   positive(speed, "robot.speed");
   positive(scan_spacing, "sensor.scan_spacing");
+  mapping::CheckOctreeResolution(voxel_size, where + ": world.voxel_size");
+  VOLOHM_THROW_UNLESS(robot_radius >= planning::kMinRobotRadius,
+                      where << ": robot.radius = " << robot_radius
+                            << " m; expected at least "
+                            << planning::kMinRobotRadius << " m");
+  // Every height and length the octree meets lies in its key range.
+  const double half = mapping::OctreeHalfExtent(voxel_size);
+  const double extent = std::max(rows, cols) * cell_size;
+  for (const auto& [value, key] :
+       {std::pair{extent, "the grid's side (cells x world.cell_size)"},
+        {obstacle_height, "world.obstacle_height"},
+        {std::abs(z_min), "robot.z_min"},
+        {std::abs(z_max), "robot.z_max"},
+        {std::abs(lidar.mount_height), "sensor.mount_height"},
+        {lidar.max_range, "sensor.max_range"}}) {
+    VOLOHM_THROW_UNLESS(value < half,
+                        where << ": " << key << " reaches " << value
+                              << " m; an octree of " << voxel_size
+                              << " m voxels holds (-" << half << ", " << half
+                              << ") m (2^16 voxels a side); expected less, "
+                                 "or larger world.voxel_size");
+  }
   VOLOHM_THROW_UNLESS(robot_radius < cell_size / 2,
                       where << ": robot.radius = " << robot_radius
                             << " does not fit a cell of " << cell_size

@@ -84,6 +84,13 @@ void OmplPlannerOptions::Validate() const {
   VOLOHM_THROW_UNLESS(
       motion_resolution > 0 && std::isfinite(motion_resolution),
       "motion resolution = " << motion_resolution << " m, expected > 0");
+  // OMPL takes it as a fraction of the space's extent, at most 1.
+  const double diagonal = (bounds_max - bounds_min).norm();
+  VOLOHM_THROW_UNLESS(
+      motion_resolution <= diagonal,
+      "motion resolution = " << motion_resolution
+                             << " m is longer than the map's diagonal ("
+                             << diagonal << " m); expected a shorter step");
   VOLOHM_THROW_UNLESS(
       range >= 0 && std::isfinite(range),
       "planner range = " << range << " m, expected >= 0 (0: default)");

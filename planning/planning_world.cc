@@ -4,6 +4,7 @@
 
 #include "core/check.h"
 #include "mapping/grid_abstraction.h"
+#include "mapping/map_files.h"
 #include "planning/grid_planner.h"
 
 namespace volohm::planning {
@@ -50,6 +51,9 @@ PlanningWorld PlanningWorld::Load(const std::string& path,
             mapping::CellBox(world.astar_grid_.CellOf(i), grid));
       }
     }
+    mapping::RequireGridFitsOctree(world.astar_grid_.rows(),
+                                   world.astar_grid_.cols(), grid,
+                                   options.cell_size);
     mapping::WorldModelOptions model;
     model.resolution = options.cell_size;
     world.model_ = std::make_unique<mapping::WorldModel>(model);

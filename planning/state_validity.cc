@@ -12,8 +12,12 @@
 namespace volohm::planning {
 
 void RobotShape::Validate() const {
-  VOLOHM_THROW_UNLESS(radius > 0 && std::isfinite(radius),
-                      "robot radius = " << radius << ", expected > 0 metres");
+  // Motions are checked every 0.398 radii: a radius below a millimetre would
+  // make any path millions of checks.
+  VOLOHM_THROW_UNLESS(radius >= kMinRobotRadius && radius <= kMaxRobotRadius,
+                      "robot radius = " << radius << " m, expected ["
+                                        << kMinRobotRadius << ", "
+                                        << kMaxRobotRadius << "] metres");
   VOLOHM_THROW_UNLESS(
       std::isfinite(z_min) && std::isfinite(z_max) && z_max > z_min,
       "robot height band [" << z_min << ", " << z_max

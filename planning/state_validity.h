@@ -12,8 +12,12 @@ class WorldModel;
 
 namespace volohm::planning {
 
+// The radii a robot may have, metres.
+inline constexpr double kMinRobotRadius = 1e-3;
+inline constexpr double kMaxRobotRadius = 1e3;
+
 struct RobotShape {
-  double radius = 0.25;  // metres, > 0
+  double radius = 0.25;  // metres, in [kMinRobotRadius, kMaxRobotRadius]
   // The height band the body occupies, metres; obstacles outside it (the
   // floor, a ceiling, an overhang above the robot) do not collide.
   double z_min = 0.05;

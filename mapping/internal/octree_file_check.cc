@@ -8,6 +8,7 @@
 
 #include "core/check.h"
 #include "core/memory_budget.h"
+#include "mapping/world_model.h"
 
 namespace volohm::mapping::internal {
 namespace {
@@ -51,12 +52,10 @@ OctreeFileFacts ReadHeader(std::istream& in, const std::string& path,
           where << "'" << line << "': expected 'size N' with N > 0 nodes");
       have_size = true;
     } else if (key == "res") {
-      VOLOHM_THROW_UNLESS(static_cast<bool>(words >> facts.resolution) &&
-                              std::isfinite(facts.resolution) &&
-                              facts.resolution > 0,
-                          where << "'" << line
-                                << "': expected 'res R' with a finite "
-                                   "resolution R > 0 metres");
+      VOLOHM_THROW_UNLESS(
+          static_cast<bool>(words >> facts.resolution),
+          where << "'" << line << "': expected 'res R' with R in metres");
+      CheckOctreeResolution(facts.resolution, where + "the header's res");
       have_res = true;
     } else {
       VOLOHM_THROW_UNLESS(false, where << "'" << line.substr(0, 60)

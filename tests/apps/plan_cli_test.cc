@@ -140,9 +140,23 @@ INSTANTIATE_TEST_SUITE_P(
         BadPlan{"--map 4x4 --start 0,0 --goal 3,3 --space se3",
                 "unknown state space 'se3'; expected r2 or se2"},
         BadPlan{"--map 4x4 --start 0,0 --goal 3,3 --robot-radius 0",
-                "robot radius = 0, expected > 0 metres"},
+                "robot radius = 0 m, expected [0.001, 1000] metres"},
         BadPlan{"--map 4x4 --start 0,0 --goal 3,3 --planner astar "
                 "--benchmark 2 --out /tmp/volohm_plan_never",
-                "--benchmark needs an OMPL planner"}));
+                "--benchmark needs an OMPL planner"},
+        // Issue 21's reproducers: each hung, crashed or surfaced OMPL's words.
+        BadPlan{"--map 4x4 --start 0,0 --goal 3,3 --robot-radius 1e-9",
+                "robot radius = 1e-09 m, expected [0.001, 1000] metres"},
+        BadPlan{"--map 4x4 --start 0,0 --goal 3,3 --z-max 1e18",
+                "1e+18 m high, spans [0, 4] x [0, 1e+18] m; an octree of 1 "
+                "m voxels holds only (-32768, 32768) m"},
+        BadPlan{"--map 4x4 --start 0,0 --goal 3,3 --cell-size 1e18",
+                "is outside [0.0001, 1000] m"},
+        BadPlan{"--map 4x4 --start 0,0 --goal 3,3 --motion-resolution 8",
+                "motion resolution = 8 m is longer than the map's diagonal"},
+        BadPlan{"--map 4x4 --start 0,0 --goal 3,3 --z-min ''",
+                "--z-min: '': expected a number"},
+        BadPlan{"--map 4x4 --start 0,0 --goal 3,3 --seed -1",
+                "--seed: '-1': expected an integer >= 0"}));
 
 }  // namespace

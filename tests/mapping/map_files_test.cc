@@ -83,5 +83,32 @@ TEST(MapFiles, RejectsImpossibleConversions) {
                   "expected a grid to .bt/.ot, or .bt/.ot to .map")));
 }
 
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+// Issue 21: `map convert 8x8 --cell-size 1000` (and a 1e18 m obstacle, and
+// 1e-6 m voxels) ran for minutes and gigabytes; now they are refused first.
+TEST(GridToOctree, RefusesAWorldBeyondTheKeyRangeOrTheMemoryCap) {
+  const core::Grid<uint8_t> grid(8, 8, 0);
+  GridWorldOptions world;
+  world.cell_size = 1000;
+  EXPECT_THAT([&] { GridToOctree(grid, world, 0.1); },
+              ThrowsMessage<core::InputError>(HasSubstr(
+                  "spans [0, 8000] x [0, 1] m; an octree of 0.1 m voxels holds "
+                  "only (-3276.8, 3276.8) m")));
+  world.cell_size = 1;
+  world.obstacle_height = 1e18;
+  EXPECT_THAT([&] { GridToOctree(grid, world, 0.1); },
+              ThrowsMessage<core::InputError>(HasSubstr("1e+18 m high")));
+  world.obstacle_height = 1;
+  EXPECT_THAT([&] { GridToOctree(grid, world, 1e-6); },
+              ThrowsMessage<core::InputError>(
+                  HasSubstr("the octree resolution = 1e-06 m is outside")));
+  EXPECT_THAT(
+      [&] { GridToOctree(core::Grid<uint8_t>(512, 512, 0), world, 0.1); },
+      ThrowsMessage<core::InputError>(
+          HasSubstr("(262144000 voxels) needs about")));
+}
+
 }  // namespace
 }  // namespace volohm::mapping

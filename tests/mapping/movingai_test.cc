@@ -53,6 +53,17 @@ INSTANTIATE_TEST_SUITE_P(
         Benchmark{"mapf/random-32-32-20.map",
                   "mapf/random-32-32-20-random-1.scen", 32, 32, 409}));
 
+// Issue 21: the header's size was allocated before any row was read.
+TEST(MovingAiMap, AClaimedSizeNeedsItsRowsBeforeAnyAllocation) {
+  EXPECT_THAT(
+      [] {
+        ParseMovingAiMap(
+            "type octile\nheight 100000\nwidth 100000\nmap\n.\n.\n.\n", "m");
+      },
+      ::testing::ThrowsMessage<core::InputError>(::testing::HasSubstr(
+          "m: the map has 3 rows; the header declares height 100000")));
+}
+
 TEST(MovingAiScenario, ReadsBothVersionsAndSeparators) {
   const auto a = ParseMovingAiScenario(
       "version 1.0\n3 m.map 4 4 0 1 2 3 2.41421356\n", "a");

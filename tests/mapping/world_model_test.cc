@@ -96,6 +96,60 @@ TEST(WorldModel, SavingNeverFollowsALinkAtTheOldTemporaryName) {
   std::filesystem::remove(path + ".tmp");
 }
 
+// Issue 21: a height band beyond the octree's 2^16 keys a side crashed every
+// command that projected geb079 (OctoMap's box iterator is undefined there).
+// Queries are clipped to the key range: nothing lies outside it.
+TEST(WorldModel, QueriesBeyondTheKeyRangeAreClipped) {
+  const WorldModel model =
+      WorldModel::Load(std::string(VOLOHM_SHARED_DATA) + "/octomap/geb079.bt");
+  const double h = OctreeHalfExtent(model.resolution());
+  EXPECT_DOUBLE_EQ(h, 32768 * 0.08);
+  const VoxelCounts all =
+      model.CountVoxels({-1e9, -1e9, -1e9}, {1e9, 1e9, 1e9});
+  const VoxelCounts inside = model.CountVoxels(
+      Eigen::Vector3d::Constant(-h / 2), Eigen::Vector3d::Constant(h / 2));
+  EXPECT_GT(all.occupied, 0);
+  EXPECT_EQ(all.occupied, inside.occupied);
+  EXPECT_EQ(all.free, inside.free);
+  const VoxelCounts beyond = model.CountVoxels({0, 0, 2 * h}, {1, 1, 3 * h});
+  EXPECT_EQ(beyond.occupied + beyond.free, 0);
+}
+
+TEST(WorldModel, FillsOnlyInsideTheKeyRange) {
+  WorldModelOptions options;
+  options.resolution = 1;
+  WorldModel model(options);
+  model.FillBox({{0, 0, 1e6}, {2, 2, 2e6}}, WorldModel::Fill::kOccupied);
+  EXPECT_EQ(model.num_occupied_leaves(), 0u);
+  model.FillBox({{0, 0, 0}, {2, 2, 1e6}}, WorldModel::Fill::kOccupied);
+  EXPECT_EQ(model.CountVoxels({0, 0, 0}, {2, 2, 1e6}).occupied, 4 * 32768);
+}
+
+TEST(WorldModel, RefusesResolutionsOctoMapCannotHold) {
+  for (const double bad : {0.0, 1e-5, 1e300, std::nan("")}) {
+    WorldModelOptions options;
+    options.resolution = bad;
+    EXPECT_THAT([&] { options.Validate(); },
+                ThrowsMessage<core::InputError>(
+                    HasSubstr("world_model.resolution = ")));
+  }
+  std::ifstream in(std::string(VOLOHM_SHARED_DATA) + "/octomap/geb079.bt",
+                   std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const size_t res = text.find("res 0.08");
+  ASSERT_NE(res, std::string::npos);
+  for (const char* bad : {"res 1e-300", "res 1e300", "res 1e-5"}) {
+    std::string edited = text;
+    edited.replace(res, 8, bad);
+    const std::string path = TempPath("res.bt");
+    std::ofstream(path, std::ios::binary) << edited;
+    EXPECT_THAT([&] { WorldModel::Load(path); },
+                ThrowsMessage<core::InputError>(
+                    HasSubstr(path + ":6: the header's res = ")))
+        << bad;
+  }
+}
+
 // OctoMap's own sample: a scanned building floor at 0.08 m.
 TEST(WorldModel, LoadsGeb079) {
   const WorldModel model =

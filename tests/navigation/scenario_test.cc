@@ -167,7 +167,24 @@ INSTANTIATE_TEST_SUITE_P(
                     "bad.yaml:14: key 'goal' has the value '7'; expected "
                     "[row, col]"},
         BadScenario{"    .####.", "    .#x##.",
-                    "world.grid row 1 has 'x'; expected '.' (free) or '#'"}));
+                    "world.grid row 1 has 'x'; expected '.' (free) or '#'"},
+        // Issue 21's reproducers: each crashed, hung or ran blind.
+        BadScenario{"  radius: 0.3", "  radius: 0.3\n  z_max: 100000",
+                    "robot.z_max reaches 100000 m; an octree of 0.1 m voxels "
+                    "holds (-3276.8, 3276.8) m"},
+        BadScenario{"  radius: 0.3", "  radius: 1e-9",
+                    "robot.radius = 1e-09 m; expected at least 0.001 m"},
+        BadScenario{"  beams: 90", "  beams: 90\n  mount_height: .nan",
+                    "bad.yaml:13: key 'sensor.mount_height' has the value "
+                    "'.nan'; expected a number: finite, in decimal"},
+        BadScenario{"  beams: 90", "  beams: 2000000000",
+                    "lidar.beams = 2000000000 is invalid; expected [1, "
+                    "100000]"},
+        BadScenario{"  beams: 90", "  beams: 010",
+                    "bad.yaml:12: key 'sensor.beams' has the value '010'"},
+        BadScenario{"episodes: 50", "episodes: 50\nepisodes: 60",
+                    "bad.yaml:19: key 'episodes' appears again (first at "
+                    "line 18)"}));
 
 TEST(ResolveScenario, TakesBuiltinsByNameAndFilesByPath) {
   EXPECT_EQ(ResolveScenario("builtin:warehouse", kData).name, "warehouse");

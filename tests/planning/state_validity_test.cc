@@ -20,7 +20,8 @@ TEST(RobotShape, RejectsBadValuesNamingThem) {
         try {
           robot.Validate();
         } catch (const core::InputError& e) {
-          EXPECT_STREQ(e.what(), "robot radius = 0, expected > 0 metres");
+          EXPECT_STREQ(e.what(),
+                       "robot radius = 0 m, expected [0.001, 1000] metres");
           throw;
         }
       },
