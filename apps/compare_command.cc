@@ -2,8 +2,11 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "apps/compare_report.h"
+#include "core/check.h"
+#include "core/output_dir.h"
 #include "core/progress.h"
 #include "experiments/compare/compare_sweep.h"
 
@@ -16,8 +19,27 @@ struct CompareFlags {
   bool quiet = false;
 };
 
-int RunCompare(const CompareFlags& flags) {
+// --merge takes the shards' runs as they are: any flag of a sweep would be
+// ignored, so it is refused.
+void RefuseSweepFlagsWithMerge(const CLI::App& command) {
+  for (const CLI::Option* option : command.get_options()) {
+    const std::string name = option->get_name();
+    if (option->count() == 0 || name == "--merge" || name == "--out" ||
+        name == "--quiet") {
+      continue;
+    }
+    VOLOHM_THROW_UNLESS(false, name << " belongs to a sweep; --merge combines "
+                                       "the shards' runs as they are, and "
+                                       "takes only --out (and --quiet)");
+  }
+}
+
+int RunCompare(const CLI::App& command, const CompareFlags& flags) {
   const compare::SweepOptions& o = flags.sweep;
+  if (!flags.merge.empty()) RefuseSweepFlagsWithMerge(command);
+  o.Validate();
+  std::optional<core::OutputDir> out;
+  if (!o.out.empty()) out.emplace(o.out, flags.merge);
   std::unique_ptr<core::Progress> progress;
   compare::SweepHooks hooks;
   hooks.start = [&](long todo, long resumed) {
@@ -114,7 +136,7 @@ std::function<int()> AddCompareCommand(CLI::App& app) {
   cmd->add_flag("--resume", flags->sweep.resume,
                 "skip the runs already in --out's runs.jsonl");
   cmd->add_flag("--quiet", flags->quiet, "no progress line");
-  return [flags] { return RunCompare(*flags); };
+  return [cmd, flags] { return RunCompare(*cmd, *flags); };
 }
 
 }  // namespace volohm::apps

@@ -3,10 +3,12 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "apps/navigate_report.h"
 #include "core/atomic_file.h"
 #include "core/check.h"
+#include "core/output_dir.h"
 #include "core/progress.h"
 #include "navigation/builtin_scenarios.h"
 #include "navigation/navigation_config.h"
@@ -50,8 +52,9 @@ int RunNavigate(const NavigateFlags& flags) {
     options.episodes = flags.episodes;
   }
   options.keep_beliefs = !flags.out.empty();
-  // A directory that cannot be made fails now, not after the run.
-  if (!flags.out.empty()) core::EnsureDirectory(flags.out);
+  options.Validate();
+  std::optional<core::OutputDir> out;
+  if (!flags.out.empty()) out.emplace(flags.out);
   navigation::NavResult result;
   {
     const int budget = options.EpisodeBudget();

@@ -2,10 +2,12 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "apps/plan_report.h"
 #include "core/check.h"
+#include "core/output_dir.h"
 #include "core/progress.h"
 #include "core/split.h"
 #include "planning/plan_run.h"
@@ -76,6 +78,9 @@ int RunPlan(const PlanFlags& flags) {
   o.benchmark_runs = flags.benchmark_runs;
   if (!flags.out.empty()) o.benchmark_log = flags.out + "/benchmark.log";
 
+  o.Validate();
+  std::optional<core::OutputDir> out;
+  if (!flags.out.empty()) out.emplace(flags.out);
   std::unique_ptr<core::Progress> progress;
   planning::PlanHooks hooks;
   hooks.start = [&](long rows) {

@@ -2,8 +2,10 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "apps/replicate_report.h"
+#include "core/output_dir.h"
 #include "core/progress.h"
 #include "experiments/replicate/replicate_config.h"
 #include "experiments/replicate/replicate_experiment.h"
@@ -63,6 +65,9 @@ int Run(const CLI::App& command, const ReplicateFlags& flags) {
     options.event = replicate::ParseEventSpec(
         flags.event, replicate::LoadReplicateMap(options.map));
   }
+  options.Validate();
+  std::optional<core::OutputDir> out;
+  if (!flags.out.empty()) out.emplace(flags.out);
   const long total = static_cast<long>(options.agents.size()) * options.trials;
   replicate::ReplicateResult result;
   {

@@ -2,8 +2,10 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "apps/tune_report.h"
+#include "core/output_dir.h"
 #include "core/progress.h"
 #include "experiments/tune/tune_pipeline.h"
 
@@ -30,6 +32,10 @@ int Run(const CLI::App& command, TuneFlags flags) {
   if (command.count("--trials")) o.trials = flags.trials;
   if (command.count("--grid-search")) o.grid_search = flags.grid_search;
   if (command.count("--config")) o.config = flags.config;
+  o.Validate();
+  // --from's logs are read, and --out's summary.json would replace one.
+  std::optional<core::OutputDir> out;
+  if (!flags.out.empty()) out.emplace(flags.out, o.from);
   std::unique_ptr<core::Progress> progress;
   tune::TuneHooks hooks;
   hooks.phase = [&](const std::string& phase, long runs) {

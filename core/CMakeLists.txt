@@ -8,6 +8,7 @@ add_library(volohm_core
   info_metrics.cc
   json_file.cc
   memory_budget.cc
+  output_dir.cc
   parallel.cc
   image.cc
   png_file.cc

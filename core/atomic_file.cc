@@ -32,6 +32,24 @@ std::FILE* CreateTemporary(const std::string& path, std::string& temporary) {
       path + ": cannot create a temporary beside it: " + std::strerror(errno));
 }
 
+// Makes the rename itself durable: fsync of the directory that holds `path`.
+void SyncDirectoryOf(const std::string& path) {
+  const std::filesystem::path parent =
+      std::filesystem::path(path).parent_path();
+  const std::string dir = parent.empty() ? "." : parent.string();
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) {
+    throw std::runtime_error(dir + ": cannot open the directory to sync it: " +
+                             std::strerror(errno));
+  }
+  const bool synced = ::fsync(fd) == 0;
+  const std::string reason = std::strerror(errno);
+  ::close(fd);
+  if (!synced) {
+    throw std::runtime_error(dir + ": cannot sync the directory: " + reason);
+  }
+}
+
 }  // namespace
 
 void WriteFileAtomically(const std::string& path, const std::string& contents) {
@@ -56,6 +74,7 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
     throw std::runtime_error(path +
                              ": cannot rename the temporary file: " + reason);
   }
+  SyncDirectoryOf(path);
 }
 
 void EnsureDirectory(const std::string& dir) {

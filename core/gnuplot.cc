@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,34 +38,62 @@ const std::string& Gnuplot() {
   return *gnuplot;
 }
 
-// Runs `program script` with `dir` as its working directory and its standard
-// streams on /dev/null, without a shell: the paths are arguments, never
-// code. Returns whether it exited with status 0.
-bool RunInDirectory(const std::string& program, const std::string& script,
-                    const std::filesystem::path& dir) {
+// Runs `program script` with `dir` as its working directory, standard input
+// and error on /dev/null, and returns what it wrote to standard output, or
+// nothing when it could not run or exited with a status other than 0. No
+// shell: the paths are arguments, never code.
+std::optional<std::string> OutputOf(const std::string& program,
+                                    const std::string& script,
+                                    const std::filesystem::path& dir) {
   // Everything the child needs is built before the fork: between fork and
   // exec it calls only async-signal-safe functions.
   const std::string directory = dir.string();
   std::vector<char*> argv = {const_cast<char*>(program.c_str()),
                              const_cast<char*>(script.c_str()), nullptr};
+  int pipe_fds[2];
+  if (::pipe2(pipe_fds, O_CLOEXEC) != 0) return std::nullopt;
   const pid_t pid = ::fork();
-  if (pid < 0) return false;
+  if (pid < 0) {
+    ::close(pipe_fds[0]);
+    ::close(pipe_fds[1]);
+    return std::nullopt;
+  }
   if (pid == 0) {
     if (::chdir(directory.c_str()) != 0) ::_exit(126);
     const int null = ::open("/dev/null", O_RDWR);
     if (null >= 0) {
       ::dup2(null, STDIN_FILENO);
-      ::dup2(null, STDOUT_FILENO);
       ::dup2(null, STDERR_FILENO);
     }
+    ::dup2(pipe_fds[1], STDOUT_FILENO);  // dup2 clears O_CLOEXEC
     ::execv(program.c_str(), argv.data());
     ::_exit(127);
   }
+  ::close(pipe_fds[1]);
+  std::string output;
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(pipe_fds[0], buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    output.append(buffer, static_cast<size_t>(n));
+  }
+  ::close(pipe_fds[0]);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return false;
+    if (errno != EINTR) return std::nullopt;
   }
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
+  return output;
+}
+
+// Whether `bytes` are a whole PNG: its signature first, its IEND chunk last.
+bool IsWholePng(const std::string& bytes) {
+  static const std::string kSignature("\x89PNG\r\n\x1a\n", 8);
+  static const std::string kEnd("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+  return bytes.size() > kSignature.size() + kEnd.size() &&
+         bytes.compare(0, kSignature.size(), kSignature) == 0 &&
+         bytes.compare(bytes.size() - kEnd.size(), kEnd.size(), kEnd) == 0;
 }
 
 }  // namespace
@@ -83,22 +112,22 @@ bool RenderGnuplot(const std::string& dir, const std::string& name,
   // The saved script renders NAME.png, for a user who runs it later.
   WriteFileAtomically(dir + "/" + name + ".gp", script(png));
   if (!GnuplotAvailable()) return false;
-  // This process renders to a temporary of its own and renames it, so a
-  // killed run leaves no half-drawn PNG and two runs never share a file.
-  const std::string pid = std::to_string(::getpid());
-  const std::string temporary = png + ".tmp." + pid;
-  const std::string render_script = name + ".gp.tmp." + pid;
+  // gnuplot draws to its standard output (it would follow a link planted at
+  // any file name it was given); the PNG, checked whole, then goes through
+  // the one checked writer. The script it runs is a temporary of this
+  // process, created exclusively.
   const std::filesystem::path directory(dir);
-  WriteFileAtomically((directory / render_script).string(), script(temporary));
-  const bool rendered = RunInDirectory(Gnuplot(), render_script, directory);
+  const std::string render_script =
+      name + ".gp.tmp." + std::to_string(::getpid());
+  WriteFileAtomically((directory / render_script).string(),
+                      terminal + "set output\n" + body + "\nset output\n");
+  const std::optional<std::string> png_bytes =
+      OutputOf(Gnuplot(), render_script, directory);
   std::error_code error;
   std::filesystem::remove(directory / render_script, error);
-  if (!rendered) {
-    std::filesystem::remove(directory / temporary, error);
-    return false;
-  }
-  std::filesystem::rename(directory / temporary, directory / png, error);
-  return !error;
+  if (!png_bytes || !IsWholePng(*png_bytes)) return false;
+  WriteFileAtomically((directory / png).string(), *png_bytes);
+  return true;
 }
 
 }  // namespace volohm::core

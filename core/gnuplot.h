@@ -12,10 +12,12 @@ bool GnuplotAvailable();
 
 // Writes `dir`/`name`.gp (a PNG terminal, output `name`.png, then `body`: it
 // renders the plot when run later) and, when gnuplot is available, renders it
-// from `dir` to `name`.png.tmp.PID and renames that to `name`.png. gnuplot
-// runs without a shell (fork and exec, `dir` its working directory), so no
-// character of `dir` or `name` is ever run as a command. Returns true when
-// `dir`/`name`.png was rendered.
+// from `dir`: gnuplot draws to a pipe, and a whole PNG is written atomically
+// to `name`.png. gnuplot runs without a shell (fork and exec, `dir` its
+// working directory), so no character of `dir` or `name` is ever run as a
+// command. Returns true when `dir`/`name`.png was rendered. Throws
+// std::runtime_error naming the file when it cannot be written (a full
+// disk).
 bool RenderGnuplot(const std::string& dir, const std::string& name,
                    const std::string& body, int width = 900, int height = 540);
 

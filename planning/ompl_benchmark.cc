@@ -5,8 +5,10 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 
 #include <cmath>
-#include <cstdio>
+#include <sstream>
+#include <stdexcept>
 
+#include "core/atomic_file.h"
 #include "core/check.h"
 #include "planning/internal/ompl_setup.h"
 
@@ -65,11 +67,13 @@ void RunOmplBenchmark(const StateValidityChecker& checker,
   run.saveConsoleOutput = false;
   run.simplify = base.simplify;
   benchmark.benchmark(run);
-  const std::string temporary = log_path + ".tmp";
-  VOLOHM_THROW_UNLESS(benchmark.saveResultsToFile(temporary.c_str()),
-                      "cannot write the benchmark log " << temporary);
-  VOLOHM_THROW_UNLESS(std::rename(temporary.c_str(), log_path.c_str()) == 0,
-                      "cannot rename " << temporary << " to " << log_path);
+  // In memory, then through the one checked writer: OMPL's own file writer
+  // ignores a full disk.
+  std::ostringstream log;
+  if (!benchmark.saveResultsToStream(log)) {
+    throw std::runtime_error(log_path + ": OMPL could not format the log");
+  }
+  core::WriteFileAtomically(log_path, log.str());
 }
 
 }  // namespace volohm::planning

@@ -52,9 +52,6 @@ void RunBenchmark(const PlanRunOptions& o, PlanRun& run,
     hooks.notice(notice.str());
   }
   const std::filesystem::path log(o.benchmark_log);
-  if (log.has_parent_path()) {
-    std::filesystem::create_directories(log.parent_path());
-  }
   RunOmplBenchmark(checker, base, ompl_planners,
                    {world.ToWorld(first.start), world.ToWorld(first.goal)},
                    bench, o.benchmark_log);

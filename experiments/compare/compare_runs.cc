@@ -133,14 +133,23 @@ Shard ParseShard(const std::string& text) {
   return shard;
 }
 
+navigation::NavOptions CompareRunOptions(
+    const SuiteScenario& scenario,
+    const std::vector<navigation::NavController>& controllers,
+    const navigation::NavOptions& settings, uint64_t seed) {
+  navigation::NavOptions options = settings;
+  options.scenario = scenario.scenario;
+  options.controllers = controllers;
+  options.seed = seed;
+  return options;
+}
+
 RunRecord RunCompareRun(
     const CompareRun& run, const SuiteScenario& scenario,
     const std::vector<navigation::NavController>& controllers,
     const navigation::NavOptions& settings) {
-  navigation::NavOptions options = settings;
-  options.scenario = scenario.scenario;
-  options.controllers = controllers;
-  options.seed = run.seed;
+  const navigation::NavOptions options =
+      CompareRunOptions(scenario, controllers, settings, run.seed);
   const navigation::NavResult result = navigation::RunNavigation(options);
   RunRecord record;
   record.run = run;

@@ -84,6 +84,12 @@ struct RunRecord {
 // agent, rewards, planner limits and post-change budget (episodes > 0
 // overrides the scenario's); its scenario, controllers and seed are the
 // run's.
+// The navigation options of one run of `scenario`.
+navigation::NavOptions CompareRunOptions(
+    const SuiteScenario& scenario,
+    const std::vector<navigation::NavController>& controllers,
+    const navigation::NavOptions& settings, uint64_t seed);
+
 RunRecord RunCompareRun(
     const CompareRun& run, const SuiteScenario& scenario,
     const std::vector<navigation::NavController>& controllers,

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/atomic_file.h"
 #include "core/check.h"
@@ -121,6 +122,7 @@ RunStore::RunStore(const std::string& dir, const CompareManifest& manifest,
     core::WriteJsonAtomically(manifest_path, manifest.ToJson());
     core::WriteFileAtomically(runs_path, "");
   }
+  path_ = runs_path;
   out_.open(runs_path, std::ios::app);
   VOLOHM_THROW_UNLESS(out_.good(), "cannot append to " << runs_path);
 }
@@ -130,6 +132,11 @@ void RunStore::Append(const nlohmann::json& line) {
   std::lock_guard<std::mutex> lock(mutex_);
   out_ << text;
   out_.flush();
+  // A full disk: the run is lost, and the sweep stops rather than go on
+  // computing what it cannot keep.
+  if (!out_.good()) {
+    throw std::runtime_error(path_ + ": cannot append a run (disk full?)");
+  }
 }
 
 }  // namespace volohm::compare

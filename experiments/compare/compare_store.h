@@ -54,11 +54,13 @@ class RunStore {
            bool resume);
 
   const std::vector<nlohmann::json>& finished() const { return finished_; }
-  // Appends one line and flushes it; safe from several threads.
+  // Appends one line and flushes it; safe from several threads. Throws
+  // std::runtime_error naming the file when the write fails (a full disk).
   void Append(const nlohmann::json& line);
 
  private:
   std::mutex mutex_;
+  std::string path_;  // of runs.jsonl
   std::ofstream out_;
   std::vector<nlohmann::json> finished_;
 };

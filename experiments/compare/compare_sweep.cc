@@ -97,6 +97,11 @@ Suite NavigationSuite(const SweepOptions& options,
           ? SuiteScenarios(manifest.suite, options.data_dir)
           : ScenarioList(core::SplitCommaList(options.scenarios),
                          options.data_dir));
+  // Every scenario's checks (its memory estimate included) before the run
+  // store is written: a refused sweep leaves nothing behind.
+  for (const SuiteScenario& s : *scenarios) {
+    CompareRunOptions(s, controllers, settings, manifest.seed).Validate();
+  }
   Suite suite;
   for (const auto& s : *scenarios) suite.scenario_ids.push_back(s.id);
   suite.settings = navigation::NavConfigToJson(settings);
@@ -128,6 +133,16 @@ CompareManifest ManifestOf(const SweepOptions& o) {
   manifest.episodes = o.episodes;
   manifest.shard = o.shard;
   return manifest;
+}
+
+// A stored run's index, checked to lie in a sweep of `total` runs.
+int RunIndexIn(const nlohmann::json& line, size_t total,
+               const std::string& source) {
+  const int index = line["run"].get<int>();
+  VOLOHM_THROW_UNLESS(index >= 0 && static_cast<size_t>(index) < total,
+                      source << ": a line holds run " << index
+                             << "; the sweep has runs 0 to " << total - 1);
+  return index;
 }
 
 }  // namespace
@@ -166,8 +181,10 @@ SweepSummary RunSweep(const SweepOptions& options, const SweepHooks& hooks) {
   std::set<int> done;
   if (!options.out.empty()) {
     store = std::make_unique<RunStore>(options.out, manifest, options.resume);
+    const size_t total = manifest.scenarios.size() * manifest.trials;
     for (const nlohmann::json& line : store->finished()) {
-      if (done.insert(line["run"].get<int>()).second) lines.push_back(line);
+      const int index = RunIndexIn(line, total, options.out + "/runs.jsonl");
+      if (done.insert(index).second) lines.push_back(line);
     }
   }
   std::vector<CompareRun> todo;
@@ -198,8 +215,10 @@ SweepSummary MergeSweeps(const std::vector<std::string>& dirs,
     VOLOHM_THROW_UNLESS(CompareManifest::Load(dir).SameSweep(manifest),
                         dir << "/manifest.json is another sweep than "
                             << dirs[0] << "/manifest.json");
+    const size_t total = manifest.scenarios.size() * manifest.trials;
     for (nlohmann::json& line : ReadRunLines(dir + "/runs.jsonl")) {
-      lines.emplace(line["run"].get<int>(), std::move(line));
+      const int index = RunIndexIn(line, total, dir + "/runs.jsonl");
+      lines.emplace(index, std::move(line));
     }
   }
   manifest.shard = "1/1";

@@ -1,0 +1,34 @@
+// The --out directory of one run, claimed before any work: created if
+// needed, proven writable, refused when it is one of the run's inputs, and
+// locked for the run, so that two runs never mix their files in one place.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace volohm::core {
+
+class OutputDir {
+ public:
+  // Claims `dir`. Throws InputError naming it when it cannot be created or
+  // written, when it is the same directory as one of `inputs` (directories
+  // the run reads), or when another run holds it (naming that run's PID).
+  // The lock is an advisory flock on DIR/.volohm.lock, which holds the PID.
+  explicit OutputDir(const std::string& dir,
+                     const std::vector<std::string>& inputs = {});
+  // Releases the lock and removes the lock file; a directory this claim
+  // created and the run left empty (it was refused) is removed too.
+  ~OutputDir();
+  OutputDir(const OutputDir&) = delete;
+  OutputDir& operator=(const OutputDir&) = delete;
+
+  const std::string& path() const { return dir_; }
+
+ private:
+  std::string dir_;
+  std::string lock_path_;
+  int lock_fd_ = -1;
+  bool created_ = false;
+};
+
+}  // namespace volohm::core
