@@ -89,8 +89,11 @@ double MutualInformationBits(const std::vector<int>& x,
 }
 
 void SampleEntropyOptions::Validate() const {
-  VOLOHM_THROW_UNLESS(m >= 0,
-                      "sampen m = " << m << " is invalid; expected m >= 0");
+  // Templates of m + 1 points are compared pairwise: m is a small embedding
+  // dimension (2 is usual), never near the series' length.
+  VOLOHM_THROW_UNLESS(m >= 0 && m <= kMaxSampleEntropyM,
+                      "sampen m = " << m << " is invalid; expected 0 to "
+                                    << kMaxSampleEntropyM);
   VOLOHM_THROW_UNLESS(
       std::isfinite(r) && r > 0,
       "sampen r = " << r << " is invalid; expected a finite r > 0");

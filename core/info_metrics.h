@@ -68,6 +68,8 @@ enum class MatchComparison {
 // Their names in a config: strict, inclusive.
 const EnumNames<MatchComparison>& MatchComparisonNames();
 
+inline constexpr int kMaxSampleEntropyM = 64;
+
 struct SampleEntropyOptions {
   int m = 2;       // template length, >= 0
   double r = 0.2;  // tolerance factor, > 0 (see `tolerance`)

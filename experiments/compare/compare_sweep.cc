@@ -152,7 +152,9 @@ void SweepOptions::Validate() const {
                       "--suite and --scenarios exclude each other");
   VOLOHM_THROW_UNLESS(threads >= 1,
                       "--threads " << threads << ": expected >= 1");
-  VOLOHM_THROW_UNLESS(trials >= 1, "--trials " << trials << ": expected >= 1");
+  VOLOHM_THROW_UNLESS(
+      trials >= 1 && trials <= kMaxCompareTrials,
+      "--trials " << trials << ": expected 1 to " << kMaxCompareTrials);
   VOLOHM_THROW_UNLESS(!resume || !out.empty(), "--resume needs --out DIR");
   VOLOHM_THROW_UNLESS(
       !IsMovingAi(*this) ||

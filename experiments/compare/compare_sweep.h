@@ -22,6 +22,9 @@ namespace volohm::compare {
 constexpr const char* kNavigationControllers =
     "planner,hybrid,fixed,volitional";
 
+// A stated bound on the runs a sweep asks for: seeds per scenario.
+inline constexpr int kMaxCompareTrials = 10000;
+
 struct SweepOptions {
   // builtin (the default), sutton-barto or movingai; the movingai suite also
   // follows from `movingai.map` or `.scen`.

@@ -271,6 +271,22 @@ ReplicateResult RunReplicate(const ReplicateOptions& options,
                             std::to_string(result.map.size()) +
                             " states x 4 actions, " + std::to_string(at_once) +
                             " trials at once)");
+    if (options.keep_traces) {
+      // Worst case: every trial runs its whole budget. Each episode's trace
+      // (48 bytes, twice while its vector grows) and its episodes.csv line.
+      constexpr double kTraceBytesPerEpisode = 2 * sizeof(EpisodeTrace) + 64;
+      const double episodes =
+          static_cast<double>(options.agents.size()) * options.trials *
+          (options.pre_trace_episodes + options.ResolvedBudget());
+      core::RequireMemory(episodes * kTraceBytesPerEpisode,
+                          "keeping the traces of " +
+                              std::to_string(options.agents.size()) +
+                              " agents x " + std::to_string(options.trials) +
+                              " trials (up to " +
+                              std::to_string(options.pre_trace_episodes +
+                                             options.ResolvedBudget()) +
+                              " episodes each; --no-traces keeps none)");
+    }
   }
   // The map must be solvable before an event can be judged to disconnect it.
   VOLOHM_THROW_UNLESS(

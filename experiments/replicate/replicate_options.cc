@@ -96,8 +96,9 @@ Criterion ParseCriterion(const std::string& text) {
 }
 
 void ReplicateOptions::Validate() const {
-  VOLOHM_THROW_UNLESS(trials > 0,
-                      "trials = " << trials << " is invalid; expected > 0");
+  VOLOHM_THROW_UNLESS(trials > 0 && trials <= kMaxReplicateTrials,
+                      "trials = " << trials << " is invalid; expected 1 to "
+                                  << kMaxReplicateTrials);
   VOLOHM_THROW_UNLESS(
       threads > 0 && threads <= 256,
       "threads = " << threads << " is invalid; expected 1 to 256");
@@ -149,6 +150,7 @@ void ReplicateOptions::Validate() const {
   VOLOHM_THROW_UNLESS(
       mi_window > 0,
       "metrics.mi_window = " << mi_window << " is invalid; expected > 0");
+  sampen.Validate();  // bounds m before m + 1 is formed
   VOLOHM_THROW_UNLESS(sampen_window > sampen.m + 1,
                       "metrics.sampen_window = "
                           << sampen_window << " is invalid; expected > m + 1 = "
@@ -163,10 +165,11 @@ void ReplicateOptions::Validate() const {
   VOLOHM_THROW_UNLESS(pre_trace_episodes >= 0,
                       "pre_trace_episodes = " << pre_trace_episodes
                                               << " is invalid; expected >= 0");
-  VOLOHM_THROW_UNLESS(
-      bootstrap_resamples >= 10,
-      "bootstrap_resamples = " << bootstrap_resamples
-                               << " is invalid; expected >= 10");
+  VOLOHM_THROW_UNLESS(bootstrap_resamples >= 10 &&
+                          bootstrap_resamples <= kMaxBootstrapResamples,
+                      "bootstrap_resamples = " << bootstrap_resamples
+                                               << " is invalid; expected 10 to "
+                                               << kMaxBootstrapResamples);
   VOLOHM_THROW_UNLESS(event.automatic || !event.cells.empty(),
                       "event has no cells; expected a list of cells or auto");
   agent.Validate();

@@ -61,6 +61,10 @@ struct MasteryOptions {
       500;  // the event comes after this many even without mastery (released)
 };
 
+// Stated bounds on the work a number asks for.
+inline constexpr int kMaxReplicateTrials = 100000;      // per agent
+inline constexpr int kMaxBootstrapResamples = 1000000;  // per interval
+
 struct ReplicateOptions {
   std::string map = "4x4";  // "4x4", "8x8" or a learning::FrozenLake map file
   bool slippery =

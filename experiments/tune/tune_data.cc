@@ -41,11 +41,14 @@ const nlohmann::json& Member(const nlohmann::json& j, const char* key,
   return j.at(key);
 }
 
+// A run's recovery cost, in episodes: a run is censored at its budget, so
+// no cost can exceed it.
 void AddRun(TuneData& data, const std::string& source, double rate, double cost,
-            bool censored) {
-  VOLOHM_THROW_UNLESS(std::isfinite(cost) && cost >= 0,
+            bool censored, double budget) {
+  VOLOHM_THROW_UNLESS(std::isfinite(cost) && cost >= 0 && cost <= budget,
                       source << ": the recovery cost " << cost
-                             << " is not a finite count >= 0");
+                             << " is not a count of episodes in [0, " << budget
+                             << "] (the run's budget)");
   data.runs.push_back({source, rate, cost, censored});
 }
 
@@ -111,7 +114,7 @@ void ReadReplicate(const std::string& dir, const nlohmann::json& summary,
     const bool censored = trials.Integer(r, converged) == 0;
     const double cost = censored ? budget : trials.Number(r, episodes);
     AddRun(data, trials_path + ": trial " + trials.Text(r, trial), rate, cost,
-           censored);
+           censored, budget);
   }
   ReadTraces(dir + "/episodes.csv",
              {"agent", "trial", nullptr, "policy_entropy"}, data);
@@ -143,7 +146,7 @@ void ReadNavigate(const std::string& dir, const nlohmann::json& summary,
     AddRun(
         data, path + ": " + name, rate,
         recovered ? Member(c, "recovery_episodes", path).get<double>() : budget,
-        !recovered);
+        !recovered, budget);
   }
   ReadTraces(dir + "/episodes.csv",
              {"controller", nullptr, "post_event", nullptr}, data);
@@ -171,7 +174,7 @@ void ReadCompare(const std::string& dir, TuneData& data) {
       if (o.name != data.agent) continue;
       AddRun(data, dir + "/runs.jsonl: run " + std::to_string(record.run.index),
              rate, o.recovered ? o.recovery_episodes : o.episode_budget,
-             !o.recovered);
+             !o.recovered, o.episode_budget);
     }
   }
   if (data.config.is_null()) {

@@ -146,10 +146,15 @@ void TuneOptions::Validate() const {
       sweep || (!grid && !map && !trials && !grid_search && !config),
       "--grid, --map, --trials, --grid-search and --config belong to "
       "--sweep; --from reads them from the logs");
-  VOLOHM_THROW_UNLESS(!trials || *trials >= 1,
-                      "--trials " << *trials << ": expected >= 1");
-  VOLOHM_THROW_UNLESS(validate >= 0,
-                      "--validate " << validate << ": expected >= 0");
+  VOLOHM_THROW_UNLESS(
+      !trials || (*trials >= 1 && *trials <= kMaxTuneTrials),
+      "--trials " << *trials << ": expected 1 to " << kMaxTuneTrials);
+  VOLOHM_THROW_UNLESS(!grid_search || *grid_search <= kMaxGridSearchRates,
+                      "--grid-search " << *grid_search << ": expected at most "
+                                       << kMaxGridSearchRates << " rates");
+  VOLOHM_THROW_UNLESS(
+      validate >= 0 && validate <= kMaxTuneTrials,
+      "--validate " << validate << ": expected 0 to " << kMaxTuneTrials);
   VOLOHM_THROW_UNLESS(threads >= 1,
                       "--threads " << threads << ": expected >= 1");
   VOLOHM_THROW_UNLESS(agent == "volitional" || agent == "volitional-local",

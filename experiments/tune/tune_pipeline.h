@@ -15,6 +15,10 @@
 
 namespace volohm::tune {
 
+// Stated bounds on the work a number asks for.
+inline constexpr int kMaxTuneTrials = 10000;  // per rate, and per arm
+inline constexpr int kMaxGridSearchRates = 1000;
+
 struct TuneOptions {
   // Exactly one source: earlier replicate, navigate or compare output
   // directories, or `sweep`.

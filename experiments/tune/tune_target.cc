@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/check.h"
+#include "core/decimal.h"
 #include "core/parallel.h"
 #include "core/rng.h"
 #include "core/split.h"
@@ -20,13 +21,11 @@ constexpr double kAlpha = 0.05;
 constexpr int kBootstrapResamples = 2000;
 
 double ParseRate(const std::string& text, const std::string& flag) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
+  const std::optional<double> v = core::ParseDecimalReal(text);
   VOLOHM_THROW_UNLESS(
-      !text.empty() && end == text.c_str() + text.size() && std::isfinite(v) &&
-          v > 0,
+      v && *v > 0,
       flag << ": '" << text << "' is not a decay rate; expected a number > 0");
-  return v;
+  return *v;
 }
 
 std::string RateLabel(double rate) {
@@ -188,16 +187,14 @@ std::vector<double> ParseRateGrid(const std::string& text,
     std::getline(in, low, ':');
     std::getline(in, high, ':');
     std::getline(in, n);
-    char* end = nullptr;
-    const long count = std::strtol(n.c_str(), &end, 10);
+    const std::optional<uint64_t> count = core::ParseDecimalCount(n);
     VOLOHM_THROW_UNLESS(
-        !n.empty() && end == n.c_str() + n.size() && count >= 4 &&
-            count <= 1000,
+        count && *count >= 4 && *count <= 1000,
         flag << ": '" << text << "': expected LOW:HIGH:N with 4 <= N <= 1000");
     const double lo = ParseRate(low, flag), hi = ParseRate(high, flag);
     VOLOHM_THROW_UNLESS(hi > lo,
                         flag << ": '" << text << "': expected LOW < HIGH");
-    return LogSpacedRates(lo, hi, static_cast<int>(count));
+    return LogSpacedRates(lo, hi, static_cast<int>(*count));
   }
   std::vector<double> rates;
   for (const std::string& item : core::SplitCommaList(text)) {

@@ -223,7 +223,16 @@ INSTANTIATE_TEST_SUITE_P(
                    "the octree /nonexistent/octomap/geb079.bt is not a "
                    "readable file"},
         BadCompare{"trials", "--suite builtin --trials 0",
-                   "--trials 0: expected >= 1"}),
+                   "--trials 0: expected 1 to 10000"},
+        BadCompare{"huge_trials", "--suite builtin --trials 2147483647",
+                   "--trials 2147483647: expected 1 to 10000"},
+        BadCompare{"merge_with_shard", "--merge /tmp --shard 1/2",
+                   "--shard belongs to a sweep; --merge combines the shards' "
+                   "runs as they are"},
+        BadCompare{"merge_with_trials", "--merge /tmp --trials 3",
+                   "--trials belongs to a sweep"},
+        BadCompare{"merge_with_resume", "--merge /tmp --resume",
+                   "--resume belongs to a sweep"}),
     [](const ::testing::TestParamInfo<BadCompare>& info) {
       return std::string(info.param.name);
     });
