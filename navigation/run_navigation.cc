@@ -74,7 +74,11 @@ void NavOptions::Validate() const {
   // three with keep_beliefs (the copies before and after the change).
   const double states = static_cast<double>(scenario.rows) * scenario.cols;
   const int actions = scenario.eight_connected ? 8 : 4;
-  double bytes = 0;
+  // And what every run holds whatever its size (the planner's and the
+  // octree's set-up, the traces of a few hundred episodes): at most 5 MiB
+  // measured, on frozenlake8x8 (tests/apps/hostile_input_test.cc).
+  constexpr double kFixedBytes = 8 << 20;
+  double bytes = kFixedBytes;
   for (const NavController& c : controllers) {
     if (c.kind != NavControllerKind::kPlanner) {
       bytes += 2 * learning::AgentTableBytes(c.rule, states, actions);

@@ -114,12 +114,17 @@ volohm_test(tune_tests LIB volohm_tune
 
 volohm_test(apps_tests LIB volohm_core
   apps/compare_cli_test.cc
+  apps/hostile_input_test.cc
   apps/map_cli_test.cc
   apps/navigate_cli_test.cc
   apps/plan_cli_test.cc
   apps/replicate_cli_test.cc
   apps/tune_cli_test.cc)
 add_dependencies(apps_tests volohm)
+
+# Issue 21's adversarial matrix: every numeric flag x 17 hostile values.
+volohm_test(hostile_matrix_tests LABEL slow apps/numeric_flag_matrix_test.cc)
+add_dependencies(hostile_matrix_tests volohm)
 
 # 20 random kills each of replicate and compare (about a minute).
 volohm_test(apps_slow_tests LABEL slow apps/crash_safety_test.cc)
