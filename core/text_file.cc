@@ -46,18 +46,19 @@ std::string ReadTextFile(const std::string& path, const std::string& what) {
       !S_ISDIR(facts.st_mode),
       path << ": the " << what << " is a directory; expected a file");
   const bool regular = S_ISREG(facts.st_mode);
+  const double most =
+      static_cast<double>(regular ? kMaxInputBytes : kMaxStreamBytes);
   const auto too_large = [&](double bytes) {
-    VOLOHM_THROW_UNLESS(bytes <= static_cast<double>(kMaxInputBytes),
-                        path << ": the " << what << " is "
-                             << (regular ? "" : "more than ")
-                             << FormatBytes(bytes) << ", more than the "
-                             << FormatBytes(static_cast<double>(kMaxInputBytes))
-                             << " an input may hold");
+    VOLOHM_THROW_UNLESS(
+        bytes <= most,
+        path << ": the " << what << " is " << (regular ? "" : "more than ")
+             << FormatBytes(bytes) << ", more than the " << FormatBytes(most)
+             << " " << (regular ? "an input file" : "a stream (device or pipe)")
+             << " may hold");
     RequireMemory(bytes, path);
   };
   if (regular) too_large(static_cast<double>(facts.st_size));
-  const double limit =
-      std::min(static_cast<double>(kMaxInputBytes), MemoryCapBytes());
+  const double limit = std::min(most, MemoryCapBytes());
   ::fcntl(fd.get(), F_SETFL, ::fcntl(fd.get(), F_GETFL) & ~O_NONBLOCK);
 
   std::string bytes;

@@ -178,8 +178,13 @@ TopDownPicture DrawTopDown(const TopDownMap& map, int max_side) {
       longer >= max_side ? static_cast<double>(max_side) / longer
                          : std::floor(static_cast<double>(max_side) / longer)};
   const double scale = picture.scale;
-  core::Image image(std::max(1, static_cast<int>(cols * scale)),
-                    std::max(1, static_cast<int>(rows * scale)));
+  const int width = std::max(1, static_cast<int>(cols * scale));
+  const int height = std::max(1, static_cast<int>(rows * scale));
+  // The pixels, their PNG rows and the compressed copy: about 10 bytes each.
+  core::RequireMemory(10.0 * width * height,
+                      "a picture of " + std::to_string(width) + " x " +
+                          std::to_string(height) + " pixels");
+  core::Image image(width, height);
   for (int y = 0; y < image.height(); ++y) {
     // Row 0 of an octree projection is its lowest y: draw north up.
     const int r =

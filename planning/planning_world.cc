@@ -5,14 +5,15 @@
 #include "core/check.h"
 #include "mapping/grid_abstraction.h"
 #include "mapping/map_files.h"
+#include "mapping/world_model.h"
 #include "planning/grid_planner.h"
 
 namespace volohm::planning {
 
 void PlanningWorldOptions::Validate() const {
   robot.Validate();
-  VOLOHM_THROW_UNLESS(cell_size > 0 && std::isfinite(cell_size),
-                      "cell size = " << cell_size << " m, expected > 0");
+  // Grids become octrees of one voxel per cell.
+  mapping::CheckOctreeResolution(cell_size, "cell size");
 }
 
 PlanningWorld PlanningWorld::Load(const std::string& path,

@@ -123,7 +123,9 @@ TEST(HostileInput, InputsAreReadWithinACap) {
   { std::ofstream(sparse).close(); }
   fs::resize_file(sparse, std::uintmax_t{1} << 30);
   const BoundedRun big = VolohmBounded("map info " + sparse, kLimit);
-  ExpectRefused(big, "the octree file is 1.00 GiB, more than the 512.0 MiB");
+  ExpectRefused(big,
+                "the octree file is 1.00 GiB, more than the 512.0 MiB "
+                "an input file may hold");
   if (kMeasuresMemory) {
     EXPECT_LT(big.peak_rss_kib, 200 * 1024) << "read before it was refused";
   }
