@@ -38,7 +38,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "volohm: " << e.what() << "\nRun with --help for the flags.\n";
+    // One line, as every input error.
+    std::cerr << "volohm: " << e.what() << " (see --help)\n";
     return 2;
   }
   try {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <sys/mount.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -45,6 +46,8 @@ void ExpectRefused(const BoundedRun& run, const std::string& message) {
   EXPECT_EQ(run.signal, 0);
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_THAT(run.output, StartsWith("volohm: "));
+  EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1)
+      << run.output;
   EXPECT_THAT(run.output, HasSubstr(message));
 }
 

@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -119,8 +120,11 @@ TEST(NumericFlagMatrix, EveryFlagEveryValueExitsZeroOrTwoNeverHangs) {
             << run.output;
         if (run.exit_code == 2) {
           ++refused;
-          // One message, naming the flag, or the value it was given.
+          // One line, naming the flag, or the value it was given.
           EXPECT_THAT(run.output, ::testing::StartsWith("volohm: ")) << line;
+          EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1)
+              << line << "\n"
+              << run.output;
         } else {
           ++accepted;
         }
