@@ -1,9 +1,12 @@
 #include "mapping/world_model.h"
 
+#include <fcntl.h>
 #include <octomap/AbstractOcTree.h>
 #include <octomap/OcTree.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <sstream>
 
@@ -60,18 +63,33 @@ octomap::point3d ToOctomap(const Eigen::Vector3d& p) {
                           static_cast<float>(p.z()));
 }
 
-// Holds std::cerr's output for its lifetime (and drops it). Not for threads
-// that write to std::cerr meanwhile: loads run before any progress line.
-class QuietCerr {
+// Sends the process's standard error to /dev/null for its lifetime: OctoMap
+// announces every read and write there (by std::cerr and by fprintf), and a
+// checked file needs no news. Process-wide, so only for the main thread's
+// loads and saves, which run before any progress line and after the last.
+class QuietStderr {
  public:
-  QuietCerr() : saved_(std::cerr.rdbuf(sink_.rdbuf())) {}
-  ~QuietCerr() { std::cerr.rdbuf(saved_); }
-  QuietCerr(const QuietCerr&) = delete;
-  QuietCerr& operator=(const QuietCerr&) = delete;
+  QuietStderr() {
+    std::cerr.flush();
+    std::fflush(stderr);
+    saved_ = ::dup(STDERR_FILENO);
+    const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+    if (null >= 0) ::close(null);
+  }
+  ~QuietStderr() {
+    std::cerr.flush();
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      ::dup2(saved_, STDERR_FILENO);
+      ::close(saved_);
+    }
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
 
  private:
-  std::ostringstream sink_;
-  std::streambuf* saved_;
+  int saved_ = -1;
 };
 
 // `box` cut to the octree's key range (a margin of a hundredth of a voxel
@@ -237,8 +255,12 @@ void WorldModel::Save(const std::string& path) const {
   // Serialized in memory, then written through the one checked, exclusive,
   // atomic writer (a fixed temporary name could be another user's symlink).
   std::ostringstream data(std::ios::binary);
-  const bool ok =
-      binary ? impl_->tree->writeBinaryConst(data) : impl_->tree->write(data);
+  bool ok = false;
+  {
+    const QuietStderr quiet;  // OctoMap announces every write
+    ok =
+        binary ? impl_->tree->writeBinaryConst(data) : impl_->tree->write(data);
+  }
   if (!ok) throw std::runtime_error(path + ": cannot serialize the octree");
   core::WriteFileAtomically(path, data.str());
 }
@@ -251,8 +273,7 @@ WorldModel WorldModel::Load(const std::string& path) {
   in.clear();
   in.seekg(0);
   std::unique_ptr<octomap::OcTree> tree;
-  // OctoMap announces every read on std::cerr; a checked file needs no news.
-  const QuietCerr quiet;
+  const QuietStderr quiet;
   if (facts.binary) {
     tree = std::make_unique<octomap::OcTree>(facts.resolution);
     VOLOHM_THROW_UNLESS(

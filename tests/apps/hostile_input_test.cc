@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -270,6 +271,25 @@ TEST(HostileInput, ASecondWriterOnOneOutIsRefusedNamingTheFirst) {
   EXPECT_FALSE(fs::exists(out + "/.volohm.lock"));
   EXPECT_THAT(Slurp(out + "/summary.json"), HasSubstr("\"seed\": 1"));
   fs::remove_all(out);
+}
+
+// OctoMap announces every file it reads or writes on stderr; with --quiet a
+// run that writes belief octrees says nothing there.
+TEST(HostileInput, QuietRunsLeaveStderrEmpty) {
+  const std::string out = FreshTempPath("hostile", "quiet");
+  const std::string err = FreshTempPath("hostile", "quiet.err");
+  const std::string command =
+      std::string(VOLOHM_BINARY) +
+      " navigate --scenario builtin:frozenlake4x4 --quiet --data-dir " + kData +
+      " --out " + out + " >/dev/null 2>" + err;
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  EXPECT_EQ(Slurp(err), "");
+  const std::string info = std::string(VOLOHM_BINARY) + " map info " + out +
+                           "/planner_belief_after.bt >/dev/null 2>" + err;
+  ASSERT_EQ(std::system(info.c_str()), 0);
+  EXPECT_EQ(Slurp(err), "");
+  fs::remove_all(out);
+  fs::remove(err);
 }
 
 // The memory cap holds only if each estimate is at least what the run takes.
