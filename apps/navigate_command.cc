@@ -14,6 +14,7 @@
 #include "navigation/navigation_config.h"
 #include "navigation/navigation_summary.h"
 #include "navigation/run_navigation.h"
+#include "navigation/scenario_writer.h"
 
 namespace volohm::apps {
 namespace {
@@ -27,6 +28,7 @@ struct NavigateFlags {
   std::string config;
   std::string out;
   bool list = false;
+  bool print_scenario = false;
   bool quiet = false;
   // Flags given on the command line win over the config file.
   CLI::Option* seed_flag = nullptr;
@@ -42,6 +44,10 @@ int RunNavigate(const NavigateFlags& flags) {
   navigation::NavOptions options;
   options.scenario =
       navigation::ResolveScenario(flags.scenario, flags.data_dir);
+  if (flags.print_scenario) {
+    std::cout << navigation::FormatScenario(options.scenario);
+    return 0;
+  }
   if (!flags.config.empty()) navigation::LoadNavConfig(flags.config, options);
   const bool no_config = flags.config.empty();
   if (no_config || flags.controllers_flag->count() > 0) {
@@ -117,6 +123,9 @@ std::function<int()> AddNavigateCommand(CLI::App& app) {
                   "directory for summary.json, trajectory.csv, episodes.csv, "
                   "the beliefs (.bt), map.png and traces.png");
   cmd->add_flag("--list", flags->list, "list the built-in scenarios and exit");
+  cmd->add_flag("--print-scenario", flags->print_scenario,
+                "write --scenario as a scenario file (every key, defaults "
+                "included; see docs/scenarios.md) to stdout and exit");
   cmd->add_flag("--quiet", flags->quiet, "no progress line");
   return [flags] { return RunNavigate(*flags); };
 }

@@ -100,6 +100,31 @@ INSTANTIATE_TEST_SUITE_P(Builtins, NavigateCliEndToEnd,
 
 // The `config` block of a summary, fed back through --config, repeats the
 // run; a flag given beside the file wins.
+// A printed built-in is a scenario file that runs the same run: the
+// trajectories of every controller agree to the byte.
+TEST(NavigateCli, APrintedBuiltinRunsTheSameRun) {
+  const std::string file = Temp("printed.yaml");
+  const CommandRun print = Volohm(
+      "navigate --print-scenario --scenario builtin:frozenlake4x4 --data-dir " +
+      kData);
+  ASSERT_EQ(print.exit_code, 0) << print.output;
+  std::ofstream(file) << print.output;
+  const std::string a = Temp("builtin_run"), b = Temp("file_run");
+  ASSERT_EQ(Volohm("navigate --quiet --scenario builtin:frozenlake4x4 "
+                   "--data-dir " +
+                   kData + " --out " + a)
+                .exit_code,
+            0);
+  ASSERT_EQ(
+      Volohm("navigate --quiet --scenario " + file + " --out " + b).exit_code,
+      0);
+  EXPECT_EQ(volohm::core::ReadTextFile(a + "/trajectory.csv", "trajectory"),
+            volohm::core::ReadTextFile(b + "/trajectory.csv", "trajectory"));
+  std::filesystem::remove_all(a);
+  std::filesystem::remove_all(b);
+  std::filesystem::remove(file);
+}
+
 TEST(NavigateCli, TheSummarysConfigRepeatsTheRunAndFlagsWin) {
   const std::string a = Temp("cfg_a"), b = Temp("cfg_b"), c = Temp("cfg_c");
   const std::string base =
