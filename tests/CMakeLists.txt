@@ -20,6 +20,7 @@ function(volohm_test name)
   target_compile_definitions(${name} PRIVATE
     VOLOHM_SHARED_DATA="${VOLOHM_SHARED_DATA}"
     VOLOHM_TEST_DATA="${VOLOHM_TEST_DATA}"
+    VOLOHM_EXAMPLES="${VOLOHM_ROOT}/examples"
     VOLOHM_BINARY="$<TARGET_FILE:volohm>")
   if(ARG_LABEL)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${ARG_LABEL}:"

@@ -5,10 +5,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "core/text_file.h"
 #include "tests/apps/volohm_process.h"
@@ -100,6 +103,43 @@ INSTANTIATE_TEST_SUITE_P(Builtins, NavigateCliEndToEnd,
 
 // The `config` block of a summary, fed back through --config, repeats the
 // run; a flag given beside the file wins.
+// Every scenario under examples/ (docs/scenarios.md points users at them)
+// loads and runs: the planner through each one's events, the learners too
+// where the world is a grid (geb079's pre-training takes minutes).
+class ExampleScenarios : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ExampleScenarios, Run) {
+  const std::string file = std::string(VOLOHM_EXAMPLES) + "/" + GetParam();
+  const bool octree =
+      volohm::core::ReadTextFile(file, "scenario").find("octree:") !=
+      std::string::npos;
+  const CommandRun run =
+      Volohm("navigate --quiet --scenario " + file +
+             (octree ? " --controllers planner" : " --episodes 20"));
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("world changes"));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Examples, ExampleScenarios, ::testing::ValuesIn([] {
+      std::vector<std::string> files;
+      for (const auto& entry :
+           std::filesystem::directory_iterator(VOLOHM_EXAMPLES)) {
+        if (entry.path().extension() == ".yaml") {
+          files.push_back(entry.path().filename().string());
+        }
+      }
+      std::sort(files.begin(), files.end());
+      return files;
+    }()),
+    [](const auto& info) {
+      std::string name = info.param.substr(0, info.param.size() - 5);
+      for (char& c : name) {
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      }
+      return name;
+    });
+
 // A printed built-in is a scenario file that runs the same run: the
 // trajectories of every controller agree to the byte.
 TEST(NavigateCli, APrintedBuiltinRunsTheSameRun) {
