@@ -123,7 +123,9 @@ std::function<int()> AddCompareCommand(CLI::App& app) {
                   "DIR...: combine the run stores of shards into --out")
       ->expected(1, -1);
   cmd->add_option("--data-dir", flags->sweep.data_dir,
-                  "where ../shared/data lies (builtin:geb079 reads it)")
+                  "the shared data (builtin:geb079 reads it); default: "
+                  "$VOLOHM_DATA_DIR, else the data beside the installed or "
+                  "built binary")
       ->capture_default_str();
   cmd->add_option("--config", flags->sweep.config,
                   "navigation suites: a `volohm navigate --config` file "

@@ -8,6 +8,7 @@
 #include "apps/navigate_report.h"
 #include "core/atomic_file.h"
 #include "core/check.h"
+#include "core/data_dir.h"
 #include "core/output_dir.h"
 #include "core/progress.h"
 #include "navigation/builtin_scenarios.h"
@@ -24,7 +25,7 @@ struct NavigateFlags {
   std::string controllers = "planner,learner,hybrid";
   uint64_t seed = 1;
   int episodes = 0;
-  std::string data_dir = "../shared/data";
+  std::string data_dir = core::DefaultDataDir();
   std::string config;
   std::string out;
   bool list = false;
@@ -110,8 +111,9 @@ std::function<int()> AddNavigateCommand(CLI::App& app) {
           ->capture_default_str()
           ->check(CLI::NonNegativeNumber);
   cmd->add_option("--data-dir", flags->data_dir,
-                  "where ../shared/data lies (builtin:geb079 reads "
-                  "octomap/geb079.bt from it)")
+                  "the shared data (builtin:geb079 reads octomap/geb079.bt "
+                  "from it); default: $VOLOHM_DATA_DIR, else the data beside "
+                  "the installed or built binary")
       ->capture_default_str();
   cmd->add_option("--config", flags->config,
                   "YAML or JSON file of options: seed, episodes, controllers, "

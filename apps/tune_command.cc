@@ -116,7 +116,9 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
                   "worker threads; results do not depend on it")
       ->capture_default_str();
   cmd->add_option("--data-dir", flags->options.data_dir,
-                  "where ../shared/data lies (geb079, Moving AI files)")
+                  "the shared data (geb079, Moving AI files); default: "
+                  "$VOLOHM_DATA_DIR, else the data beside the installed or "
+                  "built binary")
       ->capture_default_str();
   cmd->add_option("--out", flags->out,
                   "write tuned.json, summary.json, report.md, fits.csv and "

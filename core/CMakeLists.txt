@@ -2,6 +2,7 @@ add_library(volohm_core
   atomic_file.cc
   check.cc
   csv_table.cc
+  data_dir.cc
   decimal.cc
   frozen_lake_map.cc
   gnuplot.cc
@@ -25,3 +26,8 @@ target_include_directories(volohm_core PUBLIC ${VOLOHM_ROOT})
 target_link_libraries(volohm_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp
   PRIVATE Boost::boost Threads::Threads z)
+# The source tree's data, found by DefaultDataDir wherever the binary runs.
+get_filename_component(VOLOHM_SOURCE_DATA_DIR "${VOLOHM_ROOT}/../shared/data"
+                       ABSOLUTE)
+set_source_files_properties(data_dir.cc PROPERTIES COMPILE_DEFINITIONS
+  "VOLOHM_SOURCE_DATA_DIR=\"${VOLOHM_SOURCE_DATA_DIR}\"")

@@ -153,7 +153,7 @@ void NavScenario::Validate() const {
       octree.empty() || std::filesystem::is_regular_file(octree),
       where << ": the octree " << octree
             << " is not a readable file (built-ins read "
-               "../shared/data; see --data-dir)");
+               "the shared data: see --data-dir and VOLOHM_DATA_DIR)");
   const auto positive = [&](double value, const char* key) {
     VOLOHM_THROW_UNLESS(
         value > 0 && std::isfinite(value),

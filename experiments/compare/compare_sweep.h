@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/data_dir.h"
 #include "experiments/compare/compare_store.h"
 #include "experiments/compare/compare_summary.h"
 #include "experiments/compare/movingai_suite.h"
@@ -39,7 +40,7 @@ struct SweepOptions {
   std::string shard = "1/1";
   MovingAiSuiteOptions movingai;  // its seed is the sweep's
   std::string config;  // navigation suites: a `navigate --config` file
-  std::string data_dir = "../shared/data";
+  std::string data_dir = core::DefaultDataDir();
   // The run store (manifest.json, runs.jsonl); empty: none.
   std::string out;
   bool resume = false;  // keep the runs already in `out`

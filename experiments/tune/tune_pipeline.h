@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/data_dir.h"
 #include "experiments/tune/tune_summary.h"
 
 namespace volohm::tune {
@@ -39,7 +40,7 @@ struct TuneOptions {
   int validate = 0;          // held-out trials per arm; 0: none
   std::string model = "inverse-linear";  // or log-quadratic
   int threads = 1;                       // results do not depend on it
-  std::string data_dir = "../shared/data";
+  std::string data_dir = core::DefaultDataDir();
 
   // Throws InputError naming the option and what was expected. The default
   // is not valid: it names no source (neither `from` nor `sweep`).

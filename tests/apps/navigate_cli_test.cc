@@ -14,13 +14,16 @@
 #include <vector>
 
 #include "core/text_file.h"
+#include "tests/apps/bounded_process.h"
 #include "tests/apps/volohm_process.h"
 
 namespace {
 
 using ::testing::HasSubstr;
+using volohm::testing::BoundedRun;
 using volohm::testing::CommandRun;
 using volohm::testing::Volohm;
+using volohm::testing::VolohmBounded;
 
 const std::string kData = VOLOHM_SHARED_DATA;
 
@@ -139,6 +142,22 @@ INSTANTIATE_TEST_SUITE_P(
       }
       return name;
     });
+
+// The built-ins find the shared data from the binary, not the working
+// directory; VOLOHM_DATA_DIR overrides it, and a wrong one is named.
+TEST(NavigateCli, BuiltinsFindTheirDataFromAnyDirectory) {
+  const BoundedRun found = VolohmBounded(
+      "navigate --scenario builtin:geb079 --controllers planner --quiet", 120,
+      "", "/");
+  EXPECT_EQ(found.exit_code, 0) << found.output;
+  const BoundedRun wrong = VolohmBounded(
+      "navigate --scenario builtin:geb079 --controllers planner --quiet", 120,
+      "VOLOHM_DATA_DIR=/nonexistent", "/");
+  EXPECT_EQ(wrong.exit_code, 2);
+  EXPECT_THAT(wrong.output,
+              HasSubstr("the octree /nonexistent/octomap/geb079.bt is not a "
+                        "readable file"));
+}
 
 // A printed built-in is a scenario file that runs the same run: the
 // trajectories of every controller agree to the byte.
