@@ -1,4 +1,5 @@
 add_executable(volohm
+  closest_command.cc
   compare_command.cc
   compare_report.cc
   main.cc

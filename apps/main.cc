@@ -4,6 +4,7 @@
 #include <exception>
 #include <iostream>
 
+#include "apps/closest_command.h"
 #include "apps/compare_command.h"
 #include "apps/map_command.h"
 #include "apps/navigate_command.h"
@@ -29,6 +30,12 @@ int main(int argc, char** argv) {
   const auto compare = volohm::apps::AddCompareCommand(app);
   const auto tune = volohm::apps::AddTuneCommand(app);
   volohm::apps::MakeNumbersStrict(app);
+  const std::string unknown =
+      volohm::apps::UnknownCommandMessage(app, argc, argv);
+  if (!unknown.empty()) {
+    std::cerr << "volohm: " << unknown << "\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -79,4 +79,16 @@ TEST(VolohmMapCli, BadInputExitsTwoNamingTheFile) {
   EXPECT_THAT(run.output, HasSubstr("--out"));
 }
 
+TEST(VolohmCli, AMistypedCommandIsAnsweredWithTheClosestOne) {
+  CommandRun run = Volohm("replicat --trials 2");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.output,
+            "volohm: unknown command 'replicat'; did you mean 'replicate'? "
+            "(see --help)\n");
+  run = Volohm("map inf 4x4");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.output, HasSubstr("unknown command 'inf'; did you mean "
+                                    "'info'?"));
+}
+
 }  // namespace
