@@ -43,6 +43,8 @@ add_subdirectory(experiments)
 add_subdirectory(apps)
 add_subdirectory(fuzz)
 
+include(cmake/install.cmake)
+
 if(VOLOHM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

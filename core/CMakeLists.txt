@@ -22,7 +22,8 @@ add_library(volohm_core
   ${VOLOHM_VERSION_CC})
 add_dependencies(volohm_core volohm_version_stamp)
 set_source_files_properties(${VOLOHM_VERSION_CC} PROPERTIES GENERATED TRUE)
-target_include_directories(volohm_core PUBLIC ${VOLOHM_ROOT})
+target_include_directories(volohm_core PUBLIC
+  $<BUILD_INTERFACE:${VOLOHM_ROOT}> $<INSTALL_INTERFACE:include/volohm>)
 target_link_libraries(volohm_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp
   PRIVATE Boost::boost Threads::Threads z)

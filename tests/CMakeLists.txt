@@ -140,3 +140,10 @@ target_compile_definitions(fuzz_regression_tests PRIVATE
 # DESIGN.md's layers on the source tree (reads the checkout).
 volohm_test(layering_tests layering_test.cc)
 target_compile_definitions(layering_tests PRIVATE VOLOHM_ROOT="${VOLOHM_ROOT}")
+
+# The installed tree as a library: cmake --install, then examples/consumer
+# built against it with find_package(volohm) and run (about 30 s).
+add_test(NAME slow:InstallAndConsume
+         COMMAND bash ${VOLOHM_ROOT}/scripts/consumer_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(slow:InstallAndConsume PROPERTIES LABELS slow
+                     PASS_REGULAR_EXPRESSION "planner: recovered")
