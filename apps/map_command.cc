@@ -26,8 +26,8 @@ std::function<int()> AddMapCommand(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("map",
                          "Look at and convert maps: FrozenLake (4x4, 8x8 or a "
-                         "file), Moving AI .map, and "
-                         "OctoMap .bt/.ot.");
+                         "file), Moving AI .map, OctoMap .bt/.ot and ROS "
+                         "map_server maps (.yaml naming a PGM).");
   cmd->require_subcommand(1);
   const auto add_slice = [&](CLI::App* sub) {
     sub->add_option(
@@ -57,13 +57,16 @@ std::function<int()> AddMapCommand(CLI::App& app) {
   add_slice(render);
   CLI::App* convert =
       cmd->add_subcommand("convert",
-                          "A grid into a .bt/.ot ground-truth octree, or a "
-                          ".bt/.ot into a Moving AI "
-                          ".map slice (blocked @, unknown O, free .).");
+                          "A grid into a .bt/.ot ground-truth octree; a "
+                          ".bt/.ot into a Moving AI .map slice (blocked @, "
+                          "unknown O, free .); any map into a ROS map_server "
+                          ".yaml and .pgm (map_saver's trinary format); a "
+                          "map_server map into an octree at its own "
+                          "resolution and origin (unknown stays unknown).");
   convert->add_option("IN", flags->convert_in, "the map to read")->required();
   convert
       ->add_option("OUT", flags->convert_out,
-                   "the map to write (.bt, .ot or .map)")
+                   "the map to write (.bt, .ot, .map or .yaml)")
       ->required();
   convert
       ->add_option("--cell-size", flags->world.cell_size,

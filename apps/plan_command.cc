@@ -114,7 +114,8 @@ std::function<int()> AddPlanCommand(CLI::App& app) {
       "one start and goal, or every problem of a Moving AI scenario.");
   cmd->add_option("--map", flags->map,
                   "a grid (Moving AI .map, FrozenLake rows or 4x4/8x8), an "
-                  "OctoMap .bt/.ot, or a .scen (its map is found beside it)");
+                  "OctoMap .bt/.ot, a ROS map_server .yaml (unknown space is "
+                  "blocked), or a .scen (its map is found beside it)");
   cmd->add_option("--start", flags->start,
                   "X,Y: grids in cells (x the column, y the row, as Moving "
                   "AI), octrees in metres");

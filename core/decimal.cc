@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 
 namespace volohm::core {
 namespace {
@@ -74,6 +76,17 @@ std::optional<double> ParseDecimalReal(std::string_view text) {
   // Overflow is refused; underflow to zero or a subnormal is a fine number.
   if (!std::isfinite(value)) return std::nullopt;
   return value;
+}
+
+std::string ShortestDecimal(double value) {
+  for (int digits = 6;; ++digits) {
+    std::ostringstream out;
+    out << std::setprecision(digits) << value;
+    if (digits >= std::numeric_limits<double>::max_digits10 ||
+        std::strtod(out.str().c_str(), nullptr) == value) {
+      return out.str();
+    }
+  }
 }
 
 std::string DecimalProblem(std::string_view text, std::string_view kind) {

@@ -22,6 +22,10 @@ std::optional<uint64_t> ParseDecimalCount(std::string_view text);
 // and anything else.
 std::optional<double> ParseDecimalReal(std::string_view text);
 
+// The shortest decimal that reads back to `value` exactly ("0.08", not
+// "0.080000000000000002"), for files that are read again.
+std::string ShortestDecimal(double value);
+
 // Why `text` is not a number of the kind asked for, as "expected ...", or
 // empty when it is one. `kind` is "integer", "count" (>= 0) or "real".
 std::string DecimalProblem(std::string_view text, std::string_view kind);

@@ -3,6 +3,7 @@ add_library(volohm_mapping
   change_detector.cc
   grid_abstraction.cc
   map_files.cc
+  map_server.cc
   ground_truth_world.cc
   movingai.cc
   range_sensor.cc

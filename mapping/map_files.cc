@@ -11,6 +11,7 @@
 #include "core/png_file.h"
 #include "core/text_table.h"
 #include "mapping/grid_abstraction.h"
+#include "mapping/map_server.h"
 #include "mapping/movingai.h"
 #include "mapping/world_model.h"
 
@@ -22,8 +23,35 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// Octrees and map_server maps keep row 0 at the lowest y, and are drawn
+// north up; the grids' row 0 is their first line, drawn at the top.
+bool RowZeroIsSouth(MapFormat format) {
+  return format == MapFormat::kOctree || format == MapFormat::kMapServer;
+}
+
+// A map_server map as a top-down map in metres (its pixels the cells).
+TopDownMap MapServerTopDown(const std::string& path) {
+  MapServerMap server = LoadMapServerMap(path);
+  TopDownMap map;
+  map.format = MapFormat::kMapServer;
+  map.cells = std::move(server.cells);
+  map.cell_size = server.resolution;
+  map.origin = server.origin;
+  return map;
+}
+
 core::Grid<uint8_t> BlockedGridOf(const std::string& path, MapFormat format) {
   if (format == MapFormat::kMovingAi) return LoadMovingAiMap(path).Blocked();
+  if (format == MapFormat::kMapServer) {
+    // Unknown space is not free to plan through: blocked, as Moving AI's
+    // out-of-bounds cells.
+    const TopDownMap top = MapServerTopDown(path);
+    core::Grid<uint8_t> blocked(top.cells.rows(), top.cells.cols(), 0);
+    for (int i = 0; i < top.cells.size(); ++i) {
+      blocked[i] = top.cells[i] != CellState::kFree;
+    }
+    return blocked;
+  }
   const core::TileMap tiles = path == "4x4" || path == "8x8"
                                   ? core::NamedFrozenLakeMap(path)
                                   : core::LoadFrozenLakeMap(path);
@@ -31,6 +59,43 @@ core::Grid<uint8_t> BlockedGridOf(const std::string& path, MapFormat format) {
   for (int i = 0; i < tiles.size(); ++i)
     blocked[i] = tiles[i] == core::Tile::kHole ? 1 : 0;
   return blocked;
+}
+
+core::Grid<CellState> FlipRows(const core::Grid<CellState>& cells) {
+  core::Grid<CellState> flipped(cells.rows(), cells.cols(),
+                                CellState::kUnknown);
+  for (int r = 0; r < cells.rows(); ++r) {
+    for (int c = 0; c < cells.cols(); ++c) {
+      flipped.at({cells.rows() - 1 - r, c}) = cells.at({r, c});
+    }
+  }
+  return flipped;
+}
+
+// A map_server map as an octree at its own resolution, where it lies: free
+// pixels free and occupied ones obstacles up to world.obstacle_height, from
+// world.floor_z; unknown pixels stay unknown.
+WorldModel MapServerToOctree(const TopDownMap& top,
+                             const GridWorldOptions& world) {
+  GridWorldOptions pixels = world;
+  pixels.cell_size = top.cell_size;
+  RequireGridFitsOctree(top.cells.rows(), top.cells.cols(), pixels,
+                        top.cell_size);
+  WorldModelOptions options;
+  options.resolution = top.cell_size;
+  WorldModel model(options);
+  std::vector<Box> boxes[2];  // free, blocked
+  const Eigen::Vector3d shift(top.origin.x(), top.origin.y(), 0);
+  for (int i = 0; i < top.cells.size(); ++i) {
+    if (top.cells[i] == CellState::kUnknown) continue;
+    Box box = CellBox(top.cells.CellOf(i), pixels);
+    box.min += shift;
+    box.max += shift;
+    boxes[top.cells[i] == CellState::kBlocked].push_back(box);
+  }
+  model.FillBoxes(boxes[0], WorldModel::Fill::kFree);
+  model.FillBoxes(boxes[1], WorldModel::Fill::kOccupied);
+  return model;
 }
 
 }  // namespace
@@ -80,6 +145,8 @@ const char* MapFormatName(MapFormat format) {
       return "Moving AI map";
     case MapFormat::kOctree:
       return "OctoMap octree";
+    case MapFormat::kMapServer:
+      return "ROS map_server map";
     default:
       return "FrozenLake map";
   }
@@ -88,6 +155,9 @@ const char* MapFormatName(MapFormat format) {
 MapFormat DetectMapFormat(const std::string& path) {
   if (EndsWith(path, ".bt") || EndsWith(path, ".ot")) return MapFormat::kOctree;
   if (EndsWith(path, ".map")) return MapFormat::kMovingAi;
+  if (EndsWith(path, ".yaml") || EndsWith(path, ".yml")) {
+    return MapFormat::kMapServer;
+  }
   return MapFormat::kFrozenLake;
 }
 
@@ -103,6 +173,7 @@ TopDownMap LoadTopDown(const std::string& path, const SliceOptions& slice) {
   const MapFormat format = DetectMapFormat(path);
   if (format == MapFormat::kOctree)
     return OctreeTopDown(WorldModel::Load(path), slice);
+  if (format == MapFormat::kMapServer) return MapServerTopDown(path);
   const core::Grid<uint8_t> blocked = BlockedGridOf(path, format);
   TopDownMap map;
   map.format = format;
@@ -127,7 +198,9 @@ MapInfo DescribeMap(const std::string& path, const SliceOptions& slice) {
     top = OctreeTopDown(model, slice);
   } else {
     top = LoadTopDown(path, slice);
+    info.min = Eigen::Vector3d(top.origin.x(), top.origin.y(), 0);
     info.max =
+        info.min +
         Eigen::Vector3d(top.cells.cols(), top.cells.rows(), 0) * top.cell_size;
   }
   info.resolution = top.cell_size;
@@ -188,7 +261,7 @@ TopDownPicture DrawTopDown(const TopDownMap& map, int max_side) {
   for (int y = 0; y < image.height(); ++y) {
     // Row 0 of an octree projection is its lowest y: draw north up.
     const int r =
-        map.format == MapFormat::kOctree
+        RowZeroIsSouth(map.format)
             ? rows - 1 - std::min(rows - 1, static_cast<int>(y / scale))
             : std::min(rows - 1, static_cast<int>(y / scale));
     for (int x = 0; x < image.width(); ++x) {
@@ -206,8 +279,7 @@ TopDownPicture DrawTopDown(const TopDownMap& map, int max_side) {
 Eigen::Vector2d TopDownPicture::PixelOf(const Eigen::Vector2d& xy) const {
   const double col = (xy.x() - map.origin.x()) / map.cell_size;
   const double row = (xy.y() - map.origin.y()) / map.cell_size;
-  const double y =
-      map.format == MapFormat::kOctree ? map.cells.rows() - row : row;
+  const double y = RowZeroIsSouth(map.format) ? map.cells.rows() - row : row;
   return {col * scale, y * scale};
 }
 
@@ -267,16 +339,32 @@ void ConvertMap(const std::string& in, const std::string& out,
                 double resolution) {
   const MapFormat from = DetectMapFormat(in);
   const MapFormat to = DetectMapFormat(out);
+  if (to == MapFormat::kMapServer) {
+    TopDownMap top = LoadTopDown(in, slice);
+    if (!RowZeroIsSouth(from)) {
+      // A grid's first line is its top row; a map_server image's bottom row
+      // is the lowest y. Cells of world.cell_size metres.
+      top.cells = FlipRows(top.cells);
+      top.cell_size = world.cell_size;
+    }
+    WriteMapServerMap({top.cells, top.cell_size, top.origin}, out);
+    return;
+  }
+  if (from == MapFormat::kMapServer && to == MapFormat::kOctree) {
+    MapServerToOctree(MapServerTopDown(in), world).Save(out);
+    return;
+  }
   if (from != MapFormat::kOctree && to == MapFormat::kOctree) {
     world.Validate();
     GridToOctree(BlockedGridOf(in, from), world, resolution).Save(out);
     return;
   }
-  VOLOHM_THROW_UNLESS(
-      from == MapFormat::kOctree && to == MapFormat::kMovingAi,
-      "cannot convert " << in << " (" << MapFormatName(from) << ") to " << out
-                        << " (" << MapFormatName(to)
-                        << "); expected a grid to .bt/.ot, or .bt/.ot to .map");
+  VOLOHM_THROW_UNLESS(from == MapFormat::kOctree && to == MapFormat::kMovingAi,
+                      "cannot convert "
+                          << in << " (" << MapFormatName(from) << ") to " << out
+                          << " (" << MapFormatName(to)
+                          << "); expected a grid to .bt/.ot, .bt/.ot to .map, "
+                             "or any map to or from a map_server .yaml");
   const TopDownMap top = LoadTopDown(in, slice);
   MovingAiMap map;
   map.type = "octile";

@@ -15,11 +15,12 @@
 
 namespace volohm::mapping {
 
-enum class MapFormat { kFrozenLake, kMovingAi, kOctree };
+enum class MapFormat { kFrozenLake, kMovingAi, kOctree, kMapServer };
 const char* MapFormatName(MapFormat format);
 
 // By name and extension: "4x4"/"8x8" and other text files are FrozenLake,
-// `.map` is Moving AI, `.bt`/`.ot` are octrees.
+// `.map` is Moving AI, `.bt`/`.ot` are octrees, `.yaml` a ROS map_server map
+// (mapping/map_server.h).
 MapFormat DetectMapFormat(const std::string& path);
 
 struct SliceOptions {

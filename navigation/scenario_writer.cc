@@ -1,26 +1,15 @@
 #include "navigation/scenario_writer.h"
 
 #include <filesystem>
-#include <iomanip>
-#include <limits>
 #include <sstream>
 #include <string>
+
+#include "core/decimal.h"
 
 namespace volohm::navigation {
 namespace {
 
-// The shortest decimal that reads back to `value` exactly (0.08, not
-// 0.080000000000000002).
-std::string Number(double value) {
-  for (int digits = 6;; ++digits) {
-    std::ostringstream out;
-    out << std::setprecision(digits) << value;
-    if (digits >= std::numeric_limits<double>::max_digits10 ||
-        std::stod(out.str()) == value) {
-      return out.str();
-    }
-  }
-}
+std::string Number(double value) { return core::ShortestDecimal(value); }
 
 std::string CellText(core::Cell cell) {
   return "[" + std::to_string(cell.row) + ", " + std::to_string(cell.col) + "]";

@@ -52,6 +52,7 @@ volohm_test(mapping_tests LIB volohm_mapping
   mapping/change_detector_test.cc
   mapping/grid_abstraction_test.cc
   mapping/map_files_test.cc
+  mapping/map_server_test.cc
   mapping/ground_truth_world_test.cc
   mapping/movingai_test.cc
   mapping/range_sensor_test.cc

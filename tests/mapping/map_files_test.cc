@@ -79,8 +79,10 @@ TEST(MapFiles, RenderWritesAPng) {
 
 TEST(MapFiles, RejectsImpossibleConversions) {
   EXPECT_THAT([] { ConvertMap("4x4", TempPath("x.map"), {}, {}, 0.1); },
-              ::testing::ThrowsMessage<core::InputError>(::testing::HasSubstr(
-                  "expected a grid to .bt/.ot, or .bt/.ot to .map")));
+              ::testing::ThrowsMessage<core::InputError>(
+                  ::testing::HasSubstr("expected a grid to .bt/.ot, .bt/.ot to "
+                                       ".map, or any map to or from a "
+                                       "map_server .yaml")));
 }
 
 using ::testing::HasSubstr;
