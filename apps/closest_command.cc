@@ -40,8 +40,11 @@ std::string UnknownCommandMessage(CLI::App& app, int argc, char** argv) {
       if (d < best) best = d, closest = sub;
     }
     if (match == nullptr) {
-      return "unknown command '" + word + "'; did you mean '" +
-             closest->get_name() + "'? (see --help)";
+      // A suggestion only when it is near: within a third of the word.
+      const bool near = best <= std::max<size_t>(1, word.size() / 3);
+      return "unknown command '" + word + "'" +
+             (near ? "; did you mean '" + closest->get_name() + "'?" : "") +
+             " (see --help)";
     }
     level = match;
   }

@@ -25,7 +25,11 @@ std::FILE* CreateTemporary(const std::string& path, std::string& temporary) {
     const int fd =
         ::open(temporary.c_str(),
                O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
-    if (fd >= 0) return ::fdopen(fd, "wb");
+    if (fd >= 0) {
+      std::FILE* file = ::fdopen(fd, "wb");
+      if (file == nullptr) ::close(fd);
+      return file;
+    }
     if (errno != EEXIST) break;
   }
   throw std::runtime_error(
@@ -33,21 +37,17 @@ std::FILE* CreateTemporary(const std::string& path, std::string& temporary) {
 }
 
 // Makes the rename itself durable: fsync of the directory that holds `path`.
+// Best effort: the file is already whole under its name, and a directory
+// that cannot be opened (write-only) or synced (some file systems) leaves
+// only the rename's durability to the file system.
 void SyncDirectoryOf(const std::string& path) {
   const std::filesystem::path parent =
       std::filesystem::path(path).parent_path();
   const std::string dir = parent.empty() ? "." : parent.string();
   const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) {
-    throw std::runtime_error(dir + ": cannot open the directory to sync it: " +
-                             std::strerror(errno));
-  }
-  const bool synced = ::fsync(fd) == 0;
-  const std::string reason = std::strerror(errno);
+  if (fd < 0) return;
+  ::fsync(fd);
   ::close(fd);
-  if (!synced) {
-    throw std::runtime_error(dir + ": cannot sync the directory: " + reason);
-  }
 }
 
 }  // namespace

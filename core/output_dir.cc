@@ -45,6 +45,15 @@ OutputDir::OutputDir(const std::string& dir,
                       "--out " << dir
                                << " exists and is not a directory; expected "
                                   "a directory (it is created if missing)");
+  // The highest directory this claim creates: a refused run removes up to
+  // it, and no further.
+  fs::path missing = fs::absolute(dir, error).lexically_normal();
+  while (!missing.empty() && missing.has_parent_path() &&
+         !fs::exists(missing.parent_path(), error) &&
+         missing.parent_path() != missing) {
+    missing = missing.parent_path();
+  }
+  if (!fs::exists(missing, error)) top_created_ = missing.string();
   created_ = fs::create_directories(dir, error);
   VOLOHM_THROW_UNLESS(!error && fs::is_directory(dir),
                       "--out " << dir << ": cannot create the directory"
@@ -57,7 +66,7 @@ OutputDir::OutputDir(const std::string& dir,
                       O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
     if (lock_fd_ < 0) {
       const std::string reason = std::strerror(errno);
-      if (created_) fs::remove(dir, error);
+      RemoveCreatedIfEmpty();
       VOLOHM_THROW_UNLESS(
           false, "--out " << dir << ": cannot write in it (" << reason << ")");
     }
@@ -89,12 +98,22 @@ OutputDir::OutputDir(const std::string& dir,
   (void)recorded;
 }
 
+void OutputDir::RemoveCreatedIfEmpty() const {
+  if (!created_ || top_created_.empty()) return;
+  std::error_code error;
+  fs::path at = fs::absolute(dir_, error).lexically_normal();
+  for (;;) {
+    if (!fs::is_empty(at, error) || error || !fs::remove(at, error)) return;
+    if (at == fs::path(top_created_)) return;
+    at = at.parent_path();
+  }
+}
+
 OutputDir::~OutputDir() {
   // Removed while still locked, so that no other run locks it in between.
   ::unlink(lock_path_.c_str());
   ::close(lock_fd_);
-  std::error_code error;
-  if (created_ && fs::is_empty(dir_, error)) fs::remove(dir_, error);
+  RemoveCreatedIfEmpty();
 }
 
 }  // namespace volohm::core

@@ -16,8 +16,8 @@ class OutputDir {
   // The lock is an advisory flock on DIR/.volohm.lock, which holds the PID.
   explicit OutputDir(const std::string& dir,
                      const std::vector<std::string>& inputs = {});
-  // Releases the lock and removes the lock file; a directory this claim
-  // created and the run left empty (it was refused) is removed too.
+  // Releases the lock and removes the lock file; the directories this claim
+  // created and the run left empty (it was refused) are removed too.
   ~OutputDir();
   OutputDir(const OutputDir&) = delete;
   OutputDir& operator=(const OutputDir&) = delete;
@@ -29,6 +29,9 @@ class OutputDir {
   std::string lock_path_;
   int lock_fd_ = -1;
   bool created_ = false;
+  std::string top_created_;  // the highest directory the claim created
+
+  void RemoveCreatedIfEmpty() const;
 };
 
 }  // namespace volohm::core

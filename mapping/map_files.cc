@@ -61,26 +61,16 @@ core::Grid<uint8_t> BlockedGridOf(const std::string& path, MapFormat format) {
   return blocked;
 }
 
-core::Grid<CellState> FlipRows(const core::Grid<CellState>& cells) {
-  core::Grid<CellState> flipped(cells.rows(), cells.cols(),
-                                CellState::kUnknown);
-  for (int r = 0; r < cells.rows(); ++r) {
-    for (int c = 0; c < cells.cols(); ++c) {
-      flipped.at({cells.rows() - 1 - r, c}) = cells.at({r, c});
-    }
-  }
-  return flipped;
-}
-
 // A map_server map as an octree at its own resolution, where it lies: free
 // pixels free and occupied ones obstacles up to world.obstacle_height, from
 // world.floor_z; unknown pixels stay unknown.
 WorldModel MapServerToOctree(const TopDownMap& top,
                              const GridWorldOptions& world) {
+  world.Validate();
   GridWorldOptions pixels = world;
   pixels.cell_size = top.cell_size;
   RequireGridFitsOctree(top.cells.rows(), top.cells.cols(), pixels,
-                        top.cell_size);
+                        top.cell_size, top.origin);
   WorldModelOptions options;
   options.resolution = top.cell_size;
   WorldModel model(options);
@@ -289,18 +279,21 @@ void RenderTopDown(const TopDownMap& map, const std::string& png_path,
 }
 
 void RequireGridFitsOctree(int rows, int cols, const GridWorldOptions& world,
-                           double resolution) {
+                           double resolution, const Eigen::Vector2d& origin) {
   const double half = OctreeHalfExtent(resolution);
-  const double width = cols * world.cell_size, depth = rows * world.cell_size;
+  const Eigen::Vector2d far =
+      origin + Eigen::Vector2d(cols, rows) * world.cell_size;
+  const double reach =
+      std::max(origin.cwiseAbs().maxCoeff(), far.cwiseAbs().maxCoeff());
   const double top = world.floor_z + world.obstacle_height;
   VOLOHM_THROW_UNLESS(
-      std::max(width, depth) < half && std::abs(world.floor_z) < half &&
-          std::abs(top) < half,
+      reach < half && std::abs(world.floor_z) < half && std::abs(top) < half,
       "a grid of " << rows << " x " << cols << " cells of " << world.cell_size
-                   << " m, " << world.obstacle_height << " m high, spans [0, "
-                   << std::max(width, depth) << "] x [" << world.floor_z << ", "
-                   << top << "] m; an octree of " << resolution
-                   << " m voxels holds only (-" << half << ", " << half
+                   << " m, " << world.obstacle_height << " m high, reaches "
+                   << reach << " m from the origin and spans [" << world.floor_z
+                   << ", " << top << "] m in height; an octree of "
+                   << resolution << " m voxels holds only (-" << half << ", "
+                   << half
                    << ") m on each axis (2^16 voxels); expected a coarser "
                       "resolution, smaller cells or lower obstacles");
   // Every voxel of the grid's height is set before the octree is pruned.
@@ -341,12 +334,10 @@ void ConvertMap(const std::string& in, const std::string& out,
   const MapFormat to = DetectMapFormat(out);
   if (to == MapFormat::kMapServer) {
     TopDownMap top = LoadTopDown(in, slice);
-    if (!RowZeroIsSouth(from)) {
-      // A grid's first line is its top row; a map_server image's bottom row
-      // is the lowest y. Cells of world.cell_size metres.
-      top.cells = FlipRows(top.cells);
-      top.cell_size = world.cell_size;
-    }
+    // A grid's row r lies at y = r cells, as in its octree (GridToOctree):
+    // the same world, whichever way it is converted. Cells of
+    // world.cell_size metres.
+    if (!RowZeroIsSouth(from)) top.cell_size = world.cell_size;
     WriteMapServerMap({top.cells, top.cell_size, top.origin}, out);
     return;
   }
@@ -364,7 +355,8 @@ void ConvertMap(const std::string& in, const std::string& out,
                           << in << " (" << MapFormatName(from) << ") to " << out
                           << " (" << MapFormatName(to)
                           << "); expected a grid to .bt/.ot, .bt/.ot to .map, "
-                             "or any map to or from a map_server .yaml");
+                             "any map to a map_server .yaml, or a .yaml to "
+                             ".bt/.ot");
   const TopDownMap top = LoadTopDown(in, slice);
   MovingAiMap map;
   map.type = "octile";

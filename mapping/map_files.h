@@ -89,10 +89,12 @@ void RenderTopDown(const TopDownMap& map, const std::string& png_path,
                    int max_side = 1024);
 
 // Throws InputError, naming the grid and the resolution, unless a grid of
-// `rows` x `cols` cells under `world` fits the octree's key range at
-// `resolution` and its voxels fit the memory cap (core/memory_budget.h).
+// `rows` x `cols` cells under `world`, its cell (0, 0) at `origin`, fits the
+// octree's key range at `resolution` and its voxels fit the memory cap
+// (core/memory_budget.h).
 void RequireGridFitsOctree(int rows, int cols, const GridWorldOptions& world,
-                           double resolution);
+                           double resolution,
+                           const Eigen::Vector2d& origin = {0, 0});
 
 // The ground-truth octree of a grid: obstacles of `world.obstacle_height`
 // from `world.floor_z`, and the free cells known free up to that height, at

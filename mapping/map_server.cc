@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include "core/memory_budget.h"
 #include "core/text_file.h"
 #include "core/yaml_section.h"
+#include "mapping/world_model.h"
 
 namespace volohm::mapping {
 namespace {
@@ -23,7 +25,7 @@ struct Pgm {
   int width = 0;
   int height = 0;
   int max_value = 255;
-  std::vector<int> pixels;  // row 0 the image's top row
+  std::vector<uint8_t> pixels;  // row 0 the image's top row
 };
 
 // The next header token of a PGM, skipping blanks and # comments.
@@ -70,7 +72,7 @@ Pgm ReadPgm(const std::string& path) {
   pgm.height = PgmNumber(bytes, at, path, "height", 1 << 15);
   pgm.max_value = PgmNumber(bytes, at, path, "maximum value", 255);
   const size_t count = static_cast<size_t>(pgm.width) * pgm.height;
-  core::RequireMemory(count * (sizeof(int) + sizeof(CellState)),
+  core::RequireMemory(count * (sizeof(uint8_t) + sizeof(CellState)),
                       path + " (" + std::to_string(pgm.width) + " x " +
                           std::to_string(pgm.height) + " pixels)");
   pgm.pixels.reserve(count);
@@ -82,7 +84,12 @@ Pgm ReadPgm(const std::string& path) {
                              << " bytes of pixels; its header promises "
                              << count);
     for (size_t i = 0; i < count; ++i) {
-      pgm.pixels.push_back(static_cast<unsigned char>(bytes[at + i]));
+      const int v = static_cast<unsigned char>(bytes[at + i]);
+      VOLOHM_THROW_UNLESS(v <= pgm.max_value,
+                          path << ": pixel " << i << " is " << v
+                               << "; the header's maximum is "
+                               << pgm.max_value);
+      pgm.pixels.push_back(static_cast<uint8_t>(v));
     }
   } else {
     for (size_t i = 0; i < count; ++i) {
@@ -91,7 +98,7 @@ Pgm ReadPgm(const std::string& path) {
       VOLOHM_THROW_UNLESS(v && *v >= 0 && *v <= pgm.max_value,
                           path << ": pixel " << i << " is '" << token
                                << "'; expected 0 to " << pgm.max_value);
-      pgm.pixels.push_back(static_cast<int>(*v));
+      pgm.pixels.push_back(static_cast<uint8_t>(*v));
     }
   }
   return pgm;
@@ -111,7 +118,14 @@ MapServerMap LoadMapServerMap(const std::string& path) {
     top.Require({"image", "resolution", "origin"})
         .Field("image", image)
         .Field("resolution", resolution)
-        .Field("negate", negate)
+        .Custom("negate",
+                [&](const YAML::Node& n) {
+                  // 0 or 1, as map_server writes it; Nav2 also takes a bool.
+                  bool flag = false;
+                  negate = YAML::convert<bool>::decode(n, flag)
+                               ? flag
+                               : core::YamlNumber<int>(n, path, "negate");
+                })
         .Field("occupied_thresh", occupied)
         .Field("free_thresh", free)
         .Field("mode", mode)
@@ -128,9 +142,7 @@ MapServerMap LoadMapServerMap(const std::string& path) {
                 })
         .Apply();
   });
-  VOLOHM_THROW_UNLESS(resolution > 0 && resolution <= 1e3,
-                      path << ": resolution = " << resolution
-                           << "; expected metres per pixel in (0, 1000]");
+  CheckOctreeResolution(resolution, path + ": resolution");
   VOLOHM_THROW_UNLESS(origin[2] == 0,
                       path << ": origin's yaw is " << origin[2]
                            << "; expected 0 (rotated maps are not supported)");
@@ -167,7 +179,7 @@ MapServerMap LoadMapServerMap(const std::string& path) {
 
 void WriteMapServerMap(const MapServerMap& map, const std::string& path) {
   const fs::path yaml(path);
-  VOLOHM_THROW_UNLESS(yaml.extension() == ".yaml",
+  VOLOHM_THROW_UNLESS(yaml.extension() == ".yaml" || yaml.extension() == ".yml",
                       path << ": expected a .yaml path for a map_server map");
   const fs::path image = fs::path(yaml).replace_extension(".pgm");
   const int rows = map.cells.rows(), cols = map.cells.cols();
@@ -183,7 +195,7 @@ void WriteMapServerMap(const MapServerMap& map, const std::string& path) {
   }
   core::WriteFileAtomically(image.string(), pgm);
   std::ostringstream text;
-  text << "image: " << image.filename().string() << "\n"
+  text << "image: " << YAML::Node(image.filename().string()) << "\n"
        << "mode: trinary\n"
        << "resolution: " << core::ShortestDecimal(map.resolution) << "\n"
        << "origin: [" << core::ShortestDecimal(map.origin.x()) << ", "

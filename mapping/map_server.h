@@ -20,8 +20,10 @@ struct MapServerMap {
 
 // Reads the YAML at `path` and the image it names (relative to the YAML's
 // directory). Keys: image, resolution and origin [x, y, yaw] (required;
-// yaw must be 0), negate (0), occupied_thresh (0.65), free_thresh (0.196)
-// and mode (trinary or scale; raw is refused). A pixel's occupancy is
+// yaw must be 0), negate (0 or 1, or a bool), occupied_thresh (0.65),
+// free_thresh (0.196) and mode (trinary or scale; scale's in-between values
+// are read as trinary ones, three states; raw is refused). A pixel's
+// occupancy is
 // (255 - value) / 255, or value / 255 with negate: above occupied_thresh it
 // is blocked, below free_thresh free, unknown between. Errors name the file,
 // the line and the key.

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <mutex>
 #include <sstream>
 
 #include "core/atomic_file.h"
@@ -63,33 +64,51 @@ octomap::point3d ToOctomap(const Eigen::Vector3d& p) {
                           static_cast<float>(p.z()));
 }
 
-// Sends the process's standard error to /dev/null for its lifetime: OctoMap
-// announces every read and write there (by std::cerr and by fprintf), and a
-// checked file needs no news. Process-wide, so only for the main thread's
-// loads and saves, which run before any progress line and after the last.
+// Sends the process's standard error to /dev/null while any instance lives:
+// OctoMap announces every read and write there (by std::cerr and by
+// fprintf), and a checked file needs no news. Process-wide: the first of
+// overlapping instances (compare's workers load octrees in parallel)
+// redirects, the last restores; another thread's message in between is lost,
+// which is why only loads and saves hold one.
 class QuietStderr {
  public:
   QuietStderr() {
+    const std::lock_guard<std::mutex> lock(Mutex());
+    if (Holders()++ > 0) return;
     std::cerr.flush();
     std::fflush(stderr);
-    saved_ = ::dup(STDERR_FILENO);
+    Saved() = ::dup(STDERR_FILENO);
     const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-    if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+    if (Saved() >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
     if (null >= 0) ::close(null);
   }
   ~QuietStderr() {
+    const std::lock_guard<std::mutex> lock(Mutex());
+    if (--Holders() > 0) return;
     std::cerr.flush();
     std::fflush(stderr);
-    if (saved_ >= 0) {
-      ::dup2(saved_, STDERR_FILENO);
-      ::close(saved_);
+    if (Saved() >= 0) {
+      ::dup2(Saved(), STDERR_FILENO);
+      ::close(Saved());
+      Saved() = -1;
     }
   }
   QuietStderr(const QuietStderr&) = delete;
   QuietStderr& operator=(const QuietStderr&) = delete;
 
  private:
-  int saved_ = -1;
+  static std::mutex& Mutex() {
+    static std::mutex mutex;
+    return mutex;
+  }
+  static int& Holders() {
+    static int holders = 0;
+    return holders;
+  }
+  static int& Saved() {
+    static int saved = -1;
+    return saved;
+  }
 };
 
 // `box` cut to the octree's key range (a margin of a hundredth of a voxel

@@ -28,7 +28,8 @@ inline constexpr double kMaxOctreeResolution = 1e3;
 // before pruning: the leaf, its share of the inner nodes and child arrays
 // above it, the allocator's overhead, and its entry in the change-detection
 // map. About 77 bytes measured (map convert of 8x8 at 0.05 and 0.025 m);
-// tests/apps/memory_estimate_test.cc holds the estimates above the peak.
+// MemoryEstimates (tests/apps/hostile_input_test.cc) holds the estimates
+// above the peak.
 inline constexpr double kBytesPerOctreeVoxel = 96;
 
 // OctoMap addresses 2^16 voxels per axis, centred on the origin: an octree of

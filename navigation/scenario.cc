@@ -172,9 +172,12 @@ void NavScenario::Validate() const {
                             << planning::kMinRobotRadius << " m");
   // Every height and length the octree meets lies in its key range.
   const double half = mapping::OctreeHalfExtent(voxel_size);
-  const double extent = std::max(rows, cols) * cell_size;
+  // The grid's far corner from the origin, and the origin itself.
+  const double extent = std::max(
+      origin.cwiseAbs().maxCoeff(),
+      (origin + Eigen::Vector2d(cols, rows) * cell_size).cwiseAbs().maxCoeff());
   for (const auto& [value, key] :
-       {std::pair{extent, "the grid's side (cells x world.cell_size)"},
+       {std::pair{extent, "the grid (world.origin + cells x world.cell_size)"},
         {obstacle_height, "world.obstacle_height"},
         {std::abs(z_min), "robot.z_min"},
         {std::abs(z_max), "robot.z_max"},

@@ -60,7 +60,10 @@ PlanningWorld PlanningWorld::Load(const std::string& path,
     world.model_ = std::make_unique<mapping::WorldModel>(model);
     world.model_->FillBoxes(obstacles, mapping::WorldModel::Fill::kOccupied);
     world.top_down_ = mapping::LoadTopDown(path, band);
+    // Grid units from (0, 0), whatever the file's own frame (a map_server
+    // map's origin and resolution).
     world.top_down_.cell_size = options.cell_size;
+    world.top_down_.origin = Eigen::Vector2d::Zero();
     world.astar_frame_.cell_size = options.cell_size;
     world.astar_frame_.rows = world.astar_grid_.rows();
     world.astar_frame_.cols = world.astar_grid_.cols();

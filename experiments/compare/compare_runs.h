@@ -80,16 +80,16 @@ struct RunRecord {
   std::vector<ControllerOutcome> controllers;
 };
 
-// Runs every controller on the run's scenario and seed, with `settings`'s
-// agent, rewards, planner limits and post-change budget (episodes > 0
-// overrides the scenario's); its scenario, controllers and seed are the
-// run's.
 // The navigation options of one run of `scenario`.
 navigation::NavOptions CompareRunOptions(
     const SuiteScenario& scenario,
     const std::vector<navigation::NavController>& controllers,
     const navigation::NavOptions& settings, uint64_t seed);
 
+// Runs every controller on the run's scenario and seed, with `settings`'s
+// agent, rewards, planner limits and post-change budget (episodes > 0
+// overrides the scenario's); its scenario, controllers and seed are the
+// run's.
 RunRecord RunCompareRun(
     const CompareRun& run, const SuiteScenario& scenario,
     const std::vector<navigation::NavController>& controllers,

@@ -138,11 +138,11 @@ CompareManifest ManifestOf(const SweepOptions& o) {
 // A stored run's index, checked to lie in a sweep of `total` runs.
 int RunIndexIn(const nlohmann::json& line, size_t total,
                const std::string& source) {
-  const int index = line["run"].get<int>();
-  VOLOHM_THROW_UNLESS(index >= 0 && static_cast<size_t>(index) < total,
+  const int64_t index = line["run"].get<int64_t>();
+  VOLOHM_THROW_UNLESS(index >= 0 && static_cast<uint64_t>(index) < total,
                       source << ": a line holds run " << index
                              << "; the sweep has runs 0 to " << total - 1);
-  return index;
+  return static_cast<int>(index);
 }
 
 }  // namespace

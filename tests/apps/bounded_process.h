@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -38,16 +39,26 @@ inline BoundedRun VolohmBounded(const std::string& args, double seconds,
       "cd '" + cwd + "' && " + env + (env.empty() ? "" : " ") + "exec " +
       VOLOHM_BINARY + " " + args + " >'" + log + "' 2>&1";
   const pid_t pid = ::fork();
+  BoundedRun run;
+  if (pid < 0) {
+    run.output = "fork failed";
+    return run;
+  }
   if (pid == 0) {
     ::execl("/bin/sh", "sh", "-c", script.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  BoundedRun run;
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   int status = 0;
   struct rusage usage {};
-  while (::wait4(pid, &status, WNOHANG, &usage) == 0) {
+  for (;;) {
+    const pid_t done = ::wait4(pid, &status, WNOHANG, &usage);
+    if (done == pid) break;
+    if (done < 0 && errno != EINTR) {
+      run.output = "wait4 failed";
+      return run;
+    }
     if (std::chrono::steady_clock::now() > deadline) {
       ::kill(pid, SIGKILL);
       ::wait4(pid, &status, 0, &usage);

@@ -85,6 +85,9 @@ TEST(VolohmCli, AMistypedCommandIsAnsweredWithTheClosestOne) {
   EXPECT_EQ(run.output,
             "volohm: unknown command 'replicat'; did you mean 'replicate'? "
             "(see --help)\n");
+  run = Volohm("xyzzy");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.output, "volohm: unknown command 'xyzzy' (see --help)\n");
   run = Volohm("map inf 4x4");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.output, HasSubstr("unknown command 'inf'; did you mean "

@@ -147,9 +147,11 @@ INSTANTIATE_TEST_SUITE_P(
         // Issue 21's reproducers: each hung, crashed or surfaced OMPL's words.
         BadPlan{"--map 4x4 --start 0,0 --goal 3,3 --robot-radius 1e-9",
                 "robot radius = 1e-09 m, expected [0.001, 1000] metres"},
-        BadPlan{"--map 4x4 --start 0,0 --goal 3,3 --z-max 1e18",
-                "1e+18 m high, spans [0, 4] x [0, 1e+18] m; an octree of 1 "
-                "m voxels holds only (-32768, 32768) m"},
+        BadPlan{
+            "--map 4x4 --start 0,0 --goal 3,3 --z-max 1e18",
+            "1e+18 m high, reaches 4 m from the origin and spans [0, 1e+18] m "
+            "in height; an octree of 1 "
+            "m voxels holds only (-32768, 32768) m"},
         BadPlan{"--map 4x4 --start 0,0 --goal 3,3 --cell-size 1e18",
                 "is outside [0.0001, 1000] m"},
         BadPlan{"--map 4x4 --start 0,0 --goal 3,3 --motion-resolution 8",

@@ -48,8 +48,12 @@ TEST(OutputDir, ARefusedRunLeavesNoDirectoryItCreated) {
   const std::string dir = FreshTempPath("output_dir", "refused");
   { const OutputDir out(dir); }
   EXPECT_FALSE(fs::exists(dir));
+  const std::string nested = FreshTempPath("output_dir", "refused_top");
+  { const OutputDir out(nested + "/a/b"); }
+  EXPECT_FALSE(fs::exists(nested)) << "every directory it created goes";
   fs::create_directories(dir);
-  { const OutputDir out(dir); }
+  { const OutputDir out(dir + "/sub"); }
+  EXPECT_FALSE(fs::exists(dir + "/sub"));
   EXPECT_TRUE(fs::exists(dir)) << "a directory the user made stays";
 }
 

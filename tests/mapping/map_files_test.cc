@@ -81,8 +81,8 @@ TEST(MapFiles, RejectsImpossibleConversions) {
   EXPECT_THAT([] { ConvertMap("4x4", TempPath("x.map"), {}, {}, 0.1); },
               ::testing::ThrowsMessage<core::InputError>(
                   ::testing::HasSubstr("expected a grid to .bt/.ot, .bt/.ot to "
-                                       ".map, or any map to or from a "
-                                       "map_server .yaml")));
+                                       ".map, any map to a map_server .yaml, "
+                                       "or a .yaml to .bt/.ot")));
 }
 
 using ::testing::HasSubstr;
@@ -94,10 +94,11 @@ TEST(GridToOctree, RefusesAWorldBeyondTheKeyRangeOrTheMemoryCap) {
   const core::Grid<uint8_t> grid(8, 8, 0);
   GridWorldOptions world;
   world.cell_size = 1000;
-  EXPECT_THAT([&] { GridToOctree(grid, world, 0.1); },
-              ThrowsMessage<core::InputError>(HasSubstr(
-                  "spans [0, 8000] x [0, 1] m; an octree of 0.1 m voxels holds "
-                  "only (-3276.8, 3276.8) m")));
+  EXPECT_THAT(
+      [&] { GridToOctree(grid, world, 0.1); },
+      ThrowsMessage<core::InputError>(HasSubstr(
+          "reaches 8000 m from the origin and spans [0, 1] m in height; an "
+          "octree of 0.1 m voxels holds only (-3276.8, 3276.8) m")));
   world.cell_size = 1;
   world.obstacle_height = 1e18;
   EXPECT_THAT([&] { GridToOctree(grid, world, 0.1); },
@@ -110,6 +111,27 @@ TEST(GridToOctree, RefusesAWorldBeyondTheKeyRangeOrTheMemoryCap) {
       [&] { GridToOctree(core::Grid<uint8_t>(512, 512, 0), world, 0.1); },
       ThrowsMessage<core::InputError>(
           HasSubstr("(262144000 voxels) needs about")));
+}
+
+// One world whichever way a grid is converted: straight to an octree, or
+// through a map_server map, each blocked cell lies at the same place.
+TEST(MapFiles, AGridMeansOneWorldThroughEveryConversion) {
+  const std::string direct = TempPath("direct.bt");
+  const std::string yaml = TempPath("via.yaml");
+  const std::string via = TempPath("via.bt");
+  GridWorldOptions world;
+  ConvertMap("8x8", direct, {}, world, 0.25);
+  ConvertMap("8x8", yaml, {}, world, 0.25);
+  ConvertMap(yaml, via, {}, world, 0.25);
+  const WorldModel a = WorldModel::Load(direct);
+  const WorldModel b = WorldModel::Load(via);
+  const core::Grid<uint8_t> holes = LoadBlockedGrid("8x8");
+  for (int i = 0; i < holes.size(); ++i) {
+    const core::Cell c = holes.CellOf(i);
+    const Eigen::Vector3d centre(c.col + 0.5, c.row + 0.5, 0.5);
+    EXPECT_EQ(a.At(centre), holes[i] ? Occupancy::kOccupied : Occupancy::kFree);
+    EXPECT_EQ(b.At(centre), a.At(centre)) << c.row << ", " << c.col;
+  }
 }
 
 }  // namespace
