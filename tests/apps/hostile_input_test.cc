@@ -70,7 +70,7 @@ TEST(HostileInput, AnOutNameIsDataNeverAShellCommand) {
 TEST(HostileInput, HeightBandsBeyondTheOctreeAreClippedNotCrashed) {
   const std::string png = FreshTempPath("hostile", "band.png");
   const std::string map = FreshTempPath("hostile", "band.map");
-  for (const std::string args :
+  for (const std::string& args :
        {"map info " + kGeb079 + " --z-max 3000",
         "map info " + kGeb079 + " --z-min -1e5",
         "map render " + kGeb079 + " --z-max 3000 --out " + png,
@@ -137,7 +137,9 @@ TEST(HostileInput, InputsAreReadWithinACap) {
   const BoundedRun zero = VolohmBounded("navigate --scenario /dev/zero --quiet",
                                         kLimit, "VOLOHM_MEMORY_CAP_MB=64");
   ExpectRefused(zero, "/dev/zero");
-  if (kMeasuresMemory) EXPECT_LT(zero.peak_rss_kib, 200 * 1024);
+  if (kMeasuresMemory) {
+    EXPECT_LT(zero.peak_rss_kib, 200 * 1024);
+  }
   ExpectRefused(VolohmBounded("replicate --config /tmp --quiet", kLimit),
                 "/tmp: the config file (YAML or JSON) is a directory");
   const std::string claim = FreshTempPath("hostile", "claim.map");
@@ -221,7 +223,7 @@ TEST(HostileInput, ARefusedRunLeavesNothingAndOutIsCheckedFirst) {
   // Each of these would run for minutes if --out were checked at the end.
   const std::string file = FreshTempPath("hostile", "a_file");
   std::ofstream(file) << "x";
-  for (const std::string args :
+  for (const std::string& args :
        {std::string("replicate --trials 100000 --no-traces"),
         std::string("tune --sweep --trials 10000"),
         "plan --map " + kData + "/movingai/dao/arena.map --scen " + kData +
@@ -299,7 +301,7 @@ TEST(MemoryEstimates, HoldAtOrAboveTheMeasuredPeak) {
   if (!kMeasuresMemory) GTEST_SKIP() << "peaks are not comparable under ASan";
   const long baseline = VolohmBounded("map info 4x4", kLimit).peak_rss_kib;
   const std::string out = FreshTempPath("hostile", "estimate.bt");
-  for (const std::string args :
+  for (const std::string& args :
        {"map convert 8x8 " + out + " --resolution 0.05",
         std::string("replicate --trials 300 --quiet"), "map info " + kGeb079,
         "navigate --quiet --scenario builtin:frozenlake8x8 --data-dir " + kData,
@@ -347,8 +349,9 @@ class FullDisk : public ::testing::Test {
       if (!entry.is_regular_file()) continue;
       const std::string name = entry.path().filename().string();
       EXPECT_EQ(name.find(".tmp"), std::string::npos) << entry.path();
-      if (name != "runs.jsonl")
+      if (name != "runs.jsonl") {
         EXPECT_GT(entry.file_size(), 0u) << entry.path();
+      }
     }
   }
   std::string dir_;
