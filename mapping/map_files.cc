@@ -63,9 +63,11 @@ core::Grid<uint8_t> BlockedGridOf(const std::string& path, MapFormat format) {
 
 // A map_server map as an octree at its own resolution, where it lies: free
 // pixels free and occupied ones obstacles up to world.obstacle_height, from
-// world.floor_z; unknown pixels stay unknown.
+// world.floor_z; unknown pixels stay unknown, or with `unknown_blocked` are
+// obstacles too.
 WorldModel MapServerToOctree(const TopDownMap& top,
-                             const GridWorldOptions& world) {
+                             const GridWorldOptions& world,
+                             bool unknown_blocked = false) {
   world.Validate();
   GridWorldOptions pixels = world;
   pixels.cell_size = top.cell_size;
@@ -77,11 +79,12 @@ WorldModel MapServerToOctree(const TopDownMap& top,
   std::vector<Box> boxes[2];  // free, blocked
   const Eigen::Vector3d shift(top.origin.x(), top.origin.y(), 0);
   for (int i = 0; i < top.cells.size(); ++i) {
-    if (top.cells[i] == CellState::kUnknown) continue;
+    const CellState state = top.cells[i];
+    if (state == CellState::kUnknown && !unknown_blocked) continue;
     Box box = CellBox(top.cells.CellOf(i), pixels);
     box.min += shift;
     box.max += shift;
-    boxes[top.cells[i] == CellState::kBlocked].push_back(box);
+    boxes[state != CellState::kFree].push_back(box);
   }
   model.FillBoxes(boxes[0], WorldModel::Fill::kFree);
   model.FillBoxes(boxes[1], WorldModel::Fill::kOccupied);
@@ -325,6 +328,12 @@ WorldModel GridToOctree(const core::Grid<uint8_t>& blocked,
   model.FillBoxes(boxes[0], WorldModel::Fill::kFree);
   model.FillBoxes(boxes[1], WorldModel::Fill::kOccupied);
   return model;
+}
+
+WorldModel MapServerWorldOctree(const std::string& path,
+                                const GridWorldOptions& world) {
+  return MapServerToOctree(MapServerTopDown(path), world,
+                           /*unknown_blocked=*/true);
 }
 
 void ConvertMap(const std::string& in, const std::string& out,

@@ -102,6 +102,14 @@ void RequireGridFitsOctree(int rows, int cols, const GridWorldOptions& world,
 WorldModel GridToOctree(const core::Grid<uint8_t>& blocked,
                         const GridWorldOptions& world, double resolution);
 
+// The ground truth of the ROS map_server map at `path` as a navigation world
+// (navigation/scenario.h) drives through it: an octree at the map's
+// resolution, where the map lies, its free pixels free and every other pixel
+// an obstacle of `world.obstacle_height` from `world.floor_z`: space no one
+// has seen is not driven through.
+WorldModel MapServerWorldOctree(const std::string& path,
+                                const GridWorldOptions& world);
+
 // A grid (FrozenLake or Moving AI) into a `.bt`/`.ot` ground-truth octree
 // (obstacles of `world.obstacle_height`, free space known up to that height;
 // resolution `resolution`), or an octree into a Moving AI `.map` slice (blocked

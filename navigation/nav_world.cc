@@ -7,6 +7,8 @@
 #include <mutex>
 
 #include "core/check.h"
+#include "core/decimal.h"
+#include "mapping/map_files.h"
 #include "planning/path_check.h"
 
 namespace volohm::navigation {
@@ -45,18 +47,25 @@ class TruthChecker : public planning::StateValidityChecker {
   double radius_, z_min_, z_max_;
 };
 
-// A scenario's static octree is immutable ground truth: every world of a
-// process that uses the file shares one copy (a compare sweep builds
-// hundreds of worlds), for as long as one of them lives.
+// A scenario's static geometry (its octree file, or its map_server map) is
+// immutable ground truth: every world of a process that uses it shares one
+// copy (a compare sweep builds hundreds of worlds), for as long as one of
+// them lives.
 std::shared_ptr<const mapping::WorldModel> LoadStaticOctree(
-    const std::string& path) {
+    const NavScenario& s) {
+  mapping::GridWorldOptions obstacles;
+  obstacles.obstacle_height = s.obstacle_height;
+  const std::string key =
+      s.octree.empty() ? s.map + "@" + core::ShortestDecimal(s.obstacle_height)
+                       : s.octree;
   static std::mutex mutex;
   static std::map<std::string, std::weak_ptr<const mapping::WorldModel>> cache;
   std::lock_guard<std::mutex> lock(mutex);
-  if (auto shared = cache[path].lock()) return shared;
+  if (auto shared = cache[key].lock()) return shared;
   auto loaded = std::make_shared<const mapping::WorldModel>(
-      mapping::WorldModel::Load(path));
-  cache[path] = loaded;
+      s.octree.empty() ? mapping::MapServerWorldOctree(s.map, obstacles)
+                       : mapping::WorldModel::Load(s.octree));
+  cache[key] = loaded;
   return loaded;
 }
 
@@ -111,8 +120,8 @@ NavWorld::NavWorld(const NavScenario& scenario, uint64_t seed)
   // The static obstacles' cells, once: the grid's, or the loaded octree's
   // as a robot with a perfect map would see them.
   static_blocked_ = core::Grid<uint8_t>(frame_.rows, frame_.cols, 0);
-  if (!scenario_.octree.empty()) {
-    static_octree_ = LoadStaticOctree(scenario_.octree);
+  if (!scenario_.octree.empty() || scenario_.MapServerWorld()) {
+    static_octree_ = LoadStaticOctree(scenario_);
     truth_.SetStaticOctree(static_octree_);
     mapping::GridAbstractionOptions options;
     options.frame = frame_;

@@ -7,6 +7,9 @@
 #include "core/check.h"
 #include "core/text_file.h"
 #include "core/yaml_section.h"
+#include "mapping/map_files.h"
+#include "mapping/map_server.h"
+#include "mapping/movingai.h"
 #include "mapping/world_model.h"
 #include "navigation/builtin_scenarios.h"
 #include "planning/state_validity.h"
@@ -73,6 +76,48 @@ std::vector<std::string> GridRows(const YAML::Node& node,
   return rows;
 }
 
+// The world of `s.map`: a Moving AI map's cells as the grid, or a map_server
+// map's extent as the grid frame where rows, cols and origin are not given.
+void ReadMapWorld(NavScenario& s, bool origin_given) {
+  const mapping::MapFormat format = mapping::DetectMapFormat(s.map);
+  if (format == mapping::MapFormat::kMovingAi) {
+    VOLOHM_THROW_UNLESS(s.rows == 0 && s.cols == 0,
+                        "world.map " << s.map
+                                     << " is a Moving AI map, whose cells are "
+                                        "the grid; expected no world.rows or "
+                                        "world.cols");
+    const core::Grid<uint8_t> blocked =
+        mapping::LoadMovingAiMap(s.map).Blocked();
+    s.grid.assign(blocked.rows(), std::string(blocked.cols(), '.'));
+    for (int i = 0; i < blocked.size(); ++i) {
+      const core::Cell cell = blocked.CellOf(i);
+      if (blocked[i]) s.grid[cell.row][cell.col] = '#';
+    }
+    return;
+  }
+  VOLOHM_THROW_UNLESS(format == mapping::MapFormat::kMapServer,
+                      "world.map " << s.map
+                                   << " is neither a Moving AI '.map' nor a "
+                                      "ROS map_server '.yaml'");
+  const mapping::MapServerMap map = mapping::LoadMapServerMap(s.map);
+  // Checked now, not when the first robot builds the world.
+  mapping::GridWorldOptions pixels;
+  pixels.cell_size = map.resolution;
+  pixels.obstacle_height = s.obstacle_height;
+  mapping::RequireGridFitsOctree(map.cells.rows(), map.cells.cols(), pixels,
+                                 map.resolution, map.origin);
+  if (!origin_given) s.origin = map.origin;
+  const Eigen::Vector2d extent =
+      map.origin +
+      Eigen::Vector2d(map.cells.cols(), map.cells.rows()) * map.resolution -
+      s.origin;
+  const auto cells = [&](double metres) {
+    return static_cast<int>(std::floor(metres / s.cell_size + 1e-9));
+  };
+  if (s.cols == 0) s.cols = cells(extent.x());
+  if (s.rows == 0) s.rows = cells(extent.y());
+}
+
 std::string CellText(core::Cell cell) {
   return "[" + std::to_string(cell.row) + ", " + std::to_string(cell.col) + "]";
 }
@@ -131,6 +176,11 @@ void NavEventTiming::Validate() const {
       "timing: route_fraction = " << route_fraction << "; expected in [0, 1)");
 }
 
+bool NavScenario::MapServerWorld() const {
+  return !map.empty() &&
+         mapping::DetectMapFormat(map) == mapping::MapFormat::kMapServer;
+}
+
 bool NavScenario::Blocked(core::Cell cell) const {
   if (grid.empty()) return false;
   return grid[cell.row][cell.col] == '#';
@@ -145,15 +195,18 @@ void NavScenario::Validate() const {
       grid.empty() || (static_cast<int>(grid.size()) == rows &&
                        static_cast<int>(grid[0].size()) == cols),
       where << ": the grid's text does not match rows x cols");
-  VOLOHM_THROW_UNLESS(!grid.empty() || !octree.empty(),
-                      where << ": no world; expected world.grid or "
-                               "world.octree");
+  VOLOHM_THROW_UNLESS(!grid.empty() || !octree.empty() || MapServerWorld(),
+                      where << ": no world; expected world.grid, world.octree "
+                               "or world.map");
   // Checked here, not when a robot first needs it minutes into a sweep.
   VOLOHM_THROW_UNLESS(
       octree.empty() || std::filesystem::is_regular_file(octree),
       where << ": the octree " << octree
             << " is not a readable file (built-ins read "
                "the shared data: see --data-dir and VOLOHM_DATA_DIR)");
+  VOLOHM_THROW_UNLESS(
+      !MapServerWorld() || std::filesystem::is_regular_file(map),
+      where << ": the map " << map << " is not a readable file");
   const auto positive = [&](double value, const char* key) {
     VOLOHM_THROW_UNLESS(
         value > 0 && std::isfinite(value),
@@ -227,6 +280,13 @@ void NavScenario::Validate() const {
                       where << ": start and goal are the same cell");
   for (const NavEvent& event : events) {
     const std::string at = line(event.line);
+    // A grid's obstacles are boxes that can go; scanned geometry stays.
+    VOLOHM_THROW_UNLESS(
+        event.kind != NavEvent::Kind::kUnblock || !grid.empty(),
+        where << ": an unblock event" << at
+              << " in a world of scanned geometry (world.octree or a "
+                 "map_server world.map), which cannot be removed; expected "
+                 "unblock in grid worlds only");
     VOLOHM_THROW_UNLESS(!event.cells.empty(),
                         where << ": a " << NavEventKindName(event.kind)
                               << " event" << at << " has no cell");
@@ -252,6 +312,7 @@ NavScenario ParseScenario(const std::string& text, const std::string& source) {
   NavScenario s;
   s.name = std::filesystem::path(source).stem().string();
   s.lidar.beams = 360;
+  bool origin_given = false;
   core::Section top(root, source, "");
   top.Require({"world", "start", "goal"})
       .Field("name", s.name)
@@ -265,8 +326,10 @@ NavScenario ParseScenario(const std::string& text, const std::string& source) {
                               s.grid = GridRows(g, source);
                             })
                     .Field("octree", s.octree)
+                    .Field("map", s.map)
                     .Custom("origin",
                             [&](const YAML::Node& o) {
+                              origin_given = true;
                               VOLOHM_THROW_UNLESS(
                                   o.IsSequence() && o.size() == 2,
                                   core::Where(source, o)
@@ -356,15 +419,22 @@ NavScenario ParseScenario(const std::string& text, const std::string& source) {
       .Field("max_steps", s.max_steps)
       .Field("eight_connected", s.eight_connected);
   core::WithYamlErrors(source, [&] { top.Apply(); });
-  if (!s.grid.empty()) {
-    s.rows = static_cast<int>(s.grid.size());
-    s.cols = static_cast<int>(s.grid[0].size());
-  }
-  if (!s.octree.empty() && std::filesystem::path(s.octree).is_relative()) {
-    s.octree =
-        (std::filesystem::path(source).parent_path() / s.octree).string();
+  const int worlds = !s.grid.empty() + !s.octree.empty() + !s.map.empty();
+  VOLOHM_THROW_UNLESS(worlds == 1,
+                      source << ": the world has " << worlds
+                             << " of world.grid, world.octree and world.map; "
+                                "expected exactly one");
+  for (std::string* path : {&s.octree, &s.map}) {
+    if (!path->empty() && std::filesystem::path(*path).is_relative()) {
+      *path = (std::filesystem::path(source).parent_path() / *path).string();
+    }
   }
   try {
+    if (!s.map.empty()) ReadMapWorld(s, origin_given);
+    if (!s.grid.empty()) {
+      s.rows = static_cast<int>(s.grid.size());
+      s.cols = static_cast<int>(s.grid[0].size());
+    }
     s.Validate();
   } catch (const core::InputError& e) {
     throw core::InputError(source + ": " + e.what());

@@ -46,10 +46,15 @@ struct NavScenario {
   std::string spec;  // as ResolveScenario was given it: builtin:NAME or a path
   std::string description;  // one line, for `volohm navigate --list`
 
-  // The world: a grid (rows of text), or an octree file plus the grid frame
-  // over it (then `grid` gives the cells' dimensions only and may be empty).
+  // The world: a grid (rows of text), or an octree file or a map_server map
+  // plus the grid frame over it (then `grid` is empty).
   std::vector<std::string> grid;
   std::string octree;  // a .bt/.ot file of static geometry; empty for grids
+  // A Moving AI `.map` or ROS map_server `.yaml` the world was read from. A
+  // Moving AI map's cells are the `grid`, one abstract cell each; a
+  // map_server map's pixels are the static geometry (mapping::
+  // MapServerWorldOctree), and the grid frame defaults to the map's extent.
+  std::string map;
   Eigen::Vector2d origin =
       Eigen::Vector2d::Zero();  // world x, y of cell (0, 0)
   int rows = 0;  // the abstract grid; set from `grid` for grid worlds
@@ -83,6 +88,8 @@ struct NavScenario {
   int max_steps = 100;           // subgoals per episode
   bool eight_connected = false;  // subgoal actions: 4 or 8 neighbours
 
+  // Whether `map` names a map_server map (the static geometry), not a grid.
+  bool MapServerWorld() const;
   // Whether cell `cell` of the grid is an obstacle before any event.
   bool Blocked(core::Cell cell) const;
   // Throws InputError naming the scenario (and the file's line where known)
@@ -99,7 +106,8 @@ NavScenario GridNavScenario(std::string name, std::string description,
                             core::Cell goal, std::vector<NavEvent> events);
 
 // Parses a scenario file; errors name the file, the line and what was
-// expected. A relative `octree` path is taken from the file's directory.
+// expected. A relative `octree` or `map` path is taken from the file's
+// directory.
 NavScenario ParseScenario(const std::string& text, const std::string& source);
 NavScenario LoadScenarioFile(const std::string& path);
 

@@ -36,20 +36,21 @@ std::string FormatScenario(const NavScenario& s) {
   if (!s.description.empty()) {
     out << "description: " << Quoted(s.description) << "\n";
   }
+  // Paths absolute: the file may be read from anywhere, and a relative
+  // path is taken from the file's own directory.
+  const auto path = [](const std::string& p) {
+    return Quoted(std::filesystem::absolute(p).lexically_normal().string());
+  };
   out << "world:\n";
-  if (!s.grid.empty()) {
+  if (!s.map.empty()) {
+    out << "  map: " << path(s.map) << "\n";
+  } else if (!s.grid.empty()) {
     out << "  grid: |\n";
     for (const std::string& row : s.grid) out << "    " << row << "\n";
-  } else {
-    out << "  rows: " << s.rows << "\n  cols: " << s.cols << "\n";
   }
-  // Absolute: the file may be read from anywhere, and a relative octree
-  // path is taken from the file's own directory.
-  if (!s.octree.empty()) {
-    out << "  octree: "
-        << Quoted(
-               std::filesystem::absolute(s.octree).lexically_normal().string())
-        << "\n";
+  if (!s.octree.empty()) out << "  octree: " << path(s.octree) << "\n";
+  if (s.grid.empty()) {
+    out << "  rows: " << s.rows << "\n  cols: " << s.cols << "\n";
   }
   out << "  origin: [" << Number(s.origin.x()) << ", " << Number(s.origin.y())
       << "]  # world x, y of cell [0, 0]'s corner, metres\n"

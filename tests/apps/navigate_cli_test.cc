@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -113,12 +114,15 @@ class ExampleScenarios : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ExampleScenarios, Run) {
   const std::string file = std::string(VOLOHM_EXAMPLES) + "/" + GetParam();
-  const bool octree =
-      volohm::core::ReadTextFile(file, "scenario").find("octree:") !=
-      std::string::npos;
+  // Scanned worlds (an octree, or a ROS map's pixels) take the learners
+  // minutes: their planner runs here.
+  const std::string text = volohm::core::ReadTextFile(file, "scenario");
+  const bool scanned =
+      text.find("octree:") != std::string::npos ||
+      std::regex_search(text, std::regex("\n  map: .*\\.yaml\n"));
   const CommandRun run =
       Volohm("navigate --quiet --scenario " + file +
-             (octree ? " --controllers planner" : " --episodes 20"));
+             (scanned ? " --controllers planner" : " --episodes 20"));
   EXPECT_EQ(run.exit_code, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("world changes"));
 }

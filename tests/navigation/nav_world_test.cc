@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <memory>
 
+#include "mapping/map_server.h"
 #include "navigation/builtin_scenarios.h"
 #include "planning/grid_astar.h"
 
@@ -17,6 +19,40 @@ bool HasCell(const mapping::OmEvent& event, core::Cell cell) {
   return std::any_of(
       event.cells.begin(), event.cells.end(),
       [&](const mapping::CellChange& c) { return c.cell == cell; });
+}
+
+// A map_server world's ground truth: its occupied pixels and the unknown ones
+// (space no one has seen) are walls; the free ones are not. Pixels of
+// 0.25 m, cells of 1 m: a 2 x 2 patch in the middle of cell (1, 2) is
+// occupied, one in cell (2, 4) unknown.
+TEST(NavWorld, AMapServerMapsUnknownPixelsAreWalls) {
+  const std::filesystem::path dir =
+      std::filesystem::path(testing::TempDir()) / "nav_world_map_server";
+  std::filesystem::create_directories(dir);
+  mapping::MapServerMap map;
+  map.resolution = 0.25;
+  map.origin = {2, 3};
+  map.cells = core::Grid<mapping::CellState>(12, 20, mapping::CellState::kFree);
+  for (const int dr : {1, 2}) {
+    for (const int dc : {1, 2}) {
+      map.cells.at({4 + dr, 8 + dc}) = mapping::CellState::kBlocked;
+      map.cells.at({8 + dr, 16 + dc}) = mapping::CellState::kUnknown;
+    }
+  }
+  mapping::WriteMapServerMap(map, (dir / "room.yaml").string());
+  const NavScenario s = ParseScenario(
+      "world:\n  map: room.yaml\nrobot:\n  radius: 0.1\n"
+      "start: [0, 0]\ngoal: [0, 4]\n",
+      (dir / "s.yaml").string());
+  EXPECT_EQ(s.rows, 3);
+  EXPECT_EQ(s.cols, 5);
+  NavWorld world(s, 1);
+  core::Grid<uint8_t> expected(3, 5, 0);
+  expected.at({1, 2}) = expected.at({2, 4}) = 1;
+  EXPECT_EQ(world.TrueBlockedCells(), expected);
+  EXPECT_TRUE(world.truth().Collides(world.Centre({2, 4}), 0.1, 0.05, 0.9));
+  EXPECT_TRUE(world.truth().Collides(world.Centre({1, 2}), 0.1, 0.05, 0.9));
+  EXPECT_FALSE(world.truth().Collides(world.Centre({2, 3}), 0.1, 0.05, 0.9));
 }
 
 TEST(NavWorld, ScansBuildTheBeliefAndItsAbstraction) {

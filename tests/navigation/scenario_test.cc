@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "mapping/movingai.h"
 #include "navigation/builtin_scenarios.h"
 #include "planning/grid_astar.h"
 
@@ -185,6 +186,75 @@ INSTANTIATE_TEST_SUITE_P(
         BadScenario{"episodes: 50", "episodes: 50\nepisodes: 60",
                     "bad.yaml:19: key 'episodes' appears again (first at "
                     "line 18)"}));
+
+// A Moving AI map is a grid world: its blocked cells, one abstract cell of
+// world.cell_size each, row 0 its first line.
+TEST(ParseScenario, TakesAMovingAiMapAsTheGrid) {
+  const std::string map = kData + "/movingai/mapf/random-32-32-20.map";
+  const std::string world = "world:\n  map: " + map + "\n  cell_size: 2\n";
+  const std::string task = "start: [0, 0]\ngoal: [2, 3]\n";
+  const NavScenario s = ParseScenario(world + task, "/any/m.yaml");
+  EXPECT_EQ(s.rows, 32);
+  EXPECT_EQ(s.cols, 32);
+  EXPECT_EQ(s.cell_size, 2);
+  EXPECT_EQ(BlockedOf(s), mapping::LoadMovingAiMap(map).Blocked());
+  EXPECT_TRUE(s.Blocked({0, 10}));  // the first line's first '@'
+  EXPECT_FALSE(s.MapServerWorld());
+  EXPECT_THAT([&] { ParseScenario(world + "  rows: 3\n" + task, "m.yaml"); },
+              ThrowsMessage<core::InputError>(
+                  HasSubstr("is a Moving AI map, whose cells are the grid; "
+                            "expected no world.rows or world.cols")));
+}
+
+// A map_server map is scanned geometry under a grid frame that defaults to
+// the map's extent: examples/maps/geb079_map.yaml holds 487 x 187 pixels of
+// 0.08 m from (-8, -7.52).
+TEST(ParseScenario, TakesAMapServerMapAsScannedGeometry) {
+  const std::string file = std::string(VOLOHM_EXAMPLES) + "/s.yaml";
+  const std::string world =
+      "world:\n  map: maps/geb079_map.yaml\n  cell_size: 0.5\n";
+  const std::string task =
+      "robot:\n  radius: 0.2\nstart: [5, 25]\ngoal: [5, 57]\n";
+  const NavScenario s = ParseScenario(world + task, file);
+  EXPECT_TRUE(s.MapServerWorld());
+  EXPECT_TRUE(s.grid.empty());
+  EXPECT_EQ(s.map, std::string(VOLOHM_EXAMPLES) + "/maps/geb079_map.yaml");
+  EXPECT_EQ(s.origin, Eigen::Vector2d(-8, -7.52));
+  EXPECT_EQ(s.cols, 77);  // 487 x 0.08 = 38.96 m
+  EXPECT_EQ(s.rows, 29);  // 187 x 0.08 = 14.96 m
+  // A frame set by hand is kept.
+  const NavScenario framed = ParseScenario(
+      world + "  origin: [-8, -2.5]\n  rows: 10\n  cols: 76\n" + task, file);
+  EXPECT_EQ(framed.origin, Eigen::Vector2d(-8, -2.5));
+  EXPECT_EQ(framed.rows, 10);
+  EXPECT_EQ(framed.cols, 76);
+  // Its walls cannot go.
+  EXPECT_THAT(
+      [&] {
+        ParseScenario(world + task + "events:\n  - unblock: [3, 3]\n", file);
+      },
+      ThrowsMessage<core::InputError>(
+          HasSubstr("an unblock event (line 9) in a world of scanned geometry "
+                    "(world.octree or a map_server world.map), which cannot "
+                    "be removed")));
+}
+
+TEST(ParseScenario, TakesExactlyOneWorld) {
+  const std::string task = "start: [0, 0]\ngoal: [0, 2]\n";
+  EXPECT_THAT(
+      [&] {
+        ParseScenario("world:\n  grid: '...'\n  octree: a.bt\n" + task,
+                      "two.yaml");
+      },
+      ThrowsMessage<core::InputError>(
+          HasSubstr("two.yaml: the world has 2 of world.grid, world.octree and "
+                    "world.map; expected exactly one")));
+  EXPECT_THAT(
+      [&] { ParseScenario("world:\n  map: a.png\n" + task, "png.yaml"); },
+      ThrowsMessage<core::InputError>(
+          HasSubstr("world.map a.png is neither a Moving AI '.map' nor a ROS "
+                    "map_server '.yaml'")));
+}
 
 TEST(ResolveScenario, TakesBuiltinsByNameAndFilesByPath) {
   EXPECT_EQ(ResolveScenario("builtin:warehouse", kData).name, "warehouse");

@@ -17,10 +17,11 @@ void ExpectSameScenario(const NavScenario& a, const NavScenario& b) {
   EXPECT_EQ(a.name, b.name);
   EXPECT_EQ(a.description, b.description);
   EXPECT_EQ(a.grid, b.grid);
-  ASSERT_EQ(a.octree.empty(), b.octree.empty());
-  if (!a.octree.empty()) {
-    EXPECT_EQ(std::filesystem::absolute(a.octree).lexically_normal(),
-              std::filesystem::absolute(b.octree).lexically_normal());
+  for (const auto& [x, y] : {std::pair{a.octree, b.octree}, {a.map, b.map}}) {
+    ASSERT_EQ(x.empty(), y.empty());
+    if (x.empty()) continue;
+    EXPECT_EQ(std::filesystem::absolute(x).lexically_normal(),
+              std::filesystem::absolute(y).lexically_normal());
   }
   EXPECT_EQ(a.origin, b.origin);
   EXPECT_EQ(a.rows, b.rows);
@@ -74,6 +75,21 @@ INSTANTIATE_TEST_SUITE_P(EveryBuiltin, PrintedBuiltin,
                            }
                            return name;
                          });
+
+// The examples' worlds (a grid, an octree, a Moving AI map, a map_server
+// map) read back the same from anywhere.
+TEST(FormatScenario, RoundTripsEveryExample) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(VOLOHM_EXAMPLES)) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    const NavScenario example = LoadScenarioFile(entry.path().string());
+    const std::string text = FormatScenario(example);
+    const NavScenario read = ParseScenario(text, "/elsewhere/printed.yaml");
+    ExpectSameScenario(read, example);
+    EXPECT_EQ(FormatScenario(read), text);
+  }
+}
 
 TEST(FormatScenario, QuotesNamesAndWritesMoveGoalEvents) {
   NavScenario s = BuiltinScenario("frozenlake4x4", kData);
