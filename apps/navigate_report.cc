@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "apps/navigate_replay.h"
 #include "core/atomic_file.h"
 #include "core/csv_table.h"
 #include "core/gnuplot.h"
@@ -143,6 +144,8 @@ std::vector<std::string> WriteNavigateOutputs(const std::string& dir,
 
   DrawMap(dir + "/map.png", r);
   written.push_back("map.png");
+  WriteReplay(dir + "/replay.html", r);
+  written.push_back("replay.html");
 
   // Return and epsilon per episode, relative to the event.
   std::ostringstream data;

@@ -9,7 +9,8 @@
 
 namespace volohm::apps {
 
-// summary.json, trajectory.csv, episodes.csv, map.png, (with gnuplot)
+// summary.json, trajectory.csv, episodes.csv, map.png, replay.html (a
+// player of the run: apps/navigate_replay.h), (with gnuplot)
 // traces.png, report.md and the beliefs the result kept
 // (<controller>_belief_before.bt, _after.bt) into `dir`; returns the files
 // written but the beliefs.

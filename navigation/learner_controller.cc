@@ -73,6 +73,7 @@ NavControllerResult LearnerController::Run(
   result.belief_octree_before = internal::KeptBelief(options_, *world_);
   world_->ApplyEvents();
   const double change_time = world_->time();
+  result.change_time = change_time;
   const long collisions_before = world_->collisions();
   const core::Grid<uint8_t> changed = world_->TrueBlockedCells();
   result.optimal_length = OptimalLength(*world_);

@@ -166,6 +166,7 @@ NavWorld::NavWorld(const NavWorld& other)
       static_blocked_(other.static_blocked_),
       cell_boxes_(other.cell_boxes_),
       belief_(other.belief_),
+      belief_log_(other.belief_log_),
       detector_(other.detector_),
       abstraction_(
           std::make_unique<mapping::GridAbstraction>(*other.abstraction_)),
@@ -233,7 +234,9 @@ std::optional<mapping::OmEvent> NavWorld::Scan() {
   }
   ScopedTimer timer(timings_.mapping_ms);
   const mapping::VoxelChanges changes = belief_.Insert(scan);
-  abstraction_->Update(belief_, changes);
+  for (const core::Cell& cell : abstraction_->Update(belief_, changes)) {
+    belief_log_.push_back({time_, cell, abstraction_->cells().at(cell)});
+  }
   return detector_.Observe(belief_, changes, time_);
 }
 

@@ -33,6 +33,13 @@ struct MoveResult {
   std::vector<mapping::OmEvent> events;
 };
 
+// One abstract cell of the belief taking a new state, at a simulated time.
+struct BeliefCellChange {
+  double time = 0;
+  core::Cell cell;
+  mapping::CellState state = mapping::CellState::kUnknown;
+};
+
 class NavWorld {
  public:
   // The belief starts empty: the robot knows only what it will scan.
@@ -74,6 +81,11 @@ class NavWorld {
   core::Grid<uint8_t> TrueBlockedCells() const;
 
   const mapping::WorldModel& belief() const { return belief_; }
+  // Every change of the belief's abstract cells so far, in time order, from
+  // all unknown: enough to rebuild the belief at any moment (a replay).
+  const std::vector<BeliefCellChange>& belief_log() const {
+    return belief_log_;
+  }
   const mapping::GridAbstraction& abstraction() const { return *abstraction_; }
   const planning::StateValidityChecker& checker() const { return *checker_; }
   // The robot against the ground truth (GroundTruthWorld::Collides): what a
@@ -121,6 +133,7 @@ class NavWorld {
   // The boxes of the cells an unblock event clears.
   std::vector<std::pair<core::Cell, int>> cell_boxes_;
   mapping::WorldModel belief_;
+  std::vector<BeliefCellChange> belief_log_;
   mapping::ChangeDetector detector_;
   std::unique_ptr<mapping::GridAbstraction> abstraction_;
   std::unique_ptr<planning::OctreeCollisionChecker> checker_;

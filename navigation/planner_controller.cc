@@ -132,6 +132,7 @@ NavControllerResult PlannerController::Run(
     result.path_length = planning::PathLength(result.route_after);
   }
   result.collisions = world.collisions() - collisions_before;
+  result.change_time = change_time;
   result.post_time = world.time() - change_time;
   result.belief_octree_after = internal::KeptBelief(options, world);
   internal::CopyFinalState(world, result);

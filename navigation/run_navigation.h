@@ -118,6 +118,7 @@ struct NavControllerResult {
   bool mastered = false;  // learners: before the event (the planner: true)
   int pre_episodes = 0;
   bool recovered = false;
+  double change_time = NAN;    // simulated seconds when the world changed
   double recovery_time = NAN;  // simulated seconds from the true change
   // Simulated seconds from the true change to the end of the run: the
   // censoring time of a run that did not recover (NaN if the change never
@@ -152,6 +153,9 @@ struct NavControllerResult {
   // columns, `belief_column_size` metres each, from the scenario's origin).
   core::Grid<mapping::CellState> belief_after;
   double belief_column_size = 0;
+  // The abstract belief's history (NavWorld::belief_log), from the first
+  // scan of the run, pre-training included.
+  std::vector<BeliefCellChange> belief_changes;
   // The whole beliefs (octrees) just before the change and at the end, when
   // NavOptions::keep_beliefs asks for them; null otherwise.
   std::shared_ptr<const mapping::WorldModel> belief_octree_before;

@@ -1,5 +1,5 @@
-// The hybrid's value prior (navigation/learner_controller.h): what the planner tells the
-// learner after an Om event. Two parts, applied in this order:
+// The hybrid's value prior (navigation/learner_controller.h): what the planner
+// tells the learner after an Om event. Two parts, applied in this order:
 //  1. A bound. On the belief's cells (unknown counts as free, so no true
 //     route is shorter), the fewest subgoals from each cell to the goal give
 //     the best discounted return any policy can still earn from there; every

@@ -11,6 +11,7 @@ PACKAGES=(
   libboost-math-dev libboost-serialization-dev libboost-filesystem-dev
   libboost-system-dev libode-dev
   zlib1g-dev gnuplot-nox
+  chromium
 )
 
 missing=()

@@ -126,6 +126,10 @@ volohm_test(apps_tests LIB volohm_core
   apps/tune_cli_test.cc)
 add_dependencies(apps_tests volohm)
 
+# navigate's replay.html in headless Chromium (scripts/install_deps.sh).
+volohm_test(replay_browser_tests apps/replay_browser_test.cc)
+add_dependencies(replay_browser_tests volohm)
+
 # Issue 21's adversarial matrix: every numeric flag x 17 hostile values.
 volohm_test(hostile_matrix_tests LABEL slow apps/numeric_flag_matrix_test.cc)
 add_dependencies(hostile_matrix_tests volohm)

@@ -20,6 +20,7 @@ void CopyFinalState(const NavWorld& world, NavControllerResult& result) {
   result.checking_ms = world.timings().checking_ms;
   result.belief_after = world.abstraction().projection();
   result.belief_column_size = world.abstraction().column_size();
+  result.belief_changes = world.belief_log();
 }
 
 double OptimalLength(const NavWorld& world) {

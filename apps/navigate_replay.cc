@@ -1,0 +1,161 @@
+#include "apps/navigate_replay.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "apps/replay/replay_html.h"
+#include "core/atomic_file.h"
+#include "core/check.h"
+
+namespace volohm::apps {
+namespace {
+
+using navigation::NavControllerResult;
+using navigation::NavEvent;
+using navigation::NavResult;
+
+// Millimetres and milliseconds are plenty for a picture, and keep the file
+// small; NaN (no value) is null.
+nlohmann::json Rounded(double value) {
+  if (!std::isfinite(value)) return nullptr;
+  return std::round(value * 1000) / 1000;
+}
+
+nlohmann::json CellJson(core::Cell cell) { return {cell.row, cell.col}; }
+
+nlohmann::json PointsJson(const std::vector<Eigen::Vector2d>& points) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Eigen::Vector2d& p : points) {
+    out.push_back({Rounded(p.x()), Rounded(p.y())});
+  }
+  return out;
+}
+
+nlohmann::json FlatGrid(const core::Grid<uint8_t>& grid) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int i = 0; i < grid.size(); ++i) out.push_back(grid[i] ? 1 : 0);
+  return out;
+}
+
+int BeliefCode(mapping::CellState state) {
+  switch (state) {
+    case mapping::CellState::kFree:
+      return 1;
+    case mapping::CellState::kBlocked:
+      return 2;
+    default:
+      return 0;
+  }
+}
+
+// Columns rather than rows of objects: a learner drives tens of thousands
+// of subgoals.
+nlohmann::json ControllerJson(const NavControllerResult& c, int cols) {
+  nlohmann::json trajectory = {{"t", nlohmann::json::array()},
+                               {"x", nlohmann::json::array()},
+                               {"y", nlohmann::json::array()},
+                               {"e", nlohmann::json::array()}};
+  for (const navigation::NavTrajectoryPoint& p : c.trajectory) {
+    trajectory["t"].push_back(Rounded(p.time));
+    trajectory["x"].push_back(Rounded(p.position.x()));
+    trajectory["y"].push_back(Rounded(p.position.y()));
+    trajectory["e"].push_back(p.episode);
+  }
+  nlohmann::json episodes = {{"t", nlohmann::json::array()},
+                             {"eps", nlohmann::json::array()},
+                             {"post", nlohmann::json::array()}};
+  for (const navigation::NavEpisodeRecord& e : c.episodes) {
+    episodes["t"].push_back(Rounded(e.sim_time));
+    episodes["eps"].push_back(Rounded(e.epsilon));
+    episodes["post"].push_back(e.post_event ? 1 : 0);
+  }
+  nlohmann::json belief = {{"t", nlohmann::json::array()},
+                           {"i", nlohmann::json::array()},
+                           {"s", nlohmann::json::array()}};
+  for (const navigation::BeliefCellChange& b : c.belief_changes) {
+    belief["t"].push_back(Rounded(b.time));
+    belief["i"].push_back(b.cell.row * cols + b.cell.col);
+    belief["s"].push_back(BeliefCode(b.state));
+  }
+  nlohmann::json events = nlohmann::json::array();
+  for (const navigation::NavEventRecord& e : c.events) {
+    nlohmann::json cells = nlohmann::json::array();
+    for (const core::Cell& cell : e.cells) cells.push_back(CellJson(cell));
+    events.push_back({{"type", e.type},
+                      {"detected_time", Rounded(e.detected_time)},
+                      {"latency", Rounded(e.latency)},
+                      {"cells", cells}});
+  }
+  return {{"name", c.controller.name},
+          {"change_time", Rounded(c.change_time)},
+          {"recovered", c.recovered},
+          {"recovery_time", Rounded(c.recovery_time)},
+          {"trajectory", trajectory},
+          {"episodes", episodes},
+          {"belief", belief},
+          {"events", events},
+          {"route_before", PointsJson(c.route_before)},
+          {"route_after", PointsJson(c.route_after)}};
+}
+
+nlohmann::json ReplayJson(const NavResult& r) {
+  const navigation::NavScenario& s = r.options.scenario;
+  nlohmann::json event_cells = nlohmann::json::array();
+  nlohmann::json goal_after = nullptr;
+  std::string kinds;
+  for (const NavEvent& e : s.events) {
+    const std::string kind = navigation::NavEventKindName(e.kind);
+    if (kinds.find(kind) == std::string::npos) {
+      kinds += (kinds.empty() ? "" : ", ") + kind;
+    }
+    if (e.kind == NavEvent::Kind::kMoveGoal) {
+      goal_after = CellJson(e.cells.front());
+      continue;
+    }
+    for (const core::Cell& cell : e.cells)
+      event_cells.push_back(CellJson(cell));
+  }
+  nlohmann::json controllers = nlohmann::json::array();
+  for (const NavControllerResult& c : r.controllers) {
+    controllers.push_back(ControllerJson(c, s.cols));
+  }
+  return {{"scenario",
+           {{"name", s.name},
+            {"description", s.description},
+            {"rows", s.rows},
+            {"cols", s.cols},
+            {"cell_size", s.cell_size},
+            {"origin", {s.origin.x(), s.origin.y()}},
+            {"robot_radius", s.robot_radius},
+            {"start", CellJson(s.start)},
+            {"goal", CellJson(s.goal)}}},
+          {"seed", r.options.seed},
+          {"truth_before", FlatGrid(r.truth_before)},
+          {"truth_after", FlatGrid(r.truth_after)},
+          {"event_cells", event_cells},
+          {"event_kinds", kinds},
+          {"goal_after", goal_after},
+          {"controllers", controllers}};
+}
+
+}  // namespace
+
+std::string FormatReplay(const NavResult& result) {
+  // "</" could close the data's <script> block; "<\/" is the same JSON.
+  std::string json = ReplayJson(result).dump();
+  for (size_t at = json.find("</"); at != std::string::npos;
+       at = json.find("</", at + 3)) {
+    json.replace(at, 2, "<\\/");
+  }
+  std::string page = ReplayHtmlTemplate();
+  const std::string placeholder = "/*VOLOHM_REPLAY_DATA*/";
+  const size_t at = page.find(placeholder);
+  VOLOHM_DEMAND(at != std::string::npos);
+  return page.replace(at, placeholder.size(), json);
+}
+
+void WriteReplay(const std::string& path, const NavResult& result) {
+  core::WriteFileAtomically(path, FormatReplay(result));
+}
+
+}  // namespace volohm::apps
