@@ -15,6 +15,7 @@
 #include "navigation/navigation_config.h"
 #include "navigation/navigation_summary.h"
 #include "navigation/run_navigation.h"
+#include "navigation/scenario_preview.h"
 #include "navigation/scenario_writer.h"
 
 namespace volohm::apps {
@@ -30,6 +31,7 @@ struct NavigateFlags {
   std::string out;
   bool list = false;
   bool print_scenario = false;
+  bool dry_run = false;
   bool quiet = false;
   // Flags given on the command line win over the config file.
   CLI::Option* seed_flag = nullptr;
@@ -60,6 +62,11 @@ int RunNavigate(const NavigateFlags& flags) {
   }
   options.keep_beliefs = !flags.out.empty();
   options.Validate();
+  if (flags.dry_run) {
+    std::cout << navigation::FormatScenarioPreview(navigation::PreviewScenario(
+        options.scenario, options.episodes, options.seed));
+    return 0;
+  }
   std::optional<core::OutputDir> out;
   if (!flags.out.empty()) out.emplace(flags.out);
   navigation::NavResult result;
@@ -123,11 +130,16 @@ std::function<int()> AddNavigateCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", flags->out,
                   "directory for summary.json, trajectory.csv, episodes.csv, "
-                  "the beliefs (.bt), map.png and traces.png");
+                  "the beliefs (.bt), map.png, traces.png and replay.html (the "
+                  "run to watch in a browser)");
   cmd->add_flag("--list", flags->list, "list the built-in scenarios and exit");
   cmd->add_flag("--print-scenario", flags->print_scenario,
                 "write --scenario as a scenario file (every key, defaults "
                 "included; see docs/scenarios.md) to stdout and exit");
+  cmd->add_flag("--dry-run", flags->dry_run,
+                "check --scenario (and --config) and exit: print the world, "
+                "the true shortest routes before and after the events, and "
+                "the most a run can cost, from scans timed here");
   cmd->add_flag("--quiet", flags->quiet, "no progress line");
   return [flags] { return RunNavigate(*flags); };
 }

@@ -10,6 +10,7 @@ add_library(volohm_navigation
   planner_controller.cc
   run_navigation.cc
   scenario.cc
+  scenario_preview.cc
   scenario_writer.cc
   subgoal_nav_env.cc
   value_prior.cc)

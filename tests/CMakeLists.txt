@@ -90,6 +90,7 @@ volohm_test(navigation_tests LIB volohm_navigation
   navigation/navigation_config_test.cc
   navigation/run_navigation_test.cc
   navigation/scenario_test.cc
+  navigation/scenario_preview_test.cc
   navigation/scenario_writer_test.cc
   navigation/subgoal_nav_env_contract_test.cc
   navigation/subgoal_nav_env_test.cc

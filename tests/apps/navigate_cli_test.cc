@@ -165,6 +165,29 @@ TEST(NavigateCli, BuiltinsFindTheirDataFromAnyDirectory) {
 
 // A printed built-in is a scenario file that runs the same run: the
 // trajectories of every controller agree to the byte.
+// --dry-run checks and shows a scenario without running it, from any
+// directory; a broken one is named as a run would name it.
+TEST(NavigateCli, ADryRunChecksAndShowsTheScenario) {
+  const BoundedRun run = VolohmBounded("navigate --dry-run --scenario " +
+                                           std::string(VOLOHM_EXAMPLES) +
+                                           "/movingai_random32.yaml",
+                                       60, "", "/");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("scenario movingai-random32"));
+  EXPECT_THAT(run.output, HasSubstr("world: 32 x 32 cells of 1.00 m"));
+  EXPECT_THAT(run.output, HasSubstr("before the events: shortest route"));
+  EXPECT_THAT(run.output, HasSubstr("cost, measured here: a scan"));
+  EXPECT_THAT(run.output, Not(HasSubstr("recovered")));  // nothing ran
+
+  const std::string bad = Temp("dry_bad.yaml");
+  std::ofstream(bad) << "world:\n  grid: |\n    ...\nstart: [0, 0]\n"
+                        "goal: [0, 5]\n";
+  const CommandRun refused = Volohm("navigate --dry-run --scenario " + bad);
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_THAT(refused.output, HasSubstr("goal [0, 5] (line 5) is outside the "
+                                        "1 x 3 grid"));
+}
+
 TEST(NavigateCli, APrintedBuiltinRunsTheSameRun) {
   const std::string file = Temp("printed.yaml");
   const CommandRun print = Volohm(

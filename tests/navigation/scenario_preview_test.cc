@@ -1,0 +1,60 @@
+#include "navigation/scenario_preview.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "navigation/builtin_scenarios.h"
+
+namespace volohm::navigation {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kData = VOLOHM_SHARED_DATA;
+
+// The warehouse's pallet cuts the central aisle: 13 m before, 19 m after
+// (the README's figures), and the text shows both routes.
+TEST(ScenarioPreview, ShowsTheRoutesBeforeAndAfterTheEvents) {
+  const ScenarioPreview p =
+      PreviewScenario(BuiltinScenario("warehouse", kData), 0, 1, 2);
+  ASSERT_TRUE(p.route_before.found);
+  ASSERT_TRUE(p.route_after.found);
+  EXPECT_DOUBLE_EQ(p.route_before.length, 13);
+  EXPECT_DOUBLE_EQ(p.route_after.length, 19);
+  EXPECT_EQ(p.truth_before.at({5, 10}), 0);
+  EXPECT_EQ(p.truth_after.at({5, 10}), 1);
+  EXPECT_EQ(p.episodes, 300);
+  EXPECT_EQ(p.max_learner_decisions, (400 + 300) * 100);
+  EXPECT_GT(p.scan_ms, 0);
+  EXPECT_GT(p.motion_ms, 0);
+  const std::string text = FormatScenarioPreview(p);
+  EXPECT_THAT(text, HasSubstr("before the events: shortest route 13.00 m, 13 "
+                              "subgoals"));
+  EXPECT_THAT(text, HasSubstr("after the events: shortest route 19.00 m"));
+  // Row 5 of the picture before: the pallet's cells marked on the route.
+  EXPECT_THAT(text, HasSubstr("  .######.##xx##.######.\n"));
+  EXPECT_THAT(text, HasSubstr("  ..........S...........\n"));
+}
+
+TEST(ScenarioPreview, SaysWhenTheEventsCutEveryRoute) {
+  NavScenario s =
+      GridNavScenario("cut", "", {"...", "...", "..."}, {0, 0}, {2, 2}, {});
+  s.events = {{NavEvent::Kind::kBlock, {{1, 0}, {1, 1}, {1, 2}}, 0}};
+  const ScenarioPreview p = PreviewScenario(s, 5, 1, 1);
+  EXPECT_TRUE(p.route_before.found);
+  EXPECT_FALSE(p.route_after.found);
+  EXPECT_THAT(FormatScenarioPreview(p),
+              HasSubstr("after the events: NO ROUTE from start to goal"));
+}
+
+TEST(ScenarioPreview, TakesTheNewGoalOfAMoveGoalEvent) {
+  NavScenario s =
+      GridNavScenario("move", "", {"....", "...."}, {0, 0}, {0, 3}, {});
+  s.events = {{NavEvent::Kind::kMoveGoal, {{1, 1}}, 0}};
+  const ScenarioPreview p = PreviewScenario(s, 5, 1, 1);
+  EXPECT_EQ(p.goal_after, (core::Cell{1, 1}));
+  EXPECT_DOUBLE_EQ(p.route_after.length, 2);
+}
+
+}  // namespace
+}  // namespace volohm::navigation
