@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "apps/compare_report.h"
+#include "apps/shared_flags.h"
 #include "core/check.h"
 #include "core/output_dir.h"
 #include "core/progress.h"
@@ -25,12 +26,13 @@ void RefuseSweepFlagsWithMerge(const CLI::App& command) {
   for (const CLI::Option* option : command.get_options()) {
     const std::string name = option->get_name();
     if (option->count() == 0 || name == "--merge" || name == "--out" ||
-        name == "--quiet") {
+        name == "--quiet" || name == "--force") {
       continue;
     }
     VOLOHM_THROW_UNLESS(false, name << " belongs to a sweep; --merge combines "
                                        "the shards' runs as they are, and "
-                                       "takes only --out (and --quiet)");
+                                       "takes only --out (and --force, "
+                                       "--quiet)");
   }
 }
 
@@ -39,7 +41,10 @@ int RunCompare(const CLI::App& command, const CompareFlags& flags) {
   if (!flags.merge.empty()) RefuseSweepFlagsWithMerge(command);
   o.Validate();
   std::optional<core::OutputDir> out;
-  if (!o.out.empty()) out.emplace(o.out, flags.merge);
+  if (!o.out.empty()) {
+    // The run store refuses earlier runs, naming --resume and --force.
+    out.emplace(o.out, flags.merge, core::EarlierResults::kOverwrite);
+  }
   std::unique_ptr<core::Progress> progress;
   compare::SweepHooks hooks;
   hooks.start = [&](long todo, long resumed) {
@@ -51,8 +56,9 @@ int RunCompare(const CLI::App& command, const CompareFlags& flags) {
   };
   hooks.run_finished = [&] { progress->Tick(); };
   const compare::SweepSummary summary =
-      flags.merge.empty() ? compare::RunSweep(o, hooks)
-                          : compare::MergeSweeps(flags.merge, o.out);
+      flags.merge.empty()
+          ? compare::RunSweep(o, hooks)
+          : compare::MergeSweeps(flags.merge, o.out, o.earlier_runs());
   progress.reset();
   if (!flags.merge.empty() && summary.lines.size() < summary.expected_runs) {
     std::cerr << "volohm compare: " << summary.lines.size() << " of "
@@ -92,18 +98,18 @@ std::function<int()> AddCompareCommand(CLI::App& app) {
                   "movingai: problems spread over the .scen, an obstacle "
                   "dropped on each one's A* route")
       ->capture_default_str();
-  cmd->add_option("--cell-size", flags->sweep.movingai.cell_size,
+  cmd->add_option("--coarsen", flags->sweep.movingai.cell_size,
                   "movingai: map cells per abstract cell side")
       ->capture_default_str();
-  cmd->add_option("--scenarios", flags->sweep.scenarios,
-                  "comma-separated builtin:NAME entries, scenario files or "
-                  "globs (quote them), instead of a suite");
+  AddScenarioListOption(cmd, &flags->sweep.scenarios,
+                        "builtin:NAME entries, scenario files or globs (quote "
+                        "them), instead of a suite",
+                        "--scenarios");
   cmd->add_option("--controllers", flags->sweep.controllers,
-                  std::string("comma-separated: planner, hybrid[:RULE], and "
-                              "learners by rule: fixed, random, volitional, "
-                              "volitional-local, vdbe, ph-reset, dyna-q, "
-                              "dyna-q-plus (default ") +
-                      compare::kNavigationControllers + "; sutton-barto: " +
+                  std::string("comma-separated: ") +
+                      navigation::kControllersHelp + " (default " +
+                      compare::kNavigationControllers +
+                      "; sutton-barto: rules alone, default " +
                       learning::SuttonBartoDefaultAgents() + ")");
   cmd->add_option("--trials", flags->sweep.trials, "seeds per scenario")
       ->capture_default_str();
@@ -137,6 +143,7 @@ std::function<int()> AddCompareCommand(CLI::App& app) {
                   "finish), summary.json, report.md and the plots");
   cmd->add_flag("--resume", flags->sweep.resume,
                 "skip the runs already in --out's runs.jsonl");
+  AddForceFlag(cmd, &flags->sweep.force);
   cmd->add_flag("--quiet", flags->quiet, "no progress line");
   return [cmd, flags] { return RunCompare(*cmd, *flags); };
 }

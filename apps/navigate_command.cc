@@ -1,16 +1,19 @@
 #include "apps/navigate_command.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 
 #include "apps/navigate_report.h"
+#include "apps/shared_flags.h"
 #include "core/atomic_file.h"
 #include "core/check.h"
 #include "core/data_dir.h"
 #include "core/output_dir.h"
 #include "core/progress.h"
+#include "core/split.h"
 #include "navigation/builtin_scenarios.h"
 #include "navigation/navigation_config.h"
 #include "navigation/navigation_summary.h"
@@ -33,24 +36,18 @@ struct NavigateFlags {
   bool print_scenario = false;
   bool dry_run = false;
   bool quiet = false;
+  bool force = false;
   // Flags given on the command line win over the config file.
   CLI::Option* seed_flag = nullptr;
   CLI::Option* episodes_flag = nullptr;
   CLI::Option* controllers_flag = nullptr;
 };
 
-int RunNavigate(const NavigateFlags& flags) {
-  if (flags.list) {
-    std::cout << navigation::DescribeBuiltinScenarios(flags.data_dir);
-    return 0;
-  }
+// The options of one scenario's run: the config file, then the flags.
+navigation::NavOptions OptionsFor(const NavigateFlags& flags,
+                                  navigation::NavScenario scenario) {
   navigation::NavOptions options;
-  options.scenario =
-      navigation::ResolveScenario(flags.scenario, flags.data_dir);
-  if (flags.print_scenario) {
-    std::cout << navigation::FormatScenario(options.scenario);
-    return 0;
-  }
+  options.scenario = std::move(scenario);
   if (!flags.config.empty()) navigation::LoadNavConfig(flags.config, options);
   const bool no_config = flags.config.empty();
   if (no_config || flags.controllers_flag->count() > 0) {
@@ -62,13 +59,12 @@ int RunNavigate(const NavigateFlags& flags) {
   }
   options.keep_beliefs = !flags.out.empty();
   options.Validate();
-  if (flags.dry_run) {
-    std::cout << navigation::FormatScenarioPreview(navigation::PreviewScenario(
-        options.scenario, options.episodes, options.seed));
-    return 0;
-  }
-  std::optional<core::OutputDir> out;
-  if (!flags.out.empty()) out.emplace(flags.out);
+  return options;
+}
+
+// One scenario's run, its report on stdout and its files in `out`.
+void RunOne(const NavigateFlags& flags, const navigation::NavOptions& options,
+            const std::string& out) {
   navigation::NavResult result;
   {
     const int budget = options.EpisodeBudget();
@@ -79,13 +75,63 @@ int RunNavigate(const NavigateFlags& flags) {
     result = navigation::RunNavigation(options, [&] { progress.Tick(); });
   }
   std::cout << navigation::FormatNavigateReport(result);
-  if (!flags.out.empty()) {
-    const auto files = WriteNavigateOutputs(flags.out, result);
-    std::cout << "Wrote " << flags.out << "/";
-    for (size_t i = 0; i < files.size(); ++i) {
-      std::cout << (i ? ", " : "") << files[i];
+  if (out.empty()) return;
+  const auto files = WriteNavigateOutputs(out, result);
+  std::cout << "Wrote " << out << "/";
+  for (size_t i = 0; i < files.size(); ++i) {
+    std::cout << (i ? ", " : "") << files[i];
+  }
+  std::cout << " and the beliefs (*_belief_before.bt, *_belief_after.bt)\n";
+}
+
+int RunNavigate(const NavigateFlags& flags) {
+  if (flags.list) {
+    std::cout << navigation::DescribeBuiltinScenarios(flags.data_dir);
+    return 0;
+  }
+  // Every scenario and its options are checked before the first one runs.
+  std::vector<navigation::NavOptions> runs;
+  for (const std::string& spec : core::SplitCommaList(flags.scenario)) {
+    navigation::NavScenario scenario =
+        navigation::ResolveScenario(spec, flags.data_dir);
+    if (flags.print_scenario) {
+      std::cout << (runs.empty() ? "" : "---\n")
+                << navigation::FormatScenario(scenario);
     }
-    std::cout << " and the beliefs (*_belief_before.bt, *_belief_after.bt)\n";
+    runs.push_back(OptionsFor(flags, std::move(scenario)));
+  }
+  if (flags.print_scenario) return 0;
+  if (flags.dry_run) {
+    for (const navigation::NavOptions& options : runs) {
+      std::cout << navigation::FormatScenarioPreview(
+          navigation::PreviewScenario(options.scenario, options.episodes,
+                                      options.seed));
+    }
+    return 0;
+  }
+  // Several scenarios write into --out's subdirectories, one per scenario
+  // name; every one is claimed first.
+  std::vector<std::string> dirs;
+  std::vector<std::unique_ptr<core::OutputDir>> claims;
+  for (const navigation::NavOptions& options : runs) {
+    const std::string& name = options.scenario.name;
+    std::string dir = flags.out;
+    if (!dir.empty() && runs.size() > 1) {
+      VOLOHM_THROW_UNLESS(
+          std::find(dirs.begin(), dirs.end(), dir + "/" + name) == dirs.end(),
+          "two scenarios are named '" << name << "'; --out " << flags.out
+                                      << " keeps one directory per name");
+      dir += "/" + name;
+    }
+    dirs.push_back(dir);
+    if (!dir.empty()) {
+      claims.push_back(std::make_unique<core::OutputDir>(
+          dir, std::vector<std::string>{}, EarlierResultsOf(flags.force)));
+    }
+  }
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (i > 0) std::cout << "\n";
+    RunOne(flags, runs[i], dirs[i]);
   }
   return 0;
 }
@@ -98,17 +144,14 @@ std::function<int()> AddNavigateCommand(CLI::App& app) {
       "navigate",
       "A robot maps its world from lidar scans; an Om event changes it; the "
       "planner, the subgoal learner and the hybrid recover.");
-  cmd->add_option("--scenario", flags->scenario,
-                  "builtin:NAME (see --list) or a scenario YAML file")
+  AddScenarioListOption(cmd, &flags->scenario,
+                        "builtin:NAME (see --list) or a scenario YAML file; "
+                        "several run in turn, each into --out/NAME")
       ->capture_default_str();
-  flags->controllers_flag =
-      cmd->add_option(
-             "--controllers", flags->controllers,
-             "comma-separated: planner, learner[:RULE], hybrid[:RULE]; "
-             "RULE is fixed, random, volitional (default), volitional-local, "
-             "vdbe, "
-             "ph-reset, dyna-q or dyna-q-plus")
-          ->capture_default_str();
+  flags->controllers_flag = cmd->add_option("--controllers", flags->controllers,
+                                            std::string("comma-separated: ") +
+                                                navigation::kControllersHelp)
+                                ->capture_default_str();
   flags->seed_flag = cmd->add_option("--seed", flags->seed,
                                      "seed of the sensor, learners and planner")
                          ->capture_default_str();
@@ -132,6 +175,7 @@ std::function<int()> AddNavigateCommand(CLI::App& app) {
                   "directory for summary.json, trajectory.csv, episodes.csv, "
                   "the beliefs (.bt), map.png, traces.png and replay.html (the "
                   "run to watch in a browser)");
+  AddForceFlag(cmd, &flags->force);
   cmd->add_flag("--list", flags->list, "list the built-in scenarios and exit");
   cmd->add_flag("--print-scenario", flags->print_scenario,
                 "write --scenario as a scenario file (every key, defaults "

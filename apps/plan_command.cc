@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "apps/plan_report.h"
+#include "apps/shared_flags.h"
 #include "core/check.h"
 #include "core/output_dir.h"
 #include "core/progress.h"
@@ -34,6 +35,7 @@ struct PlanFlags {
   int benchmark_runs = 0;
   std::string out;
   bool quiet = false;
+  bool force = false;
 };
 
 // "X,Y" as two numbers; `flag` names the input in the error.
@@ -80,7 +82,10 @@ int RunPlan(const PlanFlags& flags) {
 
   o.Validate();
   std::optional<core::OutputDir> out;
-  if (!flags.out.empty()) out.emplace(flags.out);
+  if (!flags.out.empty()) {
+    out.emplace(flags.out, std::vector<std::string>{},
+                EarlierResultsOf(flags.force));
+  }
   std::unique_ptr<core::Progress> progress;
   planning::PlanHooks hooks;
   hooks.start = [&](long rows) {
@@ -176,6 +181,7 @@ std::function<int()> AddPlanCommand(CLI::App& app) {
       "--out", flags->out,
       "directory for results.csv, paths.csv, summary.json, report.md "
       "and paths.png");
+  AddForceFlag(cmd, &flags->force);
   cmd->add_flag("--quiet", flags->quiet, "no progress line");
   return [flags] { return RunPlan(*flags); };
 }

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "apps/replicate_report.h"
+#include "apps/shared_flags.h"
 #include "core/output_dir.h"
 #include "core/progress.h"
 #include "experiments/replicate/replicate_config.h"
@@ -29,6 +30,7 @@ struct ReplicateFlags {
   std::string config;
   std::string out;
   bool quiet = false;
+  bool force = false;
   bool no_traces = false;
 };
 
@@ -67,7 +69,10 @@ int Run(const CLI::App& command, const ReplicateFlags& flags) {
   }
   options.Validate();
   std::optional<core::OutputDir> out;
-  if (!flags.out.empty()) out.emplace(flags.out);
+  if (!flags.out.empty()) {
+    out.emplace(flags.out, std::vector<std::string>{},
+                EarlierResultsOf(flags.force));
+  }
   const long total = static_cast<long>(options.agents.size()) * options.trials;
   replicate::ReplicateResult result;
   {
@@ -106,10 +111,11 @@ std::function<int()> AddReplicateCommand(CLI::App& app) {
   cmd->add_flag("--slippery", flags->slippery,
                 "Gymnasium's slippery dynamics (default: deterministic, as the "
                 "released script)");
-  cmd->add_option("--agents", flags->agents,
-                  "comma-separated agents, or all: fixed, random, volitional, "
-                  "vdbe, ph-reset, "
-                  "dyna-q, dyna-q-plus (default: fixed,random,volitional)");
+  cmd->add_option("--rules,--agents", flags->agents,
+                  "comma-separated exploration rules, one learner each (as in "
+                  "navigate's learner:RULE), or all: fixed, random, "
+                  "volitional, vdbe, ph-reset, dyna-q, dyna-q-plus (default: "
+                  "fixed,random,volitional)");
   cmd->add_option("--trials", flags->trials, "trials per agent (default 50)");
   cmd->add_option(
       "--seed", flags->seed,
@@ -145,6 +151,7 @@ std::function<int()> AddReplicateCommand(CLI::App& app) {
                   "PNG plots here");
   cmd->add_flag("--no-traces", flags->no_traces,
                 "skip per-episode traces (episodes.csv, plots) for speed");
+  AddForceFlag(cmd, &flags->force);
   cmd->add_flag("--quiet", flags->quiet, "no progress line on stderr");
   return [cmd, flags] { return Run(*cmd, *flags); };
 }

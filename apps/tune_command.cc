@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 
+#include "apps/shared_flags.h"
 #include "apps/tune_report.h"
 #include "core/output_dir.h"
 #include "core/progress.h"
@@ -23,6 +24,7 @@ struct TuneFlags {
   std::string config;
   std::string out;
   bool quiet = false;
+  bool force = false;
 };
 
 int Run(const CLI::App& command, TuneFlags flags) {
@@ -35,7 +37,9 @@ int Run(const CLI::App& command, TuneFlags flags) {
   o.Validate();
   // --from's logs are read, and --out's summary.json would replace one.
   std::optional<core::OutputDir> out;
-  if (!flags.out.empty()) out.emplace(flags.out, o.from);
+  if (!flags.out.empty()) {
+    out.emplace(flags.out, o.from, EarlierResultsOf(flags.force));
+  }
   std::unique_ptr<core::Progress> progress;
   tune::TuneHooks hooks;
   hooks.phase = [&](const std::string& phase, long runs) {
@@ -76,14 +80,16 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
   cmd->add_flag("--sweep", flags->options.sweep,
                 "run the sweep: --grid rates x --trials seeds, on FrozenLake "
                 "(--map) or on navigation scenarios (--scenario)");
-  cmd->add_option("--scenario", flags->options.scenario,
-                  "navigation scenarios for --sweep: builtin:NAME or files, "
-                  "comma-separated (default: FrozenLake)");
+  AddScenarioListOption(cmd, &flags->options.scenario,
+                        "navigation scenarios for --sweep: builtin:NAME or "
+                        "files (default: FrozenLake)",
+                        "--scenarios");
   cmd->add_option("--map", flags->map,
                   "FrozenLake map for --sweep: 4x4, 8x8 or a file")
       ->capture_default_str();
-  cmd->add_option("--agent", flags->options.agent,
-                  "the rule to tune: volitional or volitional-local")
+  cmd->add_option("--rule,--agent", flags->options.agent,
+                  "the exploration rule to tune: volitional or "
+                  "volitional-local")
       ->capture_default_str();
   cmd->add_option("--grid", flags->grid,
                   "decay rates lambda: LOW:HIGH:N (log-spaced) or a comma "
@@ -123,6 +129,7 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
   cmd->add_option("--out", flags->out,
                   "write tuned.json, summary.json, report.md, fits.csv and "
                   "PNG plots here");
+  AddForceFlag(cmd, &flags->force);
   cmd->add_flag("--quiet", flags->quiet, "no progress line on stderr");
   return [cmd, flags] { return Run(*cmd, *flags); };
 }

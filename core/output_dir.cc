@@ -31,7 +31,8 @@ bool SameFile(const struct stat& a, const struct stat& b) {
 }  // namespace
 
 OutputDir::OutputDir(const std::string& dir,
-                     const std::vector<std::string>& inputs)
+                     const std::vector<std::string>& inputs,
+                     EarlierResults earlier)
     : dir_(dir), lock_path_(dir + "/.volohm.lock") {
   std::error_code error;
   for (const std::string& input : inputs) {
@@ -45,6 +46,14 @@ OutputDir::OutputDir(const std::string& dir,
                       "--out " << dir
                                << " exists and is not a directory; expected "
                                   "a directory (it is created if missing)");
+  for (const char* results : {"summary.json", "runs.jsonl"}) {
+    const std::string path = dir + "/" + results;
+    VOLOHM_THROW_UNLESS(
+        earlier == EarlierResults::kOverwrite || !fs::exists(path, error),
+        "--out " << dir << " holds an earlier run's results (" << path
+                 << "); pass --force to write over them, or "
+                    "choose another --out");
+  }
   // The highest directory this claim creates: a refused run removes up to
   // it, and no further.
   fs::path missing = fs::absolute(dir, error).lexically_normal();

@@ -8,14 +8,21 @@
 
 namespace volohm::core {
 
+// What to do with an --out that holds an earlier run's results (its
+// summary.json or, for compare, runs.jsonl): every command refuses it unless
+// --force says to write over them (or compare's --resume to go on with them).
+enum class EarlierResults { kRefuse, kOverwrite };
+
 class OutputDir {
  public:
   // Claims `dir`. Throws InputError naming it when it cannot be created or
   // written, when it is the same directory as one of `inputs` (directories
-  // the run reads), or when another run holds it (naming that run's PID).
-  // The lock is an advisory flock on DIR/.volohm.lock, which holds the PID.
+  // the run reads), when it holds an earlier run's results and `earlier` is
+  // kRefuse, or when another run holds it (naming that run's PID). The lock
+  // is an advisory flock on DIR/.volohm.lock, which holds the PID.
   explicit OutputDir(const std::string& dir,
-                     const std::vector<std::string>& inputs = {});
+                     const std::vector<std::string>& inputs = {},
+                     EarlierResults earlier = EarlierResults::kRefuse);
   // Releases the lock and removes the lock file; the directories this claim
   // created and the run left empty (it was refused) are removed too.
   ~OutputDir();

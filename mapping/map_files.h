@@ -11,6 +11,7 @@
 #include "core/image.h"
 #include "mapping/change_detector.h"
 #include "mapping/ground_truth_world.h"
+#include "mapping/height_band.h"
 #include "mapping/world_model.h"
 
 namespace volohm::mapping {
@@ -24,8 +25,9 @@ const char* MapFormatName(MapFormat format);
 MapFormat DetectMapFormat(const std::string& path);
 
 struct SliceOptions {
-  double z_min = 0.05;  // the height band an octree is projected from, metres
-  double z_max = 2.0;
+  // The height band an octree is projected from, metres.
+  double z_min = kDefaultBandZMin;
+  double z_max = kDefaultBandZMax;
   void Validate() const;
 };
 

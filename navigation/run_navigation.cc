@@ -23,7 +23,12 @@ std::vector<NavController> ParseNavControllers(const std::string& list) {
     const size_t colon = item.find(':');
     const std::string kind = item.substr(0, colon);
     if (colon != std::string::npos) c.rule = item.substr(colon + 1);
-    if (kind == "planner") {
+    const auto& rules = learning::KnownAgentNames();
+    if (colon == std::string::npos &&
+        std::find(rules.begin(), rules.end(), item) != rules.end()) {
+      c.kind = NavControllerKind::kLearner;  // a rule alone names a learner
+      c.rule = item;
+    } else if (kind == "planner") {
       c.kind = NavControllerKind::kPlanner;
       VOLOHM_THROW_UNLESS(
           colon == std::string::npos,
@@ -35,9 +40,8 @@ std::vector<NavController> ParseNavControllers(const std::string& list) {
       c.kind = NavControllerKind::kHybrid;
     } else {
       VOLOHM_THROW_UNLESS(false, "unknown controller '"
-                                     << item
-                                     << "'; expected planner, learner[:RULE] "
-                                        "or hybrid[:RULE]");
+                                     << item << "'; expected "
+                                     << kControllersHelp);
     }
     if (c.kind != NavControllerKind::kPlanner) {
       const auto& names = learning::KnownAgentNames();
@@ -46,6 +50,11 @@ std::vector<NavController> ParseNavControllers(const std::string& list) {
           "controller '" << item << "': unknown rule '" << c.rule << "'");
     }
     c.name = item;
+    for (const NavController& other : controllers) {
+      VOLOHM_THROW_UNLESS(other.kind != c.kind || other.rule != c.rule,
+                          "controller '" << item << "' is listed twice (as '"
+                                         << other.name << "')");
+    }
     controllers.push_back(c);
   }
   VOLOHM_THROW_UNLESS(!controllers.empty(),

@@ -29,8 +29,16 @@ struct NavController {
   std::string name;                 // "planner", "learner", "hybrid", ...
 };
 
-// "planner,learner,hybrid"; a learner or hybrid may name its rule,
-// "learner:vdbe". Throws InputError naming the entry and the known names.
+// The controllers' names, the same in every command (navigate, compare):
+// planner, learner[:RULE], hybrid[:RULE], or a RULE alone for learner:RULE.
+inline constexpr const char* kControllersHelp =
+    "planner, learner[:RULE], hybrid[:RULE], or a RULE alone for "
+    "learner:RULE; RULE is fixed, random, volitional (default), "
+    "volitional-local, vdbe, ph-reset, dyna-q or dyna-q-plus";
+
+// "planner,learner,hybrid" (kControllersHelp); a controller is named as
+// written. Throws InputError naming an unknown entry or rule, and one
+// listed twice (learner and learner:volitional are one).
 std::vector<NavController> ParseNavControllers(const std::string& list);
 
 struct NavOptions {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/grid.h"
+#include "mapping/height_band.h"
 #include "mapping/range_sensor.h"
 
 namespace volohm::navigation {
@@ -65,8 +66,8 @@ struct NavScenario {
 
   // The robot, its sensor and its belief's height band.
   double robot_radius = 0.25;
-  double z_min = 0.05;
-  double z_max = 0.9;
+  double z_min = mapping::kDefaultBandZMin;
+  double z_max = mapping::kDefaultBandZMax;
   double speed = 0.5;  // metres per simulated second
   mapping::LidarOptions lidar;
   // Metres driven between scans (and one on arrival). OctoMap's clamping

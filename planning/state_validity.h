@@ -6,6 +6,8 @@
 #include <Eigen/Core>
 #include <memory>
 
+#include "mapping/height_band.h"
+
 namespace volohm::mapping {
 class WorldModel;
 }
@@ -20,8 +22,8 @@ struct RobotShape {
   double radius = 0.25;  // metres, in [kMinRobotRadius, kMaxRobotRadius]
   // The height band the body occupies, metres; obstacles outside it (the
   // floor, a ceiling, an overhang above the robot) do not collide.
-  double z_min = 0.05;
-  double z_max = 1.0;
+  double z_min = mapping::kDefaultBandZMin;
+  double z_max = mapping::kDefaultBandZMax;
   void Validate() const;
 };
 

@@ -5,5 +5,5 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh >&2
-if [ "$#" -eq 0 ]; then set -- --out out/navigate; fi
+if [ "$#" -eq 0 ]; then set -- --out out/navigate --force; fi
 exec "${BUILD_DIR:-build}/bin/volohm" navigate "$@"

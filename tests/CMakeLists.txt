@@ -118,6 +118,7 @@ volohm_test(tune_tests LIB volohm_tune
   experiments/tune/tune_test.cc)
 
 volohm_test(apps_tests LIB volohm_core
+  apps/cli_vocabulary_test.cc
   apps/compare_cli_test.cc
   apps/hostile_input_test.cc
   apps/map_cli_test.cc

@@ -73,36 +73,6 @@ std::vector<SuiteScenario> ScenarioList(const std::vector<std::string>& specs,
   return scenarios;
 }
 
-std::vector<navigation::NavController> ParseCompareControllers(
-    const std::string& list) {
-  std::vector<navigation::NavController> controllers;
-  const std::vector<std::string>& rules = learning::KnownAgentNames();
-  for (const std::string& item : core::SplitCommaList(list)) {
-    const bool is_rule =
-        std::find(rules.begin(), rules.end(), item) != rules.end();
-    const bool is_other = item == "planner" || item.rfind("hybrid", 0) == 0;
-    VOLOHM_THROW_UNLESS(is_rule || is_other,
-                        "unknown controller '"
-                            << item
-                            << "'; expected planner, hybrid[:RULE] or a "
-                               "learner's rule: fixed, random, volitional, "
-                               "volitional-local, vdbe, ph-reset, dyna-q, "
-                               "dyna-q-plus");
-    navigation::NavController c =
-        navigation::ParseNavControllers(is_rule ? "learner:" + item : item)
-            .front();
-    c.name = item;
-    for (const navigation::NavController& other : controllers) {
-      VOLOHM_THROW_UNLESS(other.name != c.name,
-                          "controller '" << item << "' is listed twice");
-    }
-    controllers.push_back(c);
-  }
-  VOLOHM_THROW_UNLESS(!controllers.empty(),
-                      "no controller in '" << list << "'");
-  return controllers;
-}
-
 std::vector<CompareRun> RunList(const std::vector<std::string>& scenario_ids,
                                 int trials, uint64_t seed) {
   VOLOHM_THROW_UNLESS(trials >= 1, "trials = " << trials << ", expected >= 1");

@@ -32,12 +32,6 @@ std::vector<SuiteScenario> SuiteScenarios(const std::string& suite,
 std::vector<SuiteScenario> ScenarioList(const std::vector<std::string>& specs,
                                         const std::string& data_dir);
 
-// "planner,hybrid,fixed,volitional": the planner, the hybrid (hybrid[:RULE],
-// volitional by default), and learners named by their exploration rule.
-// Throws InputError naming the entry and the known names.
-std::vector<navigation::NavController> ParseCompareControllers(
-    const std::string& list);
-
 struct CompareRun {
   int index = 0;     // position in the whole run list
   int scenario = 0;  // index into the suite's scenarios

@@ -87,7 +87,8 @@ std::vector<RunRecord> ReadRunRecords(const std::string& path) {
 }
 
 RunStore::RunStore(const std::string& dir, const CompareManifest& manifest,
-                   bool resume) {
+                   EarlierRuns earlier) {
+  const bool resume = earlier == EarlierRuns::kResume;
   const std::string manifest_path = dir + "/manifest.json";
   const std::string runs_path = dir + "/runs.jsonl";
   const bool has_runs = std::filesystem::exists(runs_path);
@@ -114,9 +115,11 @@ RunStore::RunStore(const std::string& dir, const CompareManifest& manifest,
     core::WriteFileAtomically(runs_path, clean.str());
     core::WriteJsonAtomically(manifest_path, manifest.ToJson());
   } else {
-    VOLOHM_THROW_UNLESS(!has_runs, dir << " already holds runs (" << runs_path
-                                       << "); pass --resume to continue "
-                                          "them, or choose another --out");
+    VOLOHM_THROW_UNLESS(!has_runs || earlier == EarlierRuns::kReplace,
+                        dir << " already holds runs (" << runs_path
+                            << "); pass --resume to continue them, --force to "
+                               "start again without them, or choose another "
+                               "--out");
     core::EnsureDirectory(dir);
     // The manifest first: runs.jsonl never exists without it.
     core::WriteJsonAtomically(manifest_path, manifest.ToJson());

@@ -44,14 +44,21 @@ std::vector<nlohmann::json> ReadRunLines(const std::string& path);
 // The same lines as navigation records.
 std::vector<RunRecord> ReadRunRecords(const std::string& path);
 
+// What a store does with the runs its directory already holds.
+enum class EarlierRuns {
+  kRefuse,   // throw: the default, as every command's --out
+  kResume,   // keep them, when they are the same sweep's (--resume)
+  kReplace,  // start again without them (--force)
+};
+
 class RunStore {
  public:
-  // Creates DIR's manifest and an empty runs.jsonl; or, with `resume`, checks
+  // Creates DIR's manifest and an empty runs.jsonl; or, with kResume, checks
   // that DIR holds the same sweep and keeps its finished runs. Throws
   // InputError, before writing anything, when DIR already holds runs and
-  // `resume` is false, or holds another sweep.
+  // `earlier` is kRefuse, or holds another sweep and `earlier` is kResume.
   RunStore(const std::string& dir, const CompareManifest& manifest,
-           bool resume);
+           EarlierRuns earlier);
 
   const std::vector<nlohmann::json>& finished() const { return finished_; }
   // Appends one line and flushes it; safe from several threads. Throws

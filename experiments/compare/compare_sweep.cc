@@ -49,7 +49,7 @@ SweepSummary Summarize(const CompareManifest& manifest,
       records.push_back(RunRecordFromJson(line, "runs.jsonl"));
     }
     summary.navigation = SummarizeCompare(
-        manifest.suite, ParseCompareControllers(manifest.controllers), records,
+        manifest.suite, navigation::ParseNavControllers(manifest.controllers), records,
         manifest.seed);
   }
   summary.lines = std::move(lines);
@@ -83,7 +83,7 @@ Suite MazeSuite(const SweepOptions& options, const CompareManifest& manifest) {
 Suite NavigationSuite(const SweepOptions& options,
                       const CompareManifest& manifest) {
   // The cheap checks (controllers, --config) before the scenarios load.
-  const auto controllers = ParseCompareControllers(manifest.controllers);
+  const auto controllers = navigation::ParseNavControllers(manifest.controllers);
   navigation::NavOptions settings;
   if (!options.config.empty()) {
     navigation::LoadNavConfig(options.config, settings);
@@ -156,6 +156,9 @@ void SweepOptions::Validate() const {
       trials >= 1 && trials <= kMaxCompareTrials,
       "--trials " << trials << ": expected 1 to " << kMaxCompareTrials);
   VOLOHM_THROW_UNLESS(!resume || !out.empty(), "--resume needs --out DIR");
+  VOLOHM_THROW_UNLESS(!resume || !force,
+                      "--resume keeps the runs in --out and --force discards "
+                      "them; expected one of them");
   VOLOHM_THROW_UNLESS(
       !IsMovingAi(*this) ||
           (scenarios.empty() && (suite.empty() || suite == "movingai")),
@@ -182,7 +185,8 @@ SweepSummary RunSweep(const SweepOptions& options, const SweepHooks& hooks) {
   std::vector<nlohmann::json> lines;
   std::set<int> done;
   if (!options.out.empty()) {
-    store = std::make_unique<RunStore>(options.out, manifest, options.resume);
+    store = std::make_unique<RunStore>(options.out, manifest,
+                                       options.earlier_runs());
     const size_t total = manifest.scenarios.size() * manifest.trials;
     for (const nlohmann::json& line : store->finished()) {
       const int index = RunIndexIn(line, total, options.out + "/runs.jsonl");
@@ -208,7 +212,7 @@ SweepSummary RunSweep(const SweepOptions& options, const SweepHooks& hooks) {
 }
 
 SweepSummary MergeSweeps(const std::vector<std::string>& dirs,
-                         const std::string& out) {
+                         const std::string& out, EarlierRuns earlier) {
   VOLOHM_THROW_UNLESS(!dirs.empty(), "--merge needs at least one DIR");
   VOLOHM_THROW_UNLESS(!out.empty(), "--merge needs --out DIR");
   CompareManifest manifest = CompareManifest::Load(dirs[0]);
@@ -228,9 +232,9 @@ SweepSummary MergeSweeps(const std::vector<std::string>& dirs,
   if (manifest.suite == kMazes) {
     MazeAgents(manifest.controllers);
   } else {
-    ParseCompareControllers(manifest.controllers);
+    navigation::ParseNavControllers(manifest.controllers);
   }
-  RunStore store(out, manifest, /*resume=*/false);
+  RunStore store(out, manifest, earlier);
   std::vector<nlohmann::json> merged;
   for (auto& [index, line] : lines) {
     store.Append(line);

@@ -44,6 +44,12 @@ struct SweepOptions {
   // The run store (manifest.json, runs.jsonl); empty: none.
   std::string out;
   bool resume = false;  // keep the runs already in `out`
+  bool force = false;   // start again without them
+  EarlierRuns earlier_runs() const {
+    return resume  ? EarlierRuns::kResume
+           : force ? EarlierRuns::kReplace
+                   : EarlierRuns::kRefuse;
+  }
   // The checks that need no file; throws InputError naming the option.
   void Validate() const;
 };
@@ -73,8 +79,10 @@ SweepSummary RunSweep(const SweepOptions& options,
                       const SweepHooks& hooks = {});
 
 // Combines the run stores of one sweep's shards (`dirs`) into a store in
-// `out`. Throws InputError naming a directory that holds another sweep.
+// `out`. Throws InputError naming a directory that holds another sweep, or
+// `out` when it holds runs and `earlier` is not kReplace.
 SweepSummary MergeSweeps(const std::vector<std::string>& dirs,
-                         const std::string& out);
+                         const std::string& out,
+                         EarlierRuns earlier = EarlierRuns::kRefuse);
 
 }  // namespace volohm::compare

@@ -52,7 +52,7 @@ void MovingAiSuiteOptions::Validate() const {
   VOLOHM_THROW_UNLESS(problems >= 1,
                       "--problems " << problems << ": expected >= 1");
   VOLOHM_THROW_UNLESS(cell_size >= 1,
-                      "--cell-size " << cell_size << ": expected >= 1");
+                      "--coarsen " << cell_size << ": expected >= 1");
 }
 
 std::vector<SuiteScenario> MovingAiScenarios(const MovingAiSuiteOptions& o) {
@@ -113,7 +113,7 @@ std::vector<SuiteScenario> MovingAiScenarios(const MovingAiSuiteOptions& o) {
   }
   VOLOHM_THROW_UNLESS(!scenarios.empty(),
                       o.scen << ": no problem of " << o.map
-                             << " gives a blockable route at --cell-size "
+                             << " gives a blockable route at --coarsen "
                              << o.cell_size);
   return scenarios;
 }

@@ -204,7 +204,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadCompare{"controller", "--controllers planner,robot",
                    "unknown controller 'robot'; expected planner, "
-                   "hybrid[:RULE] or a learner's rule"},
+                   "learner[:RULE], hybrid[:RULE], or a RULE alone"},
         BadCompare{"suite", "--suite mall",
                    "unknown suite 'mall'; expected one of: builtin "
                    "movingai sutton-barto"},

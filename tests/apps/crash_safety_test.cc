@@ -132,7 +132,8 @@ void KillAndResume(const std::string& name, const std::string& args,
 
 TEST(CrashSafety, ReplicateKilledAtRandomMomentsRerunsToTheSameSummary) {
   const std::string args = "replicate --trials 100 --quiet";
-  KillAndResume("replicate", args, args, 11);
+  // A kill after the summary landed leaves a finished run: --force reruns.
+  KillAndResume("replicate", args, args + " --force", 11);
 }
 
 TEST(CrashSafety, CompareKilledAtRandomMomentsResumesToTheSameSummary) {

@@ -48,12 +48,31 @@ TEST(ParseNavControllers, NamesRulesAndRejectsUnknowns) {
   EXPECT_EQ(c[1].rule, "vdbe");
   EXPECT_EQ(c[1].name, "learner:vdbe");
   EXPECT_EQ(c[2].rule, "volitional");
-  EXPECT_THAT([] { ParseNavControllers("oracle"); },
-              ThrowsMessage<core::InputError>(HasSubstr(
-                  "unknown controller 'oracle'; expected planner, learner")));
+  EXPECT_THAT(
+      [] { ParseNavControllers("oracle"); },
+      ThrowsMessage<core::InputError>(HasSubstr(
+          "unknown controller 'oracle'; expected planner, learner[:RULE]")));
   EXPECT_THAT(
       [] { ParseNavControllers("learner:greedy"); },
       ThrowsMessage<core::InputError>(HasSubstr("unknown rule 'greedy'")));
+}
+
+// One vocabulary in navigate and compare: a rule alone names a learner (as
+// compare's suites list them), and one controller twice is refused.
+TEST(ParseNavControllers, TakesARuleAloneAsALearner) {
+  const auto c = ParseNavControllers("planner,hybrid,fixed,learner:vdbe");
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_EQ(c[1].kind, NavControllerKind::kHybrid);
+  EXPECT_EQ(c[1].rule, "volitional");
+  EXPECT_EQ(c[2].kind, NavControllerKind::kLearner);
+  EXPECT_EQ(c[2].rule, "fixed");
+  EXPECT_EQ(c[2].name, "fixed");
+  EXPECT_EQ(c[3].name, "learner:vdbe");
+  EXPECT_THAT([] { ParseNavControllers("fixed,fixed"); },
+              ThrowsMessage<core::InputError>(HasSubstr("listed twice")));
+  EXPECT_THAT([] { ParseNavControllers("learner,volitional"); },
+              ThrowsMessage<core::InputError>(HasSubstr(
+                  "controller 'volitional' is listed twice (as 'learner')")));
 }
 
 // The lifted lake: the pillar on state 9 is found by the robots' scans, and

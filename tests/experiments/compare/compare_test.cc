@@ -19,23 +19,6 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-TEST(ParseCompareControllers, NamesLearnersByTheirRule) {
-  const auto c = ParseCompareControllers("planner,hybrid,fixed,volitional");
-  ASSERT_EQ(c.size(), 4u);
-  EXPECT_EQ(c[0].kind, navigation::NavControllerKind::kPlanner);
-  EXPECT_EQ(c[1].kind, navigation::NavControllerKind::kHybrid);
-  EXPECT_EQ(c[1].rule, "volitional");
-  EXPECT_EQ(c[2].kind, navigation::NavControllerKind::kLearner);
-  EXPECT_EQ(c[2].rule, "fixed");
-  EXPECT_EQ(c[2].name, "fixed");
-  EXPECT_EQ(ParseCompareControllers("hybrid:vdbe")[0].rule, "vdbe");
-  EXPECT_THAT([] { ParseCompareControllers("fixed,fixed"); },
-              ThrowsMessage<core::InputError>(HasSubstr("listed twice")));
-  EXPECT_THAT([] { ParseCompareControllers("learner"); },
-              ThrowsMessage<core::InputError>(
-                  HasSubstr("unknown controller 'learner'")));
-}
-
 TEST(RunList, SeedsDependOnTheScenarioAndTrialAlone) {
   const std::vector<std::string> two = {"builtin:frozenlake4x4",
                                         "builtin:blocking-maze"};
@@ -103,7 +86,7 @@ TEST(RunRecord, RoundTripsThroughJson) {
 // Censored runs count at their post time and past the episode budget; the
 // summary does not depend on the records' order.
 TEST(SummarizeCompare, CountsCensoredRunsAsLowerBounds) {
-  const auto controllers = ParseCompareControllers("volitional");
+  const auto controllers = navigation::ParseNavControllers("volitional");
   std::vector<RunRecord> records = {Record(0, "volitional", true, 10),
                                     Record(1, "volitional", true, 30),
                                     Record(2, "volitional", false, 50)};
@@ -122,7 +105,7 @@ TEST(SummarizeCompare, CountsCensoredRunsAsLowerBounds) {
       CompareSummaryToJson(s));
   EXPECT_THAT(
       [&] {
-        SummarizeCompare("x", ParseCompareControllers("fixed"), records, 1);
+        SummarizeCompare("x", navigation::ParseNavControllers("fixed"), records, 1);
       },
       ThrowsMessage<core::InputError>(HasSubstr("no controller 'fixed'")));
 }
@@ -136,7 +119,7 @@ TEST(SummarizeCompare, ComparesAgainstTheVolitionalLearnerAndThePlanner) {
     records.push_back(r);
   }
   const CompareSummary s = SummarizeCompare(
-      "x", ParseCompareControllers("planner,fixed,volitional"), records, 1);
+      "x", navigation::ParseNavControllers("planner,fixed,volitional"), records, 1);
   ASSERT_EQ(s.comparisons.size(), 4u);  // 2 against volitional, 2 the planner
   EXPECT_EQ(s.comparisons[0].controller, "planner");
   EXPECT_EQ(s.comparisons[0].against, "volitional");
@@ -162,7 +145,7 @@ TEST(RunStore, ResumesAnEmptyLogWithoutAManifestAndRefusesRunsWithoutOne) {
   m.controllers = "volitional";
   m.trials = 1;
   {
-    RunStore resumed(dir, m, true);
+    RunStore resumed(dir, m, EarlierRuns::kResume);
     EXPECT_TRUE(resumed.finished().empty());
   }
   EXPECT_TRUE(std::filesystem::exists(dir + "/manifest.json"));
@@ -170,7 +153,7 @@ TEST(RunStore, ResumesAnEmptyLogWithoutAManifestAndRefusesRunsWithoutOne) {
   std::ofstream(dir + "/runs.jsonl")
       << RunRecordToJson(Record(0, "volitional", true, 1)).dump() << "\n";
   EXPECT_THAT(
-      [&] { RunStore refused(dir, m, true); },
+      [&] { RunStore refused(dir, m, EarlierRuns::kResume); },
       ThrowsMessage<core::InputError>(HasSubstr("holds runs but " + dir +
                                                 "/manifest.json is "
                                                 "missing")));
@@ -188,22 +171,28 @@ TEST(RunStore, KeepsFinishedRunsDropsATornLineAndRefusesAnotherSweep) {
   m.controllers = "volitional";
   m.trials = 3;
   {
-    RunStore store(dir, m, false);
+    RunStore store(dir, m, EarlierRuns::kRefuse);
     store.Append(RunRecordToJson(Record(0, "volitional", true, 1)));
     store.Append(RunRecordToJson(Record(1, "volitional", true, 2)));
   }
   std::ofstream(dir + "/runs.jsonl", std::ios::app) << "{\"run\": 2, \"sc";
-  EXPECT_THAT([&] { RunStore again(dir, m, false); },
+  EXPECT_THAT([&] { RunStore again(dir, m, EarlierRuns::kRefuse); },
               ThrowsMessage<core::InputError>(HasSubstr("pass --resume")));
   {
-    RunStore resumed(dir, m, true);
+    RunStore resumed(dir, m, EarlierRuns::kResume);
     EXPECT_EQ(resumed.finished().size(), 2u);
   }
   EXPECT_EQ(ReadRunRecords(dir + "/runs.jsonl").size(), 2u);
   CompareManifest other = m;
   other.trials = 4;
-  EXPECT_THAT([&] { RunStore wrong(dir, other, true); },
+  EXPECT_THAT([&] { RunStore wrong(dir, other, EarlierRuns::kResume); },
               ThrowsMessage<core::InputError>(HasSubstr("another sweep")));
+  // --force starts again: another sweep's runs are gone, the file is empty.
+  {
+    RunStore replaced(dir, other, EarlierRuns::kReplace);
+    EXPECT_TRUE(replaced.finished().empty());
+  }
+  EXPECT_TRUE(ReadRunRecords(dir + "/runs.jsonl").empty());
   std::filesystem::remove_all(dir);
 }
 
