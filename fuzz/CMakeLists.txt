@@ -15,6 +15,7 @@ if(VOLOHM_BUILD_FUZZERS)
     nav_config:NavConfig
     compare_logs:CompareLogs
     octree_file:OctreeFile
+    map_image:MapImage
     tune_logs:TuneLogs)
   foreach(pair ${VOLOHM_FUZZ_TARGETS})
     string(REPLACE ":" ";" parts ${pair})

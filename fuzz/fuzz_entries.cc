@@ -12,6 +12,7 @@
 #include "experiments/compare/compare_store.h"
 #include "experiments/replicate/replicate_config.h"
 #include "experiments/tune/tune_data.h"
+#include "mapping/map_image.h"
 #include "mapping/movingai.h"
 #include "mapping/world_model.h"
 #include "navigation/navigation_config.h"
@@ -95,6 +96,10 @@ void OctreeFile(std::string_view data) {
   Expect([&] { mapping::WorldModel::Load(path); });
 }
 
+void MapImage(std::string_view data) {
+  Expect([&] { mapping::DecodeMapImage(std::string(data), "image"); });
+}
+
 void TuneLogs(std::string_view data) {
   const std::string dir = Scratch() + "/tune";
   std::filesystem::remove_all(dir);
@@ -118,6 +123,7 @@ const std::vector<NamedEntry>& Entries() {
       {"nav_config", NavConfig},
       {"compare_logs", CompareLogs},
       {"octree_file", OctreeFile},
+      {"map_image", MapImage},
       {"tune_logs", TuneLogs}};
   return entries;
 }

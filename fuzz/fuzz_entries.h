@@ -33,6 +33,7 @@ void ReplicateConfig(std::string_view data);   // replicate_config
 void NavConfig(std::string_view data);         // nav_config
 void CompareLogs(std::string_view data);       // compare_logs
 void OctreeFile(std::string_view data);        // octree_file
+void MapImage(std::string_view data);          // map_image: PGM or PNG
 // tune_logs: summary.json, trials.csv and episodes.csv of a replicate
 // output, separated by NUL bytes.
 void TuneLogs(std::string_view data);

@@ -1,8 +1,10 @@
 find_package(octomap REQUIRED)
+find_package(PNG REQUIRED)
 add_library(volohm_mapping
   change_detector.cc
   grid_abstraction.cc
   map_files.cc
+  map_image.cc
   map_server.cc
   ground_truth_world.cc
   movingai.cc
@@ -11,4 +13,4 @@ add_library(volohm_mapping
   internal/octree_file_check.cc)
 target_link_libraries(volohm_mapping
   PUBLIC volohm_core
-  PRIVATE octomap octomath)
+  PRIVATE octomap octomath PNG::PNG)

@@ -14,97 +14,12 @@
 #include "core/memory_budget.h"
 #include "core/text_file.h"
 #include "core/yaml_section.h"
+#include "mapping/map_image.h"
 #include "mapping/world_model.h"
 
 namespace volohm::mapping {
-namespace {
 
 namespace fs = std::filesystem;
-
-struct Pgm {
-  int width = 0;
-  int height = 0;
-  int max_value = 255;
-  std::vector<uint8_t> pixels;  // row 0 the image's top row
-};
-
-// The next header token of a PGM, skipping blanks and # comments.
-std::string PgmToken(const std::string& bytes, size_t& at) {
-  for (;;) {
-    while (at < bytes.size() &&
-           std::isspace(static_cast<unsigned char>(bytes[at])))
-      ++at;
-    if (at < bytes.size() && bytes[at] == '#') {
-      while (at < bytes.size() && bytes[at] != '\n') ++at;
-      continue;
-    }
-    break;
-  }
-  const size_t start = at;
-  while (at < bytes.size() &&
-         !std::isspace(static_cast<unsigned char>(bytes[at])))
-    ++at;
-  return bytes.substr(start, at - start);
-}
-
-int PgmNumber(const std::string& bytes, size_t& at, const std::string& path,
-              const char* what, int most) {
-  const std::string token = PgmToken(bytes, at);
-  const std::optional<int64_t> n = core::ParseDecimalInteger(token);
-  VOLOHM_THROW_UNLESS(n && *n >= 1 && *n <= most,
-                      path << ": the PGM header's " << what << " is '" << token
-                           << "'; expected 1 to " << most);
-  return static_cast<int>(*n);
-}
-
-// P5 (binary) or P2 (text) PGM of 8-bit pixels.
-Pgm ReadPgm(const std::string& path) {
-  const std::string bytes = core::ReadTextFile(path, "map image");
-  size_t at = 0;
-  const std::string magic = PgmToken(bytes, at);
-  VOLOHM_THROW_UNLESS(magic == "P5" || magic == "P2",
-                      path << ": not a PGM image (it starts '"
-                           << magic.substr(0, 8)
-                           << "'); expected P5 or P2 (map_server's PGM; save "
-                              "PNG maps as PGM)");
-  Pgm pgm;
-  pgm.width = PgmNumber(bytes, at, path, "width", 1 << 15);
-  pgm.height = PgmNumber(bytes, at, path, "height", 1 << 15);
-  pgm.max_value = PgmNumber(bytes, at, path, "maximum value", 255);
-  const size_t count = static_cast<size_t>(pgm.width) * pgm.height;
-  core::RequireMemory(count * (sizeof(uint8_t) + sizeof(CellState)),
-                      path + " (" + std::to_string(pgm.width) + " x " +
-                          std::to_string(pgm.height) + " pixels)");
-  pgm.pixels.reserve(count);
-  if (magic == "P5") {
-    ++at;  // the one blank after the maximum value
-    VOLOHM_THROW_UNLESS(bytes.size() >= at + count,
-                        path << ": the image holds "
-                             << bytes.size() - std::min(at, bytes.size())
-                             << " bytes of pixels; its header promises "
-                             << count);
-    for (size_t i = 0; i < count; ++i) {
-      const int v = static_cast<unsigned char>(bytes[at + i]);
-      VOLOHM_THROW_UNLESS(v <= pgm.max_value,
-                          path << ": pixel " << i << " is " << v
-                               << "; the header's maximum is "
-                               << pgm.max_value);
-      pgm.pixels.push_back(static_cast<uint8_t>(v));
-    }
-  } else {
-    for (size_t i = 0; i < count; ++i) {
-      const std::string token = PgmToken(bytes, at);
-      const std::optional<int64_t> v = core::ParseDecimalInteger(token);
-      VOLOHM_THROW_UNLESS(v && *v >= 0 && *v <= pgm.max_value,
-                          path << ": pixel " << i << " is '" << token
-                               << "'; expected 0 to " << pgm.max_value);
-      pgm.pixels.push_back(static_cast<uint8_t>(*v));
-    }
-  }
-  return pgm;
-}
-
-}  // namespace
 
 MapServerMap LoadMapServerMap(const std::string& path) {
   const YAML::Node root =
@@ -159,17 +74,26 @@ MapServerMap LoadMapServerMap(const std::string& path) {
   const fs::path image_path = fs::path(image).is_absolute()
                                   ? fs::path(image)
                                   : fs::path(path).parent_path() / image;
-  const Pgm pgm = ReadPgm(image_path.string());
+  const MapImage image_pixels =
+      DecodeMapImage(core::ReadTextFile(image_path.string(), "map image"),
+                     image_path.string());
+  const int width = image_pixels.width, height = image_pixels.height;
   MapServerMap map;
   map.resolution = resolution;
   map.origin = {origin[0], origin[1]};
-  map.cells = core::Grid<CellState>(pgm.height, pgm.width, CellState::kUnknown);
-  for (int y = 0; y < pgm.height; ++y) {
-    for (int x = 0; x < pgm.width; ++x) {
-      const double value = pgm.pixels[static_cast<size_t>(y) * pgm.width + x] *
-                           255.0 / pgm.max_value;
+  map.cells = core::Grid<CellState>(height, width, CellState::kUnknown);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const size_t i = static_cast<size_t>(y) * width + x;
+      // Scale mode reads a pixel that is not opaque as unknown.
+      if (mode == "scale" && !image_pixels.alpha.empty() &&
+          image_pixels.alpha[i] < 255) {
+        continue;
+      }
+      const double value =
+          image_pixels.grey[i] * 255.0 / image_pixels.max_value;
       const double p = negate ? value / 255 : (255 - value) / 255;
-      CellState& cell = map.cells.at({pgm.height - 1 - y, x});
+      CellState& cell = map.cells.at({height - 1 - y, x});
       if (p > occupied) cell = CellState::kBlocked;
       if (p < free) cell = CellState::kFree;
     }

@@ -1,6 +1,7 @@
 // ROS map_server maps, as Nav2's map_server and map_saver and the ROS SLAM
-// packages write them: a YAML file naming an 8-bit PGM image, its resolution,
-// the pose of its lower-left pixel and the occupancy thresholds.
+// packages write them: a YAML file naming an image (8-bit PGM or PNG:
+// mapping/map_image.h), its resolution, the pose of its lower-left pixel and
+// the occupancy thresholds.
 #pragma once
 
 #include <Eigen/Core>
@@ -22,8 +23,8 @@ struct MapServerMap {
 // directory). Keys: image, resolution and origin [x, y, yaw] (required;
 // yaw must be 0), negate (0 or 1, or a bool), occupied_thresh (0.65),
 // free_thresh (0.196) and mode (trinary or scale; scale's in-between values
-// are read as trinary ones, three states; raw is refused). A pixel's
-// occupancy is
+// are read as trinary ones, three states, and its pixels that are not
+// opaque as unknown; raw is refused). A pixel's occupancy is
 // (255 - value) / 255, or value / 255 with negate: above occupied_thresh it
 // is blocked, below free_thresh free, unknown between. Errors name the file,
 // the line and the key.

@@ -15,7 +15,7 @@ export EXTRA_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitiz
 bash scripts/build.sh
 
 SHARED="../shared/data"
-ALL="frozen_lake_map movingai_map movingai_scen scenario_yaml replicate_config nav_config compare_logs octree_file tune_logs"
+ALL="frozen_lake_map movingai_map movingai_scen scenario_yaml replicate_config nav_config compare_logs octree_file map_image tune_logs"
 seconds="${FUZZ_SECONDS:-30}"
 artifacts="$BUILD_DIR/artifacts"
 mkdir -p "$artifacts"

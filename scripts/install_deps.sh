@@ -10,7 +10,7 @@ PACKAGES=(
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libboost-math-dev libboost-serialization-dev libboost-filesystem-dev
   libboost-system-dev libode-dev
-  zlib1g-dev gnuplot-nox
+  zlib1g-dev libpng-dev gnuplot-nox
   chromium
 )
 

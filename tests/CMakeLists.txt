@@ -52,11 +52,14 @@ volohm_test(mapping_tests LIB volohm_mapping
   mapping/change_detector_test.cc
   mapping/grid_abstraction_test.cc
   mapping/map_files_test.cc
+  mapping/map_image_test.cc
   mapping/map_server_test.cc
   mapping/ground_truth_world_test.cc
   mapping/movingai_test.cc
   mapping/range_sensor_test.cc
   mapping/world_model_test.cc)
+find_package(PNG REQUIRED)
+target_link_libraries(mapping_tests PRIVATE PNG::PNG)  # writes test PNGs
 
 volohm_test(planning_tests LIB volohm_planning
   planning/grid_astar_movingai_test.cc

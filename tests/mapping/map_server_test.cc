@@ -98,7 +98,8 @@ TEST(MapServer, RefusesWhatItCannotReadNamingIt) {
       << "image: m.png\nresolution: 0.05\norigin: [0, 0, 0]\n";
   std::ofstream(dir + "/m.png") << "\x89PNG\r\n";
   EXPECT_THAT([&] { LoadMapServerMap(dir + "/m.yaml"); },
-              ThrowsMessage<core::InputError>(HasSubstr("not a PGM image")));
+              ThrowsMessage<core::InputError>(
+                  HasSubstr("neither a PGM nor a PNG image")));
   std::ofstream(dir + "/m.yaml")
       << "image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n";
   std::ofstream(dir + "/m.pgm", std::ios::binary) << "P5\n4 4\n255\nab";
