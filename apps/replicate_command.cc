@@ -119,7 +119,8 @@ std::function<int()> AddReplicateCommand(CLI::App& app) {
   cmd->add_option("--trials", flags->trials, "trials per agent (default 50)");
   cmd->add_option(
       "--seed", flags->seed,
-      "base seed, >= 0; trial seeds derive from it (default 20250831)");
+      "base seed, >= 0; trial seeds derive from it (default 1, as in "
+      "every command)");
   cmd->add_option("--threads", flags->threads,
                   "worker threads; results do not depend on it")
       ->capture_default_str();

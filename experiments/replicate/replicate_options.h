@@ -74,7 +74,7 @@ struct ReplicateOptions {
       0;  // 0: Gymnasium's registered cap (100 for 4x4, 200 for 8x8)
   std::vector<std::string> agents = learning::PaperAgentNames();
   int trials = 50;
-  uint64_t seed = 20250831;  // the date of the released script's commits
+  uint64_t seed = 1;  // as every command's
   int threads = 1;
   Protocol protocol = Protocol::kCorrected;
   Criterion criterion =

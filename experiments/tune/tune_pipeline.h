@@ -36,7 +36,7 @@ struct TuneOptions {
   std::optional<int> grid_search;     // fine-grid rates; 0: none
   std::optional<std::string> config;  // replicate's or navigate's keys
   std::string agent = "volitional";   // or volitional-local
-  uint64_t seed = 20250831;  // the validation derives its held-out seed
+  uint64_t seed = 1;  // the validation derives its held-out seed
   int validate = 0;          // held-out trials per arm; 0: none
   std::string model = "inverse-linear";  // or log-quadratic
   int threads = 1;                       // results do not depend on it
