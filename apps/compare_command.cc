@@ -98,6 +98,13 @@ std::function<int()> AddCompareCommand(CLI::App& app) {
                   "movingai: problems spread over the .scen, an obstacle "
                   "dropped on each one's A* route")
       ->capture_default_str();
+  // Hidden: the old name, answered with the new one.
+  cmd->add_option("--cell-size")->group("")->each([](const std::string&) {
+    throw CLI::ValidationError(
+        "--cell-size",
+        "compare's map cells per abstract cell are now "
+        "--coarsen (--cell-size is metres, in plan and map)");
+  });
   cmd->add_option("--coarsen", flags->sweep.movingai.cell_size,
                   "movingai: map cells per abstract cell side")
       ->capture_default_str();

@@ -1,6 +1,7 @@
 #include "apps/navigate_command.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -42,6 +43,20 @@ struct NavigateFlags {
   CLI::Option* episodes_flag = nullptr;
   CLI::Option* controllers_flag = nullptr;
 };
+
+// A scenario's name as one directory under --out: letters, digits, '.',
+// '-' and '_' kept, anything else (a '/', say) '_', so that no name reaches
+// outside --out.
+std::string DirectoryNameOf(const std::string& name) {
+  std::string dir = name;
+  for (char& c : dir) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' &&
+        c != '_') {
+      c = '_';
+    }
+  }
+  return dir.empty() || dir == "." || dir == ".." ? "scenario" : dir;
+}
 
 // The options of one scenario's run: the config file, then the flags.
 navigation::NavOptions OptionsFor(const NavigateFlags& flags,
@@ -114,13 +129,15 @@ int RunNavigate(const NavigateFlags& flags) {
   std::vector<std::string> dirs;
   std::vector<std::unique_ptr<core::OutputDir>> claims;
   for (const navigation::NavOptions& options : runs) {
-    const std::string& name = options.scenario.name;
+    const std::string name = DirectoryNameOf(options.scenario.name);
     std::string dir = flags.out;
     if (!dir.empty() && runs.size() > 1) {
       VOLOHM_THROW_UNLESS(
           std::find(dirs.begin(), dirs.end(), dir + "/" + name) == dirs.end(),
-          "two scenarios are named '" << name << "'; --out " << flags.out
-                                      << " keeps one directory per name");
+          "two scenarios go to " << flags.out << "/" << name << " (scenario '"
+                                 << options.scenario.name
+                                 << "'); --out keeps one directory per "
+                                    "scenario name");
       dir += "/" + name;
     }
     dirs.push_back(dir);

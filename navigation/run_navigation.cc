@@ -39,9 +39,9 @@ std::vector<NavController> ParseNavControllers(const std::string& list) {
     } else if (kind == "hybrid") {
       c.kind = NavControllerKind::kHybrid;
     } else {
-      VOLOHM_THROW_UNLESS(false, "unknown controller '"
-                                     << item << "'; expected "
-                                     << kControllersHelp);
+      VOLOHM_THROW_UNLESS(false, "unknown controller '" << item
+                                                        << "'; expected "
+                                                        << kControllersHelp);
     }
     if (c.kind != NavControllerKind::kPlanner) {
       const auto& names = learning::KnownAgentNames();
@@ -52,8 +52,10 @@ std::vector<NavController> ParseNavControllers(const std::string& list) {
     c.name = item;
     for (const NavController& other : controllers) {
       VOLOHM_THROW_UNLESS(other.kind != c.kind || other.rule != c.rule,
-                          "controller '" << item << "' is listed twice (as '"
-                                         << other.name << "')");
+                          "controllers '"
+                              << other.name << "' and '" << item
+                              << "' are the same controller, listed twice; "
+                                 "expected each once");
     }
     controllers.push_back(c);
   }

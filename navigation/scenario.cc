@@ -419,11 +419,17 @@ NavScenario ParseScenario(const std::string& text, const std::string& source) {
       .Field("max_steps", s.max_steps)
       .Field("eight_connected", s.eight_connected);
   core::WithYamlErrors(source, [&] { top.Apply(); });
-  const int worlds = !s.grid.empty() + !s.octree.empty() + !s.map.empty();
-  VOLOHM_THROW_UNLESS(worlds == 1,
-                      source << ": the world has " << worlds
-                             << " of world.grid, world.octree and world.map; "
-                                "expected exactly one");
+  std::string given;
+  for (const auto& [set, key] : {std::pair{!s.grid.empty(), "world.grid"},
+                                 {!s.octree.empty(), "world.octree"},
+                                 {!s.map.empty(), "world.map"}}) {
+    if (set) given += std::string(given.empty() ? "" : " and ") + key;
+  }
+  VOLOHM_THROW_UNLESS(
+      given.find(" and ") == std::string::npos && !given.empty(),
+      source << ": the world gives " << (given.empty() ? "none" : given)
+             << "; expected exactly one of world.grid, "
+                "world.octree and world.map");
   for (std::string* path : {&s.octree, &s.map}) {
     if (!path->empty() && std::filesystem::path(*path).is_relative()) {
       *path = (std::filesystem::path(source).parent_path() / *path).string();

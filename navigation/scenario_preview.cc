@@ -1,6 +1,8 @@
 #include "navigation/scenario_preview.h"
 
 #include <chrono>
+#include <functional>
+#include <memory>
 #include <sstream>
 
 #include "core/text_table.h"
@@ -34,7 +36,12 @@ std::string CellText(core::Cell cell) {
 }
 
 std::string RouteLine(const char* when, const planning::GridPathResult& r) {
-  if (!r.found) return std::string(when) + ": NO ROUTE from start to goal\n";
+  if (!r.found) {
+    return std::string(when) +
+           ": NO ROUTE from start to goal on the abstract cells (no learner "
+           "can reach the goal; the planner, which plans in metres, may still "
+           "find a way through a gap narrower than a cell)\n";
+  }
   return std::string(when) + ": shortest route " + core::Fixed(r.length, 2) +
          " m, " + std::to_string(r.path.size() - 1) + " subgoals\n";
 }

@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "tests/apps/volohm_process.h"
@@ -111,11 +113,31 @@ TEST(CliVocabulary, ScenarioIsRepeatedOrCommaListed) {
   EXPECT_THAT(compare.output, HasSubstr("/2 "));  // recovered in k of 2 runs
 }
 
+// A scenario's name becomes a directory under --out, and cannot reach
+// outside it.
+TEST(CliVocabulary, ScenarioNamesStayInsideOut) {
+  const std::string dir = FreshTempPath("vocabulary", "escape");
+  std::filesystem::create_directories(dir + "/out");
+  std::ofstream(dir + "/s.yaml")
+      << "name: ../../escape\nworld:\n  grid: |\n    ....\nstart: [0, 0]\n"
+         "goal: [0, 3]\nevents:\n  - block: [0, 2]\n";
+  const CommandRun run =
+      Volohm("navigate --quiet --controllers planner --scenario " + dir +
+             "/s.yaml,builtin:frozenlake4x4 --out " + dir + "/out");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/out/.._.._escape/summary.json"))
+      << run.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/escape"));
+}
+
 // --cell-size is metres per cell wherever it appears; compare's map
 // coarsening has its own name. The height band has one default.
 TEST(CliVocabulary, OneMeaningPerFlagAndOneDefaultPerConcept) {
   EXPECT_THAT(Volohm("compare --help").output,
               AllOf(HasSubstr("--coarsen"), Not(HasSubstr("--cell-size"))));
+  const CommandRun old = Volohm("compare --cell-size 4");
+  EXPECT_EQ(old.exit_code, 2);
+  EXPECT_THAT(old.output, HasSubstr("are now --coarsen"));
   for (const char* command :
        {"plan", "map info", "map render", "map convert"}) {
     const std::string help = Volohm(std::string(command) + " --help").output;

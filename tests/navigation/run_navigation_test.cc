@@ -72,7 +72,8 @@ TEST(ParseNavControllers, TakesARuleAloneAsALearner) {
               ThrowsMessage<core::InputError>(HasSubstr("listed twice")));
   EXPECT_THAT([] { ParseNavControllers("learner,volitional"); },
               ThrowsMessage<core::InputError>(HasSubstr(
-                  "controller 'volitional' is listed twice (as 'learner')")));
+                  "controllers 'learner' and 'volitional' are the same "
+                  "controller, listed twice")));
 }
 
 // The lifted lake: the pillar on state 9 is found by the robots' scans, and

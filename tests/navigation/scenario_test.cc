@@ -247,8 +247,9 @@ TEST(ParseScenario, TakesExactlyOneWorld) {
                       "two.yaml");
       },
       ThrowsMessage<core::InputError>(
-          HasSubstr("two.yaml: the world has 2 of world.grid, world.octree and "
-                    "world.map; expected exactly one")));
+          HasSubstr("two.yaml: the world gives world.grid and world.octree; "
+                    "expected exactly one of world.grid, world.octree and "
+                    "world.map")));
   EXPECT_THAT(
       [&] { ParseScenario("world:\n  map: a.png\n" + task, "png.yaml"); },
       ThrowsMessage<core::InputError>(
