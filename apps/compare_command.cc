@@ -18,6 +18,7 @@ struct CompareFlags {
   compare::SweepOptions sweep;
   std::vector<std::string> merge;
   bool quiet = false;
+  std::string old_cell_size;  // --cell-size, now --coarsen
 };
 
 // --merge takes the shards' runs as they are: any flag of a sweep would be
@@ -37,6 +38,9 @@ void RefuseSweepFlagsWithMerge(const CLI::App& command) {
 }
 
 int RunCompare(const CLI::App& command, const CompareFlags& flags) {
+  VOLOHM_THROW_UNLESS(command.count("--cell-size") == 0,
+                      "compare's map cells per abstract cell are now "
+                      "--coarsen (--cell-size is metres, in plan and map)");
   const compare::SweepOptions& o = flags.sweep;
   if (!flags.merge.empty()) RefuseSweepFlagsWithMerge(command);
   o.Validate();
@@ -98,13 +102,8 @@ std::function<int()> AddCompareCommand(CLI::App& app) {
                   "movingai: problems spread over the .scen, an obstacle "
                   "dropped on each one's A* route")
       ->capture_default_str();
-  // Hidden: the old name, answered with the new one.
-  cmd->add_option("--cell-size")->group("")->each([](const std::string&) {
-    throw CLI::ValidationError(
-        "--cell-size",
-        "compare's map cells per abstract cell are now "
-        "--coarsen (--cell-size is metres, in plan and map)");
-  });
+  // Hidden: the old name, answered with the new one (RunCompare).
+  cmd->add_option("--cell-size", flags->old_cell_size)->group("");
   cmd->add_option("--coarsen", flags->sweep.movingai.cell_size,
                   "movingai: map cells per abstract cell side")
       ->capture_default_str();
