@@ -1,5 +1,6 @@
 #include "apps/navigate_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -189,6 +190,8 @@ std::vector<std::string> WriteNavigateOutputs(const std::string& dir,
   const std::string shown = r.controllers.empty()
                                 ? ""
                                 : r.controllers[BeliefShown(r)].controller.name;
+  const bool traces =
+      std::find(written.begin(), written.end(), "traces.png") != written.end();
   std::ostringstream md;
   md << "# volohm navigate\n\nversion " << core::Version() << "\n\n```\n"
      << navigation::FormatNavigateReport(r)
@@ -199,9 +202,11 @@ std::vector<std::string> WriteNavigateOutputs(const std::string& dir,
         "space beige; the event's cells in orange; the routes before in grey "
         "and after in colour: "
      << colours
-     << "; the start green, the goal magenta), `traces.png` (return and "
-        "epsilon), and each controller's belief before and after the event as "
-        "`.bt` files (octovis opens them).\n";
+     << "; the start green, the goal magenta), `replay.html` (the run to "
+        "watch in a browser), "
+     << (traces ? "`traces.png` (return and epsilon), " : "")
+     << "and each controller's belief before and after the event as `.bt` "
+        "files (octovis opens them).\n";
   core::WriteFileAtomically(dir + "/report.md", md.str());
   written.push_back("report.md");
   for (const NavControllerResult& c : r.controllers) {

@@ -432,7 +432,9 @@ NavScenario ParseScenario(const std::string& text, const std::string& source) {
                 "world.octree and world.map");
   for (std::string* path : {&s.octree, &s.map}) {
     if (!path->empty() && std::filesystem::path(*path).is_relative()) {
-      *path = (std::filesystem::path(source).parent_path() / *path).string();
+      *path = (std::filesystem::path(source).parent_path() / *path)
+                  .lexically_normal()
+                  .string();
     }
   }
   try {
