@@ -124,6 +124,9 @@ int RunNavigate(const NavigateFlags& flags) {
     }
     return 0;
   }
+  for (const navigation::NavOptions& options : runs) {
+    navigation::RequireFeasible(options.scenario);
+  }
   // Several scenarios write into --out's subdirectories, one per scenario
   // name; every one is claimed first.
   std::vector<std::string> dirs;

@@ -417,7 +417,8 @@ NavScenario ParseScenario(const std::string& text, const std::string& source) {
               })
       .Field("episodes", s.episodes)
       .Field("max_steps", s.max_steps)
-      .Field("eight_connected", s.eight_connected);
+      .Field("eight_connected", s.eight_connected)
+      .Field("expect_recovery", s.expect_recovery);
   core::WithYamlErrors(source, [&] { top.Apply(); });
   std::string given;
   for (const auto& [set, key] : {std::pair{!s.grid.empty(), "world.grid"},

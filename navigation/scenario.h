@@ -88,6 +88,9 @@ struct NavScenario {
   int episodes = 300;
   int max_steps = 100;           // subgoals per episode
   bool eight_connected = false;  // subgoal actions: 4 or 8 neighbours
+  // false: the events may cut the goal off, and a run is still wanted
+  // (RequireFeasible otherwise refuses such a scenario).
+  bool expect_recovery = true;
 
   // Whether `map` names a map_server map (the static geometry), not a grid.
   bool MapServerWorld() const;

@@ -5,6 +5,7 @@
 #include <memory>
 #include <sstream>
 
+#include "core/check.h"
 #include "core/text_table.h"
 #include "navigation/nav_world.h"
 
@@ -76,7 +77,51 @@ std::string Picture(const ScenarioPreview& p, bool after) {
   return text;
 }
 
+// The true cells and shortest routes before and after the events.
+void TrueRoutes(const NavWorld& world, ScenarioPreview& p) {
+  const NavScenario& s = world.scenario();
+  p.truth_before = world.TrueBlockedCells();
+  p.route_before = ShortestRoute(s, p.truth_before, s.goal);
+  const std::unique_ptr<NavWorld> changed = world.Fork();
+  changed->ApplyEvents();
+  p.truth_after = changed->TrueBlockedCells();
+  p.goal_after = changed->goal();
+  p.route_after = ShortestRoute(s, p.truth_after, p.goal_after);
+}
+
+std::string EventsText(const NavScenario& s) {
+  std::string text;
+  for (const NavEvent& e : s.events) {
+    text += (text.empty() ? "" : ", ") + std::string(NavEventKindName(e.kind));
+    for (const core::Cell& c : e.cells) text += " " + CellText(c);
+  }
+  return text.empty() ? "none" : text;
+}
+
 }  // namespace
+
+void RequireFeasible(const NavScenario& scenario) {
+  const NavWorld world(scenario, 0);
+  ScenarioPreview p;
+  TrueRoutes(world, p);
+  const std::string where = "scenario '" + scenario.name + "'";
+  VOLOHM_THROW_UNLESS(p.route_before.found,
+                      where << ": no route leads from the start "
+                            << CellText(scenario.start) << " to the goal "
+                            << CellText(scenario.goal)
+                            << " on the true cells (as a robot of radius "
+                            << scenario.robot_radius
+                            << " m sees them), before any event; expected "
+                               "one (navigate --dry-run draws the cells)");
+  VOLOHM_THROW_UNLESS(
+      p.route_after.found || !scenario.expect_recovery,
+      where << ": after its events (" << EventsText(scenario)
+            << ") no route leads from the start " << CellText(scenario.start)
+            << " to the goal " << CellText(p.goal_after)
+            << " on the true cells, so no controller can recover; expected "
+               "one, or expect_recovery: false in the scenario to run it "
+               "anyway");
+}
 
 ScenarioPreview PreviewScenario(const NavScenario& scenario, int episodes,
                                 uint64_t seed, int samples) {
@@ -84,15 +129,7 @@ ScenarioPreview PreviewScenario(const NavScenario& scenario, int episodes,
   p.scenario = scenario;
   p.episodes = episodes > 0 ? episodes : scenario.episodes;
   NavWorld world(scenario, seed);
-  p.truth_before = world.TrueBlockedCells();
-  p.route_before = ShortestRoute(scenario, p.truth_before, scenario.goal);
-  {
-    const std::unique_ptr<NavWorld> changed = world.Fork();
-    changed->ApplyEvents();
-    p.truth_after = changed->TrueBlockedCells();
-    p.goal_after = changed->goal();
-  }
-  p.route_after = ShortestRoute(scenario, p.truth_after, p.goal_after);
+  TrueRoutes(world, p);
   // Back and forth along the first step of the route (or just scans where
   // there is none): the motion checks and the scans on the way. The scans
   // after, into a belief that holds what the robot sees from there (the
@@ -147,6 +184,11 @@ std::string FormatScenarioPreview(const ScenarioPreview& p) {
   }
   out << RouteLine("before the events", p.route_before)
       << RouteLine("after the events", p.route_after);
+  if (!p.route_before.found || (!p.route_after.found && s.expect_recovery)) {
+    out << "navigate and compare refuse to run it"
+        << (p.route_before.found ? " (unless expect_recovery: false)" : "")
+        << "\n";
+  }
   if (s.cols <= 100 && s.rows <= 60) {
     out << "\nbefore (row 0 first; # obstacle, * route, x blocked, o cleared, "
            "g new goal):\n"

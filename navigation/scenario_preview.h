@@ -40,6 +40,12 @@ struct ScenarioPreview {
 ScenarioPreview PreviewScenario(const NavScenario& scenario, int episodes,
                                 uint64_t seed, int samples = 8);
 
+// Throws InputError, naming the scenario, the events and the cells, when
+// no route leads from the start to the goal on the true cells before the
+// events, or after them while `expect_recovery` is true: a run that could
+// not succeed, refused before anything runs (navigate and compare).
+void RequireFeasible(const NavScenario& scenario);
+
 // The preview as text: the world, the task and events, both routes (drawn
 // as text when the grid is at most 100 x 60 cells), and the cost.
 std::string FormatScenarioPreview(const ScenarioPreview& preview);

@@ -96,7 +96,9 @@ std::string FormatScenario(const NavScenario& s) {
       << "  route_fraction: " << Number(s.timing.route_fraction) << "\n"
       << "episodes: " << s.episodes << "  # post-event budget\n"
       << "max_steps: " << s.max_steps << "  # subgoals per episode\n"
-      << "eight_connected: " << (s.eight_connected ? "true" : "false") << "\n";
+      << "eight_connected: " << (s.eight_connected ? "true" : "false") << "\n"
+      << "expect_recovery: " << (s.expect_recovery ? "true" : "false")
+      << "  # false: the events may cut the goal off\n";
   return out.str();
 }
 

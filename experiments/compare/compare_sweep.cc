@@ -10,6 +10,7 @@
 #include "core/split.h"
 #include "learning/agent_factory.h"
 #include "navigation/navigation_config.h"
+#include "navigation/scenario_preview.h"
 
 namespace volohm::compare {
 namespace {
@@ -49,8 +50,8 @@ SweepSummary Summarize(const CompareManifest& manifest,
       records.push_back(RunRecordFromJson(line, "runs.jsonl"));
     }
     summary.navigation = SummarizeCompare(
-        manifest.suite, navigation::ParseNavControllers(manifest.controllers), records,
-        manifest.seed);
+        manifest.suite, navigation::ParseNavControllers(manifest.controllers),
+        records, manifest.seed);
   }
   summary.lines = std::move(lines);
   return summary;
@@ -83,7 +84,8 @@ Suite MazeSuite(const SweepOptions& options, const CompareManifest& manifest) {
 Suite NavigationSuite(const SweepOptions& options,
                       const CompareManifest& manifest) {
   // The cheap checks (controllers, --config) before the scenarios load.
-  const auto controllers = navigation::ParseNavControllers(manifest.controllers);
+  const auto controllers =
+      navigation::ParseNavControllers(manifest.controllers);
   navigation::NavOptions settings;
   if (!options.config.empty()) {
     navigation::LoadNavConfig(options.config, settings);
@@ -101,6 +103,7 @@ Suite NavigationSuite(const SweepOptions& options,
   // store is written: a refused sweep leaves nothing behind.
   for (const SuiteScenario& s : *scenarios) {
     CompareRunOptions(s, controllers, settings, manifest.seed).Validate();
+    navigation::RequireFeasible(s.scenario);
   }
   Suite suite;
   for (const auto& s : *scenarios) suite.scenario_ids.push_back(s.id);

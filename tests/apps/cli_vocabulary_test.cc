@@ -119,7 +119,7 @@ TEST(CliVocabulary, ScenarioNamesStayInsideOut) {
   const std::string dir = FreshTempPath("vocabulary", "escape");
   std::filesystem::create_directories(dir + "/out");
   std::ofstream(dir + "/s.yaml")
-      << "name: ../../escape\nworld:\n  grid: |\n    ....\nstart: [0, 0]\n"
+      << "name: ../../escape\nworld:\n  grid: |\n    ....\n    ....\nstart: [0, 0]\n"
          "goal: [0, 3]\nevents:\n  - block: [0, 2]\n";
   const CommandRun run =
       Volohm("navigate --quiet --controllers planner --scenario " + dir +

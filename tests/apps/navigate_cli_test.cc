@@ -188,6 +188,31 @@ TEST(NavigateCli, ADryRunChecksAndShowsTheScenario) {
                                         "1 x 3 grid"));
 }
 
+// A scenario whose events wall the goal in is refused before it runs (it
+// ran its whole budget without a word), unless it expects no recovery.
+TEST(NavigateCli, AScenarioThatCannotRecoverIsRefusedUnlessExpected) {
+  const std::string file = Temp("walled.yaml");
+  const std::string text =
+      "world:\n  grid: |\n    ....\n    ....\nstart: [0, 0]\n"
+      "goal: [1, 3]\nevents:\n  - block: [[0, 3], [1, 2]]\nepisodes: 3\n"
+      "timing:\n  max_episodes: 30\n";
+  std::ofstream(file) << text;
+  const CommandRun refused =
+      Volohm("navigate --quiet --controllers planner --scenario " + file);
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_THAT(refused.output,
+              HasSubstr("after its events (block [0, 3] [1, 2]) no route "
+                        "leads from the start [0, 0] to the goal [1, 3]"));
+  const CommandRun compare = Volohm(
+      "compare --quiet --trials 1 --controllers planner --scenario " + file);
+  EXPECT_EQ(compare.exit_code, 2);
+  EXPECT_THAT(compare.output, HasSubstr("expect_recovery: false"));
+  std::ofstream(file) << text << "expect_recovery: false\n";
+  const CommandRun ran =
+      Volohm("navigate --quiet --controllers planner --scenario " + file);
+  EXPECT_EQ(ran.exit_code, 0) << ran.output;
+}
+
 TEST(NavigateCli, APrintedBuiltinRunsTheSameRun) {
   const std::string file = Temp("printed.yaml");
   const CommandRun print = Volohm(

@@ -3,12 +3,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "core/check.h"
 #include "navigation/builtin_scenarios.h"
 
 namespace volohm::navigation {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 const std::string kData = VOLOHM_SHARED_DATA;
 
@@ -45,6 +47,32 @@ TEST(ScenarioPreview, SaysWhenTheEventsCutEveryRoute) {
   EXPECT_FALSE(p.route_after.found);
   EXPECT_THAT(FormatScenarioPreview(p),
               HasSubstr("after the events: NO ROUTE from start to goal"));
+}
+
+// A scenario that cannot succeed is refused before it runs, unless it says
+// it expects no recovery; one with no route at all is always refused.
+TEST(RequireFeasible, RefusesEventsThatCutTheGoalOff) {
+  NavScenario s =
+      GridNavScenario("walled", "", {"...", "...", "..."}, {0, 0}, {2, 2}, {});
+  s.events = {{NavEvent::Kind::kBlock, {{1, 0}, {1, 1}, {1, 2}}, 0}};
+  EXPECT_THAT([&] { RequireFeasible(s); },
+              ThrowsMessage<core::InputError>(HasSubstr(
+                  "scenario 'walled': after its events (block [1, 0] [1, 1] "
+                  "[1, 2]) no route leads from the start [0, 0] to the goal "
+                  "[2, 2] on the true cells")));
+  s.expect_recovery = false;
+  EXPECT_NO_THROW(RequireFeasible(s));
+  NavScenario shut =
+      GridNavScenario("shut", "", {"...", "###", "..."}, {0, 0}, {2, 2}, {});
+  shut.expect_recovery = false;
+  EXPECT_THAT([&] { RequireFeasible(shut); },
+              ThrowsMessage<core::InputError>(
+                  HasSubstr("no route leads from the start [0, 0] to the goal "
+                            "[2, 2] on the true cells (as a robot of radius")));
+  for (const std::string& name : BuiltinScenarioNames()) {
+    if (name == "geb079") continue;  // octree: covered by the CLI tests
+    EXPECT_NO_THROW(RequireFeasible(BuiltinScenario(name, kData))) << name;
+  }
 }
 
 TEST(ScenarioPreview, TakesTheNewGoalOfAMoveGoalEvent) {

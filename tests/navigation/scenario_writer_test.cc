@@ -54,6 +54,7 @@ void ExpectSameScenario(const NavScenario& a, const NavScenario& b) {
   EXPECT_EQ(a.episodes, b.episodes);
   EXPECT_EQ(a.max_steps, b.max_steps);
   EXPECT_EQ(a.eight_connected, b.eight_connected);
+  EXPECT_EQ(a.expect_recovery, b.expect_recovery);
 }
 
 class PrintedBuiltin : public ::testing::TestWithParam<std::string> {};
