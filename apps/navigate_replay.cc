@@ -141,11 +141,19 @@ nlohmann::json ReplayJson(const NavResult& r) {
 }  // namespace
 
 std::string FormatReplay(const NavResult& result) {
-  // "</" could close the data's <script> block; "<\/" is the same JSON.
-  std::string json = ReplayJson(result).dump();
-  for (size_t at = json.find("</"); at != std::string::npos;
-       at = json.find("</", at + 3)) {
-    json.replace(at, 2, "<\\/");
+  // Text that is not UTF-8 shows as U+FFFD rather than stop the run. Every
+  // '<' (in JSON, only ever inside a string) becomes \u003c, the same JSON,
+  // so that no "</script>" or "<!--" can end or bend the data's block.
+  const std::string dumped = ReplayJson(result).dump(
+      -1, ' ', false, nlohmann::json::error_handler_t::replace);
+  std::string json;
+  json.reserve(dumped.size());
+  for (const char c : dumped) {
+    if (c == '<') {
+      json += "\\u003c";
+    } else {
+      json += c;
+    }
   }
   std::string page = ReplayHtmlTemplate();
   const std::string placeholder = "/*VOLOHM_REPLAY_DATA*/";

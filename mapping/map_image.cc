@@ -93,6 +93,31 @@ MapImage DecodePgm(const std::string& bytes, const std::string& path) {
   return pgm;
 }
 
+// The gAMA chunk's value (gamma x 100000), if the PNG has one before its
+// pixels. libpng's simplified reader converts pixel values from any gamma
+// but sRGB's (45455), which would move a map's thresholds.
+std::optional<uint32_t> PngGamma(const std::string& bytes) {
+  const auto u32 = [&](size_t at) {
+    return static_cast<uint32_t>(static_cast<unsigned char>(bytes[at])) << 24 |
+           static_cast<uint32_t>(static_cast<unsigned char>(bytes[at + 1]))
+               << 16 |
+           static_cast<uint32_t>(static_cast<unsigned char>(bytes[at + 2]))
+               << 8 |
+           static_cast<uint32_t>(static_cast<unsigned char>(bytes[at + 3]));
+  };
+  for (size_t at = 8; at + 8 <= bytes.size();) {
+    const uint32_t length = u32(at);
+    const std::string type = bytes.substr(at + 4, 4);
+    if (type == "IDAT" || type == "IEND") break;
+    if (type == "gAMA" && length == 4 && at + 12 <= bytes.size()) {
+      return u32(at + 8);
+    }
+    if (length > bytes.size()) break;  // libpng names the broken file
+    at += 12 + static_cast<size_t>(length);
+  }
+  return std::nullopt;
+}
+
 // Any PNG, through libpng's simplified API, as RGBA: grey is the mean of
 // R, G and B; alpha is kept when the file has any.
 MapImage DecodePng(const std::string& bytes, const std::string& path) {
@@ -111,13 +136,24 @@ MapImage DecodePng(const std::string& bytes, const std::string& path) {
                       path << ": the PNG is " << png.width << " x "
                            << png.height << " pixels; expected 1 to "
                            << kMaxSide << " a side");
+  VOLOHM_THROW_UNLESS((png.format & PNG_FORMAT_FLAG_LINEAR) == 0,
+                      path << ": a 16-bit PNG; expected 8 bits a channel, as "
+                              "map_server's images (libpng would read it "
+                              "through a gamma conversion)");
+  const std::optional<uint32_t> gamma = PngGamma(bytes);
+  VOLOHM_THROW_UNLESS(!gamma || (*gamma >= 45000 && *gamma <= 46000),
+                      path << ": the PNG declares gamma "
+                           << (gamma ? *gamma / 100000.0 : 0)
+                           << "; expected none or sRGB's 0.45455 (another "
+                              "would shift every pixel against the map's "
+                              "thresholds)");
   MapImage image;
   image.width = static_cast<int>(png.width);
   image.height = static_cast<int>(png.height);
   const size_t count = RequirePixels(image.width, image.height, path);
   const bool has_alpha = (png.format & PNG_FORMAT_FLAG_ALPHA) != 0;
   png.format = PNG_FORMAT_RGBA;
-  std::vector<uint8_t> rgba(PNG_IMAGE_SIZE(png));
+  std::vector<uint8_t> rgba(4 * count);
   VOLOHM_THROW_UNLESS(
       png_image_finish_read(&png, nullptr, rgba.data(), 0, nullptr),
       path << ": the PNG's pixels cannot be read (" << png.message << ")");

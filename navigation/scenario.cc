@@ -106,16 +106,32 @@ void ReadMapWorld(NavScenario& s, bool origin_given) {
   pixels.obstacle_height = s.obstacle_height;
   mapping::RequireGridFitsOctree(map.cells.rows(), map.cells.cols(), pixels,
                                  map.resolution, map.origin);
+  VOLOHM_THROW_UNLESS(s.cell_size > 0 && std::isfinite(s.cell_size),
+                      "world.cell_size = " << s.cell_size << "; expected > 0");
   if (!origin_given) s.origin = map.origin;
-  const Eigen::Vector2d extent =
+  const Eigen::Vector2d far =
       map.origin +
-      Eigen::Vector2d(map.cells.cols(), map.cells.rows()) * map.resolution -
-      s.origin;
+      Eigen::Vector2d(map.cells.cols(), map.cells.rows()) * map.resolution;
+  const Eigen::Vector2d extent = far - s.origin;
   const auto cells = [&](double metres) {
-    return static_cast<int>(std::floor(metres / s.cell_size + 1e-9));
+    const double n = std::floor(metres / s.cell_size + 1e-9);
+    return n < 1 ? 0 : n > 1e6 ? 1000000 : static_cast<int>(n);
   };
   if (s.cols == 0) s.cols = cells(extent.x());
   if (s.rows == 0) s.rows = cells(extent.y());
+  // Beyond the image there is no geometry at all: the frame stays on it.
+  const double tolerance = 1e-6 * std::max(1.0, far.cwiseAbs().maxCoeff());
+  const Eigen::Vector2d frame_far =
+      s.origin + Eigen::Vector2d(s.cols, s.rows) * s.cell_size;
+  VOLOHM_THROW_UNLESS(
+      (s.origin.array() >= map.origin.array() - tolerance).all() &&
+          (frame_far.array() <= far.array() + tolerance).all(),
+      "the grid (world.origin ["
+          << s.origin.x() << ", " << s.origin.y() << "], " << s.rows << " x "
+          << s.cols << " cells of " << s.cell_size
+          << " m) reaches beyond the map " << s.map << ", which covers ["
+          << map.origin.x() << ", " << far.x() << "] x [" << map.origin.y()
+          << ", " << far.y() << "] m; expected a grid on the map");
 }
 
 std::string CellText(core::Cell cell) {

@@ -176,6 +176,7 @@ TEST_F(ReplayInChromium, AScenarioNameCannotInjectMarkup) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/s.yaml")
       << "name: \"</script><script>throw new Error('injected')</script>\"\n"
+         "description: \"x <!--<script> y \xff\"\n"
          "world:\n  grid: |\n    ....\n    ....\nstart: [0, 0]\n"
          "goal: [1, 3]\nevents:\n  - block: [0, 2]\n";
   const CommandRun run = Volohm(

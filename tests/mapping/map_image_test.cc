@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <png.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -68,6 +69,21 @@ TEST(MapImage, ScaleModeReadsTransparentPixelsAsUnknown) {
                                         : CellState::kBlocked)
         << mode;
   }
+}
+
+// libpng's simplified reader would pass these through a gamma conversion,
+// moving every pixel against the map's thresholds.
+TEST(MapImage, RefusesSixteenBitPngs) {
+  const std::vector<uint16_t> linear = {0, 40000, 65535};
+  std::vector<uint8_t> bytes(linear.size() * 2);
+  std::memcpy(bytes.data(), linear.data(), bytes.size());
+  EXPECT_THAT(
+      [&] {
+        DecodeMapImage(
+            EncodePng(3, 1, PNG_FORMAT_GRAY | PNG_FORMAT_FLAG_LINEAR, bytes),
+            "deep.png");
+      },
+      ThrowsMessage<core::InputError>(HasSubstr("deep.png: a 16-bit PNG")));
 }
 
 TEST(MapImage, RefusesWhatIsNeitherPgmNorPng) {

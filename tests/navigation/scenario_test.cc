@@ -228,6 +228,16 @@ TEST(ParseScenario, TakesAMapServerMapAsScannedGeometry) {
   EXPECT_EQ(framed.origin, Eigen::Vector2d(-8, -2.5));
   EXPECT_EQ(framed.rows, 10);
   EXPECT_EQ(framed.cols, 76);
+  // Beyond the image there is no geometry: a frame past it is refused.
+  EXPECT_THAT(
+      [&] {
+        ParseScenario(world + "  origin: [-9, -2.5]\n  rows: 10\n" + task,
+                      file);
+      },
+      ThrowsMessage<core::InputError>(HasSubstr(
+          "reaches beyond the map " + std::string(VOLOHM_EXAMPLES) +
+          "/maps/geb079_map.yaml, which covers [-8, 30.96] x [-7.52, 7.44] "
+          "m")));
   // Its walls cannot go.
   EXPECT_THAT(
       [&] {
