@@ -1,33 +1,29 @@
 #include "navigation/scenario_preview.h"
 
-#include <chrono>
 #include <functional>
 #include <memory>
 #include <sstream>
 
 #include "core/check.h"
 #include "core/text_table.h"
+#include "navigation/internal/controller_support.h"
 #include "navigation/nav_world.h"
 
 namespace volohm::navigation {
 namespace {
 
 double MillisecondsOf(const std::function<void()>& f, int times) {
-  const auto start = std::chrono::steady_clock::now();
+  const double start = internal::Now();
   for (int i = 0; i < times; ++i) f();
-  return std::chrono::duration<double, std::milli>(
-             std::chrono::steady_clock::now() - start)
-             .count() /
-         times;
+  return (internal::Now() - start) / times;
 }
 
+// As the learners' optimum (internal::OptimalLength), with the path.
 planning::GridPathResult ShortestRoute(const NavScenario& s,
                                        const core::Grid<uint8_t>& blocked,
                                        core::Cell goal) {
   planning::GridPathResult route =
-      planning::GridAStar(blocked, s.start, goal,
-                          s.eight_connected ? planning::Connectivity::kEight
-                                            : planning::Connectivity::kFour);
+      planning::GridAStar(blocked, s.start, goal, internal::ConnectivityOf(s));
   route.length *= s.cell_size;
   return route;
 }

@@ -5,14 +5,11 @@
 #include <string>
 
 namespace volohm::navigation::internal {
-namespace {
 
 planning::Connectivity ConnectivityOf(const NavScenario& s) {
   return s.eight_connected ? planning::Connectivity::kEight
                            : planning::Connectivity::kFour;
 }
-
-}  // namespace
 
 void CopyFinalState(const NavWorld& world, NavControllerResult& result) {
   result.sensing_ms = world.timings().sensing_ms;

@@ -43,6 +43,9 @@ auto Timed(double& total_ms, F&& f) {
 // The world's timings and its belief at the end.
 void CopyFinalState(const NavWorld& world, NavControllerResult& result);
 
+// The subgoal actions' neighbours: 4, or 8 with eight_connected.
+planning::Connectivity ConnectivityOf(const NavScenario& s);
+
 // A* on the true cells, metres; NaN when the goal is cut off.
 double OptimalLength(const NavWorld& world);
 
