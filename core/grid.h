@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <ostream>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -22,6 +23,11 @@ struct Cell {
     return os << "(" << c.row << "," << c.col << ")";
   }
 };
+
+// "[row, col]": a cell as scenario files write it and messages quote it.
+inline std::string CellText(Cell c) {
+  return "[" + std::to_string(c.row) + ", " + std::to_string(c.col) + "]";
+}
 
 template <typename T>
 class Grid {

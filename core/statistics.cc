@@ -200,14 +200,37 @@ MannWhitneyResult MannWhitneyU(const std::vector<double>& a,
   r.u = rank_sum_a - na * (na + 1) / 2;
   r.prob_a_less = 1 - r.u / (na * nb);
   const double mu = na * nb / 2;
-  const double sigma =
-      std::sqrt(na * nb / 12 * ((n + 1) - tie_term / (n * (n - 1))));
+  r.variance = n > 1 ? na * nb / 12 * ((n + 1) - tie_term / (n * (n - 1))) : 0;
+  const double sigma = std::sqrt(r.variance);
   if (sigma == 0) {
     r.p = 1;
     return r;
   }
   const double u_max = std::max(r.u, na * nb - r.u);
   const double z = (u_max - mu - 0.5) / sigma;
+  const boost::math::normal normal;
+  r.p = std::min(1.0, 2 * boost::math::cdf(boost::math::complement(normal, z)));
+  return r;
+}
+
+MannWhitneyResult VanElterenTest(const Strata<std::vector<double>>& strata) {
+  double statistic = 0, variance = 0, less = 0, pairs = 0;
+  for (const auto& [a, b] : strata) {
+    if (a.empty() || b.empty()) continue;
+    const MannWhitneyResult s = MannWhitneyU(a, b);
+    const double na = a.size(), nb = b.size();
+    const double w = 1 / (na + nb + 1);
+    statistic += w * (s.u - na * nb / 2);
+    variance += w * w * s.variance;
+    less += s.prob_a_less * na * nb;
+    pairs += na * nb;
+  }
+  MannWhitneyResult r;
+  r.u = statistic;
+  r.variance = variance;
+  r.prob_a_less = pairs > 0 ? less / pairs : NAN;
+  if (variance <= 0) return r;
+  const double z = std::abs(statistic) / std::sqrt(variance);
   const boost::math::normal normal;
   r.p = std::min(1.0, 2 * boost::math::cdf(boost::math::complement(normal, z)));
   return r;
@@ -252,7 +275,16 @@ KaplanMeierCurve KaplanMeier(const CensoredSample& sample) {
   return curve;
 }
 
-LogRankResult LogRankTest(const CensoredSample& a, const CensoredSample& b) {
+namespace {
+
+// One stratum's observed and expected events of sample a, and the variance.
+struct LogRankTerms {
+  double observed_a = 0;
+  double expected_a = 0;
+  double variance = 0;
+};
+
+LogRankTerms LogRankTermsOf(const CensoredSample& a, const CensoredSample& b) {
   a.Validate();
   b.Validate();
   // time -> (events a, events b, leaving a, leaving b)
@@ -268,30 +300,49 @@ LogRankResult LogRankTest(const CensoredSample& a, const CensoredSample& b) {
     c[3] += 1;
   }
   double at_risk_a = a.time.size(), at_risk_b = b.time.size();
-  double variance = 0;
-  LogRankResult r;
+  LogRankTerms t;
   for (const auto& [time, c] : by_time) {
     const double d = c[0] + c[1];
     const double n = at_risk_a + at_risk_b;
     if (d > 0 && n > 0) {
-      r.observed_a += c[0];
-      r.expected_a += d * at_risk_a / n;
+      t.observed_a += c[0];
+      t.expected_a += d * at_risk_a / n;
       if (n > 1)
-        variance += d * (at_risk_a / n) * (at_risk_b / n) * (n - d) / (n - 1);
+        t.variance += d * (at_risk_a / n) * (at_risk_b / n) * (n - d) / (n - 1);
     }
     at_risk_a -= c[2];
     at_risk_b -= c[3];
   }
-  if (variance <= 0) {
-    r.chi_squared = 0;
-    r.p = 1;
-    return r;
-  }
-  r.chi_squared =
-      (r.observed_a - r.expected_a) * (r.observed_a - r.expected_a) / variance;
+  return t;
+}
+
+LogRankResult LogRankFrom(const LogRankTerms& t) {
+  LogRankResult r;
+  r.observed_a = t.observed_a;
+  r.expected_a = t.expected_a;
+  if (t.variance <= 0) return r;
+  r.chi_squared = (t.observed_a - t.expected_a) *
+                  (t.observed_a - t.expected_a) / t.variance;
   const boost::math::chi_squared dist(1);
   r.p = boost::math::cdf(boost::math::complement(dist, r.chi_squared));
   return r;
+}
+
+}  // namespace
+
+LogRankResult LogRankTest(const CensoredSample& a, const CensoredSample& b) {
+  return LogRankFrom(LogRankTermsOf(a, b));
+}
+
+LogRankResult StratifiedLogRankTest(const Strata<CensoredSample>& strata) {
+  LogRankTerms sum;
+  for (const auto& [a, b] : strata) {
+    const LogRankTerms t = LogRankTermsOf(a, b);
+    sum.observed_a += t.observed_a;
+    sum.expected_a += t.expected_a;
+    sum.variance += t.variance;
+  }
+  return LogRankFrom(sum);
 }
 
 }  // namespace volohm::core

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "core/rng.h"
@@ -68,12 +69,25 @@ struct MannWhitneyResult {
       1;  // two-sided, normal approximation with tie and continuity corrections
   double prob_a_less = 0;  // P(a < b) + P(a == b) / 2: the probability of
                            // improvement when smaller is better
+  double variance = 0;     // of U under the null, with the tie correction
 };
 
 // Mann-Whitney U test (scipy.stats.mannwhitneyu, method="asymptotic",
 // use_continuity=True).
 MannWhitneyResult MannWhitneyU(const std::vector<double>& a,
                                const std::vector<double>& b);
+
+// Samples a and b within each of several strata (scenarios, say).
+template <typename Sample>
+using Strata = std::vector<std::pair<Sample, Sample>>;
+
+// Van Elteren's stratified rank-sum test: each stratum's Mann-Whitney U,
+// weighted by 1 / (its size + 1), summed, and its normal approximation; a
+// difference between strata is not read as one between a and b. Strata with
+// an empty sample are left out. prob_a_less pools the within-stratum pairs
+// only. With one stratum it is Mann-Whitney's test without the continuity
+// correction.
+MannWhitneyResult VanElterenTest(const Strata<std::vector<double>>& strata);
 
 // A sample of times to an event, some of them right-censored.
 struct CensoredSample {
@@ -110,5 +124,9 @@ struct LogRankResult {
 // The two-sample log-rank (Mantel-Cox) test, chi-squared with one degree of
 // freedom.
 LogRankResult LogRankTest(const CensoredSample& a, const CensoredSample& b);
+
+// The stratified log-rank test: observed minus expected events and their
+// variance summed over the strata, chi-squared with one degree of freedom.
+LogRankResult StratifiedLogRankTest(const Strata<CensoredSample>& strata);
 
 }  // namespace volohm::core

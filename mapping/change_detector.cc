@@ -38,9 +38,10 @@ void ChangeDetectorOptions::Validate() const {
   VOLOHM_THROW_UNLESS(min_changed_voxels >= 1,
                       "min_changed_voxels = " << min_changed_voxels
                                               << " is invalid; expected >= 1");
-  VOLOHM_THROW_UNLESS(
-      evidence_window >= 0,
-      "evidence_window = " << evidence_window << " is invalid; expected >= 0");
+  VOLOHM_THROW_UNLESS(min_free_fraction >= 0 && min_free_fraction <= 1,
+                      "min_free_fraction = " << min_free_fraction
+                                             << " is invalid; expected a "
+                                                "share in [0, 1]");
   VOLOHM_THROW_UNLESS(settle >= 0,
                       "settle = " << settle << " is invalid; expected >= 0");
   VOLOHM_THROW_UNLESS(
@@ -82,10 +83,12 @@ ChangeDetector::ChangeDetector(const CellFrame& frame,
   known_since_ = core::Grid<long>(frame_.rows, frame_.cols, 0);
   occupied_since_ = core::Grid<int>(frame_.rows, frame_.cols, 0);
   freed_since_ = core::Grid<int>(frame_.rows, frame_.cols, 0);
+  free_seen_ = core::Grid<long>(frame_.rows, frame_.cols, 0);
 }
 
-CellState ChangeDetector::Measure(const WorldModel& model, core::Cell cell,
-                                  CellState current) const {
+ChangeDetector::Measurement ChangeDetector::Measure(const WorldModel& model,
+                                                    core::Cell cell,
+                                                    CellState current) const {
   // The footprint stops just short of the next cell, so that a voxel on a
   // boundary counts once.
   const double s = frame_.cell_size, edge = 1e-6;
@@ -95,17 +98,23 @@ CellState ChangeDetector::Measure(const WorldModel& model, core::Cell cell,
                            frame_.origin_y + (cell.row + 1) * s - edge,
                            frame_.z_max);
   const VoxelCounts counts = model.CountVoxels(lo, hi);
-  if (counts.free + counts.occupied == 0) return CellState::kUnknown;
-  if (counts.occupied >= options_.min_voxels) return CellState::kBlocked;
-  if (current == CellState::kBlocked &&
-      counts.occupied > options_.max_free_voxels) {
-    return CellState::kBlocked;
+  Measurement m;
+  m.free_voxels = counts.free;
+  if (counts.free + counts.occupied == 0) {
+    m.state = CellState::kUnknown;
+  } else if (counts.occupied >= options_.min_voxels ||
+             (current == CellState::kBlocked &&
+              counts.occupied > options_.max_free_voxels)) {
+    m.state = CellState::kBlocked;
+  } else {
+    m.state = CellState::kFree;
   }
-  return CellState::kFree;
+  return m;
 }
 
 void ChangeDetector::Settle(int index, CellState state) {
   reported_[index] = state;
+  if (state != CellState::kFree) free_seen_[index] = 0;
   occupied_since_[index] = 0;
   freed_since_[index] = 0;
   pending_.erase(index);
@@ -136,15 +145,23 @@ std::optional<OmEvent> ChangeDetector::Observe(const WorldModel& model,
   touch(changes.freed, &Evidence::freed);
   touch(changes.discovered, nullptr);
   touch(changes.newly_free, nullptr);
-  for (const auto& entry : pending_) touched.emplace(entry.first, Evidence{});
+  for (const auto& [index, p] : pending_) {
+    if (!p.waiting) touched.emplace(index, Evidence{});
+  }
 
   ++insertions_;
+  const double side = frame_.cell_size / model.resolution();
+  const double free_needed = options_.min_free_fraction * side * side;
   OmEvent event;
   for (const auto& [index, evidence] : touched) {
     occupied_since_[index] += evidence.occupied;
     freed_since_[index] += evidence.freed;
     const CellState before = reported_[index];
-    const CellState now = Measure(model, reported_.CellOf(index), before);
+    const Measurement m = Measure(model, reported_.CellOf(index), before);
+    const CellState now = m.state;
+    if (now == CellState::kFree) {
+      free_seen_[index] = std::max(free_seen_[index], m.free_voxels);
+    }
     const auto pending = pending_.find(index);
     if (now == before || now == CellState::kUnknown) {
       if (pending != pending_.end()) pending_.erase(pending);
@@ -154,7 +171,10 @@ std::optional<OmEvent> ChangeDetector::Observe(const WorldModel& model,
                                                       : freed_since_[index];
     if (before == CellState::kUnknown) known_since_[index] = insertions_;
     const bool settled = insertions_ - known_since_[index] >= options_.settle;
-    if (before == CellState::kUnknown || !settled) {
+    const bool face_seen_late = before == CellState::kFree &&
+                                now == CellState::kBlocked &&
+                                free_seen_[index] < free_needed;
+    if (before == CellState::kUnknown || !settled || face_seen_late) {
       Settle(index, now);  // learning the map, not a change of it
       continue;
     }
@@ -169,8 +189,8 @@ std::optional<OmEvent> ChangeDetector::Observe(const WorldModel& model,
           {reported_.CellOf(index), now == CellState::kBlocked});
       event.voxels += supporting;
       Settle(index, now);
-    } else if (p.streak >= options_.persistence + options_.evidence_window) {
-      Settle(index, now);  // the map was refined; nothing changed
+    } else {
+      p.waiting = true;  // until its voxels change again
     }
   }
   if (event.cells.empty()) return std::nullopt;

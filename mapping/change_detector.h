@@ -7,10 +7,15 @@
 // change silently. A flip is an Om event only when voxels of the cell really
 // changed the same way (free -> occupied for blocked, occupied -> free for
 // free), and only once the new state has held for `persistence` consecutive
-// insertions (and `evidence_window` more at most, while enough voxels have
-// yet to change), and only in a cell known for at least `settle` insertions
-// (the first scans of a place refine it), so that sensor noise on a static
-// world produces no events.
+// insertions and enough of its voxels changed (a flip short of that evidence
+// waits, looked at again whenever the cell's voxels change), and only in a cell
+// known for at least `settle` insertions (the first scans of a place refine
+// it), so that sensor noise on a static world produces no events. A free cell
+// turning blocked is a change only when its free space was seen:
+// `min_free_fraction` of one layer of its voxels known free at once. The face
+// of a static obstacle fills its cell; rays that graze it see a strip of free
+// voxels in front, then hit it: first sight of a static face, which is map
+// refinement, not change.
 //
 // Resolution limit: an obstacle face that lies exactly on a cell boundary,
 // which is also a voxel boundary, smears by range noise into the neighbour's
@@ -57,10 +62,10 @@ struct ChangeDetectorOptions {
   // last set, before a flip is an event, >= 1. Glancing rays and new viewpoints
   // flip a voxel or two in cluttered scans; an obstacle's face flips many.
   int min_changed_voxels = 5;
-  // Further insertions a flip that has held for `persistence` may wait for
-  // that evidence, >= 0: a sparse lidar far from a new face flips a voxel or
-  // two per scan. A flip still short of it then settles silently.
-  int evidence_window = 4;
+  // The share of one layer of a cell's voxels ((cell size / voxel size)^2)
+  // that must have been known free at once before the cell turning blocked
+  // is an event, in [0, 1].
+  double min_free_fraction = 0.25;
   void Validate() const;
 };
 
@@ -104,8 +109,12 @@ class ChangeDetector {
   const CellFrame& frame() const { return frame_; }
 
  private:
-  CellState Measure(const WorldModel& model, core::Cell cell,
-                    CellState current) const;
+  struct Measurement {
+    CellState state = CellState::kUnknown;
+    long free_voxels = 0;
+  };
+  Measurement Measure(const WorldModel& model, core::Cell cell,
+                      CellState current) const;
 
   CellFrame frame_;
   ChangeDetectorOptions options_;
@@ -116,10 +125,16 @@ class ChangeDetector {
   // last set.
   core::Grid<int> occupied_since_;
   core::Grid<int> freed_since_;
+  // The most voxels of each cell known free at once while it was free.
+  core::Grid<long> free_seen_;
   long insertions_ = 0;
   struct Pending {
     CellState state = CellState::kUnknown;
     int streak = 0;
+    // Held for `persistence` insertions without enough evidence: looked at
+    // again only when the cell's voxels change, so that a face seen in a
+    // voxel or two from afar (a sparse lidar) and completed up close counts.
+    bool waiting = false;
   };
   // Sets a cell's state, silently or as an event, and forgets its evidence.
   void Settle(int index, CellState state);

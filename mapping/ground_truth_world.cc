@@ -153,6 +153,47 @@ bool GroundTruthWorld::Collides(const Eigen::Vector2d& xy, double radius,
   return hit;
 }
 
+core::Grid<uint8_t> GroundTruthWorld::CollisionGrid(
+    const Eigen::Vector2d& origin, double h, int rows, int cols, double radius,
+    double z_min, double z_max) const {
+  core::Grid<uint8_t> grid(rows, cols, 0);
+  // Marks the cells whose centres lie within `radius` of the rectangle.
+  const auto draw = [&](const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+    const auto first = [&](double v, double o) {
+      return std::max(0, static_cast<int>(std::floor((v - radius - o) / h)));
+    };
+    const auto last = [&](double v, double o, int n) {
+      return std::min(n - 1,
+                      static_cast<int>(std::floor((v + radius - o) / h)));
+    };
+    for (int r = first(lo.y(), origin.y()); r <= last(hi.y(), origin.y(), rows);
+         ++r) {
+      for (int c = first(lo.x(), origin.x());
+           c <= last(hi.x(), origin.x(), cols); ++c) {
+        const Eigen::Vector2d centre =
+            origin + Eigen::Vector2d(c + 0.5, r + 0.5) * h;
+        if (DistanceToRectangle(centre, lo, hi) < radius) grid.at({r, c}) = 1;
+      }
+    }
+  };
+  for (const Entry& e : boxes_) {
+    if (!e.present || e.box.max.z() < z_min || e.box.min.z() > z_max) continue;
+    draw(e.box.min.head<2>(), e.box.max.head<2>());
+  }
+  if (octree_) {
+    const Eigen::Vector3d lo(origin.x() - radius, origin.y() - radius, z_min);
+    const Eigen::Vector3d hi(origin.x() + cols * h + radius,
+                             origin.y() + rows * h + radius, z_max);
+    octree_->ForEachLeaf(
+        lo, hi, [&](const Eigen::Vector3d& centre, double size, bool occupied) {
+          if (!occupied) return;
+          const Eigen::Vector2d half = Eigen::Vector2d::Constant(size / 2);
+          draw(centre.head<2>() - half, centre.head<2>() + half);
+        });
+  }
+  return grid;
+}
+
 void GroundTruthWorld::Schedule(const WorldChange& change) {
   VOLOHM_THROW_UNLESS(
       std::isfinite(change.time),

@@ -78,6 +78,15 @@ class GroundTruthWorld {
   bool Collides(const Eigen::Vector2d& xy, double radius, double z_min,
                 double z_max) const;
 
+  // Collides at the centre of every cell of a grid whose cell (row, col)
+  // covers x in [x0 + col h, x0 + (col + 1) h) and y in [y0 + row h, y0 +
+  // (row + 1) h), `origin` = (x0, y0): 1 where it collides. Each obstacle is
+  // drawn into the cells it reaches, so the cost grows with the obstacles'
+  // area, not with the grid's.
+  core::Grid<uint8_t> CollisionGrid(const Eigen::Vector2d& origin, double h,
+                                    int rows, int cols, double radius,
+                                    double z_min, double z_max) const;
+
   // Schedules a change; changes apply in time order.
   void Schedule(const WorldChange& change);
   // Applies every scheduled change with time <= `time` and returns them as

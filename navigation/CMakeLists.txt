@@ -2,6 +2,7 @@
 # environment, the value prior, the controllers and RunNavigation.
 add_library(volohm_navigation
   builtin_scenarios.cc
+  change_attribution.cc
   internal/controller_support.cc
   learner_controller.cc
   nav_world.cc

@@ -5,6 +5,7 @@
 
 #include "learning/agent_factory.h"
 #include "learning/episode.h"
+#include "navigation/change_attribution.h"
 #include "navigation/internal/controller_support.h"
 #include "navigation/value_prior.h"
 
@@ -71,12 +72,15 @@ NavControllerResult LearnerController::Run(
   NavControllerResult& result = result_;
   result.controller = spec;
   result.belief_octree_before = internal::KeptBelief(options_, *world_);
+  const long scans_before = world_->scans();
   world_->ApplyEvents();
   const double change_time = world_->time();
   result.change_time = change_time;
+  odometer_at_change_ = world_->odometer();
   const long collisions_before = world_->collisions();
   const core::Grid<uint8_t> changed = world_->TrueBlockedCells();
   result.optimal_length = OptimalLength(*world_);
+  result.goal_optimum = result.optimal_length;  // its next episode's start
   const int budget = options_.EpisodeBudget();
   int streak = 0;
   for (int p = 0; p < budget; ++p) {
@@ -96,6 +100,8 @@ NavControllerResult LearnerController::Run(
   if (!result.recovered) {
     result.route_after = Centres(*world_, Greedy(changed).cells);
   }
+  result.detection = AttributeEvents(s, change_time, scans_before,
+                                     result.trajectory, result.events);
   result.collisions = world_->collisions() - collisions_before;
   result.post_time = world_->time() - change_time;
   result.belief_octree_after = internal::KeptBelief(options_, *world_);
@@ -136,7 +142,7 @@ NavEpisodeRecord LearnerController::RunEpisode(
   const bool after_change = phase == Phase::kAfterChange;
   const auto on_step = [&](int, int) {
     for (const mapping::OmEvent& event : env_->TakeEvents()) {
-      result_.events.push_back(internal::Record(event, *world_));
+      result_.events.push_back(internal::Record(event));
       agent_.OnOmEventAt(StatesNear(event));
       if (after_change) OnEventAfterChange();
     }
@@ -158,6 +164,10 @@ NavEpisodeRecord LearnerController::RunEpisode(
     record.outcome = "truncated";
   }
   record.sim_time = world_->time();
+  if (after_change && record.outcome == "goal" &&
+      std::isnan(result_.goal_distance)) {
+    result_.goal_distance = world_->odometer() - odometer_at_change_;
+  }
   result_.episodes.push_back(record);
   if (progress) progress();
   return record;

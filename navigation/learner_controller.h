@@ -89,6 +89,7 @@ class LearnerController : public Controller {
   NavControllerResult result_;
   int episode_ = 0;
   double pretrain_ms_ = 0;
+  double odometer_at_change_ = 0;
 };
 
 class HybridController final : public LearnerController {

@@ -173,6 +173,7 @@ NavWorld::NavWorld(const NavWorld& other)
       motion_resolution_(other.motion_resolution_),
       position_(other.position_),
       time_(other.time_),
+      odometer_(other.odometer_),
       goal_(other.goal_),
       events_applied_(other.events_applied_),
       scans_(other.scans_),
@@ -275,6 +276,7 @@ MoveResult NavWorld::MoveTo(const Eigen::Vector2d& target) {
     }
     const double step = (next - position_).norm();
     result.distance += step;
+    odometer_ += step;
     time_ += step / scenario_.speed;
     since_scan += step;
     position_ = next;

@@ -57,7 +57,8 @@ class NavWorld {
   std::optional<core::Cell> CellAt(const Eigen::Vector2d& xy) const;
 
   const Eigen::Vector2d& position() const { return position_; }
-  double time() const { return time_; }  // simulated seconds
+  double time() const { return time_; }          // simulated seconds
+  double odometer() const { return odometer_; }  // metres driven so far
   // Puts the robot at `xy` (an episode's start); no time passes.
   void Teleport(const Eigen::Vector2d& xy) { position_ = xy; }
 
@@ -141,6 +142,7 @@ class NavWorld {
   double motion_resolution_ = 0.1;
   Eigen::Vector2d position_ = Eigen::Vector2d::Zero();
   double time_ = 0;
+  double odometer_ = 0;
   core::Cell goal_;
   bool events_applied_ = false;
   long scans_ = 0;

@@ -6,6 +6,7 @@
 #include "core/json_file.h"
 #include "core/text_table.h"
 #include "core/version.h"
+#include "navigation/change_attribution.h"
 #include "navigation/navigation_config.h"
 
 namespace volohm::navigation {
@@ -27,6 +28,71 @@ nlohmann::json PathJson(const std::vector<Eigen::Vector2d>& path) {
   return out;
 }
 
+// "+6.0 s": a time on the run's one clock, from the true change.
+std::string FromChange(double t, double change_time) {
+  if (!std::isfinite(change_time)) return Number(t, 1) + " s";
+  const double d = t - change_time;
+  return (d >= 0 ? "+" : "") + Number(d, 1) + " s";
+}
+
+// The timeline of one controller's Om events, each with its verdict.
+void WriteTimeline(const NavScenario& s, const NavControllerResult& c,
+                   std::ostream& out) {
+  const double t0 = c.change_time;
+  if (!std::isfinite(t0)) {
+    out << "  the world never changed in this run\n";
+  } else {
+    out << "  the world changes at t=" << Number(t0, 1) << " s";
+    for (const NavEvent& e : s.events) {
+      out << " (" << NavEventKindName(e.kind) << " " << CellList(e.cells)
+          << ")";
+    }
+    out << "; times count from it\n";
+  }
+  std::vector<const NavEventRecord*> before;
+  for (const NavEventRecord& e : c.events) {
+    if (e.verdict == kFalseAlarm && !std::isfinite(e.true_time)) {
+      before.push_back(&e);
+    }
+  }
+  if (!before.empty()) {
+    constexpr size_t kShown = 3;
+    out << "  " << before.size() << " false alarm"
+        << (before.size() == 1 ? "" : "s") << " in the static world:";
+    for (size_t i = 0; i < before.size() && i < kShown; ++i) {
+      out << (i == 0 ? " " : ", ")
+          << "t=" << FromChange(before[i]->detected_time, t0) << " "
+          << CellList(before[i]->cells, 3);
+    }
+    if (before.size() > kShown)
+      out << ", and " << before.size() - kShown << " more";
+    out << "\n";
+  }
+  for (const NavEventRecord& e : c.events) {
+    if (!std::isfinite(e.true_time) || e.verdict == kRepeat) continue;
+    out << "  t=" << FromChange(e.detected_time, t0) << "  ";
+    if (e.verdict == kDetection) {
+      out << "detected the " << e.type << " from the " << e.source << ": "
+          << CellList(e.cells) << " (latency " << Number(e.latency, 1)
+          << " s)\n";
+    } else {
+      out << "false alarm: " << CellList(e.cells) << " (no change there)\n";
+    }
+  }
+  const NavDetection& d = c.detection;
+  if (d.repeats > 0) {
+    out << "  " << d.repeats << " later event" << (d.repeats == 1 ? "" : "s")
+        << " saw the change again\n";
+  }
+  if (d.missed() > 0) {
+    out << "  missed: " << d.missed() << " of " << d.changes
+        << " change(s) never detected ("
+        << (d.in_range ? "the robot came within the lidar's range"
+                       : "the robot never came within the lidar's range")
+        << ")\n";
+  }
+}
+
 }  // namespace
 
 std::string FormatNavigateReport(const NavResult& r) {
@@ -40,26 +106,10 @@ std::string FormatNavigateReport(const NavResult& r) {
     out << c.controller.name << ":";
     if (c.controller.kind != NavControllerKind::kPlanner) {
       out << " pre-trained " << c.pre_episodes << " episodes ("
-          << (c.mastered ? "mastered" : "not mastered") << ");";
+          << (c.mastered ? "mastered" : "not mastered") << ")";
     }
     out << "\n";
-    int false_alarms = 0;
-    for (const NavEventRecord& e : c.events) {
-      if (e.type == "false_alarm") {
-        ++false_alarms;
-        continue;
-      }
-      out << "  t=" << Number(e.true_time, 1) << " s  world changes (" << e.type
-          << "); detected t=" << Number(e.detected_time, 1) << " s from the "
-          << e.source << " (latency " << Number(e.latency, 1) << " s, "
-          << e.cells.size() << " cell" << (e.cells.size() == 1 ? "" : "s")
-          << ")\n";
-    }
-    if (false_alarms > 0) {
-      out << "  " << false_alarms
-          << " Om event(s) before the change, while the map was being "
-             "learned\n";
-    }
+    WriteTimeline(s, c, out);
     if (c.controller.kind == NavControllerKind::kPlanner) {
       out << "  " << c.replans << " replan(s) after the change\n";
     }
@@ -70,21 +120,39 @@ std::string FormatNavigateReport(const NavResult& r) {
         out << ", in " << c.recovery_episodes << " episodes";
       }
     }
+    if (std::isfinite(c.goal_distance)) {
+      out << "; drove " << Number(c.goal_distance, 1)
+          << " m from the change to the goal, "
+          << Number(c.goal_distance / c.goal_optimum, 2) << "x the optimum "
+          << Number(c.goal_optimum, 1) << " m";
+    } else if (std::isfinite(c.change_time)) {
+      out << "; never reached the goal after the change";
+    }
     out << "\n";
   }
   core::TextTable table({"controller", "recovered", "time s", "episodes",
-                         "hazards", "collisions", "path m", "optimum m",
-                         "compute ms"});
+                         "hazards", "collisions", "detected s", "false alarms",
+                         "to goal m", "/optimum", "compute ms"});
   for (const NavControllerResult& c : r.controllers) {
+    const NavDetection& d = c.detection;
+    const std::string detected =
+        d.changes == 0 ? "-"
+                       : (d.missed() > 0 ? "missed" : Number(d.latency, 1));
     table.AddRow(
         {c.controller.name, c.recovered ? "yes" : "no",
          Number(c.recovery_time, 1),
          c.recovery_episodes > 0 ? std::to_string(c.recovery_episodes) : "-",
-         std::to_string(c.hazards), std::to_string(c.collisions),
-         Number(c.path_length, 2), Number(c.optimal_length, 2),
-         Number(c.compute_ms, 0)});
+         std::to_string(c.hazards), std::to_string(c.collisions), detected,
+         std::to_string(d.false_alarms_before) + " + " +
+             std::to_string(d.false_alarms_after),
+         Number(c.goal_distance, 1),
+         Number(c.goal_distance / c.goal_optimum, 2), Number(c.compute_ms, 0)});
   }
   out << "\n" << table.Render();
+  out << "times from the true change; false alarms before + after it; to goal: "
+         "metres driven from the change to the goal, over the optimum from "
+         "where the robot stood (learners: their neighbours, from the start; "
+         "the planner: any-angle)\n";
   core::TextTable profile({"controller", "decisions", "decisions/s", "sensing",
                            "mapping", "checking", "planning",
                            "learning + rest"});
@@ -109,6 +177,11 @@ nlohmann::json NavigateSummaryJson(const NavResult& r) {
   for (const NavControllerResult& c : r.controllers) {
     for (const NavEventRecord& e : c.events) {
       events.push_back({{"controller", c.controller.name},
+                        {"verdict", e.verdict},
+                        {"change", e.change >= 0 ? nlohmann::json(e.change)
+                                                 : nlohmann::json()},
+                        {"time_from_change",
+                         core::JsonNumber(e.detected_time - c.change_time)},
                         {"type", e.type},
                         {"source", e.source},
                         {"true_time", core::JsonNumber(e.true_time)},
@@ -129,6 +202,19 @@ nlohmann::json NavigateSummaryJson(const NavResult& r) {
         {"collisions", c.collisions},
         {"path_length", core::JsonNumber(c.path_length)},
         {"optimal_length", core::JsonNumber(c.optimal_length)},
+        {"change_time", core::JsonNumber(c.change_time)},
+        {"goal_distance", core::JsonNumber(c.goal_distance)},
+        {"goal_optimum", core::JsonNumber(c.goal_optimum)},
+        {"detection",
+         {{"changes", c.detection.changes},
+          {"detected", c.detection.detected},
+          {"missed", c.detection.missed()},
+          {"latency", core::JsonNumber(c.detection.latency)},
+          {"repeats", c.detection.repeats},
+          {"false_alarms_before", c.detection.false_alarms_before},
+          {"false_alarms_after", c.detection.false_alarms_after},
+          {"scans_before_change", c.detection.scans_before},
+          {"in_range", c.detection.in_range}}},
         {"compute_ms", c.compute_ms},
         {"profile_ms",
          {{"sensing", c.sensing_ms},

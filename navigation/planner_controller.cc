@@ -1,8 +1,10 @@
 #include "navigation/planner_controller.h"
 
 #include <cmath>
+#include <optional>
 
 #include "core/rng.h"
+#include "navigation/change_attribution.h"
 #include "navigation/internal/controller_support.h"
 #include "navigation/nav_world.h"
 #include "planning/ompl_planner.h"
@@ -37,9 +39,9 @@ NavControllerResult PlannerController::Run(
           options, world,
           core::DeriveSeed(options.seed, "navigate", controller.name, 0)));
   planning::Replanner replanner(planner, world.checker(), {});
-  const Eigen::Vector2d goal = world.Centre(world.goal());
+  Eigen::Vector2d goal = world.Centre(world.goal());
   if (auto event = world.Scan())
-    result.events.push_back(internal::Record(*event, world));
+    result.events.push_back(internal::Record(*event));
   const planning::PlanResult first = internal::Timed(result.planning_ms, [&] {
     return replanner.Start({world.position(), goal}, 0.0);
   });
@@ -48,8 +50,32 @@ NavControllerResult PlannerController::Run(
   const int budget = options.EpisodeBudget();
   const double time_budget =
       budget * s.max_steps * s.cell_size / s.speed;  // as many subgoal moves
-  double driven = 0, change_time = NAN;
-  long collisions_before = 0;
+  double driven = 0, change_time = NAN, odometer_at_change = 0;
+  long collisions_before = 0, scans_before = world.scans();
+  // The truth's any-angle optimum, once it has changed.
+  std::optional<internal::AnyAngleOptimum> optimum;
+  // Recovered: a path valid on the truth from `from`, waypoint `next` on,
+  // within the tolerance of the optimum from there.
+  const auto recovered_here = [&](const Eigen::Vector2d& from, size_t next) {
+    const std::vector<Eigen::Vector2d>& path = replanner.path();
+    if (next >= path.size() || !ValidOnTruth(path, next, from, world)) {
+      return false;
+    }
+    double length = (path[next] - from).norm();
+    for (size_t i = next; i + 1 < path.size(); ++i) {
+      length += (path[i + 1] - path[i]).norm();
+    }
+    const double best = optimum->LengthFrom(from);
+    if (!(length <= (1 + options.planner_recovery_tolerance) * best + 1e-9)) {
+      return false;
+    }
+    result.recovered = true;
+    result.recovery_time = world.time() - change_time;
+    result.route_after = path;
+    result.path_length = length;
+    result.optimal_length = best;
+    return true;
+  };
   size_t next = 1;
   int attempts = 0;  // plans and replans, bounded by the budget
   const auto replan_from_here = [&] {
@@ -69,17 +95,20 @@ NavControllerResult PlannerController::Run(
     if (!world.events_applied() &&
         driven >= s.timing.route_fraction * route_length) {
       result.belief_octree_before = internal::KeptBelief(options, world);
+      scans_before = world.scans();
       world.ApplyEvents();
       change_time = world.time();
+      odometer_at_change = world.odometer();
       collisions_before = world.collisions();
-      if (ValidOnTruth(replanner.path(), next, world.position(), world)) {
-        // The change missed the route: nothing to recover from.
-        result.recovered = true;
-        result.recovery_time = 0;
-        result.route_after = replanner.path();
-        result.path_length = route_length;
-        result.optimal_length =
-            internal::OctileLengthFrom(world, world.Centre(s.start));
+      optimum.emplace(world);
+      result.goal_optimum = optimum->LengthFrom(world.position());
+      if (world.Centre(world.goal()) != goal) {
+        // A moved goal is the task's change: the planner is told at once.
+        goal = world.Centre(world.goal());
+        replanner.MoveGoal(goal);
+      } else {
+        // The change may have missed the route: nothing to recover from.
+        recovered_here(world.position(), next);
       }
     }
     if (next >= replanner.path().size()) {
@@ -96,7 +125,11 @@ NavControllerResult PlannerController::Run(
     const MoveResult move = world.MoveTo(stop);
     driven += move.distance;
     for (const mapping::OmEvent& e : move.events) {
-      result.events.push_back(internal::Record(e, world));
+      result.events.push_back(internal::Record(e));
+    }
+    if (world.events_applied() && std::isnan(result.goal_distance) &&
+        (world.position() - goal).norm() <= 1e-6) {
+      result.goal_distance = world.odometer() - odometer_at_change;
     }
     result.trajectory.push_back({world.time(), world.position(), -1});
     if (progress) progress();
@@ -117,20 +150,13 @@ NavControllerResult PlannerController::Run(
       replanned = true;
     }
     if (replanned && have_route && world.events_applied() &&
-        !result.recovered &&
-        ValidOnTruth(replanner.path(), 1, world.position(), world)) {
-      result.recovered = true;
-      result.recovery_time = world.time() - change_time;
-      result.route_after = replanner.path();
-      result.path_length = planning::PathLength(replanner.path());
-      result.optimal_length =
-          internal::OctileLengthFrom(world, world.position());
+        !result.recovered) {
+      recovered_here(world.position(), 1);
     }
   }
   if (result.route_after.empty()) result.route_after = replanner.path();
-  if (result.recovered && std::isnan(result.path_length)) {
-    result.path_length = planning::PathLength(result.route_after);
-  }
+  result.detection = AttributeEvents(s, change_time, scans_before,
+                                     result.trajectory, result.events);
   result.collisions = world.collisions() - collisions_before;
   result.change_time = change_time;
   result.post_time = world.time() - change_time;

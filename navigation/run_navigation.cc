@@ -120,6 +120,11 @@ void NavOptions::ValidateSettings() const {
   VOLOHM_THROW_UNLESS(
       planner_iterations > 0,
       "planner iterations = " << planner_iterations << ", expected > 0");
+  VOLOHM_THROW_UNLESS(
+      planner_recovery_tolerance >= 0 &&
+          std::isfinite(planner_recovery_tolerance),
+      "planner recovery tolerance = " << planner_recovery_tolerance
+                                      << ", expected a finite share >= 0");
   rewards.Validate();
   agent.Validate();
   VOLOHM_THROW_UNLESS(local_radius >= 0,

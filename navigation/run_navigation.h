@@ -51,6 +51,9 @@ struct NavOptions {
   SubgoalNavOptions rewards;
   double planner_time_limit = 1.0;  // seconds per OMPL call (a guard)
   long planner_iterations = 20000;  // per OMPL call: the budget that repeats
+  // The planner has recovered once it (re)plans a path valid on the truth
+  // at most (1 + this) times the any-angle optimum from where it stands.
+  double planner_recovery_tolerance = 0.25;
   // volitional-local: the cells (Chebyshev distance) around an event's cells
   // where its spike applies.
   int local_radius = 2;
@@ -89,6 +92,7 @@ struct NavOptions {
     a->Group("planner", [&](auto* g) {
       g->Visit("time_limit", planner_time_limit);
       g->Visit("iterations", planner_iterations);
+      g->Visit("recovery_tolerance", planner_recovery_tolerance);
     });
     agent.Serialize(a);
   }
@@ -106,13 +110,33 @@ struct NavEpisodeRecord {
   double sim_time = 0;  // simulated seconds at its end
 };
 
+// An Om event and its verdict (navigation/change_attribution.h).
 struct NavEventRecord {
-  std::string type;    // the scenario's event kinds, or "false_alarm"
-  std::string source;  // "map": the change detector
-  double true_time = NAN;
-  double detected_time = NAN;
-  double latency = NAN;  // simulated seconds
+  std::string verdict;         // "detection", "repeat" or "false_alarm"
+  std::string type;            // the change's kind ("block", "unblock"), or
+                               // "false_alarm"
+  std::string source;          // "map": the change detector
+  int change = -1;             // the scenario's event it detected or repeated
+  double true_time = NAN;      // when the world changed; NaN before
+  double detected_time = NAN;  // simulated seconds
+  double latency = NAN;        // a detection's, from the true change
   std::vector<core::Cell> cells;
+  std::vector<uint8_t> turned_blocked;  // per cell: 1 blocked, 0 free
+};
+
+// How one run's change detection went (navigation/change_attribution.h).
+struct NavDetection {
+  int changes = 0;   // the true map changes (block and unblock events) made
+  int detected = 0;  // of them, detected before the run ended
+  int missed() const { return changes - detected; }
+  double latency = NAN;  // seconds from the change to its first detection
+  int repeats = 0;       // later events that saw a change again
+  int false_alarms_before = 0;  // while the world was static
+  int false_alarms_after = 0;
+  long scans_before = 0;  // scans of the static world
+  // Whether the robot came within the lidar's range of a changed cell after
+  // the change.
+  bool in_range = false;
 };
 
 struct NavTrajectoryPoint {
@@ -135,11 +159,19 @@ struct NavControllerResult {
   int recovery_episodes = -1;  // learners; -1 when not recovered
   int hazards = 0;             // during recovery
   long collisions = 0;         // during recovery
-  // Metres, after recovery: learners, the greedy route from the start against
-  // A* on the changed true cells (their own neighbours); the planner, its new
-  // path from where it recovered against the octile optimum from that cell.
+  // Metres, at recovery: learners, the greedy route from the start against
+  // A* on the changed true cells (their own neighbours); the planner, its
+  // path from where it recovered against the any-angle optimum from there.
   double path_length = NAN;
   double optimal_length = NAN;
+  // Metres driven from the change until the robot first reached the goal
+  // (NaN if it never did), and the optimum from where it stood at the change
+  // on the truth, in its own motions: learners from the start (where their
+  // next episode began), over their neighbours; the planner from its
+  // position, any-angle.
+  double goal_distance = NAN;
+  double goal_optimum = NAN;
+  NavDetection detection;
   double compute_ms = 0;
   // Where compute_ms went (NavWorld::Timings), planning (OMPL calls and path
   // re-checks), and the rest: learning and bookkeeping.

@@ -134,10 +134,6 @@ void ReadMapWorld(NavScenario& s, bool origin_given) {
           << ", " << far.y() << "] m; expected a grid on the map");
 }
 
-std::string CellText(core::Cell cell) {
-  return "[" + std::to_string(cell.row) + ", " + std::to_string(cell.col) + "]";
-}
-
 }  // namespace
 
 NavScenario GridNavScenario(std::string name, std::string description,
@@ -278,18 +274,18 @@ void NavScenario::Validate() const {
   const auto line = [](int n) {
     return n > 0 ? " (line " + std::to_string(n) + ")" : std::string();
   };
-  VOLOHM_THROW_UNLESS(inside(start), where << ": start " << CellText(start)
-                                           << line(start_line)
-                                           << " is outside the " << rows
-                                           << " x " << cols << " grid");
-  VOLOHM_THROW_UNLESS(inside(goal), where << ": goal " << CellText(goal)
+  VOLOHM_THROW_UNLESS(inside(start),
+                      where << ": start " << core::CellText(start)
+                            << line(start_line) << " is outside the " << rows
+                            << " x " << cols << " grid");
+  VOLOHM_THROW_UNLESS(inside(goal), where << ": goal " << core::CellText(goal)
                                           << line(goal_line)
                                           << " is outside the " << rows << " x "
                                           << cols << " grid");
-  VOLOHM_THROW_UNLESS(!Blocked(start), where << ": start " << CellText(start)
-                                             << line(start_line)
-                                             << " is inside an obstacle");
-  VOLOHM_THROW_UNLESS(!Blocked(goal), where << ": goal " << CellText(goal)
+  VOLOHM_THROW_UNLESS(!Blocked(start),
+                      where << ": start " << core::CellText(start)
+                            << line(start_line) << " is inside an obstacle");
+  VOLOHM_THROW_UNLESS(!Blocked(goal), where << ": goal " << core::CellText(goal)
                                             << line(goal_line)
                                             << " is inside an obstacle");
   VOLOHM_THROW_UNLESS(!(start == goal),
@@ -312,9 +308,9 @@ void NavScenario::Validate() const {
     for (const core::Cell& cell : event.cells) {
       VOLOHM_THROW_UNLESS(inside(cell),
                           where << ": the " << NavEventKindName(event.kind)
-                                << " event" << at << " at " << CellText(cell)
-                                << " is outside the " << rows << " x " << cols
-                                << " grid");
+                                << " event" << at << " at "
+                                << core::CellText(cell) << " is outside the "
+                                << rows << " x " << cols << " grid");
       VOLOHM_THROW_UNLESS(
           event.kind != NavEvent::Kind::kBlock || !(cell == start),
           where << ": the block event" << at << " covers the start");

@@ -28,10 +28,6 @@ planning::GridPathResult ShortestRoute(const NavScenario& s,
   return route;
 }
 
-std::string CellText(core::Cell cell) {
-  return "[" + std::to_string(cell.row) + ", " + std::to_string(cell.col) + "]";
-}
-
 std::string RouteLine(const char* when, const planning::GridPathResult& r) {
   if (!r.found) {
     return std::string(when) +
@@ -89,7 +85,7 @@ std::string EventsText(const NavScenario& s) {
   std::string text;
   for (const NavEvent& e : s.events) {
     text += (text.empty() ? "" : ", ") + std::string(NavEventKindName(e.kind));
-    for (const core::Cell& c : e.cells) text += " " + CellText(c);
+    for (const core::Cell& c : e.cells) text += " " + core::CellText(c);
   }
   return text.empty() ? "none" : text;
 }
@@ -103,8 +99,8 @@ void RequireFeasible(const NavScenario& scenario) {
   const std::string where = "scenario '" + scenario.name + "'";
   VOLOHM_THROW_UNLESS(p.route_before.found,
                       where << ": no route leads from the start "
-                            << CellText(scenario.start) << " to the goal "
-                            << CellText(scenario.goal)
+                            << core::CellText(scenario.start) << " to the goal "
+                            << core::CellText(scenario.goal)
                             << " on the true cells (as a robot of radius "
                             << scenario.robot_radius
                             << " m sees them), before any event; expected "
@@ -112,8 +108,9 @@ void RequireFeasible(const NavScenario& scenario) {
   VOLOHM_THROW_UNLESS(
       p.route_after.found || !scenario.expect_recovery,
       where << ": after its events (" << EventsText(scenario)
-            << ") no route leads from the start " << CellText(scenario.start)
-            << " to the goal " << CellText(p.goal_after)
+            << ") no route leads from the start "
+            << core::CellText(scenario.start) << " to the goal "
+            << core::CellText(p.goal_after)
             << " on the true cells, so no controller can recover; expected "
                "one, or expect_recovery: false in the scenario to run it "
                "anyway");
@@ -165,8 +162,9 @@ std::string FormatScenarioPreview(const ScenarioPreview& p) {
       << s.lidar.beams << " beams to " << core::Fixed(s.lidar.max_range, 1)
       << " m, a scan every " << core::Fixed(s.scan_spacing, 2)
       << " m; robot radius " << core::Fixed(s.robot_radius, 2) << " m\n";
-  out << "task: start " << CellText(s.start) << ", goal " << CellText(s.goal)
-      << ", " << (s.eight_connected ? 8 : 4) << " neighbours per subgoal\n";
+  out << "task: start " << core::CellText(s.start) << ", goal "
+      << core::CellText(s.goal) << ", " << (s.eight_connected ? 8 : 4)
+      << " neighbours per subgoal\n";
   out << "events (all at once: learners after mastery, within "
       << s.timing.min_episodes << "-" << s.timing.max_episodes
       << " episodes; the planner after "
@@ -175,7 +173,7 @@ std::string FormatScenarioPreview(const ScenarioPreview& p) {
   out << "\n";
   for (const NavEvent& e : s.events) {
     out << "  " << NavEventKindName(e.kind);
-    for (const core::Cell& c : e.cells) out << " " << CellText(c);
+    for (const core::Cell& c : e.cells) out << " " << core::CellText(c);
     out << "\n";
   }
   out << RouteLine("before the events", p.route_before)

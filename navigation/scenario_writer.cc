@@ -11,10 +11,6 @@ namespace {
 
 std::string Number(double value) { return core::ShortestDecimal(value); }
 
-std::string CellText(core::Cell cell) {
-  return "[" + std::to_string(cell.row) + ", " + std::to_string(cell.col) + "]";
-}
-
 // A YAML string in double quotes, with quotes and backslashes escaped.
 std::string Quoted(const std::string& text) {
   std::string out = "\"";
@@ -75,8 +71,8 @@ std::string FormatScenario(const NavScenario& s) {
       << "  # probability a beam returns nothing\n"
       << "  scan_spacing: " << Number(s.scan_spacing)
       << "  # metres driven between scans\n"
-      << "start: " << CellText(s.start) << "\n"
-      << "goal: " << CellText(s.goal) << "\n";
+      << "start: " << core::CellText(s.start) << "\n"
+      << "goal: " << core::CellText(s.goal) << "\n";
   if (s.events.empty()) {
     out << "events: []\n";
   } else {
@@ -84,7 +80,7 @@ std::string FormatScenario(const NavScenario& s) {
     for (const NavEvent& event : s.events) {
       out << "  - " << NavEventKindName(event.kind) << ": [";
       for (size_t i = 0; i < event.cells.size(); ++i) {
-        out << (i ? ", " : "") << CellText(event.cells[i]);
+        out << (i ? ", " : "") << core::CellText(event.cells[i]);
       }
       out << "]\n";
     }

@@ -62,6 +62,7 @@ find_package(PNG REQUIRED)
 target_link_libraries(mapping_tests PRIVATE PNG::PNG)  # writes test PNGs
 
 volohm_test(planning_tests LIB volohm_planning
+  planning/any_angle_path_test.cc
   planning/grid_astar_movingai_test.cc
   planning/grid_astar_test.cc
   planning/plan_job_test.cc
@@ -89,6 +90,7 @@ volohm_test(learning_tests LIB volohm_learning
   learning/volitional_rule_test.cc)
 
 volohm_test(navigation_tests LIB volohm_navigation
+  navigation/change_attribution_test.cc
   navigation/nav_world_test.cc
   navigation/navigation_config_test.cc
   navigation/run_navigation_test.cc

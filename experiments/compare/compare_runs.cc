@@ -139,7 +139,17 @@ RunRecord RunCompareRun(
     o.collisions = c.collisions;
     o.path_length = c.path_length;
     o.optimal_length = c.optimal_length;
+    o.goal_distance = c.goal_distance;
+    o.goal_optimum = c.goal_optimum;
     o.compute_ms = c.compute_ms;
+    o.changes = c.detection.changes;
+    o.detected = c.detection.detected;
+    o.in_range = c.detection.in_range;
+    o.detection_latency = c.detection.latency;
+    o.repeats = c.detection.repeats;
+    o.false_alarms_before = c.detection.false_alarms_before;
+    o.false_alarms_after = c.detection.false_alarms_after;
+    o.scans_before = c.detection.scans_before;
     record.controllers.push_back(o);
   }
   return record;
@@ -158,7 +168,18 @@ nlohmann::json RunRecordToJson(const RunRecord& r) {
         {"collisions", o.collisions},
         {"path_length", core::JsonNumber(o.path_length)},
         {"optimal_length", core::JsonNumber(o.optimal_length)},
-        {"compute_ms", o.compute_ms}};
+        {"goal_distance", core::JsonNumber(o.goal_distance)},
+        {"goal_optimum", core::JsonNumber(o.goal_optimum)},
+        {"compute_ms", o.compute_ms},
+        {"detection",
+         {{"changes", o.changes},
+          {"detected", o.detected},
+          {"in_range", o.in_range},
+          {"latency", core::JsonNumber(o.detection_latency)},
+          {"repeats", o.repeats},
+          {"false_alarms_before", o.false_alarms_before},
+          {"false_alarms_after", o.false_alarms_after},
+          {"scans_before_change", o.scans_before}}}};
   }
   return {{"run", r.run.index},
           {"scenario", r.scenario_id},
@@ -190,7 +211,21 @@ RunRecord RunRecordFromJson(const nlohmann::json& j,
           core::JsonInteger<long>(c.at("collisions"), source + ": collisions");
       o.path_length = NumberOr(c, "path_length");
       o.optimal_length = NumberOr(c, "optimal_length");
+      o.goal_distance = NumberOr(c, "goal_distance");
+      o.goal_optimum = NumberOr(c, "goal_optimum");
       o.compute_ms = c.at("compute_ms").get<double>();
+      const auto& d = c.at("detection");
+      const auto count = [&](const char* key) {
+        return core::JsonInteger<long>(d.at(key), source + ": " + key);
+      };
+      o.changes = static_cast<int>(count("changes"));
+      o.detected = static_cast<int>(count("detected"));
+      o.in_range = d.at("in_range").get<bool>();
+      o.detection_latency = NumberOr(d, "latency");
+      o.repeats = static_cast<int>(count("repeats"));
+      o.false_alarms_before = static_cast<int>(count("false_alarms_before"));
+      o.false_alarms_after = static_cast<int>(count("false_alarms_after"));
+      o.scans_before = count("scans_before_change");
       r.controllers.push_back(o);
     }
     return r;

@@ -65,7 +65,18 @@ struct ControllerOutcome {
   long collisions = 0;
   double path_length = NAN;
   double optimal_length = NAN;
+  double goal_distance = NAN;  // metres from the change to the goal
+  double goal_optimum = NAN;
   double compute_ms = 0;
+  // Change detection (navigation::NavDetection) and the Om events' count.
+  int changes = 0;
+  int detected = 0;
+  bool in_range = false;
+  double detection_latency = NAN;
+  int repeats = 0;
+  int false_alarms_before = 0;
+  int false_alarms_after = 0;
+  long scans_before = 0;
 };
 
 struct RunRecord {

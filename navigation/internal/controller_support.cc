@@ -27,15 +27,6 @@ double OptimalLength(const NavWorld& world) {
   return r.found ? r.length * world.frame().cell_size : NAN;
 }
 
-double OctileLengthFrom(const NavWorld& world, const Eigen::Vector2d& from) {
-  const auto cell = world.CellAt(from);
-  if (!cell) return NAN;
-  const auto r =
-      planning::GridAStar(world.TrueBlockedCells(), *cell, world.goal(),
-                          planning::Connectivity::kEight);
-  return r.found ? r.length * world.frame().cell_size : NAN;
-}
-
 std::vector<Eigen::Vector2d> Centres(const NavWorld& world,
                                      const std::vector<core::Cell>& cells) {
   std::vector<Eigen::Vector2d> points;
@@ -43,27 +34,40 @@ std::vector<Eigen::Vector2d> Centres(const NavWorld& world,
   return points;
 }
 
-NavEventRecord Record(const mapping::OmEvent& event, const NavWorld& world) {
+NavEventRecord Record(const mapping::OmEvent& event) {
   NavEventRecord record;
   record.source = "map";
   record.detected_time = event.detected_time;
-  if (world.events_applied()) {
-    std::string type;
-    for (const NavEvent& e : world.scenario().events) {
-      const std::string name = NavEventKindName(e.kind);
-      if (type.find(name) == std::string::npos) {
-        type += (type.empty() ? "" : "+") + name;
-      }
-    }
-    record.type = type;
-    record.true_time = event.true_change_time;
-    record.latency = event.latency();
-  } else {
-    record.type = "false_alarm";  // no change has happened yet
-  }
-  for (const mapping::CellChange& c : event.cells)
+  for (const mapping::CellChange& c : event.cells) {
     record.cells.push_back(c.cell);
+    record.turned_blocked.push_back(c.blocked);
+  }
   return record;
+}
+
+AnyAngleOptimum::AnyAngleOptimum(const NavWorld& world)
+    : goal_(world.Centre(world.goal())) {
+  const mapping::CellFrame& f = world.frame();
+  const NavScenario& s = world.scenario();
+  origin_ = {f.origin_x, f.origin_y};
+  const double width = f.cols * f.cell_size, height = f.rows * f.cell_size;
+  // Fine enough that corners are resolved to a few centimetres, coarse
+  // enough for a few million cells.
+  h_ = std::max(std::min(0.05, s.voxel_size / 2),
+                std::sqrt(width * height / 4e6));
+  const int cols = std::max(1, static_cast<int>(std::ceil(width / h_)));
+  const int rows = std::max(1, static_cast<int>(std::ceil(height / h_)));
+  // A cell is blocked only where the robot collides at every point of it:
+  // a disk smaller by half the cell's diagonal collides at its centre.
+  const double radius = std::max(0.0, s.robot_radius - h_ * std::sqrt(0.5));
+  blocked_ = world.truth().CollisionGrid(origin_, h_, rows, cols, radius,
+                                         s.z_min, s.z_max);
+}
+
+double AnyAngleOptimum::LengthFrom(const Eigen::Vector2d& from) const {
+  const auto r = planning::AnyAnglePath(blocked_, (from - origin_) / h_,
+                                        (goal_ - origin_) / h_);
+  return r.found ? r.length * h_ : NAN;
 }
 
 std::shared_ptr<const mapping::WorldModel> KeptBelief(const NavOptions& options,

@@ -14,6 +14,7 @@
 #include "mapping/change_detector.h"
 #include "navigation/nav_world.h"
 #include "navigation/run_navigation.h"
+#include "planning/any_angle_path.h"
 #include "planning/grid_astar.h"
 #include "planning/ompl_planner.h"
 
@@ -49,18 +50,31 @@ planning::Connectivity ConnectivityOf(const NavScenario& s);
 // A* on the true cells, metres; NaN when the goal is cut off.
 double OptimalLength(const NavWorld& world);
 
-// The planner is measured against the octile optimum (8 neighbours, no
-// corner cutting) on the true cells, from the cell of `from` to the goal,
-// metres.
-double OctileLengthFrom(const NavWorld& world, const Eigen::Vector2d& from);
-
 // The centres of `cells`, world metres.
 std::vector<Eigen::Vector2d> Centres(const NavWorld& world,
                                      const std::vector<core::Cell>& cells);
 
-// An Om event as the timeline records it: the change's kinds and true time
-// once the world has changed, a false alarm before.
-NavEventRecord Record(const mapping::OmEvent& event, const NavWorld& world);
+// An Om event as the timeline records it, before its verdict
+// (change_attribution.h).
+NavEventRecord Record(const mapping::OmEvent& event);
+
+// The any-angle optimum to the goal on the truth as it is when built: Lazy
+// Theta* (planning/any_angle_path.h) over a grid a few centimetres fine,
+// blocked only where the robot collides at every point of a cell, so that
+// the optimum is not longer than the shortest path a robot could drive, up
+// to the search's 1% and the grid's resolution.
+class AnyAngleOptimum {
+ public:
+  explicit AnyAngleOptimum(const NavWorld& world);
+  // Metres from `from` to the goal's centre; NaN when cut off.
+  double LengthFrom(const Eigen::Vector2d& from) const;
+
+ private:
+  Eigen::Vector2d origin_;
+  double h_ = 0.05;
+  core::Grid<uint8_t> blocked_;
+  Eigen::Vector2d goal_;
+};
 
 // A copy of the world's belief when the options keep them, else null.
 std::shared_ptr<const mapping::WorldModel> KeptBelief(const NavOptions& options,

@@ -59,7 +59,8 @@ TEST_P(NavigateCliEndToEnd, WritesCompleteDeterministicOutputs) {
                            GetParam() + " --seed 4 --quiet --out ";
   const CommandRun run = Volohm(args + a);
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_THAT(run.output, HasSubstr("world changes (block); detected"));
+  EXPECT_THAT(run.output, HasSubstr("detected the block from the map"));
+  EXPECT_THAT(run.output, HasSubstr("times count from it"));
   ASSERT_EQ(Volohm(args + b).exit_code, 0);
   nlohmann::json sa = Summary(a), sb = Summary(b);
   for (const char* file :
@@ -72,7 +73,8 @@ TEST_P(NavigateCliEndToEnd, WritesCompleteDeterministicOutputs) {
   ASSERT_FALSE(sa["events"].empty());
   for (const auto& e : sa["events"]) {
     for (const char* key :
-         {"type", "source", "true_time", "detected_time", "latency", "cells"}) {
+         {"verdict", "type", "source", "true_time", "detected_time",
+          "time_from_change", "latency", "cells"}) {
       EXPECT_TRUE(e.contains(key)) << key;
     }
     // From the scans, never from the schedule: after the change, not before.
@@ -85,8 +87,29 @@ TEST_P(NavigateCliEndToEnd, WritesCompleteDeterministicOutputs) {
     const auto& c = sa["controllers"][name];
     for (const char* key :
          {"recovered", "recovery_time", "recovery_episodes", "hazards",
-          "collisions", "path_length", "optimal_length", "compute_ms"}) {
+          "collisions", "path_length", "optimal_length", "change_time",
+          "goal_distance", "goal_optimum", "detection", "compute_ms"}) {
       EXPECT_TRUE(c.contains(key)) << name << "." << key;
+    }
+    if (std::string(GetParam()) == "warehouse") {
+      // The pallet, detected once by every controller; nothing else raised.
+      const auto& d = c["detection"];
+      EXPECT_EQ(d["changes"], 1) << name;
+      EXPECT_EQ(d["detected"], 1) << name;
+      EXPECT_EQ(d["false_alarms_before"], 0) << name;
+      EXPECT_EQ(d["false_alarms_after"], 0) << name;
+      EXPECT_GT(d["latency"].get<double>(), 0) << name;
+      int detections = 0;
+      for (const auto& e : sa["events"]) {
+        if (e["controller"] != name || e["verdict"] != "detection") continue;
+        ++detections;
+        EXPECT_EQ(e["latency"], d["latency"]);
+        for (const auto& cell : e["cells"]) {
+          EXPECT_EQ(cell[0], 5);
+          EXPECT_TRUE(cell[1] == 10 || cell[1] == 11) << cell;
+        }
+      }
+      EXPECT_EQ(detections, 1) << name;
     }
     // Everything but the wall-clock time repeats.
     for (const char* timing : {"compute_ms", "profile_ms"}) {

@@ -160,3 +160,62 @@ TEST(CensoredSample, RejectsMismatchedSizes) {
 
 }  // namespace
 }  // namespace volohm::core
+
+namespace volohm::core {
+namespace {
+
+// Two strata in which a and b are alike, but a is mostly in the fast one and
+// b in the slow one: pooled, a looks faster; within the strata it is not.
+Strata<std::vector<double>> SimpsonStrata() {
+  const std::vector<double> fast = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+  const std::vector<double> slow = {101, 102, 103, 104, 105, 106,
+                                    107, 108, 109, 110, 111, 112};
+  return {{fast, {3.5, 9.5}}, {{103.5, 109.5}, slow}};
+}
+
+TEST(VanElteren, SeesNoDifferenceWithinStrataWherePoolingDoes) {
+  std::vector<double> a, b;
+  for (const auto& [sa, sb] : SimpsonStrata()) {
+    a.insert(a.end(), sa.begin(), sa.end());
+    b.insert(b.end(), sb.begin(), sb.end());
+  }
+  EXPECT_LT(MannWhitneyU(a, b).p, 0.01);
+  const MannWhitneyResult r = VanElterenTest(SimpsonStrata());
+  EXPECT_GT(r.p, 0.8);
+  EXPECT_NEAR(r.prob_a_less, 0.5, 0.05);
+}
+
+// One stratum: Mann-Whitney's normal approximation without the continuity
+// correction.
+TEST(VanElteren, WithOneStratumIsMannWhitneyWithoutContinuity) {
+  const std::vector<double> a = {1.2, 3.4, 2.2, 5.0, 0.3, 2.2};
+  const std::vector<double> b = {4.1, 6.3, 2.2, 7.7, 5.5};
+  const MannWhitneyResult mw = MannWhitneyU(a, b);
+  const double z = std::abs(mw.u - 15.0) / std::sqrt(mw.variance);
+  const double p = std::erfc(z / std::sqrt(2.0));
+  const MannWhitneyResult r = VanElterenTest({{a, b}});
+  EXPECT_NEAR(r.p, p, 1e-12);
+  EXPECT_NEAR(r.prob_a_less, mw.prob_a_less, 1e-12);
+}
+
+TEST(StratifiedLogRank, SumsTheStrata) {
+  Strata<CensoredSample> strata;
+  for (const auto& [sa, sb] : SimpsonStrata()) {
+    strata.push_back({{sa, std::vector<bool>(sa.size(), true)},
+                      {sb, std::vector<bool>(sb.size(), true)}});
+  }
+  CensoredSample a, b;
+  for (const auto& [sa, sb] : strata) {
+    a.time.insert(a.time.end(), sa.time.begin(), sa.time.end());
+    a.observed.insert(a.observed.end(), sa.observed.begin(), sa.observed.end());
+    b.time.insert(b.time.end(), sb.time.begin(), sb.time.end());
+    b.observed.insert(b.observed.end(), sb.observed.begin(), sb.observed.end());
+  }
+  EXPECT_LT(LogRankTest(a, b).p, 0.01);
+  EXPECT_GT(StratifiedLogRankTest(strata).p, 0.5);
+  // One stratum is the plain test.
+  EXPECT_DOUBLE_EQ(StratifiedLogRankTest({{a, b}}).p, LogRankTest(a, b).p);
+}
+
+}  // namespace
+}  // namespace volohm::core

@@ -124,46 +124,83 @@ TEST(ChangeDetector, AddedBoxGivesOneBlockedEventAndItsRemovalAnUnblockedOne) {
   EXPECT_FALSE(events[0].cells[0].blocked);
 }
 
-// A sparse lidar turning in place sees a new box a voxel or two per scan:
-// without the evidence window the flip settles silently once it has held
-// for `persistence` insertions; with it, the evidence gathers into an event.
-TEST(ChangeDetector, SparseEvidenceGathersWithinTheWindow) {
-  const auto events_with_window = [](int window) {
+// A sparse lidar turning in place sees a new box a voxel or two per scan: the
+// flip holds for `persistence` insertions without enough evidence, then
+// waits, and the evidence that follows gathers into one event.
+TEST(ChangeDetector, SparseEvidenceGathersIntoOneEvent) {
+  Room room;
+  // Walls and box with faces 5 cm (2.5 noise SDs) inside their cells, so that
+  // no face smears into a neighbouring cell.
+  room.world = GroundTruthWorld();
+  room.world.AddBox({{0.0, 0.0, 0.0}, {0.95, 10.0, 1.0}});
+  room.world.AddBox({{9.05, 0.0, 0.0}, {10.0, 10.0, 1.0}});
+  room.world.AddBox({{0.0, 0.0, 0.0}, {10.0, 0.95, 1.0}});
+  room.world.AddBox({{0.0, 9.05, 0.0}, {10.0, 10.0, 1.0}});
+  room.lidar.beams = 36;  // 10 degrees: 0.7 m apart at the box
+  WorldModel model;
+  ChangeDetector detector(room.frame);
+  int scan = 0;
+  const auto observe = [&] {
+    room.pose.yaw = 0.04 * scan;  // a quarter of the beam spacing per scan
+    auto event = detector.Observe(model, model.Insert(room.Take()), scan);
+    ++scan;
+    return event;
+  };
+  for (int i = 0; i < 40; ++i) observe();
+  room.world.AddBox({{6.05, 5.05, 0.0}, {6.95, 5.95, 1.0}});
+  int events = 0;
+  for (int i = 0; i < 40; ++i) {
+    if (auto e = observe()) {
+      for (const auto& c : e->cells) {
+        EXPECT_EQ(c.cell, (core::Cell{5, 6}));
+        ++events;
+      }
+    }
+  }
+  EXPECT_EQ(events, 1);
+}
+
+// First sight of a static face is map refinement, not change. A box fills
+// cell (5, 6) but for a 15 cm strip along its bottom side; the robot first
+// drives rays along the strip, parallel to the face (the cell is known free
+// over a strip only), then sees the face from below. With the free-space rule
+// off, the face is an event; with it (the default), it is not.
+TEST(ChangeDetector, AStaticFaceSeenLateIsNoEvent) {
+  const auto events_with_fraction = [](double fraction) {
     Room room;
-    // Walls and box with faces 5 cm (2.5 noise SDs) inside their cells, so
-    // that no face smears into a neighbouring cell.
     room.world = GroundTruthWorld();
     room.world.AddBox({{0.0, 0.0, 0.0}, {0.95, 10.0, 1.0}});
     room.world.AddBox({{9.05, 0.0, 0.0}, {10.0, 10.0, 1.0}});
     room.world.AddBox({{0.0, 0.0, 0.0}, {10.0, 0.95, 1.0}});
     room.world.AddBox({{0.0, 9.05, 0.0}, {10.0, 10.0, 1.0}});
-    room.lidar.beams = 36;  // 10 degrees: 0.7 m apart at the box
+    room.world.AddBox({{6.05, 5.15, 0.0}, {6.95, 5.95, 1.0}});
+    room.lidar.beams = 720;
+    room.lidar.field_of_view = 0.02;  // a fan along the strip
     WorldModel model;
     ChangeDetectorOptions options;
-    options.evidence_window = window;
+    options.min_free_fraction = fraction;
     ChangeDetector detector(room.frame, options);
-    int scan = 0;
-    const auto observe = [&] {
-      room.pose.yaw = 0.04 * scan;  // a quarter of the beam spacing per scan
-      auto event = detector.Observe(model, model.Insert(room.Take()), scan);
-      ++scan;
-      return event;
-    };
-    for (int i = 0; i < 40; ++i) observe();
-    room.world.AddBox({{6.05, 5.05, 0.0}, {6.95, 5.95, 1.0}});
     int events = 0;
-    for (int i = 0; i < 40; ++i) {
-      if (auto e = observe()) {
-        for (const auto& c : e->cells) {
-          EXPECT_EQ(c.cell, (core::Cell{5, 6}));
-          ++events;
-        }
-      }
+    int scan = 0;
+    room.pose = {1.5, 5.08, 0.0};
+    for (int i = 0; i < 30; ++i, ++scan) {
+      events +=
+          detector.Observe(model, model.Insert(room.Take()), scan).has_value();
     }
+    EXPECT_EQ(events, 0) << "while the strip is learnt";
+    EXPECT_EQ(detector.state({5, 6}), CellState::kFree);
+    room.lidar.field_of_view = 2 * M_PI;
+    room.lidar.beams = 360;
+    room.pose = {6.5, 3.5, 0.0};
+    for (int i = 0; i < 30; ++i, ++scan) {
+      events +=
+          detector.Observe(model, model.Insert(room.Take()), scan).has_value();
+    }
+    EXPECT_EQ(detector.state({5, 6}), CellState::kBlocked);
     return events;
   };
-  EXPECT_EQ(events_with_window(0), 0);
-  EXPECT_EQ(events_with_window(ChangeDetectorOptions{}.evidence_window), 1);
+  EXPECT_EQ(events_with_fraction(0.0), 1);
+  EXPECT_EQ(events_with_fraction(ChangeDetectorOptions{}.min_free_fraction), 0);
 }
 
 TEST(CellFrame, MapsPointsToCells) {

@@ -105,7 +105,8 @@ TEST(SummarizeCompare, CountsCensoredRunsAsLowerBounds) {
       CompareSummaryToJson(s));
   EXPECT_THAT(
       [&] {
-        SummarizeCompare("x", navigation::ParseNavControllers("fixed"), records, 1);
+        SummarizeCompare("x", navigation::ParseNavControllers("fixed"), records,
+                         1);
       },
       ThrowsMessage<core::InputError>(HasSubstr("no controller 'fixed'")));
 }
@@ -119,13 +120,62 @@ TEST(SummarizeCompare, ComparesAgainstTheVolitionalLearnerAndThePlanner) {
     records.push_back(r);
   }
   const CompareSummary s = SummarizeCompare(
-      "x", navigation::ParseNavControllers("planner,fixed,volitional"), records, 1);
+      "x", navigation::ParseNavControllers("planner,fixed,volitional"), records,
+      1);
   ASSERT_EQ(s.comparisons.size(), 4u);  // 2 against volitional, 2 the planner
   EXPECT_EQ(s.comparisons[0].controller, "planner");
   EXPECT_EQ(s.comparisons[0].against, "volitional");
   EXPECT_DOUBLE_EQ(s.comparisons[0].probability_of_improvement, 1.0);
-  EXPECT_LT(s.comparisons[0].mann_whitney_p, 0.01);
+  EXPECT_LT(s.comparisons[0].van_elteren_p, 0.01);
   EXPECT_DOUBLE_EQ(s.comparisons[1].probability_of_improvement, 0.0);
+}
+
+// Every controller x scenario gets its own figures, and detection adds up:
+// precision over events, recall over changes (and those in range), false
+// alarms per 1,000 scans of the static world.
+TEST(SummarizeCompare, TabulatesEachScenarioAndDetection) {
+  std::vector<RunRecord> records;
+  for (int i = 0; i < 6; ++i) {
+    RunRecord r = Record(i, "planner", true, i < 3 ? 10 + i : 100 + i);
+    r.scenario_id = i < 3 ? "builtin:a" : "builtin:b";
+    ControllerOutcome& o = r.controllers[0];
+    o.changes = 1;
+    o.detected = i == 5 ? 0 : 1;  // b's last run missed it
+    o.in_range = i != 5;
+    o.detection_latency = i == 5 ? NAN : 2.0 * i;
+    o.repeats = 1;
+    o.false_alarms_after = i == 0 ? 2 : 0;
+    o.false_alarms_before = i == 1 ? 1 : 0;
+    o.scans_before = 100;
+    o.goal_distance = 12;
+    o.goal_optimum = 10;
+    records.push_back(r);
+  }
+  const CompareSummary s = SummarizeCompare(
+      "x", navigation::ParseNavControllers("planner"), records, 1);
+  ASSERT_EQ(s.scenarios.size(), 2u);
+  EXPECT_EQ(s.scenarios[0].id, "builtin:a");
+  EXPECT_EQ(s.scenarios[0].runs, 3);
+  EXPECT_DOUBLE_EQ(s.scenarios[0].controllers[0].time_median, 11);
+  EXPECT_DOUBLE_EQ(s.scenarios[1].controllers[0].time_median, 104);
+  const ControllerStats& all = s.controllers[0];
+  EXPECT_EQ(all.changes, 6);
+  EXPECT_EQ(all.detected, 5);
+  EXPECT_DOUBLE_EQ(all.recall(), 5.0 / 6);
+  EXPECT_DOUBLE_EQ(all.recall_in_range(), 1.0);
+  EXPECT_EQ(all.true_events, 11);     // 5 detections + 6 repeats
+  EXPECT_EQ(all.events, 11 + 2 + 1);  // and the false alarms
+  EXPECT_DOUBLE_EQ(all.false_alarm_rate(), 1000.0 * 1 / 600);
+  EXPECT_DOUBLE_EQ(all.latency_median, 4);  // 0, 2, 4, 6, 8
+  EXPECT_DOUBLE_EQ(all.goal_ratio_median, 1.2);
+  const nlohmann::json j = CompareSummaryToJson(s);
+  EXPECT_EQ(j["scenarios"]["builtin:b"]["controllers"]["planner"]["detection"]
+             ["detected"],
+            2);
+  const std::string text = FormatCompareReport(s);
+  EXPECT_NE(text.find("per scenario"), std::string::npos);
+  EXPECT_NE(text.find("builtin:b"), std::string::npos);
+  EXPECT_NE(text.find("0.83 (5/6)"), std::string::npos);
 }
 
 // A run killed after it created runs.jsonl but before the manifest (the old
