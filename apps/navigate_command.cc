@@ -82,12 +82,9 @@ void RunOne(const NavigateFlags& flags, const navigation::NavOptions& options,
             const std::string& out) {
   navigation::NavResult result;
   {
-    const int budget = options.EpisodeBudget();
-    core::Progress progress("navigate",
-                            static_cast<long>(options.controllers.size()) *
-                                (budget + options.scenario.timing.max_episodes),
-                            !flags.quiet);
-    result = navigation::RunNavigation(options, [&] { progress.Tick(); });
+    core::Progress progress("navigate", options.ProgressUnits(), !flags.quiet);
+    result = navigation::RunNavigation(
+        options, [&](long units) { progress.Tick(units); });
   }
   std::cout << navigation::FormatNavigateReport(result);
   if (out.empty()) return;

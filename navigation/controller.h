@@ -20,10 +20,10 @@ namespace volohm::navigation {
 class Controller {
  public:
   virtual ~Controller() = default;
-  // `progress()` is called after every episode (and planner step). `spec`
+  // `progress(units)` as RunNavigation's (navigation/run_navigation.h). `spec`
   // names the controller in the result.
-  virtual NavControllerResult Run(const NavController& spec,
-                                  const std::function<void()>& progress) = 0;
+  virtual NavControllerResult Run(
+      const NavController& spec, const std::function<void(long)>& progress) = 0;
 };
 
 }  // namespace volohm::navigation

@@ -43,7 +43,7 @@ LearnerController::LearnerController(const LearnerController& other)
 
 LearnerController::~LearnerController() = default;
 
-void LearnerController::Pretrain(const std::function<void()>& progress) {
+void LearnerController::Pretrain(const std::function<void(long)>& progress) {
   const double t0 = Now();
   const NavScenario& s = options_.scenario;
   const double optimal_before = OptimalLength(*world_);
@@ -60,13 +60,14 @@ void LearnerController::Pretrain(const std::function<void()>& progress) {
       break;
     }
   }
+  if (progress) progress(s.timing.max_episodes - result_.pre_episodes);
   agent_.OnMastery();
   result_.route_before = Centres(*world_, Greedy(initial).cells);
   pretrain_ms_ = Now() - t0;
 }
 
 NavControllerResult LearnerController::Run(
-    const NavController& spec, const std::function<void()>& progress) {
+    const NavController& spec, const std::function<void(long)>& progress) {
   const double t0 = Now();
   const NavScenario& s = options_.scenario;
   NavControllerResult& result = result_;
@@ -89,6 +90,7 @@ NavControllerResult LearnerController::Run(
     streak = route.IsShortestFor(result.optimal_length) ? streak + 1 : 0;
     result.hazards += record.outcome != "goal" && record.outcome != "truncated";
     if (streak >= s.timing.mastery_streak) {
+      if (progress) progress(budget - (p + 1));
       result.recovered = true;
       result.recovery_episodes = p + 1;
       result.recovery_time = world_->time() - change_time;
@@ -138,7 +140,7 @@ LearnerController::GreedyRoute LearnerController::Greedy(
 }
 
 NavEpisodeRecord LearnerController::RunEpisode(
-    Phase phase, const std::function<void()>& progress) {
+    Phase phase, const std::function<void(long)>& progress) {
   const bool after_change = phase == Phase::kAfterChange;
   const auto on_step = [&](int, int) {
     for (const mapping::OmEvent& event : env_->TakeEvents()) {
@@ -169,7 +171,7 @@ NavEpisodeRecord LearnerController::RunEpisode(
     result_.goal_distance = world_->odometer() - odometer_at_change_;
   }
   result_.episodes.push_back(record);
-  if (progress) progress();
+  if (progress) progress(1);
   return record;
 }
 

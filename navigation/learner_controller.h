@@ -42,12 +42,12 @@ class LearnerController : public Controller {
 
   // Before the change: episodes until mastery, within the scenario's
   // [min, max] pre-event episodes.
-  void Pretrain(const std::function<void()>& progress);
+  void Pretrain(const std::function<void(long)>& progress);
 
   // The change, then episodes until the greedy route is a shortest path of
   // the changed world `mastery_streak` times in a row, or the budget.
   NavControllerResult Run(const NavController& spec,
-                          const std::function<void()>& progress) override;
+                          const std::function<void(long)>& progress) override;
 
  protected:
   // At each Om event after the change, once the rule has seen it.
@@ -77,7 +77,7 @@ class LearnerController : public Controller {
   // cell, or off the grid.
   GreedyRoute Greedy(const core::Grid<uint8_t>& blocked) const;
   NavEpisodeRecord RunEpisode(Phase phase,
-                              const std::function<void()>& progress);
+                              const std::function<void(long)>& progress);
   // The states within `local_radius` cells (Chebyshev) of the event's.
   std::vector<int> StatesNear(const mapping::OmEvent& event) const;
 

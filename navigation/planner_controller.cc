@@ -25,7 +25,8 @@ bool ValidOnTruth(const std::vector<Eigen::Vector2d>& path, size_t from,
 }  // namespace
 
 NavControllerResult PlannerController::Run(
-    const NavController& controller, const std::function<void()>& progress) {
+    const NavController& controller,
+    const std::function<void(long)>& progress) {
   const NavOptions& options = options_;
   const double t0 = internal::Now();
   NavControllerResult result;
@@ -132,7 +133,6 @@ NavControllerResult PlannerController::Run(
       result.goal_distance = world.odometer() - odometer_at_change;
     }
     result.trajectory.push_back({world.time(), world.position(), -1});
-    if (progress) progress();
     if (move.outcome == MoveResult::Outcome::kArrived && stop == target) ++next;
     bool replanned = false;
     ++result.decisions;
@@ -163,6 +163,7 @@ NavControllerResult PlannerController::Run(
   result.belief_octree_after = internal::KeptBelief(options, world);
   internal::CopyFinalState(world, result);
   result.compute_ms = internal::Now() - t0;
+  if (progress) progress(budget);
   return result;
 }
 

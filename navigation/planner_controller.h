@@ -17,7 +17,7 @@ class PlannerController final : public Controller {
 
   // The planner's seed is derived from `spec.name`.
   NavControllerResult Run(const NavController& spec,
-                          const std::function<void()>& progress) override;
+                          const std::function<void(long)>& progress) override;
 
  private:
   NavOptions options_;

@@ -139,12 +139,26 @@ std::string NavOptions::ControllerList() const {
   return list;
 }
 
+long NavOptions::ProgressUnits() const {
+  long units = 0;
+  std::vector<std::string> rules;
+  for (const NavController& c : controllers) {
+    units += EpisodeBudget();
+    if (c.kind == NavControllerKind::kPlanner) continue;
+    if (std::find(rules.begin(), rules.end(), c.rule) == rules.end()) {
+      rules.push_back(c.rule);
+      units += scenario.timing.max_episodes;
+    }
+  }
+  return units;
+}
+
 int NavOptions::EpisodeBudget() const {
   return episodes > 0 ? episodes : scenario.episodes;
 }
 
 NavResult RunNavigation(const NavOptions& options,
-                        const std::function<void()>& progress) {
+                        const std::function<void(long)>& progress) {
   options.Validate();
   planning::SeedOmplProcess(options.seed);
   NavResult result;

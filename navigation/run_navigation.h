@@ -67,6 +67,9 @@ struct NavOptions {
   int EpisodeBudget() const;
   // "planner,learner,hybrid": the controllers' names, comma-separated.
   std::string ControllerList() const;
+  // The work RunNavigation reports through its progress callback: each
+  // rule's pre-training at most, and every controller's budget.
+  long ProgressUnits() const;
 
   // The keys of `navigate --config` and of the `config` block of its
   // summary.json (core/serialize.h); the scenario is not among them.
@@ -215,8 +218,10 @@ struct NavResult {
   std::vector<NavControllerResult> controllers;
 };
 
-// `progress()` is called after every episode (and planner step).
+// `progress(units)` reports work done, NavOptions::ProgressUnits() in all:
+// an episode is a unit; a phase that ends early (mastery, recovery) credits
+// the episodes it did not need; the planner's run counts as its budget.
 NavResult RunNavigation(const NavOptions& options,
-                        const std::function<void()>& progress = {});
+                        const std::function<void(long)>& progress = {});
 
 }  // namespace volohm::navigation

@@ -40,6 +40,7 @@ volohm_test(core_tests LIB volohm_core
   core/info_metrics_test.cc
   core/memory_budget_test.cc
   core/output_dir_test.cc
+  core/progress_test.cc
   core/parallel_test.cc
   core/rng_test.cc
   core/serialize_test.cc

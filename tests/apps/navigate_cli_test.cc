@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -21,6 +23,7 @@
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using volohm::testing::BoundedRun;
 using volohm::testing::CommandRun;
 using volohm::testing::Volohm;
@@ -127,6 +130,32 @@ INSTANTIATE_TEST_SUITE_P(Builtins, NavigateCliEndToEnd,
                          [](const auto& info) {
                            return std::string(info.param);
                          });
+
+// Off a terminal (stderr to a pipe here) a run writes a progress line per
+// interval with an ETA, and a last one whose count is the total.
+TEST(NavigateCli, WritesProgressLinesOffATerminal) {
+  ::setenv("VOLOHM_PROGRESS_SECONDS", "0.2", 1);
+  const CommandRun run =
+      Volohm("navigate --scenario builtin:frozenlake8x8 --data-dir " + kData);
+  ::unsetenv("VOLOHM_PROGRESS_SECONDS");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("elapsed, ETA "));
+  const size_t last = run.output.rfind("navigate: ");
+  ASSERT_NE(last, std::string::npos) << run.output;
+  long done = 0, total = 0;
+  ASSERT_EQ(std::sscanf(run.output.c_str() + last, "navigate: %ld/%ld (100%%)",
+                        &done, &total),
+            2)
+      << run.output.substr(last, 80);
+  EXPECT_EQ(done, total);
+  EXPECT_THAT(run.output.substr(last), HasSubstr("elapsed, done\n"));
+  // --quiet silences it.
+  ::setenv("VOLOHM_PROGRESS_SECONDS", "0.2", 1);
+  const CommandRun quiet = Volohm(
+      "navigate --quiet --scenario builtin:frozenlake8x8 --data-dir " + kData);
+  ::unsetenv("VOLOHM_PROGRESS_SECONDS");
+  EXPECT_THAT(quiet.output, Not(HasSubstr("navigate: ")));
+}
 
 // The `config` block of a summary, fed back through --config, repeats the
 // run; a flag given beside the file wins.
