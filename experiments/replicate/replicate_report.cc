@@ -47,7 +47,7 @@ std::string EpisodesTable(const ReplicateSummary& s, Criterion c,
                           PaperColumns paper) {
   const bool with_paper = paper == PaperColumns::kShown;
   std::vector<std::string> header = {
-      "agent", "n",      "mastered",     "converged", "censored", "mean",
+      "agent", "trials", "not mastered", "converged", "censored", "mean",
       "SD",    "median", "IQM [95% CI]", "MI bits",   "SampEn"};
   if (with_paper) {
     for (const char* h : {"| paper mean", "paper SD", "paper MI"})
@@ -58,7 +58,7 @@ std::string EpisodesTable(const ReplicateSummary& s, Criterion c,
     const auto& e = a.by(c);
     std::vector<std::string> row = {a.name,
                                     std::to_string(a.n),
-                                    std::to_string(a.mastered),
+                                    std::to_string(a.n - a.mastered),
                                     std::to_string(e.converged),
                                     std::to_string(e.censored),
                                     F(e.mean),
@@ -108,16 +108,21 @@ std::string FormatReplicateReport(const ReplicateResult& r,
   std::ostringstream out;
   out << Describe(r) << "\n\n";
   out << "Post-event episodes to convergence, " << CriterionName(c)
-      << " criterion (headline; censored runs count at the budget)\n"
+      << " criterion (headline; censored runs count at the budget; trials "
+         "that never mastered the map before the event enter no figure)\n"
       << EpisodesTable(s, c, PaperColumns::kShown) << "\n";
   out << "The same trials, " << CriterionName(Other(c)) << " criterion\n"
       << EpisodesTable(s, Other(c), PaperColumns::kLeftOut) << "\n";
   if (!s.comparisons.empty()) {
     out << "Comparisons, " << CriterionName(c)
-        << " criterion (d < 0: volitional needs fewer episodes)\n"
+        << " criterion: t and d of volitional minus the other agent "
+           "(negative: volitional needs fewer episodes)\n"
         << ComparisonTable(s, c) << "\n";
   }
-  out << "Paper claims (paper: 50 trials per agent; t(98) = 15.98, d = 3.18)\n";
+  out << "Paper claims (paper: 50 trials per agent; t(98) = 15.98, d = 3.18, "
+         "fixed minus volitional). A claim that one agent needs fewer "
+         "episodes holds only when Mann-Whitney and log-rank both say so at "
+         "p < 0.05\n";
   for (const auto& claim : s.claims) {
     out << "  [" << VerdictName(claim.verdict) << "] " << claim.statement
         << "\n      measured: " << claim.measured << "\n";

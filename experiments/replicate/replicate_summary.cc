@@ -24,6 +24,17 @@ core::CensoredSample CensoredOf(const std::vector<const TrialResult*>& trials,
   return sample;
 }
 
+// The trials that mastered the map before the event: a trial that never did
+// cannot re-converge, and enters no figure of the episodes (reported apart).
+std::vector<const TrialResult*> Mastered(
+    const std::vector<const TrialResult*>& trials) {
+  std::vector<const TrialResult*> mastered;
+  for (const auto* t : trials) {
+    if (t->mastered) mastered.push_back(t);
+  }
+  return mastered;
+}
+
 MeanSd SummarizeFinite(const std::vector<double>& values) {
   std::vector<double> finite;
   for (const double v : values) {
@@ -47,6 +58,12 @@ EpisodesSummary SummarizeEpisodeCounts(const core::CensoredSample& sample,
   s.n = static_cast<int>(x.size());
   for (const bool o : sample.observed) s.converged += o ? 1 : 0;
   s.censored = s.n - s.converged;
+  if (x.empty()) {  // no trial mastered the map: nothing to summarise
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    s.mean = s.sd = s.median = s.iqm = s.km_median = nan;
+    s.iqm_ci95 = {nan, nan};
+    return s;
+  }
   s.mean = core::Mean(x);
   s.sd = x.size() > 1 ? core::StandardDeviation(x, 1)
                       : std::numeric_limits<double>::quiet_NaN();
@@ -75,6 +92,11 @@ Comparison CompareEpisodeCounts(const core::CensoredSample& a,
     cmp.cohens_d = nan;
   }
   cmp.mi_welch = {nan, nan, nan};
+  if (a.time.empty() || b.time.empty()) {
+    cmp.mann_whitney = {nan, nan, nan, nan};
+    cmp.logrank = {nan, nan, nan, nan};
+    return cmp;
+  }
   cmp.mann_whitney = core::MannWhitneyU(a.time, b.time);
   cmp.logrank = core::LogRankTest(a, b);
   return cmp;
@@ -95,7 +117,8 @@ EpisodesSummary SummarizeEpisodes(const std::vector<const TrialResult*>& trials,
 
 Comparison CompareAgents(const ReplicateResult& result, const std::string& a,
                          const std::string& b, Criterion c) {
-  const auto ta = result.TrialsOf(a), tb = result.TrialsOf(b);
+  const auto ta = Mastered(result.TrialsOf(a)),
+             tb = Mastered(result.TrialsOf(b));
   Comparison cmp = CompareEpisodeCounts(CensoredOf(ta, c), CensoredOf(tb, c));
   cmp.a = a;
   cmp.b = b;
@@ -113,6 +136,16 @@ namespace {
 
 std::string Format(double v, int decimals = 2) {
   return core::Fixed(v, decimals);
+}
+
+// The rule for a claim that agent a needs fewer episodes than b (README,
+// "How a claim is judged"): both location tests agree, at kAlpha. Mann-Whitney
+// finds a's counts lower (P(a fewer) > 0.5) and the log-rank test finds a
+// converging sooner (more of its trials converge than expected). A difference
+// of means alone is not enough: one slow tail moves a mean, not a median.
+bool NeedsFewer(const Comparison& c) {
+  return c.mann_whitney.p < kAlpha && c.mann_whitney.prob_a_less > 0.5 &&
+         c.logrank.p < kAlpha && c.logrank.observed_a > c.logrank.expected_a;
 }
 
 std::vector<Claim> JudgeClaims(const ReplicateResult& result,
@@ -137,7 +170,12 @@ std::vector<Claim> JudgeClaims(const ReplicateResult& result,
   Claim mi{"volitional-more-coherent",
            "Volitional's policy is more coherent: MI 0.85 vs 0.78", "",
            Verdict::kNotTestable};
-  if (vol && fixed && vf) {
+  if (vol && fixed && vf && (vol->by(c).n == 0 || fixed->by(c).n == 0)) {
+    faster.measured = large.measured = mi.measured =
+        "no trial of " +
+        std::string(vol->by(c).n == 0 ? "volitional" : "fixed") +
+        " mastered the map before the event: nothing re-converges";
+  } else if (vol && fixed && vf) {
     const auto& v = vol->by(c);
     const auto& f = fixed->by(c);
     std::ostringstream m;
@@ -146,19 +184,21 @@ std::vector<Claim> JudgeClaims(const ReplicateResult& result,
       << ", Welch p = " << core::FormatPValue(vf->welch.p)
       << ", Mann-Whitney p = " << core::FormatPValue(vf->mann_whitney.p)
       << ", P(volitional faster) = " << Format(vf->mann_whitney.prob_a_less)
-      << label;
+      << ", log-rank p = " << core::FormatPValue(vf->logrank.p) << label;
     faster.measured = m.str();
-    faster.verdict = v.mean < f.mean && vf->welch.p < kAlpha
-                         ? Verdict::kSupported
-                         : Verdict::kNotSupported;
+    faster.verdict =
+        NeedsFewer(*vf) ? Verdict::kSupported : Verdict::kNotSupported;
     std::ostringstream e;
-    e << "t(" << Format(vf->student.df, 0) << ") = " << Format(-vf->student.t)
+    e << "t(" << Format(vf->student.df, 0) << ") = " << Format(vf->student.t)
       << ", p = " << core::FormatPValue(vf->student.p)
-      << ", d = " << Format(-vf->cohens_d) << " (positive: volitional faster)";
+      << ", d = " << Format(vf->cohens_d)
+      << " (volitional minus fixed: negative when volitional needs fewer; "
+         "the paper's 15.98 and 3.18 read -15.98 and -3.18 so)";
     large.measured = e.str();
-    large.verdict = -vf->cohens_d >= 0.8 && vf->student.p < kAlpha
-                        ? Verdict::kSupported
-                        : Verdict::kNotSupported;
+    large.verdict =
+        vf->cohens_d <= -0.8 && vf->student.p < kAlpha && NeedsFewer(*vf)
+            ? Verdict::kSupported
+            : Verdict::kNotSupported;
     std::ostringstream i;
     i << "MI " << Format(vol->mi_bits.mean, 3) << " vs "
       << Format(fixed->mi_bits.mean, 3)
@@ -178,18 +218,22 @@ std::vector<Claim> JudgeClaims(const ReplicateResult& result,
   Claim slow{"random-fails",
              "Random fails to converge consistently: mean 482.14 (SD 42.89)",
              "", Verdict::kNotTestable};
-  if (vol && fixed && random && vr) {
-    const Comparison rf = CompareAgents(result, "random", "fixed", c);
+  if (vol && fixed && random && vr &&
+      (vol->by(c).n == 0 || fixed->by(c).n == 0 || random->by(c).n == 0)) {
+    slow.measured = "an agent had no trial that mastered the map";
+  } else if (vol && fixed && random && vr) {
+    const Comparison fr = CompareAgents(result, "fixed", "random", c);
     const auto& r = random->by(c);
     std::ostringstream m;
     m << "Random mean " << Format(r.mean) << " with " << r.censored << "/"
-      << r.n << " censored; vs Volitional Welch p = "
-      << core::FormatPValue(vr->welch.p)
-      << ", vs Fixed p = " << core::FormatPValue(rf.welch.p) << label;
+      << r.n << " censored; vs Volitional Mann-Whitney p = "
+      << core::FormatPValue(vr->mann_whitney.p)
+      << " and log-rank p = " << core::FormatPValue(vr->logrank.p)
+      << ", vs Fixed " << core::FormatPValue(fr.mann_whitney.p) << " and "
+      << core::FormatPValue(fr.logrank.p) << label;
     slow.measured = m.str();
-    const bool slowest = r.mean > vol->by(c).mean &&
-                         r.mean > fixed->by(c).mean && vr->welch.p < kAlpha &&
-                         rf.welch.p < kAlpha;
+    // Volitional and fixed both need fewer episodes than random.
+    const bool slowest = NeedsFewer(*vr) && NeedsFewer(fr);
     slow.verdict = slowest ? Verdict::kSupported : Verdict::kNotSupported;
   } else {
     slow.measured = "needs the fixed, random and volitional agents";
@@ -301,7 +345,8 @@ ReplicateSummary Summarize(const ReplicateResult& result) {
   core::ParallelFor(2 * num_agents, options.threads, [&](int i) {
     const std::string& name = options.agents[i / 2];
     const Criterion c = i % 2 == 0 ? Criterion::kGreedy : Criterion::kBehaviour;
-    episodes[i] = SummarizeEpisodes(result.TrialsOf(name), c, options, name);
+    episodes[i] =
+        SummarizeEpisodes(Mastered(result.TrialsOf(name)), c, options, name);
   });
   for (int i = 0; i < num_agents; ++i) {
     const std::string& name = options.agents[i];
@@ -313,6 +358,7 @@ ReplicateSummary Summarize(const ReplicateResult& result) {
     double triggers = 0;
     for (const auto* t : trials) {
       a.mastered += t->mastered ? 1 : 0;
+      if (!t->mastered) continue;
       mi.push_back(t->mi_bits);
       sampen.push_back(t->sampen);
       triggers += t->triggers_after_event;

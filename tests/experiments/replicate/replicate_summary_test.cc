@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace volohm::replicate {
 namespace {
 
@@ -17,6 +19,7 @@ ReplicateResult Synthetic() {
     TrialResult v;
     v.agent = "volitional";
     v.trial = i;
+    v.mastered = true;
     v.behaviour = {true, 10 + i};
     v.greedy = {true, 8 + i};
     v.mi_bits = 1.0 + 0.01 * i;
@@ -25,6 +28,7 @@ ReplicateResult Synthetic() {
     TrialResult f;
     f.agent = "fixed";
     f.trial = i;
+    f.mastered = true;
     f.behaviour = i < 3 ? Convergence{true, 20 + i} : Convergence{false, 1000};
     f.greedy = {true, 30 + i};
     f.mi_bits = 0.5 + 0.01 * i;
@@ -45,6 +49,38 @@ TEST(ReplicateSummary, CountsCensoringAndSummarisesBothCriteria) {
   EXPECT_EQ(fixed->sampen.n,
             0);  // undefined SampEn values do not enter the mean
   EXPECT_EQ(s.Find("volitional")->sampen.n, 4);
+}
+
+// A trial that never mastered the map before the event cannot re-converge:
+// it is counted apart and enters no figure.
+TEST(ReplicateSummary, LeavesOutTrialsThatNeverMastered) {
+  ReplicateResult r = Synthetic();
+  TrialResult never;
+  never.agent = "fixed";
+  never.trial = 4;
+  never.mastered = false;
+  never.behaviour = never.greedy = {true, 1};
+  never.mi_bits = 9;
+  r.trials.push_back(never);
+  const auto s = Summarize(r);
+  const AgentSummary* fixed = s.Find("fixed");
+  EXPECT_EQ(fixed->n, 5);
+  EXPECT_EQ(fixed->mastered, 4);
+  EXPECT_EQ(fixed->behaviour.n, 4);
+  EXPECT_EQ(fixed->behaviour.converged, 3);
+  EXPECT_DOUBLE_EQ(fixed->greedy.median, 31.5);
+  EXPECT_NEAR(fixed->mi_bits.mean, 0.515, 1e-12);
+  // No trial of an agent mastered: its figures are empty, and the claims
+  // about it cannot be tested.
+  for (TrialResult& t : r.trials) {
+    if (t.agent == "volitional") t.mastered = false;
+  }
+  const auto none = Summarize(r);
+  EXPECT_EQ(none.Find("volitional")->behaviour.n, 0);
+  EXPECT_TRUE(std::isnan(none.Find("volitional")->behaviour.mean));
+  EXPECT_NE(none.claims[0].verdict, Verdict::kSupported);
+  EXPECT_NE(none.claims[0].measured.find("no trial of volitional"),
+            std::string::npos);
 }
 
 TEST(ReplicateSummary, ComparesVolitionalAgainstEachOtherAgentOnBothCriteria) {
