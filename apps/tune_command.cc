@@ -23,6 +23,8 @@ struct TuneFlags {
   int grid_search = -1;
   std::string config;
   std::string out;
+  double default_rate = 0;
+  bool write_anyway = false;
   bool quiet = false;
   bool force = false;
 };
@@ -34,6 +36,7 @@ int Run(const CLI::App& command, TuneFlags flags) {
   if (command.count("--trials")) o.trials = flags.trials;
   if (command.count("--grid-search")) o.grid_search = flags.grid_search;
   if (command.count("--config")) o.config = flags.config;
+  if (command.count("--default-rate")) o.default_rate = flags.default_rate;
   o.Validate();
   // --from's logs are read, and --out's summary.json would replace one.
   std::optional<core::OutputDir> out;
@@ -52,7 +55,10 @@ int Run(const CLI::App& command, TuneFlags flags) {
   progress.reset();
   std::cout << tune::FormatTuneReport(outcome);
   if (!flags.out.empty()) {
-    const auto written = WriteTuneOutputs(flags.out, outcome);
+    const auto written = WriteTuneOutputs(
+        flags.out, outcome,
+        outcome.recommended || flags.write_anyway ? TunedConfig::kWrite
+                                                  : TunedConfig::kLeaveOut);
     std::cout << "Wrote " << flags.out << "/";
     for (size_t i = 0; i < written.size(); ++i) {
       std::cout << (i ? ", " : "") << written[i];
@@ -111,6 +117,14 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
                   "held-out trials per arm (default, tuned, grid-best and, "
                   "on FrozenLake, entropy-matched); 0: no validation")
       ->capture_default_str();
+  cmd->add_option("--default-rate", flags->default_rate,
+                  "the default arm's decay rate, in --grid's units (default: "
+                  "the paper's factor 0.95, rate -ln 0.95 = 0.0513 per "
+                  "episode; for the exponential decay, 0.005 per step)");
+  cmd->add_flag("--write-anyway", flags->write_anyway,
+                "write tuned.json even when the tuned rate is not "
+                "recommended (the optimum not placed, or the held-out check "
+                "finds no improvement)");
   cmd->add_option("--model", flags->options.model,
                   "surface model: inverse-linear (a/x + b x + c) or "
                   "log-quadratic")

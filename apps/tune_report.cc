@@ -135,12 +135,15 @@ bool PlotFits(const std::string& dir, const tune::TuneOutcome& o,
 }  // namespace
 
 std::vector<std::string> WriteTuneOutputs(const std::string& dir,
-                                          const tune::TuneOutcome& outcome) {
+                                          const tune::TuneOutcome& outcome,
+                                          TunedConfig tuned) {
   core::EnsureDirectory(dir);
   std::vector<std::string> written;
-  core::WriteJsonAtomically(dir + "/tuned.json",
-                            tune::TunedConfigJson(outcome));
-  written.push_back("tuned.json");
+  if (tuned == TunedConfig::kWrite) {
+    core::WriteJsonAtomically(dir + "/tuned.json",
+                              tune::TunedConfigJson(outcome));
+    written.push_back("tuned.json");
+  }
   core::WriteJsonAtomically(dir + "/summary.json",
                             tune::TuneSummaryToJson(outcome));
   written.push_back("summary.json");
@@ -148,11 +151,17 @@ std::vector<std::string> WriteTuneOutputs(const std::string& dir,
   written.push_back("fits.csv");
   std::ostringstream md;
   md << "# volohm tune\n\nversion " << core::Version() << "\n\n```\n"
-     << tune::FormatTuneReport(outcome) << "```\n\n"
-     << "`tuned.json` (for `volohm replicate`, `navigate` or `compare "
-        "--config`):\n\n```json\n"
-     << tune::TunedConfigJson(outcome).dump(2) << "\n```\n\n"
-     << "Plots: `surface.png` (the data, the fitted model, the optimum and "
+     << tune::FormatTuneReport(outcome) << "```\n\n";
+  if (tuned == TunedConfig::kWrite) {
+    md << "`tuned.json` (for `volohm replicate`, `navigate` or `compare "
+          "--config`)"
+       << (outcome.recommended ? "" : ", written though not recommended")
+       << ":\n\n```json\n"
+       << tune::TunedConfigJson(outcome).dump(2) << "\n```\n\n";
+  } else {
+    md << "No `tuned.json`: " << outcome.caveat << ".\n\n";
+  }
+  md << "Plots: `surface.png` (the data, the fitted model, the optimum and "
         "its interval, the default), `entropy_fits.png` and "
         "`return_fits.png` (sample traces and their decay fits). Every fit "
         "is in `fits.csv` and `summary.json`.\n";

@@ -10,8 +10,13 @@
 
 namespace volohm::apps {
 
+// Whether tuned.json is among the files: only for a recommended rate
+// (tune::JudgeRecommendation) unless --write-anyway.
+enum class TunedConfig { kWrite, kLeaveOut };
+
 // Writes every file; returns the names written, in order.
 std::vector<std::string> WriteTuneOutputs(const std::string& dir,
-                                          const tune::TuneOutcome& outcome);
+                                          const tune::TuneOutcome& outcome,
+                                          TunedConfig tuned);
 
 }  // namespace volohm::apps

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 
 #include "core/check.h"
@@ -72,6 +73,8 @@ nlohmann::json Invocation(const TuneOptions& o, const SweepPlan& plan) {
           {"seed", o.seed},
           {"grid_search", plan.grid_search},
           {"validate", o.validate},
+          {"default_rate",
+           o.default_rate ? nlohmann::json(*o.default_rate) : nlohmann::json()},
           {"model", o.model},
           {"config", o.config.value_or("")},
           {"threads", o.threads}};
@@ -155,6 +158,21 @@ void TuneOptions::Validate() const {
   VOLOHM_THROW_UNLESS(
       validate >= 0 && validate <= kMaxTuneTrials,
       "--validate " << validate << ": expected 0 to " << kMaxTuneTrials);
+  VOLOHM_THROW_UNLESS(
+      !default_rate || (std::isfinite(*default_rate) && *default_rate > 0),
+      "--default-rate " << *default_rate << ": expected a rate > 0");
+  for (size_t i = 0; i < from.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      std::error_code ec_i, ec_j;
+      const auto a = std::filesystem::weakly_canonical(from[i], ec_i);
+      const auto b = std::filesystem::weakly_canonical(from[j], ec_j);
+      VOLOHM_THROW_UNLESS(
+          ec_i || ec_j || a != b,
+          "--from names one directory twice ('"
+              << from[j] << "' and '" << from[i]
+              << "'); its runs would count twice. Expected each once");
+    }
+  }
   VOLOHM_THROW_UNLESS(threads >= 1,
                       "--threads " << threads << ": expected >= 1");
   VOLOHM_THROW_UNLESS(agent == "volitional" || agent == "volitional-local",
@@ -188,7 +206,9 @@ TuneOutcome RunTune(const TuneOptions& o, const TuneHooks& hooks) {
   outcome.target = target ? target->label : outcome.data.kind + " logs";
   outcome.analysis = AnalyzeTune(outcome.data, analysis);
   outcome.tuned_rate = outcome.analysis.surface.optimum;
-  outcome.default_rate = outcome.data.base_rate;
+  learning::VolitionalOptions paper;  // the paper's factor 0.95
+  paper.decay = outcome.data.decay;
+  outcome.default_rate = o.default_rate.value_or(DecayRateOf(paper));
   if (plan.grid_search > 0) {
     outcome.grid_search =
         RunGridSearch(*target, plan, o, outcome.analysis.surface, hooks);
@@ -197,6 +217,7 @@ TuneOutcome RunTune(const TuneOptions& o, const TuneHooks& hooks) {
     outcome.grid_search.fit_evaluations = outcome.analysis.surface.runs;
   }
   if (o.validate > 0) outcome.validation = RunArms(*target, outcome, o, hooks);
+  JudgeRecommendation(outcome);
   outcome.invocation = Invocation(o, plan);
   outcome.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)

@@ -37,7 +37,11 @@ struct TuneOptions {
   std::optional<std::string> config;  // replicate's or navigate's keys
   std::string agent = "volitional";   // or volitional-local
   uint64_t seed = 1;  // the validation derives its held-out seed
-  int validate = 0;          // held-out trials per arm; 0: none
+  int validate = 0;   // held-out trials per arm; 0: none
+  // The default arm's rate, in the logged decay's units; unset: the paper's
+  // (factor 0.95, -ln 0.95 = 0.0513 per episode; for the additive decay,
+  // VolitionalOptions' rate).
+  std::optional<double> default_rate;
   std::string model = "inverse-linear";  // or log-quadratic
   int threads = 1;                       // results do not depend on it
   std::string data_dir = core::DefaultDataDir();

@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "core/csv_table.h"
 #include "core/json_file.h"
 #include "core/text_table.h"
 #include "core/version.h"
@@ -127,6 +128,29 @@ GridSearch SummarizeGridSearch(const TuneData& fine, const SurfaceFit& fitted) {
   return g;
 }
 
+void JudgeRecommendation(TuneOutcome& o) {
+  const SurfaceFit& f = o.analysis.surface;
+  const double low = f.groups.empty() ? NAN : f.groups.front().x;
+  const double high = f.groups.empty() ? NAN : f.groups.back().x;
+  std::ostringstream why;
+  if (!f.interior) {
+    why << "the fitted surface has no optimum inside the swept range ("
+        << f.note << ")";
+  } else if (!(f.optimum_ci.low >= low && f.optimum_ci.high <= high)) {
+    why << "the optimum is not placed: its 95% interval ["
+        << core::FormatDouble(f.optimum_ci.low) << ", "
+        << core::FormatDouble(f.optimum_ci.high)
+        << "] reaches beyond the swept range [" << core::FormatDouble(low)
+        << ", " << core::FormatDouble(high) << "]";
+  } else if (o.validation && o.validation->verdict != "better") {
+    why << "the held-out check finds the tuned rate " << o.validation->verdict
+        << (o.validation->verdict == "equal" ? " to" : " than")
+        << " the default";
+  }
+  o.caveat = why.str();
+  o.recommended = o.caveat.empty();
+}
+
 nlohmann::json TunedConfigJson(const TuneOutcome& o) {
   nlohmann::json volitional = {
       {"decay", core::NameOf(o.data.decay, learning::VolitionalDecayNames())}};
@@ -180,6 +204,9 @@ nlohmann::json TuneSummaryToJson(const TuneOutcome& o) {
       {"default_rate", o.default_rate},
       {"tuned_rate", o.tuned_rate},
       {"tuned", TunedConfigJson(o)},
+      {"default_rate", o.default_rate},
+      {"recommended", o.recommended},
+      {"caveat", o.caveat},
       {"wall_seconds", o.wall_seconds}};
   if (o.validation) {
     const Validation& v = *o.validation;
@@ -318,6 +345,15 @@ std::string FormatTuneReport(const TuneOutcome& o) {
                                  : " (Mann-Whitney p < 0.05)")
         << "\n";
   }
+  out << "\n"
+      << (o.recommended
+              ? "Recommended: the tuned rate (tuned.json)" +
+                    std::string(o.validation ? ""
+                                             : "; not checked on held-out "
+                                               "seeds (--validate N)")
+              : "Not recommended: " + o.caveat +
+                    ". No tuned.json is written unless --write-anyway asks")
+      << "\n";
   return out.str();
 }
 

@@ -29,11 +29,23 @@ struct TuneOutcome {
   TuneAnalysis analysis;
   GridSearch grid_search;
   std::optional<Validation> validation;
-  double default_rate = 0;    // lambda of the base configuration
-  double tuned_rate = 0;      // the surface's optimum over the swept range
+  // The default arm: the paper's factor 0.95 (its rate for the decay
+  // logged), unless TuneOptions::default_rate sets it.
+  double default_rate = 0;
+  double tuned_rate = 0;  // the surface's optimum over the swept range
+  // Whether the tuned rate can be recommended (Recommendation()), and if
+  // not, why.
+  bool recommended = false;
+  std::string caveat;
   nlohmann::json invocation;  // the options that ran, as resolved
   double wall_seconds = 0;
 };
+
+// Whether `outcome`'s tuned rate can be recommended: the surface placed its
+// optimum (inside the swept range, with a 95% interval inside it too) and
+// the held-out check, when it ran, found the tuned rate better than the
+// default. Sets `recommended` and `caveat` (why not; empty when it can).
+void JudgeRecommendation(TuneOutcome& outcome);
 
 // The fine grid's summary: groups by rate (unfitted), best, nearest rate.
 GridSearch SummarizeGridSearch(const TuneData& fine, const SurfaceFit& fitted);

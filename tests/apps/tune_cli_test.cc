@@ -36,7 +36,7 @@ class TuneCli : public ::testing::Test {
     out_ = new std::string(Temp("sweep"));
     const CommandRun run = Volohm(
         "tune --sweep --trials 8 --grid 0.01:0.5:5 --grid-search 10 "
-        "--validate 6 --quiet --out " +
+        "--validate 6 --write-anyway --quiet --out " +
         *out_);
     ASSERT_EQ(run.exit_code, 0) << run.output;
     output_ = new std::string(run.output);
@@ -159,9 +159,43 @@ TEST_F(TuneFromLogs, FitsTheLoggedRatesAndValidatesFromTheirConfig) {
   EXPECT_EQ(s["grid_search"]["evaluations"], 24);
   // Both agents' traces are fitted, the surface takes volitional's runs.
   EXPECT_EQ(s["entropy_rates"].size(), 2u);
-  EXPECT_NEAR(s["default_rate"].get<double>(), -std::log(0.7), 1e-9);
+  // The default arm is the paper's factor 0.95, whatever the logs' order.
+  EXPECT_NEAR(s["default_rate"].get<double>(), -std::log(0.95), 1e-9);
   EXPECT_EQ(s["validation"]["tuned"]["n"], 4);
+  // tuned.json only for a recommended rate; the report says why not.
+  EXPECT_EQ(std::filesystem::exists(out + "/tuned.json"),
+            s["recommended"].get<bool>());
+  if (!s["recommended"].get<bool>()) {
+    EXPECT_THAT(run.output, HasSubstr("Not recommended: "));
+    EXPECT_THAT(run.output, HasSubstr("unless --write-anyway asks"));
+    EXPECT_THAT(volohm::core::ReadTextFile(out + "/report.md", "report"),
+                HasSubstr("No `tuned.json`: "));
+  }
   std::filesystem::remove_all(out);
+}
+
+TEST_F(TuneFromLogs, TakesTheDefaultArmFromItsFlagAndRefusesADirectoryTwice) {
+  std::string reversed = " --from";
+  for (auto d = dirs_->rbegin(); d != dirs_->rend(); ++d) reversed += " " + *d;
+  const std::string a = Temp("order_a"), b = Temp("order_b");
+  ASSERT_EQ(
+      Volohm("tune --quiet --validate 2" + From() + " --out " + a).exit_code,
+      0);
+  ASSERT_EQ(Volohm("tune --quiet --validate 2 --default-rate 0.1" + reversed +
+                   " --out " + b)
+                .exit_code,
+            0);
+  EXPECT_NEAR(Json(a + "/summary.json")["default_rate"].get<double>(),
+              -std::log(0.95), 1e-9);
+  const nlohmann::json sb = Json(b + "/summary.json");
+  EXPECT_DOUBLE_EQ(sb["default_rate"].get<double>(), 0.1);
+  EXPECT_DOUBLE_EQ(sb["validation"]["default"]["rate"].get<double>(), 0.1);
+  std::filesystem::remove_all(a);
+  std::filesystem::remove_all(b);
+  const CommandRun twice =
+      Volohm("tune --quiet" + From() + " " + (*dirs_)[1] + "/");
+  EXPECT_EQ(twice.exit_code, 2);
+  EXPECT_THAT(twice.output, HasSubstr("--from names one directory twice"));
 }
 
 TEST_F(TuneFromLogs, RefusesTooFewRates) {

@@ -130,3 +130,60 @@ TEST(TuneAnalysis, RefusesRunsThatAreAllCensored) {
 
 }  // namespace
 }  // namespace volohm::tune
+
+namespace volohm::tune {
+namespace {
+
+// A surface over rates 0.01 .. 0.5 with its optimum at 0.05.
+TuneOutcome Placed() {
+  TuneOutcome o;
+  SurfaceFit& f = o.analysis.surface;
+  f.interior = true;
+  f.optimum = 0.05;
+  f.optimum_ci = {0.03, 0.08};
+  for (const double x : {0.01, 0.05, 0.1, 0.5}) {
+    SurfaceGroup g;
+    g.x = x;
+    f.groups.push_back(g);
+  }
+  return o;
+}
+
+// tune recommends only what it can place and what the held-out check finds
+// better than the default.
+TEST(JudgeRecommendation, RefusesAnOptimumNotPlacedOrNotBetter) {
+  TuneOutcome o = Placed();
+  JudgeRecommendation(o);
+  EXPECT_TRUE(o.recommended);
+  EXPECT_EQ(o.caveat, "");
+
+  o = Placed();
+  o.analysis.surface.optimum_ci = {1.6e-5, 6.3e3};
+  JudgeRecommendation(o);
+  EXPECT_FALSE(o.recommended);
+  EXPECT_THAT(o.caveat, ::testing::HasSubstr("the optimum is not placed"));
+
+  o = Placed();
+  o.analysis.surface.interior = false;
+  o.analysis.surface.note = "the minimum lies at the range's low end";
+  JudgeRecommendation(o);
+  EXPECT_FALSE(o.recommended);
+  EXPECT_THAT(o.caveat, ::testing::HasSubstr("no optimum inside"));
+
+  for (const char* verdict : {"equal", "worse"}) {
+    o = Placed();
+    o.validation = Validation();
+    o.validation->verdict = verdict;
+    JudgeRecommendation(o);
+    EXPECT_FALSE(o.recommended) << verdict;
+    EXPECT_THAT(o.caveat, ::testing::HasSubstr(verdict));
+  }
+  o = Placed();
+  o.validation = Validation();
+  o.validation->verdict = "better";
+  JudgeRecommendation(o);
+  EXPECT_TRUE(o.recommended);
+}
+
+}  // namespace
+}  // namespace volohm::tune
