@@ -11,6 +11,7 @@ add_executable(volohm
   strict_numbers.cc
   map_command.cc
   navigate_command.cc
+  navigate_map.cc
   navigate_replay.cc
   navigate_report.cc
   plan_command.cc

@@ -1,5 +1,7 @@
 #include "apps/compare_report.h"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -12,37 +14,52 @@
 namespace volohm::apps {
 namespace {
 
-// One gnuplot data block per controller: the Kaplan-Meier steps, starting
-// at (0, 1).
-std::string KaplanMeierData(const compare::CompareSummary& summary) {
+// The earliest time the log-time axes show: a tenth of the smallest
+// positive time, or 0.01 s.
+double FirstTime(const compare::CompareSummary& summary) {
+  double first = INFINITY;
+  for (const compare::ControllerStats& s : summary.controllers) {
+    for (const double t : s.time_values) {
+      if (t > 0) first = std::min(first, t);
+    }
+  }
+  return std::isfinite(first) ? first / 10 : 0.01;
+}
+
+// Two gnuplot data blocks per controller: the Kaplan-Meier steps from
+// (`first`, 1), then its censored runs at their censoring times (marks).
+std::string KaplanMeierData(const compare::CompareSummary& summary,
+                            double first) {
   std::ostringstream dat;
   for (const compare::ControllerStats& s : summary.controllers) {
-    dat << "# " << s.name << "\n0 1\n";
-    if (!s.times.time.empty()) {
-      for (const core::SurvivalStep& step : core::KaplanMeier(s.times).steps) {
-        dat << step.time << " " << step.survival << "\n";
-      }
+    dat << "# " << s.name << "\n" << first << " 1\n";
+    std::vector<core::SurvivalStep> steps;
+    if (!s.times.time.empty()) steps = core::KaplanMeier(s.times).steps;
+    for (const core::SurvivalStep& step : steps) {
+      dat << std::max(step.time, first) << " " << step.survival << "\n";
     }
+    dat << "\n\n# " << s.name << ", censored\n";
+    bool any = false;
+    for (const core::SurvivalStep& step : steps) {
+      if (step.censored == 0) continue;
+      dat << std::max(step.time, first) << " " << step.survival << "\n";
+      any = true;
+    }
+    if (!any) dat << "NaN NaN\n";  // an empty block would end the file
     dat << "\n\n";
   }
   return dat.str();
 }
 
-// One column per controller, its times (censored ones at their censoring
-// time); missing cells are NaN.
+// One block per controller: its times, censored ones at their censoring
+// time (NaN when it has none).
 std::string BoxData(const compare::CompareSummary& summary) {
-  size_t rows = 0;
-  for (const auto& s : summary.controllers) {
-    rows = std::max(rows, s.time_values.size());
-  }
   std::ostringstream dat;
-  for (size_t i = 0; i < rows; ++i) {
-    for (const auto& s : summary.controllers) {
-      dat << (i < s.time_values.size() ? std::to_string(s.time_values[i])
-                                       : std::string("NaN"))
-          << " ";
-    }
-    dat << "\n";
+  for (const auto& s : summary.controllers) {
+    dat << "# " << s.name << "\n";
+    for (const double t : s.time_values) dat << std::max(t, 1e-3) << "\n";
+    if (s.time_values.empty()) dat << "NaN\n";
+    dat << "\n\n";
   }
   return dat.str();
 }
@@ -67,49 +84,71 @@ std::vector<std::string> WriteCompareOutputs(
   WriteSummaryJson(dir, compare::CompareSummaryToJson(summary), config);
   written.push_back("summary.json");
 
-  std::ostringstream md;
-  md << "# volohm compare\n\nversion " << core::Version() << "\n\n```\n"
-     << compare::FormatCompareReport(summary)
-     << "```\n\nFiles: `summary.json`, `runs.jsonl` (one line per run), "
-        "`manifest.json` (what the sweep is, for --resume and --merge), "
-        "`recovery_km.png` (share of runs not yet recovered against "
-        "simulated time after the change), `recovery_box.png` (time to "
-        "recover; runs that did not recover at the time they ran).\n";
-  core::WriteFileAtomically(dir + "/report.md", md.str());
-  written.push_back("report.md");
-
-  core::WriteFileAtomically(dir + "/recovery_km.dat", KaplanMeierData(summary));
+  const double first = FirstTime(summary);
+  core::WriteFileAtomically(dir + "/recovery_km.dat",
+                            KaplanMeierData(summary, first));
   std::ostringstream km;
-  km << "set title 'Kaplan-Meier: runs not yet recovered'\n"
-        "set xlabel 'simulated seconds after the change'\n"
-        "set ylabel 'share not recovered'\nset yrange [0:1.05]\n"
-        "set key outside right\nset grid\nplot ";
+  km << "set title 'Runs not yet recovered after the change (" << summary.runs
+     << " runs)'\n"
+     << "set xlabel 'simulated time since the change (s, log scale)'\n"
+        "set ylabel 'share of runs not recovered'\nset yrange [0:1.05]\n"
+        "set logscale x\nset xrange ["
+     << first << ":*]\nset key outside right\nset grid\nplot ";
   for (size_t i = 0; i < summary.controllers.size(); ++i) {
-    km << (i ? ", " : "") << "'recovery_km.dat' index " << i
+    km << (i ? ", " : "") << "'recovery_km.dat' index " << 2 * i
        << " using 1:2 with steps lw 2 lc " << i + 1 << " title '"
-       << summary.controllers[i].name << "'";
+       << summary.controllers[i].name << "', 'recovery_km.dat' index "
+       << 2 * i + 1 << " using 1:2 with points pt 2 ps 1.5 lc " << i + 1
+       << " notitle";
   }
-  if (core::RenderGnuplot(dir, "recovery_km", km.str() + "\n")) {
-    written.push_back("recovery_km.png");
-  }
+  km << ", NaN with points pt 2 ps 1.5 lc 'black' title 'censored (did not "
+        "recover)'";
+  const bool km_png = core::RenderGnuplot(dir, "recovery_km", km.str() + "\n");
 
   core::WriteFileAtomically(dir + "/recovery_box.dat", BoxData(summary));
   std::ostringstream box;
-  box << "set title 'time to recover'\nset ylabel 'simulated seconds'\n"
-         "set style data boxplot\nset style boxplot nooutliers\n"
-         "set style fill solid 0.3\nset key off\nset grid y\nset xtics (";
-  for (size_t i = 0; i < summary.controllers.size(); ++i) {
+  const size_t n = summary.controllers.size();
+  box << "set title 'Time to recover (runs that did not recover at the time "
+         "they ran)'\nset ylabel 'simulated seconds after the change (log "
+         "scale)'\nset logscale y\nset style data boxplot\n"
+         "set style boxplot outliers pointtype 7\nset style fill solid 0.3\n"
+         "set key off\nset grid y\nset xrange [0.5:"
+      << n + 0.5 << "]\nset xtics (";
+  for (size_t i = 0; i < n; ++i) {
     box << (i ? ", " : "") << "'" << summary.controllers[i].name << "' "
         << i + 1;
   }
   box << ")\nplot ";
-  for (size_t i = 0; i < summary.controllers.size(); ++i) {
-    box << (i ? ", " : "") << "'recovery_box.dat' using (" << i + 1
-        << "):" << i + 1 << " lc " << i + 1;
+  for (size_t i = 0; i < n; ++i) {
+    box << (i ? ", " : "") << "'recovery_box.dat' index " << i << " using ("
+        << i + 1 << "):1 lc " << i + 1;
   }
-  if (core::RenderGnuplot(dir, "recovery_box", box.str() + "\n")) {
+  const bool box_png =
+      core::RenderGnuplot(dir, "recovery_box", box.str() + "\n");
+
+  std::ostringstream md;
+  md << "# volohm compare\n\nversion " << core::Version() << "\n\n```\n"
+     << compare::FormatCompareReport(summary)
+     << "```\n\nFiles: `summary.json`, `runs.jsonl` (one line per run), "
+        "`manifest.json` (what the sweep is, for --resume and --merge)";
+  if (km_png) {
+    md << ", `recovery_km.png` (share of runs not yet recovered against "
+          "simulated time after the change, log scale; crosses mark runs "
+          "that did not recover)";
+    written.push_back("recovery_km.png");
+  }
+  if (box_png) {
+    md << ", `recovery_box.png` (time to recover; runs that did not recover "
+          "at the time they ran)";
     written.push_back("recovery_box.png");
   }
+  if (!km_png || !box_png) {
+    md << "; the plots' gnuplot scripts (`*.gp`) and data are beside them "
+          "(gnuplot is not installed or failed)";
+  }
+  md << ".\n";
+  core::WriteFileAtomically(dir + "/report.md", md.str());
+  written.push_back("report.md");
   return written;
 }
 

@@ -87,14 +87,48 @@ bool PlotSurface(const std::string& dir, const tune::TuneOutcome& o) {
   return core::RenderGnuplot(dir, "surface", gp.str());
 }
 
+// Traces of 0/1 returns: up to kSampleTraces of them, as the success rate
+// over the last kSuccessWindow episodes, with nothing fitted.
+bool PlotSuccessRates(const std::string& dir,
+                      const std::vector<const TraceFit*>& traces) {
+  std::vector<const TraceFit*> shown;
+  const size_t n = std::min<size_t>(kSampleTraces, traces.size());
+  for (size_t i = 0; i < n; ++i) shown.push_back(traces[i * traces.size() / n]);
+  std::ostringstream dat;
+  for (const TraceFit* f : shown) {
+    dat << "# " << f->source << "\n";
+    for (size_t i = 0; i < f->y.size(); ++i) dat << i << " " << f->y[i] << "\n";
+    dat << "\n\n";
+  }
+  core::WriteFileAtomically(dir + "/return_fits.dat", dat.str());
+  std::ostringstream gp;
+  gp << "set title 'Success after the event: " << shown.size() << " of "
+     << traces.size() << " traces (returns are 0 or 1, so none is fitted)'\n"
+     << "set xlabel 'episodes since the event'\nset ylabel 'success rate over "
+        "the last "
+     << tune::kSuccessWindow
+     << " episodes'\nset yrange [-0.05:1.05]\nset grid\nset key outside "
+        "right\nplot ";
+  for (size_t k = 0; k < shown.size(); ++k) {
+    gp << (k ? ", " : "") << "'return_fits.dat' index " << k
+       << " using 1:2 with steps lw 2 lc " << k + 1 << " title '"
+       << shown[k]->agent << " " << k + 1 << "'";
+  }
+  gp << "\n";
+  return core::RenderGnuplot(dir, "return_fits", gp.str());
+}
+
 // `curve`'s fits: up to kSampleTraces identifiable ones of the tuned agent
 // (spread over the list), their points and fitted curves.
 bool PlotFits(const std::string& dir, const tune::TuneOutcome& o,
               const std::string& curve) {
-  std::vector<const TraceFit*> pool;
+  std::vector<const TraceFit*> pool, binary;
   for (const TraceFit& f : o.analysis.fits) {
-    if (f.curve == curve && f.fitted && f.fit.identifiable) pool.push_back(&f);
+    if (f.curve != curve) continue;
+    if (f.fitted && f.fit.identifiable) pool.push_back(&f);
+    if (f.binary && f.agent == o.data.agent) binary.push_back(&f);
   }
+  if (pool.empty() && !binary.empty()) return PlotSuccessRates(dir, binary);
   if (pool.empty()) return false;
   std::vector<const TraceFit*> shown;
   for (int i = 0; i < kSampleTraces && i < static_cast<int>(pool.size()); ++i) {
@@ -161,15 +195,32 @@ std::vector<std::string> WriteTuneOutputs(const std::string& dir,
   } else {
     md << "No `tuned.json`: " << outcome.caveat << ".\n\n";
   }
-  md << "Plots: `surface.png` (the data, the fitted model, the optimum and "
-        "its interval, the default), `entropy_fits.png` and "
-        "`return_fits.png` (sample traces and their decay fits). Every fit "
-        "is in `fits.csv` and `summary.json`.\n";
+  std::vector<std::string> plots;
+  if (PlotSurface(dir, outcome)) {
+    plots.push_back(
+        "`surface.png` (the data, the fitted model, the optimum "
+        "and its interval, the default)");
+    written.push_back("surface.png");
+  }
+  if (PlotFits(dir, outcome, "entropy")) {
+    plots.push_back("`entropy_fits.png` (sample traces and their decay fits)");
+    written.push_back("entropy_fits.png");
+  }
+  if (PlotFits(dir, outcome, "return")) {
+    plots.push_back(
+        "`return_fits.png` (sample traces and their decay fits, or their "
+        "success rate when the returns are 0 or 1)");
+    written.push_back("return_fits.png");
+  }
+  md << "Plots: ";
+  for (size_t i = 0; i < plots.size(); ++i) md << (i ? ", " : "") << plots[i];
+  if (plots.empty()) {
+    md << "none rendered (gnuplot is not installed; the `*.gp` scripts and "
+          "their data are here)";
+  }
+  md << ". Every fit is in `fits.csv` and `summary.json`.\n";
   core::WriteFileAtomically(dir + "/report.md", md.str());
   written.push_back("report.md");
-  if (PlotSurface(dir, outcome)) written.push_back("surface.png");
-  if (PlotFits(dir, outcome, "entropy")) written.push_back("entropy_fits.png");
-  if (PlotFits(dir, outcome, "return")) written.push_back("return_fits.png");
   return written;
 }
 

@@ -33,6 +33,29 @@ TraceFit FitCurve(const TuneTrace& trace, const std::string& curve,
   return f;
 }
 
+bool IsBinary(const std::vector<double>& y) {
+  return !y.empty() && std::all_of(y.begin(), y.end(),
+                                   [](double v) { return v == 0 || v == 1; });
+}
+
+// A trace of 0/1 returns: its success rate over the last kSuccessWindow
+// episodes, shown, not fitted.
+TraceFit SuccessRate(const TuneTrace& trace) {
+  TraceFit f;
+  f.source = trace.source;
+  f.agent = trace.agent;
+  f.curve = "return";
+  f.binary = true;
+  f.skipped = "returns are 0 or 1: the success rate is shown, not fitted";
+  double sum = 0;
+  for (size_t i = 0; i < trace.returns.size(); ++i) {
+    sum += trace.returns[i];
+    if (i >= kSuccessWindow) sum -= trace.returns[i - kSuccessWindow];
+    f.y.push_back(sum / std::min<size_t>(i + 1, kSuccessWindow));
+  }
+  return f;
+}
+
 // The entropy decays from its peak: a triggered spike comes some episodes
 // after the event. The peak is sought in the first half of the trace.
 int PeakIndex(const std::vector<double>& y) {
@@ -95,7 +118,10 @@ TuneAnalysis AnalyzeTune(const TuneData& data,
           entropy[i] = FitCurve(trace, "entropy", trace.entropy,
                                 PeakIndex(trace.entropy), options.decay);
         }
-        returns[i] = FitCurve(trace, "return", trace.returns, 0, options.decay);
+        returns[i] =
+            IsBinary(trace.returns)
+                ? SuccessRate(trace)
+                : FitCurve(trace, "return", trace.returns, 0, options.decay);
       });
   a.fit_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)

@@ -23,7 +23,13 @@ struct TraceFit {
   std::string skipped;  // why not, when not fitted (too few points, ...)
   DecayFit fit;
   std::vector<double> y;  // the fitted points, from `start`
+  // The returns were all 0 or 1 (success or not): a decay curve through
+  // them means nothing, so `y` is the success rate over the last
+  // kSuccessWindow episodes and nothing is fitted.
+  bool binary = false;
 };
+
+inline constexpr int kSuccessWindow = 5;
 
 struct EntropyRate {
   std::string agent;

@@ -138,10 +138,9 @@ void JudgeRecommendation(TuneOutcome& o) {
         << f.note << ")";
   } else if (!(f.optimum_ci.low >= low && f.optimum_ci.high <= high)) {
     why << "the optimum is not placed: its 95% interval ["
-        << core::FormatDouble(f.optimum_ci.low) << ", "
-        << core::FormatDouble(f.optimum_ci.high)
-        << "] reaches beyond the swept range [" << core::FormatDouble(low)
-        << ", " << core::FormatDouble(high) << "]";
+        << Sig(f.optimum_ci.low) << ", " << Sig(f.optimum_ci.high)
+        << "] reaches beyond the swept range [" << Sig(low) << ", " << Sig(high)
+        << "]";
   } else if (o.validation && o.validation->verdict != "better") {
     why << "the held-out check finds the tuned rate " << o.validation->verdict
         << (o.validation->verdict == "equal" ? " to" : " than")
@@ -249,16 +248,26 @@ std::string FormatTuneReport(const TuneOutcome& o) {
   } else {
     out << rates.Render();
   }
-  int fitted = 0, identifiable = 0, total = 0;
+  int fitted = 0, identifiable = 0, total = 0, binary = 0;
   for (const TraceFit& f : o.analysis.fits) {
     if (f.curve != "return") continue;
     ++total;
+    binary += f.binary;
     fitted += f.fitted;
     identifiable += f.fitted && f.fit.identifiable;
   }
   out << "Return recovery fits: " << identifiable << " of " << total
-      << " traces identifiable (" << total - fitted << " too short to fit); "
-      << Fixed(o.analysis.fit_seconds * 1e3, 1) << " ms for all fits\n\n";
+      << " traces identifiable (" << total - fitted - binary
+      << " too short to fit";
+  if (binary > 0) {
+    out << "; " << binary
+        << " not fitted: their returns are 0 or 1, success or not, and a "
+           "decay curve through them would mean nothing (return_fits.png "
+           "shows the success rate over the last "
+        << kSuccessWindow << " episodes)";
+  }
+  out << "); " << Fixed(o.analysis.fit_seconds * 1e3, 1)
+      << " ms for all fits\n\n";
 
   out << "Response surface (" << SurfaceModelName(s.model) << "), weighted "
       << "least squares on the means of " << s.runs << " runs (" << s.censored
