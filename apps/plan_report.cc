@@ -1,10 +1,12 @@
 #include "apps/plan_report.h"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "core/atomic_file.h"
 #include "core/csv_table.h"
+#include "core/gnuplot.h"
 #include "core/json_file.h"
 #include "core/text_table.h"
 #include "core/version.h"
@@ -34,6 +36,60 @@ core::Rgb PlannerColour(size_t index) {
                                        {44, 160, 44},   {255, 127, 14},
                                        {148, 103, 189}, {140, 86, 75}};
   return kPalette[index % (sizeof(kPalette) / sizeof(kPalette[0]))];
+}
+
+// "#d62728": a colour as gnuplot takes it.
+std::string Hex(core::Rgb c) {
+  char text[8];
+  std::snprintf(text, sizeof text, "#%02x%02x%02x", c.r, c.g, c.b);
+  return text;
+}
+
+// paths.png: the raster of the map and its paths (`picture`) under metre
+// axes, with a title and a legend naming each planner's colour. Without
+// gnuplot, the raster alone. Returns whether the legend was drawn.
+bool WritePathsFigure(const std::string& dir, const planning::PlanRun& run,
+                      const mapping::TopDownPicture& picture) {
+  const std::string raster = "paths_data/map_and_paths.png";
+  core::EnsureDirectory(dir + "/paths_data");
+  picture.image.WritePng(dir + "/" + raster);
+  const mapping::TopDownMap& map = picture.map;
+  const double width = map.cells.cols() * map.cell_size;
+  const double height = map.cells.rows() * map.cell_size;
+  const double m_per_px = map.cell_size / picture.scale;
+  // The raster is drawn as `volohm map render` draws the map: north up for
+  // scanned maps (y up), row 0 on top for grids (y down).
+  const bool y_down = !mapping::RowZeroIsSouth(map.format);
+  std::ostringstream gp;
+  gp << "set title 'volohm plan: " << run.problems.size() << " problems, "
+     << run.options.planners.size()
+     << " planner(s), paths coloured by planner' font ',12'\n"
+     << "set size ratio -1\nset xlabel 'x (m)'\nset ylabel 'y (m)"
+     << (y_down ? ", row 0 on top as in the map" : "") << "'\n"
+     << "set xrange [" << map.origin.x() << ":" << map.origin.x() + width
+     << "]\n";
+  if (y_down) {
+    gp << "set yrange [" << map.origin.y() + height << ":" << map.origin.y()
+       << "]\n";
+  } else {
+    gp << "set yrange [" << map.origin.y() << ":" << map.origin.y() + height
+       << "]\n";
+  }
+  gp << "set key outside right\nset tics out\nplot '" << raster
+     << "' binary filetype=png" << (y_down ? " flipy" : "")
+     << " dx=" << m_per_px << " dy=" << m_per_px << " origin=("
+     << map.origin.x() << "," << map.origin.y() << ") with rgbimage notitle";
+  for (size_t p = 0; p < run.options.planners.size(); ++p) {
+    gp << ", NaN with lines lw 3 lc rgb '" << Hex(PlannerColour(p))
+       << "' title '" << PlannerKindName(run.options.planners[p]) << "'";
+  }
+  gp << ", NaN with points pt 7 lc rgb '#00a000' title 'start', NaN with "
+        "points pt 7 lc rgb '#c800c8' title 'goal'\n";
+  const int w = 1000, h = static_cast<int>(std::clamp(
+                          800 * height / width + 120, 300.0, 1000.0));
+  if (core::RenderGnuplot(dir, "paths", gp.str(), w, h)) return true;
+  picture.image.WritePng(dir + "/paths.png");
+  return false;
 }
 
 }  // namespace
@@ -98,7 +154,7 @@ void WritePlanOutputs(const std::string& dir, const planning::PlanRun& run) {
     picture.image.DrawDisc(s.x(), s.y(), 2 * stroke, {0, 160, 0});
     picture.image.DrawDisc(g.x(), g.y(), 2 * stroke, {200, 0, 200});
   }
-  picture.image.WritePng(dir + "/paths.png");
+  const bool legend = WritePathsFigure(dir, run, picture);
 
   std::ostringstream md;
   md << "# volohm plan\n\nversion " << core::Version() << "\n\n```\n"
@@ -106,7 +162,8 @@ void WritePlanOutputs(const std::string& dir, const planning::PlanRun& run) {
      << "Files: `results.csv` (one row per problem and planner), "
         "`paths.csv` (their waypoints, world metres), "
         "`summary.json` (the configuration and the figures above), "
-        "`paths.png` (the map, the paths, starts green and goals magenta)"
+        "`paths.png` (the map, the paths coloured by planner"
+     << (legend ? " with a legend" : "") << ", starts green and goals magenta)"
      << (run.benchmark_log.empty()
              ? ""
              : ", `" + run.benchmark_log +

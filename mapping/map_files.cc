@@ -23,12 +23,6 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// Octrees and map_server maps keep row 0 at the lowest y, and are drawn
-// north up; the grids' row 0 is their first line, drawn at the top.
-bool RowZeroIsSouth(MapFormat format) {
-  return format == MapFormat::kOctree || format == MapFormat::kMapServer;
-}
-
 // A map_server map as a top-down map in metres (its pixels the cells).
 TopDownMap MapServerTopDown(const std::string& path) {
   MapServerMap server = LoadMapServerMap(path);

@@ -19,6 +19,12 @@ namespace volohm::mapping {
 enum class MapFormat { kFrozenLake, kMovingAi, kOctree, kMapServer };
 const char* MapFormatName(MapFormat format);
 
+// Octrees and map_server maps keep row 0 at the lowest y, and are drawn
+// north up; the grids' row 0 is their first line, drawn at the top.
+inline bool RowZeroIsSouth(MapFormat format) {
+  return format == MapFormat::kOctree || format == MapFormat::kMapServer;
+}
+
 // By name and extension: "4x4"/"8x8" and other text files are FrozenLake,
 // `.map` is Moving AI, `.bt`/`.ot` are octrees, `.yaml` a ROS map_server map
 // (mapping/map_server.h).
