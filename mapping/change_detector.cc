@@ -81,8 +81,6 @@ ChangeDetector::ChangeDetector(const CellFrame& frame,
   reported_ =
       core::Grid<CellState>(frame_.rows, frame_.cols, CellState::kUnknown);
   known_since_ = core::Grid<long>(frame_.rows, frame_.cols, 0);
-  occupied_since_ = core::Grid<int>(frame_.rows, frame_.cols, 0);
-  freed_since_ = core::Grid<int>(frame_.rows, frame_.cols, 0);
   free_seen_ = core::Grid<long>(frame_.rows, frame_.cols, 0);
 }
 
@@ -115,47 +113,56 @@ ChangeDetector::Measurement ChangeDetector::Measure(const WorldModel& model,
 void ChangeDetector::Settle(int index, CellState state) {
   reported_[index] = state;
   if (state != CellState::kFree) free_seen_[index] = 0;
-  occupied_since_[index] = 0;
-  freed_since_[index] = 0;
+  occupied_since_.erase(index);
+  freed_since_.erase(index);
   pending_.erase(index);
+}
+
+uint64_t ChangeDetector::VoxelKey(const Eigen::Vector3d& centre,
+                                  double resolution) {
+  // 21 bits per axis: OctoMap's keys are 16 bits, so every voxel fits.
+  const auto axis = [&](double v) {
+    return static_cast<uint64_t>(std::llround(v / resolution - 0.5) +
+                                 (1 << 20)) &
+           ((uint64_t{1} << 21) - 1);
+  };
+  return axis(centre.x()) << 42 | axis(centre.y()) << 21 | axis(centre.z());
 }
 
 std::optional<OmEvent> ChangeDetector::Observe(const WorldModel& model,
                                                const VoxelChanges& changes,
                                                double time) {
-  // Per cell under a voxel of the height band: how many of its voxels turned
-  // occupied, and how many turned free. Cells that only learnt something new
-  // get zero counts.
-  struct Evidence {
-    int occupied = 0;
-    int freed = 0;
-  };
-  std::map<int, Evidence> touched;
+  // The cells under a voxel of the height band that changed, and per cell
+  // the distinct voxels that turned occupied, and free, since its state was
+  // set: a voxel that flickers with range noise counts once, however often
+  // it flips. Cells that only learnt something new are looked at too.
+  const double resolution = model.resolution();
+  std::set<int> touched;
   const auto touch = [&](const std::vector<Eigen::Vector3d>& voxels,
-                         int Evidence::*count) {
+                         VoxelSets* evidence) {
     for (const auto& v : voxels) {
       if (v.z() < frame_.z_min || v.z() > frame_.z_max) continue;
       const auto cell = frame_.CellAt(v.x(), v.y());
       if (!cell) continue;
-      Evidence& e = touched[reported_.Index(*cell)];
-      if (count != nullptr) ++(e.*count);
+      const int index = reported_.Index(*cell);
+      touched.insert(index);
+      if (evidence != nullptr)
+        (*evidence)[index].insert(VoxelKey(v, resolution));
     }
   };
-  touch(changes.occupied, &Evidence::occupied);
-  touch(changes.freed, &Evidence::freed);
+  touch(changes.occupied, &occupied_since_);
+  touch(changes.freed, &freed_since_);
   touch(changes.discovered, nullptr);
   touch(changes.newly_free, nullptr);
   for (const auto& [index, p] : pending_) {
-    if (!p.waiting) touched.emplace(index, Evidence{});
+    if (!p.waiting) touched.insert(index);
   }
 
   ++insertions_;
-  const double side = frame_.cell_size / model.resolution();
+  const double side = frame_.cell_size / resolution;
   const double free_needed = options_.min_free_fraction * side * side;
   OmEvent event;
-  for (const auto& [index, evidence] : touched) {
-    occupied_since_[index] += evidence.occupied;
-    freed_since_[index] += evidence.freed;
+  for (const int index : touched) {
     const CellState before = reported_[index];
     const Measurement m = Measure(model, reported_.CellOf(index), before);
     const CellState now = m.state;
@@ -167,8 +174,11 @@ std::optional<OmEvent> ChangeDetector::Observe(const WorldModel& model,
       if (pending != pending_.end()) pending_.erase(pending);
       continue;
     }
-    const int supporting = now == CellState::kBlocked ? occupied_since_[index]
-                                                      : freed_since_[index];
+    const VoxelSets& evidence =
+        now == CellState::kBlocked ? occupied_since_ : freed_since_;
+    const auto found = evidence.find(index);
+    const int supporting =
+        found == evidence.end() ? 0 : static_cast<int>(found->second.size());
     if (before == CellState::kUnknown) known_since_[index] = insertions_;
     const bool settled = insertions_ - known_since_[index] >= options_.settle;
     const bool face_seen_late = before == CellState::kFree &&

@@ -26,6 +26,8 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "core/grid.h"
@@ -58,9 +60,10 @@ struct ChangeDetectorOptions {
   int persistence = 2;
   // Insertions a cell must have been known before it can flip, >= 0.
   int settle = 5;
-  // Voxels of the cell that must have changed the same way since its state was
-  // last set, before a flip is an event, >= 1. Glancing rays and new viewpoints
-  // flip a voxel or two in cluttered scans; an obstacle's face flips many.
+  // Distinct voxels of the cell that must have changed the same way since its
+  // state was last set, before a flip is an event, >= 1. Glancing rays and new
+  // viewpoints flip a voxel or two in cluttered scans; an obstacle's face flips
+  // many.
   int min_changed_voxels = 5;
   // The share of one layer of a cell's voxels ((cell size / voxel size)^2)
   // that must have been known free at once before the cell turning blocked
@@ -121,10 +124,13 @@ class ChangeDetector {
   core::Grid<CellState> reported_;
   // The insertion at which each cell became known.
   core::Grid<long> known_since_;
-  // Voxels of each cell that turned occupied, and free, since its state was
-  // last set.
-  core::Grid<int> occupied_since_;
-  core::Grid<int> freed_since_;
+  // The distinct voxels of each cell that turned occupied, and free, since
+  // its state was last set (by cell index; a cell without evidence is not
+  // there).
+  using VoxelSets = std::unordered_map<int, std::unordered_set<uint64_t>>;
+  static uint64_t VoxelKey(const Eigen::Vector3d& centre, double resolution);
+  VoxelSets occupied_since_;
+  VoxelSets freed_since_;
   // The most voxels of each cell known free at once while it was free.
   core::Grid<long> free_seen_;
   long insertions_ = 0;

@@ -136,12 +136,20 @@ NavWorld::NavWorld(const NavScenario& scenario, uint64_t seed)
     }
   }
   // One box per obstacle cell, so that unblock events can remove theirs.
+  // Faces stand inside their cells towards every cell that is ever free, a
+  // cell an unblock event opens included, so that no face of a remaining
+  // wall lies on the opened cell's boundary.
   if (!scenario_.grid.empty()) {
     const core::Grid<uint8_t> blocked = TrueBlockedCells();
+    core::Grid<uint8_t> never_free = blocked;
+    for (const NavEvent& e : scenario_.events) {
+      if (e.kind != NavEvent::Kind::kUnblock) continue;
+      for (const core::Cell& cell : e.cells) never_free.at(cell) = 0;
+    }
     for (int r = 0; r < scenario_.rows; ++r) {
       for (int c = 0; c < scenario_.cols; ++c) {
         if (!blocked.at({r, c})) continue;
-        const int id = truth_.AddBox(CellObstacle({r, c}, blocked));
+        const int id = truth_.AddBox(CellObstacle({r, c}, never_free));
         if (IsUnblocked(scenario_, {r, c})) cell_boxes_.push_back({{r, c}, id});
       }
     }
