@@ -53,11 +53,11 @@ std::string KaplanMeierData(const compare::CompareSummary& summary,
 
 // One block per controller: its times, censored ones at their censoring
 // time (NaN when it has none).
-std::string BoxData(const compare::CompareSummary& summary) {
+std::string BoxData(const compare::CompareSummary& summary, double first) {
   std::ostringstream dat;
   for (const auto& s : summary.controllers) {
     dat << "# " << s.name << "\n";
-    for (const double t : s.time_values) dat << std::max(t, 1e-3) << "\n";
+    for (const double t : s.time_values) dat << std::max(t, first) << "\n";
     if (s.time_values.empty()) dat << "NaN\n";
     dat << "\n\n";
   }
@@ -105,7 +105,7 @@ std::vector<std::string> WriteCompareOutputs(
         "recover)'";
   const bool km_png = core::RenderGnuplot(dir, "recovery_km", km.str() + "\n");
 
-  core::WriteFileAtomically(dir + "/recovery_box.dat", BoxData(summary));
+  core::WriteFileAtomically(dir + "/recovery_box.dat", BoxData(summary, first));
   std::ostringstream box;
   const size_t n = summary.controllers.size();
   box << "set title 'Time to recover (runs that did not recover at the time "

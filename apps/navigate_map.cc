@@ -84,6 +84,9 @@ core::Image Raster(const NavResult& r, const NavControllerResult& c,
 // a learner, at the start of its next episode.
 Eigen::Vector2d PositionAtChange(const NavResult& r,
                                  const NavControllerResult& c) {
+  if (!std::isfinite(c.change_time)) {
+    return Eigen::Vector2d::Constant(NAN);  // no change: no mark
+  }
   if (c.controller.kind != navigation::NavControllerKind::kPlanner) {
     return r.start_point;
   }
@@ -205,6 +208,8 @@ bool WriteNavigateMap(const std::string& dir, const NavResult& r) {
       grid_world ? s.origin.y() + 0.95 * height : s.origin.y() + 0.05 * height;
   const double label_y =
       grid_world ? s.origin.y() + 0.90 * height : s.origin.y() + 0.10 * height;
+  // Scenario and controller names are text, not gnuplot's markup.
+  gp << "set termoption noenhanced\n";
   gp << "set multiplot layout " << (stacked ? n : 1) << ", "
      << (stacked ? 1 : n) << " title "
      << Quoted(s.name + ", seed " + std::to_string(r.options.seed) +

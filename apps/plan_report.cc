@@ -61,8 +61,8 @@ bool WritePathsFigure(const std::string& dir, const planning::PlanRun& run,
   // scanned maps (y up), row 0 on top for grids (y down).
   const bool y_down = !mapping::RowZeroIsSouth(map.format);
   std::ostringstream gp;
-  gp << "set title 'volohm plan: " << run.problems.size() << " problems, "
-     << run.options.planners.size()
+  gp << "set termoption noenhanced\nset title 'volohm plan: "
+     << run.problems.size() << " problems, " << run.options.planners.size()
      << " planner(s), paths coloured by planner' font ',12'\n"
      << "set size ratio -1\nset xlabel 'x (m)'\nset ylabel 'y (m)"
      << (y_down ? ", row 0 on top as in the map" : "") << "'\n"

@@ -30,8 +30,7 @@ Progress::Progress(std::string label, long total, bool enabled, std::FILE* out,
       shown_(enabled),
       terminal_(terminal),
       interval_(terminal ? 0.1 : interval_seconds),
-      start_(std::chrono::steady_clock::now()),
-      last_draw_(start_) {}
+      start_(std::chrono::steady_clock::now()) {}
 
 Progress::~Progress() {
   // A run that failed before its first tick leaves no line; off a terminal,
@@ -44,13 +43,22 @@ Progress::~Progress() {
 void Progress::Tick(long count) {
   const long done = done_.fetch_add(count) + count;
   if (!shown_) return;
-  const auto now = std::chrono::steady_clock::now();
+  const long long interval =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(interval_).count();
+  const auto since_start = [&] {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(
+               std::chrono::steady_clock::now() - start_)
+        .count();
+  };
   const bool last = terminal_ && done >= total_;
-  if (!last && now - last_draw_ < interval_) return;
+  if (!last && since_start() - last_draw_ns_.load() < interval) return;
   std::unique_lock<std::mutex> lock(draw_mutex_, std::try_to_lock);
   if (!lock.owns_lock()) return;
-  last_draw_ = now;
-  Draw(done, false);
+  // Another thread may have drawn meanwhile.
+  const long long now = since_start();
+  if (!last && now - last_draw_ns_.load() < interval) return;
+  last_draw_ns_.store(now);
+  Draw(done_.load(), false);
 }
 
 std::string Progress::Duration(double seconds) {

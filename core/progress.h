@@ -43,8 +43,10 @@ class Progress {
   std::atomic<long> done_{0};
   std::mutex draw_mutex_;
   std::chrono::steady_clock::time_point start_;
-  std::chrono::steady_clock::time_point last_draw_;
-  bool drawn_ = false;
+  // Nanoseconds from start_ to the last drawing: read by every Tick, written
+  // under draw_mutex_.
+  std::atomic<long long> last_draw_ns_{0};
+  bool drawn_ = false;  // under draw_mutex_ (and in the destructor)
 };
 
 }  // namespace volohm::core

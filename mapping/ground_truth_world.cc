@@ -172,7 +172,9 @@ core::Grid<uint8_t> GroundTruthWorld::CollisionGrid(
            c <= last(hi.x(), origin.x(), cols); ++c) {
         const Eigen::Vector2d centre =
             origin + Eigen::Vector2d(c + 0.5, r + 0.5) * h;
-        if (DistanceToRectangle(centre, lo, hi) < radius) grid.at({r, c}) = 1;
+        // A centre inside the obstacle collides whatever the radius.
+        const double d = DistanceToRectangle(centre, lo, hi);
+        if (d < radius || d == 0) grid.at({r, c}) = 1;
       }
     }
   };

@@ -78,7 +78,8 @@ class GroundTruthWorld {
   bool Collides(const Eigen::Vector2d& xy, double radius, double z_min,
                 double z_max) const;
 
-  // Collides at the centre of every cell of a grid whose cell (row, col)
+  // Collides at the centre of every cell of a grid (or the centre lies in an
+  // obstacle, for a radius of 0) whose cell (row, col)
   // covers x in [x0 + col h, x0 + (col + 1) h) and y in [y0 + row h, y0 +
   // (row + 1) h), `origin` = (x0, y0): 1 where it collides. Each obstacle is
   // drawn into the cells it reaches, so the cost grows with the obstacles'

@@ -89,6 +89,7 @@ NavDetection AttributeEvents(const NavScenario& scenario, double change_time,
     }
     if (event.verdict == kFalseAlarm) ++d.false_alarms_after;
     if (event.verdict == kRepeat) ++d.repeats;
+    if (event.verdict != kFalseAlarm) ++d.true_events;
   }
   return d;
 }

@@ -211,6 +211,7 @@ nlohmann::json NavigateSummaryJson(const NavResult& r) {
           {"missed", c.detection.missed()},
           {"latency", core::JsonNumber(c.detection.latency)},
           {"repeats", c.detection.repeats},
+          {"true_events", c.detection.true_events},
           {"false_alarms_before", c.detection.false_alarms_before},
           {"false_alarms_after", c.detection.false_alarms_after},
           {"scans_before_change", c.detection.scans_before},

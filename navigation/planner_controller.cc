@@ -107,6 +107,9 @@ NavControllerResult PlannerController::Run(
         // A moved goal is the task's change: the planner is told at once.
         goal = world.Centre(world.goal());
         replanner.MoveGoal(goal);
+        have_route = replan_from_here();
+        if (have_route) recovered_here(world.position(), 1);
+        continue;
       } else {
         // The change may have missed the route: nothing to recover from.
         recovered_here(world.position(), next);

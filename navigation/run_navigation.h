@@ -134,6 +134,9 @@ struct NavDetection {
   int missed() const { return changes - detected; }
   double latency = NAN;  // seconds from the change to its first detection
   int repeats = 0;       // later events that saw a change again
+  // Om events that saw a true change (detections and repeats; one event may
+  // detect several changes).
+  int true_events = 0;
   int false_alarms_before = 0;  // while the world was static
   int false_alarms_after = 0;
   long scans_before = 0;  // scans of the static world

@@ -147,6 +147,7 @@ RunRecord RunCompareRun(
     o.in_range = c.detection.in_range;
     o.detection_latency = c.detection.latency;
     o.repeats = c.detection.repeats;
+    o.true_events = c.detection.true_events;
     o.false_alarms_before = c.detection.false_alarms_before;
     o.false_alarms_after = c.detection.false_alarms_after;
     o.scans_before = c.detection.scans_before;
@@ -177,6 +178,7 @@ nlohmann::json RunRecordToJson(const RunRecord& r) {
           {"in_range", o.in_range},
           {"latency", core::JsonNumber(o.detection_latency)},
           {"repeats", o.repeats},
+          {"true_events", o.true_events},
           {"false_alarms_before", o.false_alarms_before},
           {"false_alarms_after", o.false_alarms_after},
           {"scans_before_change", o.scans_before}}}};
@@ -223,6 +225,7 @@ RunRecord RunRecordFromJson(const nlohmann::json& j,
       o.in_range = d.at("in_range").get<bool>();
       o.detection_latency = NumberOr(d, "latency");
       o.repeats = static_cast<int>(count("repeats"));
+      o.true_events = static_cast<int>(count("true_events"));
       o.false_alarms_before = static_cast<int>(count("false_alarms_before"));
       o.false_alarms_after = static_cast<int>(count("false_alarms_after"));
       o.scans_before = count("scans_before_change");

@@ -74,6 +74,7 @@ struct ControllerOutcome {
   bool in_range = false;
   double detection_latency = NAN;
   int repeats = 0;
+  int true_events = 0;  // Om events that saw the change
   int false_alarms_before = 0;
   int false_alarms_after = 0;
   long scans_before = 0;

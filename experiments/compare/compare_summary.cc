@@ -64,9 +64,8 @@ ControllerStats StatsOf(const navigation::NavController& controller,
       s.changes_in_range += o->changes;
       s.detected_in_range += o->detected;
     }
-    s.true_events += o->detected + o->repeats;
-    s.events += o->detected + o->repeats + o->false_alarms_before +
-                o->false_alarms_after;
+    s.true_events += o->true_events;
+    s.events += o->true_events + o->false_alarms_before + o->false_alarms_after;
     s.false_alarms_before += o->false_alarms_before;
     s.scans_before += o->scans_before;
     if (std::isfinite(o->detection_latency)) {

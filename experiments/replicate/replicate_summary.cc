@@ -367,7 +367,7 @@ ReplicateSummary Summarize(const ReplicateResult& result) {
     a.behaviour = episodes[2 * i + 1];
     a.mi_bits = SummarizeFinite(mi);
     a.sampen = SummarizeFinite(sampen);
-    a.triggers_after_event = trials.empty() ? 0 : triggers / trials.size();
+    a.triggers_after_event = a.mastered == 0 ? 0 : triggers / a.mastered;
     s.agents.push_back(a);
   }
   const bool has_volitional = s.Find("volitional") != nullptr;
@@ -395,7 +395,10 @@ nlohmann::json SummaryToJson(const ReplicateResult& result,
       {"source", "Ohm 2025, Research Square, doi 10.21203/rs.3.rs-7503326/v1"},
       {"student_t", PaperFigures::kStudentT},
       {"student_df", PaperFigures::kStudentDf},
-      {"cohens_d", PaperFigures::kCohensD}};
+      {"cohens_d", PaperFigures::kCohensD},
+      {"sign",
+       "fixed minus volitional, as the paper reports them; the "
+       "comparisons' t and d are volitional minus the other agent"}};
   for (const auto& row : PaperFigures::Rows()) {
     paper["agents"][row.agent] = {{"mean", row.mean},
                                   {"sd", row.sd},

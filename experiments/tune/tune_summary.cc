@@ -203,7 +203,6 @@ nlohmann::json TuneSummaryToJson(const TuneOutcome& o) {
       {"default_rate", o.default_rate},
       {"tuned_rate", o.tuned_rate},
       {"tuned", TunedConfigJson(o)},
-      {"default_rate", o.default_rate},
       {"recommended", o.recommended},
       {"caveat", o.caveat},
       {"wall_seconds", o.wall_seconds}};

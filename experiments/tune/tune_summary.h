@@ -33,7 +33,7 @@ struct TuneOutcome {
   // logged), unless TuneOptions::default_rate sets it.
   double default_rate = 0;
   double tuned_rate = 0;  // the surface's optimum over the swept range
-  // Whether the tuned rate can be recommended (Recommendation()), and if
+  // Whether the tuned rate can be recommended (JudgeRecommendation()), and if
   // not, why.
   bool recommended = false;
   std::string caveat;

@@ -114,3 +114,35 @@ TEST(GroundTruthWorld, CylinderCollidesWithTheStaticOctree) {
 
 }  // namespace
 }  // namespace volohm::mapping
+
+namespace volohm::mapping {
+namespace {
+
+// The grid the any-angle optimum searches: a cell collides when the disk at
+// its centre touches a box; with a radius of 0, when its centre is inside.
+TEST(GroundTruthWorld, CollisionGridDrawsBoxesGrownByTheRadius) {
+  GroundTruthWorld world;
+  world.AddBox({{1.0, 1.0, 0.0}, {2.0, 2.0, 1.0}});
+  const auto count = [](const core::Grid<uint8_t>& g) {
+    int n = 0;
+    for (int i = 0; i < g.size(); ++i) n += g[i];
+    return n;
+  };
+  // 0.1 m cells over 3 x 3 m.
+  const core::Grid<uint8_t> bare =
+      world.CollisionGrid({0.0, 0.0}, 0.1, 30, 30, 0.0, 0.0, 1.0);
+  EXPECT_EQ(count(bare), 100);
+  EXPECT_EQ(bare.at({15, 15}), 1);
+  EXPECT_EQ(bare.at({9, 15}), 0);
+  const core::Grid<uint8_t> grown =
+      world.CollisionGrid({0.0, 0.0}, 0.1, 30, 30, 0.2, 0.0, 1.0);
+  EXPECT_EQ(grown.at({9, 15}), 1);  // centre 0.05 m below the box
+  EXPECT_EQ(grown.at({7, 15}), 0);  // 0.25 m below
+  EXPECT_GT(count(grown), count(bare));
+  // Above the band, nothing.
+  EXPECT_EQ(count(world.CollisionGrid({0.0, 0.0}, 0.1, 30, 30, 0.2, 1.5, 2.0)),
+            0);
+}
+
+}  // namespace
+}  // namespace volohm::mapping

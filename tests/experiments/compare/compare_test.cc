@@ -144,6 +144,7 @@ TEST(SummarizeCompare, TabulatesEachScenarioAndDetection) {
     o.in_range = i != 5;
     o.detection_latency = i == 5 ? NAN : 2.0 * i;
     o.repeats = 1;
+    o.true_events = o.detected + o.repeats;
     o.false_alarms_after = i == 0 ? 2 : 0;
     o.false_alarms_before = i == 1 ? 1 : 0;
     o.scans_before = 100;
