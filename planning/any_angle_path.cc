@@ -5,8 +5,12 @@
 #include <limits>
 #include <queue>
 
+#include "planning/internal/open_list.h"
+
 namespace volohm::planning {
 namespace {
+
+using internal::Open;
 
 bool Free(const core::Grid<uint8_t>& blocked, core::Cell c) {
   return blocked.Contains(c) && blocked.at(c) == 0;
@@ -16,13 +20,6 @@ core::Cell CellOfPoint(const Eigen::Vector2d& p) {
   return {static_cast<int>(std::floor(p.y())),
           static_cast<int>(std::floor(p.x()))};
 }
-
-struct Open {
-  double f;
-  double g;
-  int index;
-  bool operator<(const Open& o) const { return f != o.f ? f > o.f : g < o.g; }
-};
 
 }  // namespace
 

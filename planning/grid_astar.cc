@@ -5,8 +5,12 @@
 #include <limits>
 #include <queue>
 
+#include "planning/internal/open_list.h"
+
 namespace volohm::planning {
 namespace {
+
+using internal::Open;
 
 constexpr double kSqrt2 = 1.4142135623730951;
 
@@ -15,15 +19,6 @@ double Heuristic(core::Cell a, core::Cell b, Connectivity connectivity) {
   if (connectivity == Connectivity::kFour) return dx + dy;
   return std::max(dx, dy) + (kSqrt2 - 1) * std::min(dx, dy);
 }
-
-struct Open {
-  double f;
-  double g;
-  int index;
-  // The priority queue pops the smallest f; among equal f, the largest g
-  // (deeper first).
-  bool operator<(const Open& o) const { return f != o.f ? f > o.f : g < o.g; }
-};
 
 }  // namespace
 
