@@ -110,10 +110,9 @@ NavControllerResult PlannerController::Run(
         have_route = replan_from_here();
         if (have_route) recovered_here(world.position(), 1);
         continue;
-      } else {
-        // The change may have missed the route: nothing to recover from.
-        recovered_here(world.position(), next);
       }
+      // The change may have missed the route: nothing to recover from.
+      recovered_here(world.position(), next);
     }
     if (next >= replanner.path().size()) {
       have_route = replan_from_here();
