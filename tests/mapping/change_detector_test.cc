@@ -35,6 +35,17 @@ struct Room {
   core::Rng rng{11};
 };
 
+// The room's walls with faces 5 cm (2.5 noise SDs) inside their cells, so
+// that no face smears into a neighbouring cell.
+GroundTruthWorld InsetWalls() {
+  GroundTruthWorld world;
+  world.AddBox({{0.0, 0.0, 0.0}, {0.95, 10.0, 1.0}});
+  world.AddBox({{9.05, 0.0, 0.0}, {10.0, 10.0, 1.0}});
+  world.AddBox({{0.0, 0.0, 0.0}, {10.0, 0.95, 1.0}});
+  world.AddBox({{0.0, 9.05, 0.0}, {10.0, 10.0, 1.0}});
+  return world;
+}
+
 TEST(ChangeDetectorOptions, DefaultIsValid) {
   EXPECT_NO_THROW(ChangeDetectorOptions{}.Validate());
   EXPECT_NO_THROW(CellFrame{}.Validate());
@@ -129,13 +140,7 @@ TEST(ChangeDetector, AddedBoxGivesOneBlockedEventAndItsRemovalAnUnblockedOne) {
 // waits, and the evidence that follows gathers into one event.
 TEST(ChangeDetector, SparseEvidenceGathersIntoOneEvent) {
   Room room;
-  // Walls and box with faces 5 cm (2.5 noise SDs) inside their cells, so that
-  // no face smears into a neighbouring cell.
-  room.world = GroundTruthWorld();
-  room.world.AddBox({{0.0, 0.0, 0.0}, {0.95, 10.0, 1.0}});
-  room.world.AddBox({{9.05, 0.0, 0.0}, {10.0, 10.0, 1.0}});
-  room.world.AddBox({{0.0, 0.0, 0.0}, {10.0, 0.95, 1.0}});
-  room.world.AddBox({{0.0, 9.05, 0.0}, {10.0, 10.0, 1.0}});
+  room.world = InsetWalls();
   room.lidar.beams = 36;  // 10 degrees: 0.7 m apart at the box
   WorldModel model;
   ChangeDetector detector(room.frame);
@@ -168,11 +173,7 @@ TEST(ChangeDetector, SparseEvidenceGathersIntoOneEvent) {
 TEST(ChangeDetector, AStaticFaceSeenLateIsNoEvent) {
   const auto events_with_fraction = [](double fraction) {
     Room room;
-    room.world = GroundTruthWorld();
-    room.world.AddBox({{0.0, 0.0, 0.0}, {0.95, 10.0, 1.0}});
-    room.world.AddBox({{9.05, 0.0, 0.0}, {10.0, 10.0, 1.0}});
-    room.world.AddBox({{0.0, 0.0, 0.0}, {10.0, 0.95, 1.0}});
-    room.world.AddBox({{0.0, 9.05, 0.0}, {10.0, 10.0, 1.0}});
+    room.world = InsetWalls();
     room.world.AddBox({{6.05, 5.15, 0.0}, {6.95, 5.95, 1.0}});
     room.lidar.beams = 720;
     room.lidar.field_of_view = 0.02;  // a fan along the strip
