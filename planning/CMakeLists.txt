@@ -3,6 +3,7 @@ find_package(fcl REQUIRED)
 find_package(octomap REQUIRED)
 add_library(volohm_planning
   any_angle_path.cc
+  dstar_lite.cc
   grid_astar.cc
   grid_planner.cc
   ompl_benchmark.cc

@@ -64,6 +64,7 @@ target_link_libraries(mapping_tests PRIVATE PNG::PNG)  # writes test PNGs
 
 volohm_test(planning_tests LIB volohm_planning
   planning/any_angle_path_test.cc
+  planning/dstar_lite_test.cc
   planning/grid_astar_movingai_test.cc
   planning/grid_astar_test.cc
   planning/plan_job_test.cc
