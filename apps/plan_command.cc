@@ -133,8 +133,10 @@ std::function<int()> AddPlanCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--planner", flags->planners,
-                  "comma-separated: astar, rrtconnect, rrtstar, "
-                  "informedrrtstar, prmstar, bitstar")
+                  "comma-separated: astar, dstar (D* Lite: the same costs "
+                  "as astar, its search repaired between problems with one "
+                  "goal), rrtconnect, rrtstar, informedrrtstar, prmstar, "
+                  "bitstar")
       ->capture_default_str();
   cmd->add_option("--time-limit", flags->time_limit,
                   "seconds per problem (optimising planners use all of it)")

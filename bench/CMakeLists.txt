@@ -5,6 +5,7 @@ add_executable(volohm_bench
   mapping_bench.cc
   metrics_bench.cc
   navigation_bench.cc
+  grid_replanning_bench.cc
   planning_bench.cc
   replanning_bench.cc
   tune_bench.cc)

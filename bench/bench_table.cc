@@ -44,6 +44,9 @@ const std::vector<std::pair<std::string, std::string>>& Descriptions() {
       {"BM_NavWorldSubgoalMotionWarehouse",
        "one subgoal decision's motion (checks, scans)"},
       {"BM_GridAStarMovingAi", "A* query on a Moving AI map"},
+      {"BM_AStarReplanMovingAi",
+       "A* from scratch after a cell of the path is blocked"},
+      {"BM_DStarLiteReplanMovingAi", "D* Lite's repair after the same block"},
       {"BM_FclValidityCheckGeb079",
        "FCL cylinder-vs-octree validity checks on geb079"},
       {"BM_RrtConnectReplan", "RRTConnect replanning around a new box"},
@@ -120,6 +123,39 @@ double ToNs(double value, const std::string& unit) {
   return value;
 }
 
+// D* Lite's repair against A* from scratch, per map (rows) and where the
+// block lies on the path (columns), from the pairs measured in this run.
+void ReplanTable(std::map<std::string, Row>& rows) {
+  const std::string dstar = "BM_DStarLiteReplanMovingAi/",
+                    astar = "BM_AStarReplanMovingAi/";
+  std::map<std::string, std::map<std::string, std::string>> cells;
+  std::vector<std::string> maps;
+  for (const auto& [name, row] : rows) {
+    if (name.rfind(dstar, 0) != 0) continue;
+    const std::string args = name.substr(dstar.size());
+    if (!rows.count(astar + args)) continue;
+    const size_t comma = row.label.find(", ");
+    if (comma == std::string::npos) continue;
+    const std::string map = row.label.substr(0, comma),
+                      at = row.label.substr(comma + 2);
+    if (!cells.count(map)) maps.push_back(map);
+    const double a = rows[astar + args].cpu_ns, d = row.cpu_ns;
+    char buffer[128];
+    std::snprintf(buffer, sizeof buffer, "%s / %s (%.1fx %s)", Time(a).c_str(),
+                  Time(d).c_str(), d < a ? a / d : d / a,
+                  d < a ? "faster" : "slower");
+    cells[map][at] = buffer;
+  }
+  if (maps.empty()) return;
+  std::cout << "\n| replan after one cell of the path is blocked: A* from "
+               "scratch / D* Lite (D* Lite's speed), same run | near the robot "
+               "(10%) | halfway | near the goal (90%) |\n|---|---|---|---|\n";
+  for (const std::string& map : maps) {
+    std::cout << "| " << map << " | " << cells[map]["near"] << " | "
+              << cells[map]["mid"] << " | " << cells[map]["far"] << " |\n";
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -175,5 +211,6 @@ int main(int argc, char** argv) {
                   ratio < 1 ? "faster" : "slower");
     std::cout << "| " << p.what << " | " << buffer << " |\n";
   }
+  ReplanTable(rows);
   return 0;
 }

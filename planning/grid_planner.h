@@ -1,9 +1,13 @@
-// Grid A* behind the Planner interface, so that it runs wherever an OMPL
-// planner does (`volohm plan --planner astar`, the replanner's reference).
+// The grid searches behind the Planner interface, so that they run wherever
+// an OMPL planner does: A* (`volohm plan --planner astar`, the replanner's
+// reference) and D* Lite (`--planner dstar`), which repairs its last search.
 #pragma once
+
+#include <memory>
 
 #include "core/grid.h"
 #include "mapping/change_detector.h"
+#include "planning/dstar_lite.h"
 #include "planning/grid_astar.h"
 #include "planning/planner.h"
 
@@ -31,6 +35,28 @@ class GridPlanner : public Planner {
   const core::Grid<uint8_t>& blocked_;
   mapping::CellFrame frame_;
   Connectivity connectivity_;
+};
+
+// D* Lite (planning/dstar_lite.h): GridPlanner's paths' costs, from a search
+// repaired at each call for the cells of `blocked` that changed since the
+// last (found against its own copy) and for the start's move. A new goal
+// starts a new search.
+class DStarLitePlanner : public Planner {
+ public:
+  // Borrows `blocked`, as GridPlanner does.
+  DStarLitePlanner(const core::Grid<uint8_t>& blocked,
+                   const mapping::CellFrame& frame,
+                   Connectivity connectivity = Connectivity::kEight);
+  ~DStarLitePlanner() override;
+
+  // As GridPlanner's; `stats.iterations` counts this call's expansions.
+  PlanResult Plan(const PlanRequest& request) override;
+
+ private:
+  const core::Grid<uint8_t>& blocked_;
+  mapping::CellFrame frame_;
+  Connectivity connectivity_;
+  std::unique_ptr<DStarLite> search_;
 };
 
 }  // namespace volohm::planning

@@ -32,9 +32,10 @@ void RunOmplBenchmark(const StateValidityChecker& checker,
   options.Validate();
   VOLOHM_THROW_UNLESS(!planners.empty(), "benchmark: no planner chosen");
   for (PlannerKind kind : planners) {
-    VOLOHM_THROW_UNLESS(kind != PlannerKind::kAStar,
-                        "benchmark: astar is not an OMPL planner; choose "
-                        "among the OMPL planners");
+    VOLOHM_THROW_UNLESS(!IsGridPlanner(kind),
+                        "benchmark: " << PlannerKindName(kind)
+                                      << " is not an OMPL planner; choose "
+                                         "among the OMPL planners");
   }
   internal::QuietOmplOnce();
   auto seeds = std::make_shared<internal::SeedStream>(base.seed);

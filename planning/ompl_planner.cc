@@ -69,8 +69,9 @@ StateSpaceKind ParseStateSpaceKind(const std::string& name) {
 }
 
 void OmplPlannerOptions::Validate() const {
-  VOLOHM_THROW_UNLESS(planner != PlannerKind::kAStar,
-                      "planner = astar is not an OMPL planner");
+  VOLOHM_THROW_UNLESS(
+      !IsGridPlanner(planner),
+      "planner = " << PlannerKindName(planner) << " is not an OMPL planner");
   VOLOHM_THROW_UNLESS(bounds_min.allFinite() && bounds_max.allFinite() &&
                           (bounds_max.array() > bounds_min.array()).all(),
                       "planner bounds [" << bounds_min.transpose() << "] to ["

@@ -17,7 +17,7 @@ const char* StateSpaceKindName(StateSpaceKind kind);  // "r2", "se2"
 StateSpaceKind ParseStateSpaceKind(const std::string& name);
 
 struct OmplPlannerOptions {
-  PlannerKind planner = PlannerKind::kRrtConnect;  // any but kAStar
+  PlannerKind planner = PlannerKind::kRrtConnect;  // not a grid planner
   StateSpaceKind space = StateSpaceKind::kR2;
   // The region states are sampled from, metres. States outside it are invalid.
   Eigen::Vector2d bounds_min = Eigen::Vector2d::Zero();

@@ -66,6 +66,9 @@ std::vector<PlanRow> RunPlanJob(
     if (kind == PlannerKind::kAStar) {
       planner = std::make_unique<GridPlanner>(world.astar_grid(),
                                               world.astar_frame());
+    } else if (kind == PlannerKind::kDStarLite) {
+      planner = std::make_unique<DStarLitePlanner>(world.astar_grid(),
+                                                   world.astar_frame());
     } else {
       planner = std::make_unique<OmplPlanner>(
           checker, OmplOptionsFor(options, world, kind));

@@ -28,7 +28,7 @@ std::string MapBesideScenario(const std::string& scen,
 std::vector<PlannerKind> OmplPlanners(const PlanJobOptions& job) {
   std::vector<PlannerKind> ompl;
   for (PlannerKind kind : job.planners) {
-    if (kind != PlannerKind::kAStar) ompl.push_back(kind);
+    if (!IsGridPlanner(kind)) ompl.push_back(kind);
   }
   return ompl;
 }

@@ -8,9 +8,10 @@ namespace volohm::planning {
 namespace {
 
 constexpr PlannerKind kKinds[] = {
-    PlannerKind::kAStar,   PlannerKind::kRrtConnect,
-    PlannerKind::kRrtStar, PlannerKind::kInformedRrtStar,
-    PlannerKind::kPrmStar, PlannerKind::kBitStar};
+    PlannerKind::kAStar,           PlannerKind::kDStarLite,
+    PlannerKind::kRrtConnect,      PlannerKind::kRrtStar,
+    PlannerKind::kInformedRrtStar, PlannerKind::kPrmStar,
+    PlannerKind::kBitStar};
 
 }  // namespace
 
@@ -18,6 +19,8 @@ const char* PlannerKindName(PlannerKind kind) {
   switch (kind) {
     case PlannerKind::kAStar:
       return "astar";
+    case PlannerKind::kDStarLite:
+      return "dstar";
     case PlannerKind::kRrtConnect:
       return "rrtconnect";
     case PlannerKind::kRrtStar:
@@ -30,6 +33,10 @@ const char* PlannerKindName(PlannerKind kind) {
       return "bitstar";
   }
   return "?";
+}
+
+bool IsGridPlanner(PlannerKind kind) {
+  return kind == PlannerKind::kAStar || kind == PlannerKind::kDStarLite;
 }
 
 std::vector<std::string> KnownPlannerNames() {

@@ -10,6 +10,7 @@ namespace volohm::planning {
 
 enum class PlannerKind {
   kAStar,
+  kDStarLite,
   kRrtConnect,
   kRrtStar,
   kInformedRrtStar,
@@ -17,8 +18,12 @@ enum class PlannerKind {
   kBitStar
 };
 
-// "astar", "rrtconnect", "rrtstar", "informedrrtstar", "prmstar", "bitstar".
+// "astar", "dstar", "rrtconnect", "rrtstar", "informedrrtstar", "prmstar",
+// "bitstar".
 const char* PlannerKindName(PlannerKind kind);
+// A* and D* Lite search the grid (planning/grid_planner.h); the others are
+// OMPL's (planning/ompl_planner.h).
+bool IsGridPlanner(PlannerKind kind);
 // Throws InputError naming the value and the known names.
 PlannerKind ParsePlannerKind(const std::string& name);
 std::vector<std::string> KnownPlannerNames();

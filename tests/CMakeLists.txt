@@ -67,6 +67,7 @@ volohm_test(planning_tests LIB volohm_planning
   planning/dstar_lite_test.cc
   planning/grid_astar_movingai_test.cc
   planning/grid_astar_test.cc
+  planning/grid_planner_test.cc
   planning/plan_job_test.cc
   planning/plan_run_test.cc
   planning/planner_contract_test.cc

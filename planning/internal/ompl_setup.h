@@ -154,6 +154,7 @@ inline ob::PlannerPtr MakePlanner(PlannerKind kind,
     case PlannerKind::kBitStar:
       return std::make_shared<og::BITstar>(si);
     case PlannerKind::kAStar:
+    case PlannerKind::kDStarLite:
       break;
   }
   VOLOHM_DEMAND(false);

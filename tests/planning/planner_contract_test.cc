@@ -1,5 +1,5 @@
 // The contract every planner passes (house style 11): the five OMPL planners
-// against the FCL octree checker, and grid A* on the same grid.
+// against the FCL octree checker, and grid A* and D* Lite on the same grid.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,10 +27,14 @@ class PlannerContract : public ::testing::TestWithParam<PlannerKind> {
     RobotShape robot;
     robot.radius = 0.3;
     checker_ = std::make_unique<OctreeCollisionChecker>(*model_, robot);
-    if (GetParam() == PlannerKind::kAStar) {
+    if (IsGridPlanner(GetParam())) {
       frame_.rows = grid_.rows();
       frame_.cols = grid_.cols();
-      planner_ = std::make_unique<GridPlanner>(grid_, frame_);
+      if (GetParam() == PlannerKind::kAStar) {
+        planner_ = std::make_unique<GridPlanner>(grid_, frame_);
+      } else {
+        planner_ = std::make_unique<DStarLitePlanner>(grid_, frame_);
+      }
       return;
     }
     options_.planner = GetParam();
@@ -68,7 +72,7 @@ TEST_P(PlannerContract, FindsAPathInAnOpenMap) {
   EXPECT_LT(r.length, 2 * std::hypot(7.0, 5.0));
   EXPECT_GE(r.stats.plan_ms, 0);
   const PlannerKind kind = GetParam();
-  EXPECT_EQ(r.stats.repeatable, kind == PlannerKind::kAStar ||
+  EXPECT_EQ(r.stats.repeatable, IsGridPlanner(kind) ||
                                     kind == PlannerKind::kRrtConnect ||
                                     kind == PlannerKind::kRrtStar);
 }
@@ -109,7 +113,7 @@ TEST_P(PlannerContract, ReportsNoSolutionWithinItsBudgetWhenTheGoalIsEnclosed) {
   EXPECT_TRUE(r.status == PlanStatus::kNoSolution ||
               r.status == PlanStatus::kApproximate)
       << PlanStatusName(r.status);
-  if (GetParam() != PlannerKind::kAStar) {
+  if (!IsGridPlanner(GetParam())) {
     EXPECT_LE(r.stats.iterations, kIterations);
   }
 }
@@ -126,9 +130,10 @@ TEST_P(PlannerContract, RejectsAStartOrGoalInsideAnObstacle) {
 
 INSTANTIATE_TEST_SUITE_P(
     AllPlanners, PlannerContract,
-    ::testing::Values(PlannerKind::kAStar, PlannerKind::kRrtConnect,
-                      PlannerKind::kRrtStar, PlannerKind::kInformedRrtStar,
-                      PlannerKind::kPrmStar, PlannerKind::kBitStar),
+    ::testing::Values(PlannerKind::kAStar, PlannerKind::kDStarLite,
+                      PlannerKind::kRrtConnect, PlannerKind::kRrtStar,
+                      PlannerKind::kInformedRrtStar, PlannerKind::kPrmStar,
+                      PlannerKind::kBitStar),
     [](const ::testing::TestParamInfo<PlannerKind>& info) {
       return std::string(PlannerKindName(info.param));
     });
@@ -162,9 +167,10 @@ TEST(PlannerKind, ParsesEveryNameAndRejectsOthers) {
     ParsePlannerKind("rrt");
     FAIL();
   } catch (const core::InputError& e) {
-    EXPECT_STREQ(e.what(),
-                 "unknown planner 'rrt'; expected one of: astar rrtconnect "
-                 "rrtstar informedrrtstar prmstar bitstar");
+    EXPECT_STREQ(
+        e.what(),
+        "unknown planner 'rrt'; expected one of: astar dstar rrtconnect "
+        "rrtstar informedrrtstar prmstar bitstar");
   }
 }
 
