@@ -118,6 +118,13 @@ void ChangeDetector::Settle(int index, CellState state) {
   pending_.erase(index);
 }
 
+void ChangeDetector::Forget(const std::vector<core::Cell>& cells) {
+  for (const core::Cell& cell : cells) {
+    if (reported_.Contains(cell))
+      Settle(reported_.Index(cell), CellState::kUnknown);
+  }
+}
+
 uint64_t ChangeDetector::VoxelKey(const Eigen::Vector3d& centre,
                                   double resolution) {
   // 21 bits per axis: OctoMap's keys are 16 bits, so every voxel fits.

@@ -104,6 +104,10 @@ class ChangeDetector {
   std::optional<OmEvent> Observe(const WorldModel& model,
                                  const VoxelChanges& changes, double time);
 
+  // The belief forgot these cells (WorldModel::Forget): they are unknown
+  // again, so that seeing them anew is learning the map, not a change.
+  void Forget(const std::vector<core::Cell>& cells);
+
   // Records when the world truly changed (the simulator knows; a robot would
   // not), so that events carry their detection latency.
   void NoteTrueChange(double time) { true_change_time_ = time; }

@@ -123,6 +123,41 @@ std::optional<Box> ClipToOctree(const Box& box, double resolution) {
   return clipped;
 }
 
+// Removes the leaf at `depth` on `key`'s path (splitting a pruned leaf above
+// it), and every ancestor that leaves childless. Not OcTree::deleteNode: it
+// keeps a childless node's child array (OctoMap issue 287), on which this
+// build's node destructor asserts, and the node would then read as a known
+// leaf over its whole cube.
+void RemoveLeaf(octomap::OcTree& tree, const octomap::OcTreeKey& key,
+                unsigned depth) {
+  std::vector<std::pair<octomap::OcTreeNode*, unsigned>> path;
+  octomap::OcTreeNode* node = tree.getRoot();
+  if (node == nullptr) return;
+  for (unsigned d = 0; d < depth; ++d) {
+    const unsigned child =
+        octomap::computeChildIdx(key, tree.getTreeDepth() - 1 - d);
+    if (!tree.nodeChildExists(node, child)) {
+      if (tree.nodeHasChildren(node)) return;  // nothing known there
+      tree.expandNode(node);
+    }
+    path.emplace_back(node, child);
+    node = tree.getNodeChild(node, child);
+  }
+  for (size_t i = path.size(); i-- > 0;) {
+    octomap::OcTreeNode* parent = path[i].first;
+    tree.deleteNodeChild(parent, path[i].second);
+    if (tree.nodeHasChildren(parent)) return;
+    if (i == 0) {
+      tree.clear();  // the root lost its last child
+      return;
+    }
+    // Childless: a clean leaf first (its child array freed), then removed
+    // from its own parent in the next round.
+    tree.expandNode(parent);
+    tree.pruneNode(parent);
+  }
+}
+
 }  // namespace
 
 WorldModel::WorldModel(const WorldModelOptions& options) {
@@ -203,6 +238,51 @@ void WorldModel::FillBoxes(const std::vector<Box>& boxes, Fill fill) {
   // Inner nodes once, after every voxel is set.
   tree.updateInnerOccupancy();
   tree.resetChangeDetection();
+}
+
+long WorldModel::Forget(const Box& unclipped) {
+  octomap::OcTree& tree = *impl_->tree;
+  const double res = tree.getResolution();
+  const std::optional<Box> clipped = ClipToOctree(unclipped, res);
+  if (!clipped) return 0;
+  const Box& box = *clipped;
+  // Leaves wholly inside go at their own depth; the voxels of a leaf the box
+  // cuts go one by one (OctoMap expands the pruned leaf). Deleted after the
+  // walk, which deletion would invalidate.
+  std::vector<std::pair<octomap::OcTreeKey, unsigned>> leaves;
+  std::vector<octomap::OcTreeKey> voxels;
+  long forgotten = 0;
+  const auto first = [&](double lo) { return std::ceil(lo / res - 0.5); };
+  for (auto it = tree.begin_leafs_bbx(ToOctomap(box.min), ToOctomap(box.max)),
+            end = tree.end_leafs_bbx();
+       it != end; ++it) {
+    const Eigen::Vector3d centre = ToEigen(it.getCoordinate());
+    const double half = it.getSize() / 2 - res / 2;  // to the outer centres
+    const Eigen::Vector3d first_centre = centre.array() - half;
+    const Eigen::Vector3d last_centre = centre.array() + half;
+    if (box.Contains(first_centre) && box.Contains(last_centre)) {
+      leaves.emplace_back(it.getKey(), it.getDepth());
+      forgotten += std::lround(std::pow(it.getSize() / res, 3));
+      continue;
+    }
+    const Eigen::Vector3d lo = first_centre.cwiseMax(box.min);
+    const Eigen::Vector3d hi = last_centre.cwiseMin(box.max);
+    for (double i = first(lo.x()); (i + 0.5) * res <= hi.x(); ++i) {
+      for (double j = first(lo.y()); (j + 0.5) * res <= hi.y(); ++j) {
+        for (double k = first(lo.z()); (k + 0.5) * res <= hi.z(); ++k) {
+          voxels.push_back(tree.coordToKey((i + 0.5) * res, (j + 0.5) * res,
+                                           (k + 0.5) * res));
+          ++forgotten;
+        }
+      }
+    }
+  }
+  for (const auto& [key, depth] : leaves) RemoveLeaf(tree, key, depth);
+  const unsigned finest = tree.getTreeDepth();
+  for (const octomap::OcTreeKey& key : voxels) RemoveLeaf(tree, key, finest);
+  if (tree.getRoot() != nullptr) tree.updateInnerOccupancy();
+  tree.resetChangeDetection();
+  return forgotten;
 }
 
 std::optional<double> WorldModel::CastRay(const Eigen::Vector3d& origin,

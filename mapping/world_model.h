@@ -92,6 +92,11 @@ class WorldModel {
   // The same for many boxes, with one pass over the inner nodes at the end.
   void FillBoxes(const std::vector<Box>& boxes, Fill fill);
 
+  // Forgets every known voxel whose centre lies in `box`: they become
+  // unknown, as if never observed (a recovery behaviour's costmap clearing).
+  // No change is reported. Returns the voxels forgotten, at full resolution.
+  long Forget(const Box& box);
+
   // Distance from `origin` along the unit `direction` to the first occupied
   // voxel within `max_range` (OctoMap's castRay; unknown space counts as free),
   // or nothing.

@@ -135,6 +135,33 @@ TEST(ChangeDetector, AddedBoxGivesOneBlockedEventAndItsRemovalAnUnblockedOne) {
   EXPECT_FALSE(events[0].cells[0].blocked);
 }
 
+// A recovery behaviour forgets part of the belief; scanning it again is
+// learning the map, not a change, even when the world did change meanwhile.
+TEST(ChangeDetector, ForgottenCellsSeenAgainGiveNoEvent) {
+  Room room;
+  room.world = InsetWalls();
+  WorldModel model;
+  ChangeDetector detector(room.frame);
+  for (int i = 0; i < 20; ++i)
+    detector.Observe(model, model.Insert(room.Take()), i);
+  ASSERT_EQ(detector.state({5, 0}), CellState::kBlocked);
+  std::vector<core::Cell> forgotten;
+  for (int row = 0; row < 10; ++row) {
+    for (int col = 0; col < 10; ++col) forgotten.push_back({row, col});
+  }
+  model.Forget({{-1, -1, -1}, {11, 11, 3}});
+  detector.Forget(forgotten);
+  EXPECT_EQ(detector.state({5, 0}), CellState::kUnknown);
+  room.world.AddBox({{6.05, 5.05, 0.0}, {6.95, 5.95, 1.0}});  // unseen
+  int events = 0;
+  for (int i = 20; i < 80; ++i) {
+    events += detector.Observe(model, model.Insert(room.Take()), i).has_value();
+  }
+  EXPECT_EQ(events, 0);
+  EXPECT_EQ(detector.state({5, 0}), CellState::kBlocked);
+  EXPECT_EQ(detector.state({5, 6}), CellState::kBlocked);
+}
+
 // A sparse lidar turning in place sees a new box a voxel or two per scan: the
 // flip holds for `persistence` insertions without enough evidence, then
 // waits, and the evidence that follows gathers into one event.

@@ -62,6 +62,38 @@ TEST(WorldModel, RemovedWallIsReportedFreed) {
   EXPECT_EQ(model.At({3.05, 0.05, 0.35}), Occupancy::kFree);
 }
 
+TEST(WorldModel, ForgetsWhatLiesInABoxAndNothingElse) {
+  WorldModel model(WorldModelOptions{0.25});
+  // A 4 x 4 x 1 m slab: pruned into large leaves, which the box cuts.
+  model.FillBox({{0, 0, 0}, {4, 4, 1}}, WorldModel::Fill::kOccupied);
+  const VoxelCounts all = model.CountVoxels({0, 0, 0}, {4, 4, 1});
+  ASSERT_EQ(all.occupied, 16 * 16 * 4);
+  // Voxel centres x in 1.125 .. 2.375 and y in 1.125 .. 2.875: 6 x 8.
+  const Box forgotten{{0.9, 0.9, -1}, {2.6, 3.1, 2}};
+  EXPECT_EQ(model.Forget(forgotten), 6 * 8 * 4);
+  EXPECT_EQ(model.CountVoxels({0, 0, 0}, {4, 4, 1}).occupied,
+            all.occupied - 6 * 8 * 4);
+  EXPECT_EQ(model.At({1.0, 1.0, 0.5}), Occupancy::kUnknown);
+  EXPECT_EQ(model.At({2.4, 2.9, 0.5}), Occupancy::kUnknown);
+  EXPECT_EQ(model.At({0.8, 1.0, 0.5}), Occupancy::kOccupied);   // centre 0.875
+  EXPECT_EQ(model.At({2.55, 2.0, 0.5}), Occupancy::kOccupied);  // 2.625
+  // Everything: nothing known is left, not even a root.
+  model.Forget({{-10, -10, -10}, {10, 10, 10}});
+  EXPECT_EQ(model.num_nodes(), 0u);
+  EXPECT_EQ(model.At({3.5, 3.5, 0.5}), Occupancy::kUnknown);
+}
+
+TEST(WorldModel, AForgottenVoxelSeenAgainIsDiscoveredNotChanged) {
+  WorldModel model;
+  core::Rng rng(1);
+  model.Insert(WallScan(rng));
+  EXPECT_GT(model.Forget({{-20, -20, -5}, {20, 20, 5}}), 0);
+  const VoxelChanges again = model.Insert(WallScan(rng));
+  EXPECT_FALSE(again.HasChanges());
+  EXPECT_FALSE(again.discovered.empty());
+  EXPECT_FALSE(again.newly_free.empty());
+}
+
 TEST(WorldModel, SavesAndLoadsBothFormats) {
   WorldModel model;
   core::Rng rng(3);
