@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <mutex>
 
@@ -101,6 +102,14 @@ mapping::ChangeDetectorOptions DetectorOptions(const NavScenario& s) {
   return options;
 }
 
+mapping::GridAbstractionOptions AbstractionOptions(
+    const mapping::CellFrame& frame, const NavScenario& s) {
+  mapping::GridAbstractionOptions options;
+  options.frame = frame;
+  options.robot_radius = s.robot_radius;
+  return options;
+}
+
 mapping::WorldModelOptions BeliefOptions(const NavScenario& s) {
   mapping::WorldModelOptions options;
   options.resolution = s.voxel_size;
@@ -123,10 +132,8 @@ NavWorld::NavWorld(const NavScenario& scenario, uint64_t seed)
   if (!scenario_.octree.empty() || scenario_.MapServerWorld()) {
     static_octree_ = LoadStaticOctree(scenario_);
     truth_.SetStaticOctree(static_octree_);
-    mapping::GridAbstractionOptions options;
-    options.frame = frame_;
-    options.robot_radius = scenario_.robot_radius;
-    const mapping::GridAbstraction truth(*static_octree_, options);
+    const mapping::GridAbstraction truth(*static_octree_,
+                                         AbstractionOptions(frame_, scenario_));
     for (int i = 0; i < static_blocked_.size(); ++i) {
       static_blocked_[i] = truth.cells()[i] == mapping::CellState::kBlocked;
     }
@@ -154,11 +161,8 @@ NavWorld::NavWorld(const NavScenario& scenario, uint64_t seed)
       }
     }
   }
-  mapping::GridAbstractionOptions abstraction;
-  abstraction.frame = frame_;
-  abstraction.robot_radius = scenario_.robot_radius;
-  abstraction_ =
-      std::make_unique<mapping::GridAbstraction>(belief_, abstraction);
+  abstraction_ = std::make_unique<mapping::GridAbstraction>(
+      belief_, AbstractionOptions(frame_, scenario_));
   MakeCheckers();
   motion_resolution_ = planning::AutomaticMotionResolution(
       scenario_.voxel_size, scenario_.robot_radius);
@@ -188,6 +192,57 @@ NavWorld::NavWorld(const NavWorld& other)
       collisions_(other.collisions_),
       timings_(other.timings_) {
   MakeCheckers();
+}
+
+long NavWorld::Forget(const std::vector<core::Cell>& cells, double margin) {
+  VOLOHM_THROW_UNLESS(margin >= 0 && std::isfinite(margin),
+                      "forget margin = " << margin << " m, expected >= 0");
+  const double s = frame_.cell_size;
+  const int reach = static_cast<int>(std::ceil(margin / s));
+  std::vector<mapping::Box> boxes;
+  std::vector<core::Cell> touched;
+  for (const core::Cell& cell : cells) {
+    const Eigen::Vector2d lo(frame_.origin_x + cell.col * s - margin,
+                             frame_.origin_y + cell.row * s - margin);
+    const Eigen::Vector2d hi = lo + Eigen::Vector2d::Constant(s + 2 * margin);
+    boxes.push_back({{lo.x(), lo.y(), frame_.z_min - s},
+                     {hi.x(), hi.y(), frame_.z_max + s}});
+    for (int dr = -reach; dr <= reach; ++dr) {
+      for (int dc = -reach; dc <= reach; ++dc) {
+        touched.push_back({cell.row + dr, cell.col + dc});
+      }
+    }
+  }
+  return ForgetBoxes(boxes, touched);
+}
+
+long NavWorld::ForgetAll() {
+  std::vector<core::Cell> cells;
+  for (int r = 0; r < frame_.rows; ++r) {
+    for (int c = 0; c < frame_.cols; ++c) cells.push_back({r, c});
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  return ForgetBoxes(
+      {{Eigen::Vector3d::Constant(-inf), Eigen::Vector3d::Constant(inf)}},
+      cells);
+}
+
+long NavWorld::ForgetBoxes(const std::vector<mapping::Box>& boxes,
+                           const std::vector<core::Cell>& cells) {
+  ScopedTimer timer(timings_.mapping_ms);
+  long forgotten = 0;
+  for (const mapping::Box& box : boxes) forgotten += belief_.Forget(box);
+  detector_.Forget(cells);
+  const core::Grid<mapping::CellState> before = abstraction_->cells();
+  abstraction_ = std::make_unique<mapping::GridAbstraction>(
+      belief_, AbstractionOptions(frame_, scenario_));
+  for (int i = 0; i < before.size(); ++i) {
+    if (abstraction_->cells()[i] != before[i]) {
+      belief_log_.push_back(
+          {time_, before.CellOf(i), abstraction_->cells()[i]});
+    }
+  }
+  return forgotten;
 }
 
 std::unique_ptr<NavWorld> NavWorld::Fork() const {

@@ -71,6 +71,16 @@ class NavWorld {
   // arrival; simulated time advances by distance over speed.
   MoveResult MoveTo(const Eigen::Vector2d& target);
 
+  // A recovery behaviour's clearing: the belief forgets what it knew within
+  // `margin` metres of these cells' footprints, and the abstraction and the
+  // change detector with it (what is seen there again is learnt, not a
+  // change). No time passes. Returns the voxels forgotten.
+  long Forget(const std::vector<core::Cell>& cells, double margin);
+  // The same for the whole belief.
+  long ForgetAll();
+  // Time passes where the robot stands, without a scan.
+  void Wait(double seconds) { time_ += seconds; }
+
   // Applies the scenario's events to the ground truth, now; the change
   // detector is told the true change time (for latencies only).
   void ApplyEvents();
@@ -118,6 +128,10 @@ class NavWorld {
   static constexpr double kObstacleInset = 0.05;
 
   NavWorld(const NavWorld& other);  // for Fork
+  // Forgets `boxes` of the belief and `cells` in the detector, then rebuilds
+  // the abstraction (a clearing changes much at once) and logs its changes.
+  long ForgetBoxes(const std::vector<mapping::Box>& boxes,
+                   const std::vector<core::Cell>& cells);
   // The checkers borrow the belief and the truth: built for each copy.
   void MakeCheckers();
 

@@ -45,6 +45,9 @@ void ReplannerOptions::Validate() const {
   VOLOHM_THROW_UNLESS(period > 0 && std::isfinite(period),
                       "replan period = " << period << " s, expected > 0");
   VOLOHM_THROW_UNLESS(
+      keep_margin >= 0 && keep_margin < 1,
+      "replan keep margin = " << keep_margin << ", expected a share in [0, 1)");
+  VOLOHM_THROW_UNLESS(
       check_resolution > 0 && std::isfinite(check_resolution),
       "path check resolution = " << check_resolution << " m, expected > 0");
 }
@@ -112,7 +115,23 @@ std::optional<ReplanRecord> Replanner::Update(double time,
   record.status = result.status;
   record.length = result.length;
   last_plan_time_ = time;
-  if (result.solved()) {
+  // A periodic replan of a path that is still valid keeps it unless the new
+  // one is shorter by the margin, if there is one (and keeps it when
+  // planning failed).
+  const bool keep_current =
+      record.reason == ReplanReason::kPeriodic && path_valid_;
+  record.adopted = result.solved();
+  if (record.adopted && keep_current && options_.keep_margin > 0) {
+    double remaining = 0;  // what is left of the path, from the robot
+    if (next_waypoint < path_.size()) {
+      remaining = (path_[next_waypoint] - position).norm();
+      for (size_t i = next_waypoint; i + 1 < path_.size(); ++i) {
+        remaining += (path_[i + 1] - path_[i]).norm();
+      }
+    }
+    record.adopted = result.length < (1 - options_.keep_margin) * remaining;
+  }
+  if (record.adopted) {
     path_ = result.path;
     path_valid_ = true;
     goal_moved_ = false;
@@ -122,6 +141,7 @@ std::optional<ReplanRecord> Replanner::Update(double time,
     if (reference.solved()) record.reference_length = reference.length;
   }
   history_.push_back(record);
+  if (!record.adopted && keep_current) return std::nullopt;
   return record;
 }
 

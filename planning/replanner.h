@@ -21,6 +21,11 @@ ReplanTrigger ParseReplanTrigger(const std::string& name);
 struct ReplannerOptions {
   ReplanTrigger trigger = ReplanTrigger::kOnInvalid;
   double period = 2.0;  // seconds of simulated time between periodic replans
+  // A periodic replan replaces a path that is still valid only when it is
+  // shorter than what remains of it by this share, in [0, 1): 0 takes every
+  // new path (a planner with a random stream would otherwise swap between
+  // near-equal paths).
+  double keep_margin = 0;
   double check_resolution = 0.05;  // metres between checked points
   void Validate() const;
 };
@@ -42,6 +47,9 @@ struct ReplanRecord {
   // NaN without a reference or when it found none.
   double reference_length = NAN;
   double length_ratio() const { return length / reference_length; }
+  // Whether the new path replaced the old one (a periodic replan's may not:
+  // ReplannerOptions::keep_margin).
+  bool adopted = true;
 };
 
 class Replanner {
@@ -56,8 +64,9 @@ class Replanner {
   // Call after each world-model update, with the robot at `position` heading
   // for waypoint `next_waypoint` of path(). Re-checks the remaining path and
   // replans from `position` when the trigger says so (a failed replan is
-  // retried at the next update). Returns the record when it replanned; the
-  // robot then heads for waypoint 1 of the new path.
+  // retried at the next update). Returns the record when it replanned and
+  // the path changed, or a replan of an invalid path failed; the robot then
+  // heads for waypoint 1 of the new path. Every replan is in history().
   std::optional<ReplanRecord> Update(double time,
                                      const Eigen::Vector2d& position,
                                      size_t next_waypoint);

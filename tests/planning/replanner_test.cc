@@ -133,6 +133,29 @@ TEST_F(ReplanningRoom, PeriodicTriggerReplansAValidPathOnSchedule) {
   EXPECT_FALSE(replanner.Update(1.5, start_, 1));
 }
 
+TEST_F(ReplanningRoom, APeriodicPathNoShorterByTheMarginIsNotTaken) {
+  ReplannerOptions options;
+  options.trigger = ReplanTrigger::kBoth;
+  options.period = 1.0;
+  options.keep_margin = 0.5;  // the same room: no path is half as long
+  Replanner replanner(*planner_, checker_, options);
+  ASSERT_TRUE(replanner.Start({start_, goal_}, 0.0).solved());
+  const auto before = replanner.path();
+  EXPECT_FALSE(replanner.Update(1.0, start_, 1));
+  EXPECT_EQ(replanner.path(), before);
+  ASSERT_EQ(replanner.history().size(), 1u);
+  EXPECT_EQ(replanner.history()[0].reason, ReplanReason::kPeriodic);
+  EXPECT_EQ(replanner.history()[0].status, PlanStatus::kExact);
+  EXPECT_FALSE(replanner.history()[0].adopted);
+  // An invalid path is replaced whatever the margin.
+  DropBox({3, 6});
+  for (int i = 0; i < 3; ++i) Scan(start_);
+  const auto record = replanner.Update(1.5, start_, 1);
+  ASSERT_TRUE(record);
+  EXPECT_EQ(record->reason, ReplanReason::kInvalidPath);
+  EXPECT_TRUE(record->adopted);
+}
+
 TEST_F(ReplanningRoom, PeriodicOnlyTriggerIgnoresAnInvalidPathUntilDue) {
   ReplannerOptions options;
   options.trigger = ReplanTrigger::kPeriodic;
