@@ -87,7 +87,7 @@ Eigen::Vector2d PositionAtChange(const NavResult& r,
   if (!std::isfinite(c.change_time)) {
     return Eigen::Vector2d::Constant(NAN);  // no change: no mark
   }
-  if (c.controller.kind != navigation::NavControllerKind::kPlanner) {
+  if (c.controller.learns()) {
     return r.start_point;
   }
   Eigen::Vector2d at = r.start_point;

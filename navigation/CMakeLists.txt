@@ -9,6 +9,7 @@ add_library(volohm_navigation
   navigation_config.cc
   navigation_summary.cc
   planner_controller.cc
+  planner_recovery.cc
   run_navigation.cc
   scenario.cc
   scenario_preview.cc

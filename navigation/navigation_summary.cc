@@ -104,14 +104,27 @@ std::string FormatNavigateReport(const NavResult& r) {
       << "event " << Number(r.optimal_after, 2) << " m\n\n";
   for (const NavControllerResult& c : r.controllers) {
     out << c.controller.name << ":";
-    if (c.controller.kind != NavControllerKind::kPlanner) {
+    if (c.controller.learns()) {
       out << " pre-trained " << c.pre_episodes << " episodes ("
           << (c.mastered ? "mastered" : "not mastered") << ")";
     }
     out << "\n";
     WriteTimeline(s, c, out);
-    if (c.controller.kind == NavControllerKind::kPlanner) {
+    if (!c.controller.learns()) {
       out << "  " << c.replans << " replan(s) after the change\n";
+    }
+    if (!c.recoveries.empty()) {
+      out << "  recovery behaviours, the belief holding no path:";
+      const char* separator = " ";
+      for (const NavRecoveryRecord& r : c.recoveries) {
+        const double from =
+            std::isfinite(c.change_time) ? c.change_time : 0.0;
+        out << separator << r.behaviour << " at "
+            << Number(r.time - from, 1) << " s, "
+            << (r.path_found ? "a path" : "no path");
+        separator = "; ";
+      }
+      out << "\n";
     }
     out << "  " << (c.recovered ? "recovered" : "did not recover");
     if (c.recovered) {
@@ -152,7 +165,8 @@ std::string FormatNavigateReport(const NavResult& r) {
   out << "times from the true change; false alarms before + after it; to goal: "
          "metres driven from the change to the goal, over the optimum from "
          "where the robot stood (learners: their neighbours, from the start; "
-         "the planner: any-angle)\n";
+         "OMPL's planners: any-angle; grid planners, dstar: their "
+         "neighbours)\n";
   core::TextTable profile({"controller", "decisions", "decisions/s", "sensing",
                            "mapping", "checking", "planning",
                            "learning + rest"});
@@ -168,6 +182,19 @@ std::string FormatNavigateReport(const NavResult& r) {
   }
   out << "\nwhere the compute time went (wall clock)\n" << profile.Render();
   return out.str();
+}
+
+// The recovery behaviours run, times from the change (before it, negative).
+nlohmann::json RecoveriesJson(const NavControllerResult& c) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const NavRecoveryRecord& r : c.recoveries) {
+    list.push_back({{"behaviour", r.behaviour},
+                    {"time", core::JsonNumber(r.time)},
+                    {"time_from_change", core::JsonNumber(r.time - c.change_time)},
+                    {"voxels_forgotten", r.voxels_forgotten},
+                    {"path_found", r.path_found}});
+  }
+  return list;
 }
 
 nlohmann::json NavigateSummaryJson(const NavResult& r) {
@@ -225,6 +252,7 @@ nlohmann::json NavigateSummaryJson(const NavResult& r) {
           {"learning_and_rest", c.learning_ms()}}},
         {"decisions", c.decisions},
         {"replans", c.replans},
+        {"recoveries", RecoveriesJson(c)},
         {"route_before", PathJson(c.route_before)},
         {"route_after", PathJson(c.route_after)}};
   }

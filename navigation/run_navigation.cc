@@ -28,12 +28,18 @@ std::vector<NavController> ParseNavControllers(const std::string& list) {
         std::find(rules.begin(), rules.end(), item) != rules.end()) {
       c.kind = NavControllerKind::kLearner;  // a rule alone names a learner
       c.rule = item;
-    } else if (kind == "planner") {
+    } else if (kind == "planner" || item == "dstar") {
       c.kind = NavControllerKind::kPlanner;
-      VOLOHM_THROW_UNLESS(
-          colon == std::string::npos,
-          "controller '" << item << "': the planner takes no rule");
       c.rule.clear();
+      if (item == "dstar") {
+        c.planner = planning::PlannerKind::kDStarLite;
+      } else if (colon != std::string::npos) {
+        try {
+          c.planner = planning::ParsePlannerKind(item.substr(colon + 1));
+        } catch (const core::InputError& e) {
+          VOLOHM_THROW_UNLESS(false, "controller '" << item << "': " << e.what());
+        }
+      }
     } else if (kind == "learner") {
       c.kind = NavControllerKind::kLearner;
     } else if (kind == "hybrid") {
@@ -43,7 +49,7 @@ std::vector<NavController> ParseNavControllers(const std::string& list) {
                                                         << "'; expected "
                                                         << kControllersHelp);
     }
-    if (c.kind != NavControllerKind::kPlanner) {
+    if (c.learns()) {
       const auto& names = learning::KnownAgentNames();
       VOLOHM_THROW_UNLESS(
           std::find(names.begin(), names.end(), c.rule) != names.end(),
@@ -51,7 +57,8 @@ std::vector<NavController> ParseNavControllers(const std::string& list) {
     }
     c.name = item;
     for (const NavController& other : controllers) {
-      VOLOHM_THROW_UNLESS(other.kind != c.kind || other.rule != c.rule,
+      VOLOHM_THROW_UNLESS(other.kind != c.kind || other.rule != c.rule ||
+                              other.planner != c.planner,
                           "controllers '"
                               << other.name << "' and '" << item
                               << "' are the same controller, listed twice; "
@@ -91,7 +98,7 @@ void NavOptions::Validate() const {
   constexpr double kFixedBytes = 8 << 20;
   double bytes = kFixedBytes;
   for (const NavController& c : controllers) {
-    if (c.kind != NavControllerKind::kPlanner) {
+    if (c.learns()) {
       bytes += 2 * learning::AgentTableBytes(c.rule, states, actions);
     }
   }
@@ -127,6 +134,15 @@ void NavOptions::ValidateSettings() const {
                                       << ", expected a finite share >= 0");
   rewards.Validate();
   agent.Validate();
+  VOLOHM_THROW_UNLESS(
+      planner_replan_period >= 0 && std::isfinite(planner_replan_period),
+      "planner replan_period = " << planner_replan_period
+                                 << " s, expected >= 0 (0: never)");
+  VOLOHM_THROW_UNLESS(planner_keep_margin >= 0 && planner_keep_margin < 1,
+                      "planner keep_margin = " << planner_keep_margin
+                                               << ", expected a share in "
+                                                  "[0, 1)");
+  planner_recovery.Validate();
   VOLOHM_THROW_UNLESS(local_radius >= 0,
                       "local_radius = " << local_radius << ", expected >= 0");
 }
@@ -144,7 +160,7 @@ long NavOptions::ProgressUnits() const {
   std::vector<std::string> rules;
   for (const NavController& c : controllers) {
     units += EpisodeBudget();
-    if (c.kind == NavControllerKind::kPlanner) continue;
+    if (!c.learns()) continue;
     if (std::find(rules.begin(), rules.end(), c.rule) == rules.end()) {
       rules.push_back(c.rule);
       units += scenario.timing.max_episodes;

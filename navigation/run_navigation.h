@@ -16,8 +16,10 @@
 #include "core/grid.h"
 #include "learning/agent_factory.h"
 #include "mapping/world_model.h"
+#include "navigation/planner_recovery.h"
 #include "navigation/scenario.h"
 #include "navigation/subgoal_nav_env.h"
+#include "planning/planner.h"
 
 namespace volohm::navigation {
 
@@ -26,15 +28,22 @@ enum class NavControllerKind { kPlanner, kLearner, kHybrid };
 struct NavController {
   NavControllerKind kind = NavControllerKind::kLearner;
   std::string rule = "volitional";  // learners and hybrids: MakeAgent's names
-  std::string name;                 // "planner", "learner", "hybrid", ...
+  // Planner controllers: OMPL's on the belief's octree, or a grid search
+  // (A*, D* Lite) on its abstraction.
+  planning::PlannerKind planner = planning::PlannerKind::kRrtConnect;
+  std::string name;  // "planner", "dstar", "learner", "hybrid", ...
+  bool learns() const { return kind != NavControllerKind::kPlanner; }
 };
 
 // The controllers' names, the same in every command (navigate, compare):
-// planner, learner[:RULE], hybrid[:RULE], or a RULE alone for learner:RULE.
+// planner[:PLANNER], dstar (planner:dstar), learner[:RULE], hybrid[:RULE], or
+// a RULE alone for learner:RULE.
 inline constexpr const char* kControllersHelp =
-    "planner, learner[:RULE], hybrid[:RULE], or a RULE alone for "
-    "learner:RULE; RULE is fixed, random, volitional (default), "
-    "volitional-local, vdbe, ph-reset, dyna-q or dyna-q-plus";
+    "planner[:PLANNER], dstar, learner[:RULE], hybrid[:RULE], or a RULE alone "
+    "for learner:RULE; PLANNER is rrtconnect (default), dstar (D* Lite on the "
+    "belief's cells), astar, rrtstar, informedrrtstar, prmstar or bitstar; "
+    "RULE is fixed, random, volitional (default), volitional-local, vdbe, "
+    "ph-reset, dyna-q or dyna-q-plus";
 
 // "planner,learner,hybrid" (kControllersHelp); a controller is named as
 // written. Throws InputError naming an unknown entry or rule, and one
@@ -54,6 +63,14 @@ struct NavOptions {
   // The planner has recovered once it (re)plans a path valid on the truth
   // at most (1 + this) times the any-angle optimum from where it stands.
   double planner_recovery_tolerance = 0.25;
+  // Planner controllers, after Nav2: a periodic replan (its planner server
+  // runs at 1 Hz; 0: replan only when the path turns invalid), whose path is
+  // taken only when shorter than the rest of the current one by
+  // `planner_keep_margin`; and recovery behaviours when the belief holds no
+  // path (navigation/planner_recovery.h).
+  double planner_replan_period = 1.0;
+  double planner_keep_margin = 0.1;
+  RecoveryOptions planner_recovery;
   // volitional-local: the cells (Chebyshev distance) around an event's cells
   // where its spike applies.
   int local_radius = 2;
@@ -96,6 +113,25 @@ struct NavOptions {
       g->Visit("time_limit", planner_time_limit);
       g->Visit("iterations", planner_iterations);
       g->Visit("recovery_tolerance", planner_recovery_tolerance);
+      g->Visit("replan_period", planner_replan_period);
+      g->Visit("keep_margin", planner_keep_margin);
+      g->Group("recovery", [&](auto* r) {
+        r->Custom(
+            "behaviours",
+            [&] { return nlohmann::json(planner_recovery.BehavioursText()); },
+            [&](const nlohmann::json& j) {
+              VOLOHM_THROW_UNLESS(j.is_string(),
+                                  "expected a comma-separated list of "
+                                  "recovery behaviours, got "
+                                      << core::JsonText(j));
+              planner_recovery.behaviours =
+                  RecoveryOptions::ParseBehaviours(j.get<std::string>());
+            });
+        r->Visit("tries", planner_recovery.tries);
+        r->Visit("clear_radius", planner_recovery.clear_radius);
+        r->Visit("backup_distance", planner_recovery.backup_distance);
+        r->Visit("wait", planner_recovery.wait);
+      });
     });
     agent.Serialize(a);
   }
@@ -190,6 +226,8 @@ struct NavControllerResult {
   }
   int decisions = 0;  // subgoals chosen (learners), pieces driven (planner)
   int replans = 0;    // planner: replans after the change
+  // Planner controllers: the recovery behaviours they ran, from the start.
+  std::vector<NavRecoveryRecord> recoveries;
   std::vector<NavEventRecord> events;
   std::vector<NavEpisodeRecord> episodes;
   std::vector<NavTrajectoryPoint> trajectory;

@@ -10,6 +10,7 @@
 #include "planning/dstar_lite.h"
 #include "planning/grid_astar.h"
 #include "planning/planner.h"
+#include "planning/state_validity.h"
 
 namespace volohm::planning {
 
@@ -35,6 +36,23 @@ class GridPlanner : public Planner {
   const core::Grid<uint8_t>& blocked_;
   mapping::CellFrame frame_;
   Connectivity connectivity_;
+};
+
+// Validity as the grid planners see it: a point is valid when the cell of
+// `frame` that holds it is free in `blocked` (borrowed, may change).
+class GridCellChecker final : public StateValidityChecker {
+ public:
+  GridCellChecker(const core::Grid<uint8_t>& blocked,
+                  const mapping::CellFrame& frame)
+      : blocked_(blocked), frame_(frame) {}
+  bool IsValid(const Eigen::Vector2d& xy) const override {
+    const auto cell = frame_.CellAt(xy.x(), xy.y());
+    return cell && blocked_.at(*cell) == 0;
+  }
+
+ private:
+  const core::Grid<uint8_t>& blocked_;
+  mapping::CellFrame frame_;
 };
 
 // D* Lite (planning/dstar_lite.h): GridPlanner's paths' costs, from a search

@@ -133,7 +133,7 @@ RunRecord RunCompareRun(
     o.post_time = c.post_time;
     o.recovery_episodes = c.recovery_episodes;
     o.episode_budget =
-        c.controller.kind == navigation::NavControllerKind::kPlanner ? 0
+        !c.controller.learns() ? 0
                                                                      : budget;
     o.hazards = c.hazards;
     o.collisions = c.collisions;

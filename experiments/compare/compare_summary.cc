@@ -28,7 +28,7 @@ ControllerStats StatsOf(const navigation::NavController& controller,
                         const std::string& stream) {
   ControllerStats s;
   s.name = controller.name;
-  s.learner = controller.kind != navigation::NavControllerKind::kPlanner;
+  s.learner = controller.learns();
   std::vector<double> episodes, hazards, ratios, goal_ratios, compute,
       latencies;
   for (const RunRecord& r : records) {
@@ -316,7 +316,8 @@ std::string FormatCompareReport(const CompareSummary& summary) {
          "where it is censored. Episodes: learners, censored at the budget "
          "+ 1. driven/opt: metres driven from the change to the goal over the "
          "optimum from where the robot stood, in its own motions (learners: "
-         "their neighbours; the planner: any-angle), median over runs that "
+         "their neighbours; OMPL's planners: any-angle; dstar: its "
+         "neighbours), median over runs that "
          "reached the goal. Detection: precision is the share of Om events "
          "that saw the true change; recall the share of changes detected (in "
          "range: of those the robot came within the lidar's range of); false "

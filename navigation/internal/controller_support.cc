@@ -70,6 +70,19 @@ double AnyAngleOptimum::LengthFrom(const Eigen::Vector2d& from) const {
   return r.found ? r.length * h_ : NAN;
 }
 
+GridOptimum::GridOptimum(const NavWorld& world)
+    : blocked_(world.TrueBlockedCells()),
+      frame_(world.frame()),
+      goal_(world.goal()),
+      connectivity_(ConnectivityOf(world.scenario())) {}
+
+double GridOptimum::LengthFrom(const Eigen::Vector2d& from) const {
+  const auto cell = frame_.CellAt(from.x(), from.y());
+  if (!cell) return NAN;
+  const auto r = planning::GridAStar(blocked_, *cell, goal_, connectivity_);
+  return r.found ? r.length * frame_.cell_size : NAN;
+}
+
 std::shared_ptr<const mapping::WorldModel> KeptBelief(const NavOptions& options,
                                                       const NavWorld& world) {
   if (!options.keep_beliefs) return nullptr;

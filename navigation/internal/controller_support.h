@@ -76,6 +76,21 @@ class AnyAngleOptimum {
   Eigen::Vector2d goal_;
 };
 
+// The optimum to the goal on the truth as it is when built, over the
+// abstract cells' neighbours (grid A*): a grid planner's own motions. From the
+// cell that holds `from`, metres; NaN when cut off or off the grid.
+class GridOptimum {
+ public:
+  explicit GridOptimum(const NavWorld& world);
+  double LengthFrom(const Eigen::Vector2d& from) const;
+
+ private:
+  core::Grid<uint8_t> blocked_;
+  mapping::CellFrame frame_;
+  core::Cell goal_;
+  planning::Connectivity connectivity_;
+};
+
 // A copy of the world's belief when the options keep them, else null.
 std::shared_ptr<const mapping::WorldModel> KeptBelief(const NavOptions& options,
                                                       const NavWorld& world);

@@ -203,8 +203,8 @@ INSTANTIATE_TEST_SUITE_P(
     BadInput, CompareCliRejects,
     ::testing::Values(
         BadCompare{"controller", "--controllers planner,robot",
-                   "unknown controller 'robot'; expected planner, "
-                   "learner[:RULE], hybrid[:RULE], or a RULE alone"},
+                   "unknown controller 'robot'; expected planner[:PLANNER], "
+                   "dstar, learner[:RULE], hybrid[:RULE], or a RULE alone"},
         BadCompare{"suite", "--suite mall",
                    "unknown suite 'mall'; expected one of: builtin "
                    "movingai sutton-barto"},

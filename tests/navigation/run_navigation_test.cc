@@ -51,10 +51,27 @@ TEST(ParseNavControllers, NamesRulesAndRejectsUnknowns) {
   EXPECT_THAT(
       [] { ParseNavControllers("oracle"); },
       ThrowsMessage<core::InputError>(HasSubstr(
-          "unknown controller 'oracle'; expected planner, learner[:RULE]")));
+          "unknown controller 'oracle'; expected planner[:PLANNER], dstar, "
+          "learner[:RULE]")));
   EXPECT_THAT(
       [] { ParseNavControllers("learner:greedy"); },
       ThrowsMessage<core::InputError>(HasSubstr("unknown rule 'greedy'")));
+}
+
+TEST(ParseNavControllers, NamesThePlannerOfAPlannerController) {
+  const auto c = ParseNavControllers("planner,dstar,planner:bitstar");
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_EQ(c[0].planner, planning::PlannerKind::kRrtConnect);
+  EXPECT_EQ(c[1].kind, NavControllerKind::kPlanner);
+  EXPECT_EQ(c[1].planner, planning::PlannerKind::kDStarLite);
+  EXPECT_FALSE(c[1].learns());
+  EXPECT_EQ(c[2].planner, planning::PlannerKind::kBitStar);
+  EXPECT_EQ(c[2].name, "planner:bitstar");
+  EXPECT_THAT([] { ParseNavControllers("dstar,planner:dstar"); },
+              ThrowsMessage<core::InputError>(HasSubstr("listed twice")));
+  EXPECT_THAT([] { ParseNavControllers("planner:rrt"); },
+              ThrowsMessage<core::InputError>(HasSubstr(
+                  "controller 'planner:rrt': unknown planner 'rrt'")));
 }
 
 // One vocabulary in navigate and compare: a rule alone names a learner (as
@@ -129,6 +146,37 @@ TEST(RunNavigation, WarehousePlannerReplansAroundThePalletOnAValidPath) {
   EXPECT_GT(planner.path_length,
             (planner.optimal_length - half_diagonal) / 1.0824);
   EXPECT_LT(planner.path_length, 1.25 * planner.optimal_length);
+}
+
+// The blocking maze closes the gap the route used and opens one at the other
+// end of the wall, which the belief holds clamped occupied: it shows no route
+// at all. Nav2's answer, the recovery behaviours (forget part of the belief,
+// look again), finds the new gap; without them neither planner recovers.
+TEST(RunNavigation, PlannersRecoverInTheBlockingMazeThroughRecoveryBehaviours) {
+  for (const int tries : {0, 6}) {
+    SCOPED_TRACE("tries " + std::to_string(tries));
+    NavOptions options;
+    options.scenario = BuiltinScenario("blocking-maze", kData);
+    options.controllers = ParseNavControllers("planner,dstar");
+    options.planner_recovery.tries = tries;
+    const NavResult r = RunNavigation(options);
+    for (const NavControllerResult& c : r.controllers) {
+      SCOPED_TRACE(c.controller.name);
+      EXPECT_EQ(c.recovered, tries > 0);
+      EXPECT_EQ(c.collisions, 0);
+      if (tries == 0) {
+        EXPECT_TRUE(c.recoveries.empty());
+        continue;
+      }
+      ASSERT_FALSE(c.recoveries.empty());
+      EXPECT_LE(c.recoveries.size(), 6u);
+      EXPECT_TRUE(c.recoveries.back().path_found);
+      EXPECT_TRUE(std::isfinite(c.goal_distance));
+      EXPECT_TRUE(ClearOnTruth(c.route_after, options.scenario, true));
+      EXPECT_LE(c.path_length,
+                (1 + options.planner_recovery_tolerance) * c.optimal_length);
+    }
+  }
 }
 
 TEST(RunNavigation, TheSameSeedGivesTheSameRun) {
