@@ -128,6 +128,11 @@ std::function<int()> AddCompareCommand(CLI::App& app) {
                   "post-event episode budget (0: each scenario's)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--notify", flags->sweep.notify,
+                  "navigation suites: what learners and hybrids are told of "
+                  "a change the map sees: cells (default), flag or none (see "
+                  "`volohm navigate --help`); given, it wins over --config's")
+      ->check(CLI::IsMember({"none", "flag", "cells"}));
   cmd->add_option("--shard", flags->sweep.shard,
                   "K/N: run only the K-th of N disjoint slices of the runs")
       ->capture_default_str();

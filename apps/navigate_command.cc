@@ -30,6 +30,7 @@ struct NavigateFlags {
   std::string controllers = "planner,learner,hybrid";
   uint64_t seed = 1;
   int episodes = 0;
+  std::string notify = "cells";
   std::string data_dir = core::DefaultDataDir();
   std::string config;
   std::string out;
@@ -42,6 +43,7 @@ struct NavigateFlags {
   CLI::Option* seed_flag = nullptr;
   CLI::Option* episodes_flag = nullptr;
   CLI::Option* controllers_flag = nullptr;
+  CLI::Option* notify_flag = nullptr;
 };
 
 // A scenario's name as one directory under --out: letters, digits, '.',
@@ -71,6 +73,10 @@ navigation::NavOptions OptionsFor(const NavigateFlags& flags,
   if (no_config || flags.seed_flag->count() > 0) options.seed = flags.seed;
   if (no_config || flags.episodes_flag->count() > 0) {
     options.episodes = flags.episodes;
+  }
+  if (no_config || flags.notify_flag->count() > 0) {
+    options.notify =
+        *core::ValueNamed(flags.notify, navigation::NotifyLevelNames());
   }
   options.keep_beliefs = !flags.out.empty();
   options.Validate();
@@ -177,6 +183,15 @@ std::function<int()> AddNavigateCommand(CLI::App& app) {
                       "post-event episode budget (0: the scenario's)")
           ->capture_default_str()
           ->check(CLI::NonNegativeNumber);
+  flags->notify_flag =
+      cmd->add_option("--notify", flags->notify,
+                      "what learners and hybrids are told of a change the "
+                      "map sees: cells (an Om event with its cells), flag "
+                      "(that something changed: a global spike), or none "
+                      "(they find it from their returns: the volitional "
+                      "drop rule, Page-Hinkley)")
+          ->capture_default_str()
+          ->check(CLI::IsMember({"none", "flag", "cells"}));
   cmd->add_option("--data-dir", flags->data_dir,
                   "the shared data (builtin:geb079 reads octomap/geb079.bt "
                   "from it); default: $VOLOHM_DATA_DIR, else the data beside "

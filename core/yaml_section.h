@@ -200,15 +200,17 @@ class Section {
 
 template <typename Enum>
 inline Enum Choose(const Section& s, const std::string& key,
-                   const std::string& value, const EnumNames<Enum>& choices) {
+                   const YAML::Node& node, const EnumNames<Enum>& choices) {
+  const std::string value = s.As<std::string>(node, key);
   if (const std::optional<Enum> e = ValueNamed(value, choices)) return *e;
   std::string names;
   for (const auto& [name, e] : choices) {
     names += (names.empty() ? "" : ", ") + std::string(name);
   }
-  VOLOHM_THROW_UNLESS(false, s.source() << ": key '" << s.Path(key)
-                                        << "' has the value '" << value
-                                        << "'; expected one of " << names);
+  VOLOHM_THROW_UNLESS(false, Where(s.source(), node)
+                                 << ": key '" << s.Path(key)
+                                 << "' has the value '" << value
+                                 << "'; expected one of " << names);
 }
 
 // A YAML (or JSON) node as JSON: mappings and sequences as they are; a
@@ -322,7 +324,7 @@ class YamlReader {
   template <typename Enum>
   Enum ChooseName(const char* key, const YAML::Node& node,
                   const EnumNames<Enum>& names) const {
-    return Choose(section_, key, section_.As<std::string>(node, key), names);
+    return Choose(section_, key, node, names);
   }
 
   Section& section_;

@@ -28,7 +28,7 @@ LearnerController::LearnerController(const NavOptions& options,
           core::DeriveSeed(options.seed, "navigate", "sensor", 0))),
       env_(std::make_unique<SubgoalNavEnv>(*world_, options.rewards)),
       agent_(learning::MakeAgent(rule, env_->NumStates(), env_->NumActions(),
-                                 options.agent)),
+                                 options.LearnerAgentConfig())),
       rng_(core::DeriveSeed(options.seed, "navigate", "learner:" + rule, 0)) {}
 
 LearnerController::LearnerController(const LearnerController& other)
@@ -39,6 +39,7 @@ LearnerController::LearnerController(const LearnerController& other)
       rng_(other.rng_),
       result_(other.result_),
       episode_(other.episode_),
+      triggers_seen_(other.triggers_seen_),
       pretrain_ms_(other.pretrain_ms_) {}
 
 LearnerController::~LearnerController() = default;
@@ -142,10 +143,16 @@ LearnerController::GreedyRoute LearnerController::Greedy(
 NavEpisodeRecord LearnerController::RunEpisode(
     Phase phase, const std::function<void(long)>& progress) {
   const bool after_change = phase == Phase::kAfterChange;
+  const NotifyLevel notify = options_.notify;
   const auto on_step = [&](int, int) {
     for (const mapping::OmEvent& event : env_->TakeEvents()) {
       result_.events.push_back(internal::Record(event));
-      agent_.OnOmEventAt(StatesNear(event));
+      if (notify == NotifyLevel::kNone) continue;
+      if (notify == NotifyLevel::kCells) {
+        agent_.OnOmEventAt(StatesNear(event));
+      } else {
+        agent_.OnOmEvent();
+      }
       if (after_change) OnEventAfterChange();
     }
     result_.trajectory.push_back(
@@ -153,6 +160,13 @@ NavEpisodeRecord LearnerController::RunEpisode(
   };
   const learning::EpisodeOutcome outcome =
       learning::RunEpisode(*env_, agent_, rng_, on_step);
+  // Told nothing, a learner knows of a change when its own detector fires.
+  const int triggers = agent_.rule().triggers();
+  if (notify == NotifyLevel::kNone && after_change &&
+      triggers > triggers_seen_) {
+    OnEventAfterChange();
+  }
+  triggers_seen_ = triggers;
   NavEpisodeRecord record;
   record.index = episode_++;
   record.post_event = after_change;

@@ -50,7 +50,8 @@ class LearnerController : public Controller {
                           const std::function<void(long)>& progress) override;
 
  protected:
-  // At each Om event after the change, once the rule has seen it.
+  // At each Om event after the change, once the rule has seen it; told
+  // nothing (NotifyLevel::kNone), when its rule's detector fires.
   virtual void OnEventAfterChange() {}
 
   const NavOptions& options() const { return options_; }
@@ -88,6 +89,7 @@ class LearnerController : public Controller {
   core::Rng rng_;
   NavControllerResult result_;
   int episode_ = 0;
+  int triggers_seen_ = 0;  // the rule's detector firings, at the last look
   double pretrain_ms_ = 0;
   double odometer_at_change_ = 0;
 };

@@ -117,11 +117,9 @@ std::string FormatNavigateReport(const NavResult& r) {
       out << "  recovery behaviours, the belief holding no path:";
       const char* separator = " ";
       for (const NavRecoveryRecord& r : c.recoveries) {
-        const double from =
-            std::isfinite(c.change_time) ? c.change_time : 0.0;
-        out << separator << r.behaviour << " at "
-            << Number(r.time - from, 1) << " s, "
-            << (r.path_found ? "a path" : "no path");
+        const double from = std::isfinite(c.change_time) ? c.change_time : 0.0;
+        out << separator << r.behaviour << " at " << Number(r.time - from, 1)
+            << " s, " << (r.path_found ? "a path" : "no path");
         separator = "; ";
       }
       out << "\n";
@@ -188,11 +186,12 @@ std::string FormatNavigateReport(const NavResult& r) {
 nlohmann::json RecoveriesJson(const NavControllerResult& c) {
   nlohmann::json list = nlohmann::json::array();
   for (const NavRecoveryRecord& r : c.recoveries) {
-    list.push_back({{"behaviour", r.behaviour},
-                    {"time", core::JsonNumber(r.time)},
-                    {"time_from_change", core::JsonNumber(r.time - c.change_time)},
-                    {"voxels_forgotten", r.voxels_forgotten},
-                    {"path_found", r.path_found}});
+    list.push_back(
+        {{"behaviour", r.behaviour},
+         {"time", core::JsonNumber(r.time)},
+         {"time_from_change", core::JsonNumber(r.time - c.change_time)},
+         {"voxels_forgotten", r.voxels_forgotten},
+         {"path_found", r.path_found}});
   }
   return list;
 }

@@ -142,7 +142,7 @@ NavControllerResult PlannerController::Run(
   };
   size_t next = 1;
   int attempts = 0;  // plans and replans, bounded by the budget
-  std::vector<Eigen::Vector2d> last_route;  // what a route clearing clears
+  std::vector<Eigen::Vector2d> last_route;       // what a route clearing clears
   Eigen::Vector2d came_from = world.position();  // what backing up backs to
   const auto replan_from_here = [&] {
     ++attempts;
@@ -195,10 +195,14 @@ NavControllerResult PlannerController::Run(
       collisions_before = world.collisions();
       if (on_grid) {
         optimum = [o = std::make_shared<internal::GridOptimum>(world)](
-                      const Eigen::Vector2d& from) { return o->LengthFrom(from); };
+                      const Eigen::Vector2d& from) {
+          return o->LengthFrom(from);
+        };
       } else {
         optimum = [o = std::make_shared<internal::AnyAngleOptimum>(world)](
-                      const Eigen::Vector2d& from) { return o->LengthFrom(from); };
+                      const Eigen::Vector2d& from) {
+          return o->LengthFrom(from);
+        };
       }
       result.goal_optimum = optimum(world.position());
       if (world.Centre(world.goal()) != goal) {
@@ -250,8 +254,8 @@ NavControllerResult PlannerController::Run(
       if (world.events_applied()) ++result.replans;
       next = 1;
       replanned = true;
-      have_route = record->status == planning::PlanStatus::kExact ||
-                   plan_or_recover();
+      have_route =
+          record->status == planning::PlanStatus::kExact || plan_or_recover();
     } else if (move.outcome != MoveResult::Outcome::kArrived) {
       // Refused or stopped where the path looked clear: plan afresh.
       have_route = plan_or_recover();

@@ -32,8 +32,8 @@ struct RecoveryOptions {
       RecoveryBehaviour::kClearAround, RecoveryBehaviour::kClearRoute,
       RecoveryBehaviour::kClearAll, RecoveryBehaviour::kBackUp,
       RecoveryBehaviour::kWait};
-  int tries = 6;              // behaviours run per run at most; 0: none
-  double clear_radius = 1.5;  // metres: half of Nav2's 3 m local costmap
+  int tries = 6;                 // behaviours run per run at most; 0: none
+  double clear_radius = 1.5;     // metres: half of Nav2's 3 m local costmap
   double backup_distance = 0.3;  // metres, Nav2's BackUp default
   double wait = 5.0;             // seconds, Nav2's Wait default
   void Validate() const;

@@ -37,7 +37,8 @@ std::vector<NavController> ParseNavControllers(const std::string& list) {
         try {
           c.planner = planning::ParsePlannerKind(item.substr(colon + 1));
         } catch (const core::InputError& e) {
-          VOLOHM_THROW_UNLESS(false, "controller '" << item << "': " << e.what());
+          VOLOHM_THROW_UNLESS(false,
+                              "controller '" << item << "': " << e.what());
         }
       }
     } else if (kind == "learner") {
@@ -69,6 +70,23 @@ std::vector<NavController> ParseNavControllers(const std::string& list) {
   VOLOHM_THROW_UNLESS(!controllers.empty(),
                       "no controller in '" << list << "'");
   return controllers;
+}
+
+const core::EnumNames<NotifyLevel>& NotifyLevelNames() {
+  static const core::EnumNames<NotifyLevel> names = {
+      {"none", NotifyLevel::kNone},
+      {"flag", NotifyLevel::kFlag},
+      {"cells", NotifyLevel::kCells}};
+  return names;
+}
+
+learning::AgentConfig NavOptions::LearnerAgentConfig() const {
+  learning::AgentConfig config = agent;
+  if (notify == NotifyLevel::kNone &&
+      config.volitional.trigger == learning::VolitionalTrigger::kOmEvent) {
+    config.volitional.trigger = learning::VolitionalTrigger::kDrop;
+  }
+  return config;
 }
 
 learning::AgentConfig NavOptions::DefaultNavAgentConfig() {

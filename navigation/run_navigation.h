@@ -50,6 +50,14 @@ inline constexpr const char* kControllersHelp =
 // listed twice (learner and learner:volitional are one).
 std::vector<NavController> ParseNavControllers(const std::string& list);
 
+// What the learners and hybrids are told when the map's change detector sees
+// a change (after NS-Gym's notification levels): nothing (they must find the
+// change from their own returns: the volitional drop trigger, Page-Hinkley),
+// that something changed (a global spike; volitional-local falls back to
+// it), or which cells changed (an Om event with its cells).
+enum class NotifyLevel { kNone, kFlag, kCells };
+const core::EnumNames<NotifyLevel>& NotifyLevelNames();  // none, flag, cells
+
 struct NavOptions {
   NavScenario scenario;
   std::vector<NavController> controllers =
@@ -74,6 +82,10 @@ struct NavOptions {
   // volitional-local: the cells (Chebyshev distance) around an event's cells
   // where its spike applies.
   int local_radius = 2;
+  // With kNone, a volitional rule triggered by Om events alone is triggered
+  // by the drop in return instead (the paper's rule), and the hybrid
+  // re-seeds when its rule's own detector fires.
+  NotifyLevel notify = NotifyLevel::kCells;
   // Whether each controller's result keeps copies of its belief just before
   // the change and at the end (NavControllerResult::belief_before, _after).
   bool keep_beliefs = false;
@@ -104,6 +116,7 @@ struct NavOptions {
           controllers = ParseNavControllers(j.get<std::string>());
         });
     a->Visit("local_radius", local_radius);
+    a->Visit("notify", notify, NotifyLevelNames());
     a->Group("rewards", [&](auto* g) {
       g->Visit("goal", rewards.goal_reward);
       g->Visit("hazard", rewards.hazard_reward);
@@ -137,6 +150,8 @@ struct NavOptions {
   }
 
   static learning::AgentConfig DefaultNavAgentConfig();
+  // `agent` as the learners run it at this notification level.
+  learning::AgentConfig LearnerAgentConfig() const;
 };
 
 struct NavEpisodeRecord {

@@ -91,6 +91,14 @@ Suite NavigationSuite(const SweepOptions& options,
     navigation::LoadNavConfig(options.config, settings);
   }
   settings.episodes = options.episodes;
+  if (!options.notify.empty()) {
+    const auto notify =
+        core::ValueNamed(options.notify, navigation::NotifyLevelNames());
+    VOLOHM_THROW_UNLESS(notify, "notify = '" << options.notify
+                                             << "'; expected none, flag or "
+                                                "cells");
+    settings.notify = *notify;
+  }
   MovingAiSuiteOptions movingai = options.movingai;
   movingai.seed = manifest.seed;
   const auto scenarios = std::make_shared<std::vector<SuiteScenario>>(

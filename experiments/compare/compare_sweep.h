@@ -40,6 +40,9 @@ struct SweepOptions {
   std::string shard = "1/1";
   MovingAiSuiteOptions movingai;  // its seed is the sweep's
   std::string config;  // navigation suites: a `navigate --config` file
+  // Navigation suites: none, flag or cells (NotifyLevel); empty: the
+  // config's, else cells.
+  std::string notify;
   std::string data_dir = core::DefaultDataDir();
   // The run store (manifest.json, runs.jsonl); empty: none.
   std::string out;

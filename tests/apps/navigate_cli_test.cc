@@ -360,7 +360,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"bad_controller", "--config", "controllers: planner,robot\n",
                 ":1: key 'controllers': unknown controller 'robot'"},
         BadFile{"out_of_range", "--config", "volitional:\n  spike: 2.0\n",
-                "volitional.spike = 2 is invalid"}),
+                "volitional.spike = 2 is invalid"},
+        BadFile{"bad_notify", "--config", "notify: loudly\n",
+                ":1: key 'notify' has the value 'loudly'; expected one of "
+                "none, flag, cells"},
+        BadFile{"bad_recovery", "--config",
+                "planner:\n  recovery:\n    behaviours: clear-around,spin\n",
+                "unknown recovery behaviour 'spin'; expected clear-around, "
+                "clear-route, clear-all, backup or wait, or none"}),
     [](const ::testing::TestParamInfo<BadFile>& info) {
       return std::string(info.param.name);
     });

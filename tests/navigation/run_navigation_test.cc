@@ -179,6 +179,48 @@ TEST(RunNavigation, PlannersRecoverInTheBlockingMazeThroughRecoveryBehaviours) {
   }
 }
 
+// What the learners are told: with cells or a flag, the volitional rule
+// spikes at the map's Om event; told nothing, it runs at its floor until its
+// own drop rule fires, and the map's events are still recorded (the
+// detection is the map's, whoever hears of it).
+TEST(RunNavigation, NotificationLevelsDecideWhetherTheMapsEventSpikesEpsilon) {
+  for (const NotifyLevel notify :
+       {NotifyLevel::kCells, NotifyLevel::kFlag, NotifyLevel::kNone}) {
+    SCOPED_TRACE(core::NameOf(notify, NotifyLevelNames()));
+    NavOptions options;
+    options.scenario = BuiltinScenario("frozenlake4x4", kData);
+    options.controllers = ParseNavControllers("learner");
+    options.seed = 3;
+    options.notify = notify;
+    const NavControllerResult c = RunNavigation(options).controllers[0];
+    ASSERT_GT(c.detection.detected, 0);
+    double first_after = -1;
+    for (const NavEpisodeRecord& e : c.episodes) {
+      if (e.post_event) {
+        first_after = e.epsilon;
+        break;
+      }
+    }
+    const double floor = options.agent.volitional.floor;
+    if (notify == NotifyLevel::kNone) {
+      EXPECT_DOUBLE_EQ(first_after, floor);
+    } else {
+      double most = 0;
+      for (const NavEpisodeRecord& e : c.episodes) {
+        if (e.post_event) most = std::max(most, e.epsilon);
+      }
+      EXPECT_GT(most, floor);
+    }
+  }
+  NavOptions options;
+  options.notify = NotifyLevel::kNone;
+  EXPECT_EQ(options.LearnerAgentConfig().volitional.trigger,
+            learning::VolitionalTrigger::kDrop);
+  options.notify = NotifyLevel::kFlag;
+  EXPECT_EQ(options.LearnerAgentConfig().volitional.trigger,
+            learning::VolitionalTrigger::kOmEvent);
+}
+
 TEST(RunNavigation, TheSameSeedGivesTheSameRun) {
   const NavResult a = Navigate("frozenlake4x4", "learner,hybrid", 8);
   const NavResult b = Navigate("frozenlake4x4", "learner,hybrid", 8);
