@@ -102,6 +102,14 @@ std::function<int()> AddCompareCommand(CLI::App& app) {
                   "movingai: problems spread over the .scen, an obstacle "
                   "dropped on each one's A* route")
       ->capture_default_str();
+  cmd->add_option("--change-at", flags->sweep.movingai.change_at,
+                  "movingai: where on the route ahead of the planners (from "
+                  "where they stand at the change) the obstacle drops: near "
+                  "(its first third), mid, far (the last third, by the "
+                  "goal), or all (each problem once per third); the tables "
+                  "split by it")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"near", "mid", "far", "all"}));
   // Hidden: the old name, answered with the new one (RunCompare).
   cmd->add_option("--cell-size", flags->old_cell_size)->group("");
   cmd->add_option("--coarsen", flags->sweep.movingai.cell_size,

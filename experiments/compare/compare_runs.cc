@@ -124,6 +124,7 @@ RunRecord RunCompareRun(
   RunRecord record;
   record.run = run;
   record.scenario_id = scenario.id;
+  record.stratum = scenario.stratum;
   const int budget = options.EpisodeBudget();
   for (const navigation::NavControllerResult& c : result.controllers) {
     ControllerOutcome o;
@@ -132,9 +133,7 @@ RunRecord RunCompareRun(
     o.recovery_time = c.recovery_time;
     o.post_time = c.post_time;
     o.recovery_episodes = c.recovery_episodes;
-    o.episode_budget =
-        !c.controller.learns() ? 0
-                                                                     : budget;
+    o.episode_budget = !c.controller.learns() ? 0 : budget;
     o.hazards = c.hazards;
     o.collisions = c.collisions;
     o.path_length = c.path_length;
@@ -183,11 +182,13 @@ nlohmann::json RunRecordToJson(const RunRecord& r) {
           {"false_alarms_after", o.false_alarms_after},
           {"scans_before_change", o.scans_before}}}};
   }
-  return {{"run", r.run.index},
-          {"scenario", r.scenario_id},
-          {"trial", r.run.trial},
-          {"seed", r.run.seed},
-          {"controllers", controllers}};
+  nlohmann::json json = {{"run", r.run.index},
+                         {"scenario", r.scenario_id},
+                         {"trial", r.run.trial},
+                         {"seed", r.run.seed},
+                         {"controllers", controllers}};
+  if (!r.stratum.empty()) json["stratum"] = r.stratum;
+  return json;
 }
 
 RunRecord RunRecordFromJson(const nlohmann::json& j,
@@ -198,6 +199,7 @@ RunRecord RunRecordFromJson(const nlohmann::json& j,
     r.run.trial = core::JsonInteger<int>(j.at("trial"), source + ": trial");
     r.run.seed = core::JsonInteger<uint64_t>(j.at("seed"), source + ": seed");
     r.scenario_id = j.at("scenario").get<std::string>();
+    if (j.contains("stratum")) r.stratum = j.at("stratum").get<std::string>();
     for (const auto& [name, c] : j.at("controllers").items()) {
       ControllerOutcome o;
       o.name = name;

@@ -18,6 +18,9 @@ namespace volohm::compare {
 struct SuiteScenario {
   std::string id;  // "builtin:warehouse", or the file's path
   navigation::NavScenario scenario;
+  // A group the summary also pools by (the movingai suite's: where on the
+  // route the change lies, near, mid or far); empty for none.
+  std::string stratum;
 };
 
 // "builtin" (every built-in navigation scenario) and "sutton-barto" (the
@@ -83,6 +86,7 @@ struct ControllerOutcome {
 struct RunRecord {
   CompareRun run;
   std::string scenario_id;
+  std::string stratum;  // the scenario's (SuiteScenario::stratum)
   std::vector<ControllerOutcome> controllers;
 };
 

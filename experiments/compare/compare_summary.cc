@@ -222,13 +222,50 @@ CompareSummary SummarizeCompare(
     }
     summary.scenarios.push_back(scenario);
   }
+  std::vector<std::string> strata;
+  for (const char* known : {"near", "mid", "far"}) {
+    for (const RunRecord& r : records) {
+      if (r.stratum == known) {
+        strata.push_back(known);
+        break;
+      }
+    }
+  }
+  for (const RunRecord& r : records) {
+    if (!r.stratum.empty() &&
+        std::find(strata.begin(), strata.end(), r.stratum) == strata.end()) {
+      strata.push_back(r.stratum);
+    }
+  }
+  for (const std::string& name : strata) {
+    ScenarioStats stratum;
+    stratum.id = name;
+    std::vector<RunRecord> runs;
+    for (const RunRecord& r : records) {
+      if (r.stratum == name) runs.push_back(r);
+    }
+    stratum.runs = static_cast<int>(runs.size());
+    for (const navigation::NavController& c : controllers) {
+      stratum.controllers.push_back(
+          StatsOf(c, runs, seed, "compare-ci:stratum:" + name));
+    }
+    summary.strata.push_back(stratum);
+  }
   if (summary.scenarios.empty()) return summary;
-  for (const char* reference : {"volitional", "planner"}) {
+  // Each controller against the volitional learner and the two planners;
+  // a pair of references once.
+  const std::vector<std::string> references = {"volitional", "planner",
+                                               "dstar"};
+  for (size_t k = 0; k < references.size(); ++k) {
     for (size_t r = 0; r < controllers.size(); ++r) {
-      if (controllers[r].name != reference) continue;
+      if (controllers[r].name != references[k]) continue;
       for (size_t c = 0; c < controllers.size(); ++c) {
-        if (c != r)
-          summary.comparisons.push_back(Compare(summary.scenarios, c, r));
+        const auto earlier = references.begin() + k;
+        if (c == r || std::find(references.begin(), earlier,
+                                controllers[c].name) != earlier) {
+          continue;
+        }
+        summary.comparisons.push_back(Compare(summary.scenarios, c, r));
       }
     }
   }
@@ -240,6 +277,11 @@ nlohmann::json CompareSummaryToJson(const CompareSummary& summary) {
   for (const ScenarioStats& s : summary.scenarios) {
     scenarios[s.id] = {{"runs", s.runs},
                        {"controllers", StatsToJson(s.controllers, false)}};
+  }
+  nlohmann::json strata = nlohmann::json::object();
+  for (const ScenarioStats& s : summary.strata) {
+    strata[s.id] = {{"runs", s.runs},
+                    {"controllers", StatsToJson(s.controllers, false)}};
   }
   nlohmann::json comparisons = nlohmann::json::array();
   for (const ControllerComparison& c : summary.comparisons) {
@@ -255,6 +297,7 @@ nlohmann::json CompareSummaryToJson(const CompareSummary& summary) {
           {"runs", summary.runs},
           {"controllers", StatsToJson(summary.controllers, true)},
           {"scenarios", scenarios},
+          {"strata", strata},
           {"comparisons", comparisons}};
 }
 
@@ -273,8 +316,22 @@ std::string FormatCompareReport(const CompareSummary& summary) {
         AddRecoveryRow(per_scenario, &s.id, c);
       }
     }
-    out << "per scenario\n" << per_scenario.Render() << "\nall scenarios\n";
+    out << "per scenario\n" << per_scenario.Render() << "\n";
   }
+  if (!summary.strata.empty()) {
+    std::vector<std::string> with_stratum = {"change at"};
+    with_stratum.insert(with_stratum.end(), columns.begin(), columns.end());
+    core::TextTable per_stratum(with_stratum);
+    for (const ScenarioStats& s : summary.strata) {
+      for (const ControllerStats& c : s.controllers) {
+        AddRecoveryRow(per_stratum, &s.id, c);
+      }
+    }
+    out << "per stratum (where on the route ahead of the planners the "
+           "change lies: near, mid, far)\n"
+        << per_stratum.Render() << "\n";
+  }
+  if (summary.scenarios.size() > 1) out << "all scenarios\n";
   core::TextTable pooled(columns);
   for (const ControllerStats& s : summary.controllers) {
     AddRecoveryRow(pooled, nullptr, s);

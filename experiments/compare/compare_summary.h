@@ -1,9 +1,9 @@
 // The statistics of `volohm compare`: per controller over every run of a
 // suite, and pairwise comparisons against the volitional learner and the
-// planner. A run that did not recover counts at its censoring time (the
-// simulated seconds it ran after the change) in the medians, IQMs and
-// Mann-Whitney tests, which makes them lower bounds for it; the log-rank
-// test and the Kaplan-Meier curves treat it as censored.
+// planners (OMPL's and D* Lite). A run that did not recover counts at its
+// censoring time (the simulated seconds it ran after the change) in the
+// medians, IQMs and Mann-Whitney tests, which makes them lower bounds for it;
+// the log-rank test and the Kaplan-Meier curves treat it as censored.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -84,6 +84,9 @@ struct CompareSummary {
   int runs = 0;
   std::vector<ControllerStats> controllers;  // pooled, in the order asked for
   std::vector<ScenarioStats> scenarios;      // in the order first run
+  // Pooled per stratum (SuiteScenario::stratum: near, mid, far, then others
+  // as first run), when the suite has strata; `id` is the stratum.
+  std::vector<ScenarioStats> strata;
   std::vector<ControllerComparison> comparisons;
 };
 
@@ -97,7 +100,8 @@ CompareSummary SummarizeCompare(
 // ci95}, recovery_episodes.{median, iqm}, hazards.{mean},
 // path_ratio.{median}, goal_ratio.{median, n}, detection.{...},
 // compute_ms.{median}} (compute_ms the only wall-clock figure), the same per
-// scenario under scenarios.<id>, and comparisons[].
+// scenario under scenarios.<id> and per stratum under strata.<name>, and
+// comparisons[].
 nlohmann::json CompareSummaryToJson(const CompareSummary& summary);
 
 // The recovery tables (per scenario, then pooled), change detection and

@@ -21,7 +21,7 @@ namespace volohm::compare {
 
 // The controllers of a navigation suite when none are chosen.
 constexpr const char* kNavigationControllers =
-    "planner,hybrid,fixed,volitional";
+    "planner,dstar,hybrid,fixed,volitional";
 
 // A stated bound on the runs a sweep asks for: seeds per scenario.
 inline constexpr int kMaxCompareTrials = 10000;

@@ -1,6 +1,7 @@
 #include "experiments/compare/movingai_suite.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "core/check.h"
@@ -53,6 +54,10 @@ void MovingAiSuiteOptions::Validate() const {
                       "--problems " << problems << ": expected >= 1");
   VOLOHM_THROW_UNLESS(cell_size >= 1,
                       "--coarsen " << cell_size << ": expected >= 1");
+  VOLOHM_THROW_UNLESS(
+      change_at == "near" || change_at == "mid" || change_at == "far" ||
+          change_at == "all",
+      "--change-at " << change_at << ": expected near, mid, far or all");
 }
 
 std::vector<SuiteScenario> MovingAiScenarios(const MovingAiSuiteOptions& o) {
@@ -74,42 +79,70 @@ std::vector<SuiteScenario> MovingAiScenarios(const MovingAiSuiteOptions& o) {
       order.push_back(i);
     }
   }
+  const std::vector<std::string> strata =
+      o.change_at == "all" ? std::vector<std::string>{"near", "mid", "far"}
+                           : std::vector<std::string>{o.change_at};
+  const double route_fraction = navigation::NavScenario{}.timing.route_fraction;
+  int chosen = 0;
   for (size_t i : order) {
-    if (static_cast<int>(scenarios.size()) >= o.problems) break;
+    if (chosen >= o.problems) break;
     const mapping::ScenarioProblem& p = problems[i];
     const core::Cell start{p.start_y / o.cell_size, p.start_x / o.cell_size};
     const core::Cell goal{p.goal_y / o.cell_size, p.goal_x / o.cell_size};
     if (cells.at(start) || cells.at(goal) || start == goal) continue;
     const planning::GridPathResult route = Route(cells, start, goal);
-    if (!route.found || route.path.size() < 6) continue;
-    // A seeded cell of the route, away from its ends, whose blocking keeps
-    // the goal reachable.
-    std::vector<core::Cell> candidates(route.path.begin() + 2,
-                                       route.path.end() - 2);
-    core::Rng rng(core::DeriveSeed(o.seed, "movingai", stem, p.line));
-    for (size_t k = candidates.size(); k > 1; --k) {
-      std::swap(candidates[k - 1],
-                candidates[rng.UniformInt(static_cast<uint32_t>(k))]);
+    if (!route.found) continue;
+    // The route ahead of where the planners stand at the change (its
+    // route_fraction), two cells kept clear at either end, in thirds.
+    const size_t n = route.path.size();
+    const size_t first =
+        2 + static_cast<size_t>(std::ceil(route_fraction * (n - 1)));
+    if (n < first + 2 + 3) continue;
+    const size_t m = n - 2 - first;
+    const std::string name = stem + ":" + std::to_string(p.line);
+    std::vector<SuiteScenario> problem_scenarios;
+    for (const std::string& stratum : strata) {
+      // A seeded cell of the stratum's third of the route whose blocking
+      // keeps the goal reachable.
+      const size_t third = stratum == "near" ? 0 : stratum == "mid" ? 1 : 2;
+      std::vector<core::Cell> candidates(
+          route.path.begin() + first + third * m / 3,
+          route.path.begin() + first + (third + 1) * m / 3);
+      core::Rng rng(
+          core::DeriveSeed(o.seed, "movingai", stem + ":" + stratum, p.line));
+      for (size_t k = candidates.size(); k > 1; --k) {
+        std::swap(candidates[k - 1],
+                  candidates[rng.UniformInt(static_cast<uint32_t>(k))]);
+      }
+      for (const core::Cell& block : candidates) {
+        core::Grid<uint8_t> changed = cells;
+        changed.at(block) = 1;
+        const planning::GridPathResult detour = Route(changed, start, goal);
+        if (!detour.found) continue;
+        const std::string id = strata.size() > 1 ? name + ":" + stratum : name;
+        navigation::NavScenario s = navigation::GridNavScenario(
+            id,
+            "Moving AI " + stem + ", scenario line " + std::to_string(p.line) +
+                ", in cells of " + std::to_string(o.cell_size) +
+                " map cells; an obstacle on the A* route, " +
+                (stratum == "near"  ? "near the start"
+                 : stratum == "mid" ? "halfway"
+                                    : "near the goal"),
+            Rows(cells), start, goal,
+            {navigation::NavEvent{
+                navigation::NavEvent::Kind::kBlock, {block}, 0}});
+        // Room for the detour several times over.
+        s.max_steps =
+            std::max(s.max_steps, 4 * static_cast<int>(detour.length));
+        problem_scenarios.push_back({"movingai:" + id, s, stratum});
+        break;
+      }
     }
-    for (const core::Cell& block : candidates) {
-      core::Grid<uint8_t> changed = cells;
-      changed.at(block) = 1;
-      const planning::GridPathResult detour = Route(changed, start, goal);
-      if (!detour.found) continue;
-      const std::string name = stem + ":" + std::to_string(p.line);
-      navigation::NavScenario s = navigation::GridNavScenario(
-          name,
-          "Moving AI " + stem + ", scenario line " + std::to_string(p.line) +
-              ", in cells of " + std::to_string(o.cell_size) +
-              " map cells; an obstacle on the A* route",
-          Rows(cells), start, goal,
-          {navigation::NavEvent{
-              navigation::NavEvent::Kind::kBlock, {block}, 0}});
-      // Room for the detour several times over.
-      s.max_steps = std::max(s.max_steps, 4 * static_cast<int>(detour.length));
-      scenarios.push_back({"movingai:" + name, s});
-      break;
-    }
+    // Every stratum or none, so that the strata hold the same problems.
+    if (problem_scenarios.size() < strata.size()) continue;
+    scenarios.insert(scenarios.end(), problem_scenarios.begin(),
+                     problem_scenarios.end());
+    ++chosen;
   }
   VOLOHM_THROW_UNLESS(!scenarios.empty(),
                       o.scen << ": no problem of " << o.map

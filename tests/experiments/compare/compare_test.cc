@@ -122,7 +122,9 @@ TEST(SummarizeCompare, ComparesAgainstTheVolitionalLearnerAndThePlanner) {
   const CompareSummary s = SummarizeCompare(
       "x", navigation::ParseNavControllers("planner,fixed,volitional"), records,
       1);
-  ASSERT_EQ(s.comparisons.size(), 4u);  // 2 against volitional, 2 the planner
+  // 2 against volitional, 1 against the planner (volitional against the
+  // planner is planner against volitional read the other way).
+  ASSERT_EQ(s.comparisons.size(), 3u);
   EXPECT_EQ(s.comparisons[0].controller, "planner");
   EXPECT_EQ(s.comparisons[0].against, "volitional");
   EXPECT_DOUBLE_EQ(s.comparisons[0].probability_of_improvement, 1.0);
@@ -177,6 +179,33 @@ TEST(SummarizeCompare, TabulatesEachScenarioAndDetection) {
   EXPECT_NE(text.find("per scenario"), std::string::npos);
   EXPECT_NE(text.find("builtin:b"), std::string::npos);
   EXPECT_NE(text.find("0.83 (5/6)"), std::string::npos);
+}
+
+// A suite with strata (movingai's near, mid, far) is also pooled per
+// stratum, in that order whatever order the runs came in.
+TEST(SummarizeCompare, PoolsPerStratum) {
+  std::vector<RunRecord> records;
+  const char* strata[] = {"far", "near", "mid"};
+  for (int i = 0; i < 9; ++i) {
+    RunRecord r = Record(i, "planner", true, 10.0 * (i % 3) + i);
+    r.stratum = strata[i % 3];
+    r.scenario_id =
+        std::string("movingai:m:") + std::to_string(i / 3) + ":" + r.stratum;
+    records.push_back(r);
+  }
+  const CompareSummary s = SummarizeCompare(
+      "movingai", navigation::ParseNavControllers("planner"), records, 1);
+  ASSERT_EQ(s.strata.size(), 3u);
+  EXPECT_EQ(s.strata[0].id, "near");
+  EXPECT_EQ(s.strata[2].id, "far");
+  EXPECT_EQ(s.strata[0].runs, 3);
+  EXPECT_DOUBLE_EQ(s.strata[0].controllers[0].time_median, 14);  // 11,14,17
+  EXPECT_DOUBLE_EQ(s.strata[2].controllers[0].time_median, 3);   // 0, 3, 6
+  const nlohmann::json j = CompareSummaryToJson(s);
+  EXPECT_EQ(j["strata"]["mid"]["runs"], 3);
+  EXPECT_NE(FormatCompareReport(s).find("per stratum"), std::string::npos);
+  const RunRecord back = RunRecordFromJson(RunRecordToJson(records[1]), "t");
+  EXPECT_EQ(back.stratum, "near");
 }
 
 // A run killed after it created runs.jsonl but before the manifest (the old
@@ -274,6 +303,7 @@ TEST(MovingAiScenarios, DropAnObstacleOnTheRouteThatKeepsTheGoalReachable) {
   o.scen = kMovingAi + "/dao/arena.map.scen";
   o.problems = 4;
   o.cell_size = 4;
+  o.change_at = "mid";
   const std::vector<SuiteScenario> a = MovingAiScenarios(o);
   ASSERT_EQ(a.size(), 4u);
   for (const SuiteScenario& s : a) {
@@ -298,6 +328,42 @@ TEST(MovingAiScenarios, DropAnObstacleOnTheRouteThatKeepsTheGoalReachable) {
     EXPECT_EQ(a[i].id, b[i].id);
     EXPECT_EQ(a[i].scenario.events[0].cells, b[i].scenario.events[0].cells);
   }
+}
+
+// With all, each problem once per third of the route ahead of where the
+// planners stand at the change: near before mid before far along it.
+TEST(MovingAiScenarios, PlaceTheChangeNearHalfwayOrFarAlongTheRoute) {
+  MovingAiSuiteOptions o;
+  o.map = kMovingAi + "/dao/arena.map";
+  o.scen = kMovingAi + "/dao/arena.map.scen";
+  o.problems = 3;
+  o.cell_size = 2;
+  const std::vector<SuiteScenario> all = MovingAiScenarios(o);
+  ASSERT_EQ(all.size(), 9u);
+  for (size_t p = 0; p < 3; ++p) {
+    int last = -1;
+    for (size_t k = 0; k < 3; ++k) {
+      const SuiteScenario& s = all[3 * p + k];
+      EXPECT_EQ(s.stratum, (std::vector<std::string>{"near", "mid", "far"})[k]);
+      EXPECT_THAT(s.id, HasSubstr(":" + s.stratum));
+      const auto route =
+          planning::GridAStar(CellsOf(s.scenario, false), s.scenario.start,
+                              s.scenario.goal, planning::Connectivity::kFour);
+      const auto at = std::find(route.path.begin(), route.path.end(),
+                                s.scenario.events[0].cells[0]);
+      ASSERT_NE(at, route.path.end()) << s.id;
+      const int index = static_cast<int>(at - route.path.begin());
+      const double ahead_of_planner =
+          s.scenario.timing.route_fraction * (route.path.size() - 1);
+      EXPECT_GT(index, ahead_of_planner) << s.id;
+      EXPECT_GT(index, last) << s.id;
+      last = index;
+    }
+  }
+  o.change_at = "sideways";
+  EXPECT_THAT([&] { MovingAiScenarios(o); },
+              ThrowsMessage<core::InputError>(HasSubstr(
+                  "--change-at sideways: expected near, mid, far or all")));
 }
 
 TEST(MovingAiScenarios, RejectsAScenarioFileOfAnotherMap) {
