@@ -246,6 +246,14 @@ bool WriteNavigateMap(const std::string& dir, const NavResult& r) {
     const Eigen::Vector2d at = PositionAtChange(r, c);
     core::WriteFileAtomically(dir + "/" + stem + "_marks.dat",
                               Points({r.start_point, r.goal_point, at}));
+    std::vector<Eigen::Vector2d> recoveries;
+    for (const navigation::NavRecoveryRecord& rec : c.recoveries) {
+      recoveries.push_back(rec.position);
+    }
+    if (!recoveries.empty()) {
+      core::WriteFileAtomically(dir + "/" + stem + "_recoveries.dat",
+                                Points(recoveries));
+    }
     const char* colour = kColours[i % 4];
     const double m_per_px = s.cell_size / scale;
     gp << "set title " << Quoted(PanelTitle(c)) << " font ',10'\n"
@@ -270,7 +278,13 @@ bool WriteNavigateMap(const std::string& dir, const NavResult& r) {
           "'#c800c8' title 'goal', '"
        << stem
        << "_marks.dat' every ::2::2 with points pt 9 ps 1.8 lc rgb 'black' "
-          "title 'where it stood at the change'\n";
+          "title 'where it stood at the change'";
+    if (!recoveries.empty()) {
+      gp << ", '" << stem
+         << "_recoveries.dat' with points pt 3 ps 2 lw 2 lc rgb '#d00000' "
+            "title 'recovery behaviour (no path on the belief)'";
+    }
+    gp << "\n";
   }
   gp << "unset multiplot\n";
   const int canvas_w = stacked ? panel_w : panel_w * static_cast<int>(n);

@@ -190,6 +190,7 @@ nlohmann::json RecoveriesJson(const NavControllerResult& c) {
         {{"behaviour", r.behaviour},
          {"time", core::JsonNumber(r.time)},
          {"time_from_change", core::JsonNumber(r.time - c.change_time)},
+         {"position", {r.position.x(), r.position.y()}},
          {"voxels_forgotten", r.voxels_forgotten},
          {"path_found", r.path_found}});
   }

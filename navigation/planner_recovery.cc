@@ -81,6 +81,7 @@ NavRecoveryRecord RunRecoveryBehaviour(
     std::vector<mapping::OmEvent>* events) {
   NavRecoveryRecord record;
   record.time = world.time();
+  record.position = world.position();
   record.behaviour = RecoveryBehaviourName(behaviour);
   const double radius = world.scenario().robot_radius;
   switch (behaviour) {

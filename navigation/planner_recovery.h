@@ -47,6 +47,7 @@ struct RecoveryOptions {
 // One behaviour run, for the timeline and summary.json.
 struct NavRecoveryRecord {
   double time = 0;  // simulated seconds when it began (from the run's start)
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // where, world metres
   std::string behaviour;
   long voxels_forgotten = 0;
   bool path_found = false;  // whether the plan after it found a path
