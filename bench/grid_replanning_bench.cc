@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/movingai_maps.h"
 #include "mapping/movingai.h"
 #include "planning/dstar_lite.h"
 #include "planning/grid_astar.h"
@@ -16,13 +17,7 @@
 namespace volohm {
 namespace {
 
-const char* const kMaps[][2] = {
-    {"dao/arena.map", "dao/arena.map.scen"},
-    {"maze/maze512-1-0.map", "maze/maze512-1-0.map.scen"},
-    {"random/random512-10-0.map", "random/random512-10-0.map.scen"},
-    {"room/8room_000.map", "room/8room_000.map.scen"},
-    {"street/Berlin_0_512.map", "street/Berlin_0_512.map.scen"},
-};
+using bench::kMovingAiMaps;
 constexpr double kAlong[] = {0.1, 0.5, 0.9};
 const char* const kAlongNames[] = {"near", "mid", "far"};
 constexpr int kProblems = 8;  // the longest of each map's file
@@ -40,8 +35,8 @@ struct ReplanCase {
 ReplanCase LoadCase(int map, int along) {
   const std::string data = std::string(VOLOHM_SHARED_DATA) + "/movingai/";
   ReplanCase c;
-  c.blocked = mapping::LoadMovingAiMap(data + kMaps[map][0]).Blocked();
-  const auto scen = mapping::LoadMovingAiScenario(data + kMaps[map][1]);
+  c.blocked = mapping::LoadMovingAiMap(data + kMovingAiMaps[map][0]).Blocked();
+  const auto scen = mapping::LoadMovingAiScenario(data + kMovingAiMaps[map][1]);
   for (size_t i = scen.size(); i-- > 0 && c.problems.size() < kProblems;) {
     const core::Cell start{scen[i].start_y, scen[i].start_x};
     const core::Cell goal{scen[i].goal_y, scen[i].goal_x};
@@ -54,7 +49,7 @@ ReplanCase LoadCase(int map, int along) {
 }
 
 void Label(benchmark::State& state) {
-  state.SetLabel(std::string(kMaps[state.range(0)][0]) + ", " +
+  state.SetLabel(std::string(kMovingAiMaps[state.range(0)][0]) + ", " +
                  kAlongNames[state.range(1)]);
 }
 

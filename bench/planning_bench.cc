@@ -3,25 +3,20 @@
 
 #include <string>
 
+#include "bench/movingai_maps.h"
 #include "mapping/movingai.h"
 #include "planning/grid_astar.h"
 
 namespace volohm {
 namespace {
 
-const char* const kMaps[][2] = {
-    {"dao/arena.map", "dao/arena.map.scen"},
-    {"maze/maze512-1-0.map", "maze/maze512-1-0.map.scen"},
-    {"random/random512-10-0.map", "random/random512-10-0.map.scen"},
-    {"room/8room_000.map", "room/8room_000.map.scen"},
-    {"street/Berlin_0_512.map", "street/Berlin_0_512.map.scen"},
-};
+using bench::kMovingAiMaps;
 
 // Cycles through every 10th problem of a map's scenario file; items are
 // queries.
 void BM_GridAStarMovingAi(benchmark::State& state) {
   const std::string data = std::string(VOLOHM_SHARED_DATA) + "/movingai/";
-  const auto* entry = kMaps[state.range(0)];
+  const auto* entry = kMovingAiMaps[state.range(0)];
   const auto blocked = mapping::LoadMovingAiMap(data + entry[0]).Blocked();
   const auto problems = mapping::LoadMovingAiScenario(data + entry[1]);
   state.SetLabel(entry[0]);

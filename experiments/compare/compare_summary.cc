@@ -202,54 +202,50 @@ CompareSummary SummarizeCompare(
   for (const navigation::NavController& c : controllers) {
     summary.controllers.push_back(StatsOf(c, records, seed, "compare-ci"));
   }
-  std::vector<std::string> ids;
-  for (const RunRecord& r : records) {
-    if (std::find(ids.begin(), ids.end(), r.scenario_id) == ids.end()) {
-      ids.push_back(r.scenario_id);
-    }
-  }
-  for (const std::string& id : ids) {
-    ScenarioStats scenario;
-    scenario.id = id;
+  // The runs whose `field` is `value`, per controller.
+  const auto pool = [&](std::string RunRecord::*field, const std::string& value,
+                        const std::string& stream) {
+    ScenarioStats group;
+    group.id = value;
     std::vector<RunRecord> runs;
     for (const RunRecord& r : records) {
-      if (r.scenario_id == id) runs.push_back(r);
+      if (r.*field == value) runs.push_back(r);
     }
-    scenario.runs = static_cast<int>(runs.size());
+    group.runs = static_cast<int>(runs.size());
     for (const navigation::NavController& c : controllers) {
-      scenario.controllers.push_back(
-          StatsOf(c, runs, seed, "compare-ci:" + id));
+      group.controllers.push_back(StatsOf(c, runs, seed, stream));
     }
-    summary.scenarios.push_back(scenario);
-  }
-  std::vector<std::string> strata;
-  for (const char* known : {"near", "mid", "far"}) {
-    for (const RunRecord& r : records) {
-      if (r.stratum == known) {
-        strata.push_back(known);
-        break;
+    return group;
+  };
+  // The values of `field`, `first` ahead (those that occur), then the rest
+  // as first run; an empty one is no group.
+  const auto values = [&](std::string RunRecord::*field,
+                          std::vector<std::string> first) {
+    std::vector<std::string> found;
+    for (const std::string& v : first) {
+      for (const RunRecord& r : records) {
+        if (r.*field == v) {
+          found.push_back(v);
+          break;
+        }
       }
     }
-  }
-  for (const RunRecord& r : records) {
-    if (!r.stratum.empty() &&
-        std::find(strata.begin(), strata.end(), r.stratum) == strata.end()) {
-      strata.push_back(r.stratum);
-    }
-  }
-  for (const std::string& name : strata) {
-    ScenarioStats stratum;
-    stratum.id = name;
-    std::vector<RunRecord> runs;
     for (const RunRecord& r : records) {
-      if (r.stratum == name) runs.push_back(r);
+      if (!(r.*field).empty() &&
+          std::find(found.begin(), found.end(), r.*field) == found.end()) {
+        found.push_back(r.*field);
+      }
     }
-    stratum.runs = static_cast<int>(runs.size());
-    for (const navigation::NavController& c : controllers) {
-      stratum.controllers.push_back(
-          StatsOf(c, runs, seed, "compare-ci:stratum:" + name));
-    }
-    summary.strata.push_back(stratum);
+    return found;
+  };
+  for (const std::string& id : values(&RunRecord::scenario_id, {})) {
+    summary.scenarios.push_back(
+        pool(&RunRecord::scenario_id, id, "compare-ci:" + id));
+  }
+  for (const std::string& name :
+       values(&RunRecord::stratum, {"near", "mid", "far"})) {
+    summary.strata.push_back(
+        pool(&RunRecord::stratum, name, "compare-ci:stratum:" + name));
   }
   if (summary.scenarios.empty()) return summary;
   // Each controller against the volitional learner and the two planners;
