@@ -245,6 +245,24 @@ long NavWorld::ForgetBoxes(const std::vector<mapping::Box>& boxes,
   return forgotten;
 }
 
+bool NavWorld::FeasibleOnBelief(const Eigen::Vector2d& from,
+                                const Eigen::Vector2d& to) const {
+  if (checker_->IsValid(from) || (to - from).norm() < 1e-12) {
+    return planning::IsMotionValid(*checker_, from, to, motion_resolution_);
+  }
+  const Eigen::Vector2d direction = (to - from).normalized();
+  const double reach = std::min((to - from).norm(), scenario_.robot_radius);
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(reach / motion_resolution_)));
+  for (int i = 1; i <= steps; ++i) {
+    const Eigen::Vector2d p = from + direction * (reach * i / steps);
+    if (checker_->IsValid(p)) {
+      return planning::IsMotionValid(*checker_, p, to, motion_resolution_);
+    }
+  }
+  return false;
+}
+
 std::unique_ptr<NavWorld> NavWorld::Fork() const {
   return std::unique_ptr<NavWorld>(new NavWorld(*this));
 }
@@ -309,8 +327,7 @@ MoveResult NavWorld::MoveTo(const Eigen::Vector2d& target) {
   bool feasible;
   {
     ScopedTimer timer(timings_.checking_ms);
-    feasible = planning::IsMotionValid(*checker_, position_, target,
-                                       motion_resolution_);
+    feasible = FeasibleOnBelief(position_, target);
   }
   if (!feasible) {
     result.outcome = MoveResult::Outcome::kInfeasible;

@@ -135,6 +135,13 @@ class NavWorld {
   // The checkers borrow the belief and the truth: built for each copy.
   void MakeCheckers();
 
+  // Whether the straight motion is clear on the belief. A robot stopped
+  // against an obstacle it had not seen stands in collision there: its
+  // motion is checked from the first point clear of it, when that lies
+  // within a robot radius (backing away); driving on into it is refused.
+  bool FeasibleOnBelief(const Eigen::Vector2d& from,
+                        const Eigen::Vector2d& to) const;
+
   // The box of an obstacle cell, given which cells are obstacles.
   mapping::Box CellObstacle(core::Cell cell,
                             const core::Grid<uint8_t>& blocked) const;

@@ -38,13 +38,17 @@ double RemainingLength(const std::vector<Eigen::Vector2d>& path, size_t from,
 
 // What the grid planners search: the belief's abstract cells, blocked where
 // the abstraction says so or where a motion into the cell was refused on
-// the belief (until a recovery forgets it).
+// the belief (until a recovery forgets it), but for the robot's own.
 class BeliefCells {
  public:
   explicit BeliefCells(const NavWorld& world) : world_(world) { Refresh(); }
   void Refresh() {
     cells_ = planning::BlockedCells(world_.abstraction().cells());
     for (const core::Cell& c : refused_) cells_.at(c) = 1;
+    // The robot stands in its cell whatever the belief holds (an obstacle
+    // found against its side inflates it): a plan starts there.
+    if (const auto here = world_.CellAt(world_.position()))
+      cells_.at(*here) = 0;
   }
   void Refuse(const Eigen::Vector2d& target) {
     if (const auto cell = world_.CellAt(target)) refused_.insert(*cell);
