@@ -252,24 +252,26 @@ long WorldModel::Forget(const Box& unclipped) {
   std::vector<std::pair<octomap::OcTreeKey, unsigned>> leaves;
   std::vector<octomap::OcTreeKey> voxels;
   long forgotten = 0;
-  const auto first = [&](double lo) { return std::ceil(lo / res - 0.5); };
+  // In voxel indices (centres at (i + 0.5) res): the box's, by FillBoxes'
+  // rule, and a leaf's, rounded, since OctoMap hands out float centres.
+  const Eigen::Array3d box_lo = (box.min.array() / res - 0.5).ceil();
+  const Eigen::Array3d box_hi = (box.max.array() / res - 0.5).floor();
   for (auto it = tree.begin_leafs_bbx(ToOctomap(box.min), ToOctomap(box.max)),
             end = tree.end_leafs_bbx();
        it != end; ++it) {
-    const Eigen::Vector3d centre = ToEigen(it.getCoordinate());
+    const Eigen::Array3d centre = ToEigen(it.getCoordinate()).array();
     const double half = it.getSize() / 2 - res / 2;  // to the outer centres
-    const Eigen::Vector3d first_centre = centre.array() - half;
-    const Eigen::Vector3d last_centre = centre.array() + half;
-    if (box.Contains(first_centre) && box.Contains(last_centre)) {
+    const Eigen::Array3d leaf_lo = ((centre - half) / res - 0.5).round();
+    const Eigen::Array3d leaf_hi = ((centre + half) / res - 0.5).round();
+    if ((leaf_lo >= box_lo).all() && (leaf_hi <= box_hi).all()) {
       leaves.emplace_back(it.getKey(), it.getDepth());
-      forgotten += std::lround(std::pow(it.getSize() / res, 3));
+      forgotten += std::lround((leaf_hi - leaf_lo + 1).prod());
       continue;
     }
-    const Eigen::Vector3d lo = first_centre.cwiseMax(box.min);
-    const Eigen::Vector3d hi = last_centre.cwiseMin(box.max);
-    for (double i = first(lo.x()); (i + 0.5) * res <= hi.x(); ++i) {
-      for (double j = first(lo.y()); (j + 0.5) * res <= hi.y(); ++j) {
-        for (double k = first(lo.z()); (k + 0.5) * res <= hi.z(); ++k) {
+    const Eigen::Array3d lo = leaf_lo.max(box_lo), hi = leaf_hi.min(box_hi);
+    for (double i = lo.x(); i <= hi.x(); ++i) {
+      for (double j = lo.y(); j <= hi.y(); ++j) {
+        for (double k = lo.z(); k <= hi.z(); ++k) {
           voxels.push_back(tree.coordToKey((i + 0.5) * res, (j + 0.5) * res,
                                            (k + 0.5) * res));
           ++forgotten;

@@ -160,23 +160,28 @@ NavControllerResult PlannerController::Run(
                })
         .solved();
   };
-  // A plan from here; while it finds no path, the next recovery behaviour
-  // and a plan after it, as long as tries remain.
+  // A plan from here (unless one just failed: `planned`); while it finds no
+  // path, the next recovery behaviour and a plan after it, as long as tries
+  // remain.
   int tries_left = options.planner_recovery.tries;
   size_t next_behaviour = 0;
-  const auto plan_or_recover = [&] {
-    bool found = replan_from_here();
+  const auto plan_or_recover = [&](bool planned = false) {
+    if (planned && !replanner.path().empty()) last_route = replanner.path();
+    bool found = !planned && replan_from_here();
     const auto& behaviours = options.planner_recovery.behaviours;
     while (!found && tries_left > 0 && !behaviours.empty() &&
            world.time() < time_budget) {
       --tries_left;
       std::vector<mapping::OmEvent> events;
+      const double odometer = world.odometer();
       NavRecoveryRecord record = RunRecoveryBehaviour(
           behaviours[next_behaviour++ % behaviours.size()],
           options.planner_recovery, last_route, came_from, world, &events);
       for (const mapping::OmEvent& e : events) {
         result.events.push_back(internal::Record(e));
       }
+      driven += world.odometer() - odometer;  // a backup drives
+      result.trajectory.push_back({world.time(), world.position(), -1});
       belief_cells.ForgetRefusals();
       found = replan_from_here();
       record.path_found = found;
@@ -254,12 +259,13 @@ NavControllerResult PlannerController::Run(
     if (const auto record = internal::Timed(result.planning_ms, [&] {
           return replanner.Update(world.time(), world.position(), next);
         })) {
-      ++attempts;
+      // Periodic replans are the schedule's, not a failure's: uncounted.
+      if (record->reason != planning::ReplanReason::kPeriodic) ++attempts;
       if (world.events_applied()) ++result.replans;
       next = 1;
       replanned = true;
-      have_route =
-          record->status == planning::PlanStatus::kExact || plan_or_recover();
+      have_route = record->status == planning::PlanStatus::kExact ||
+                   plan_or_recover(/*planned=*/true);
     } else if (move.outcome != MoveResult::Outcome::kArrived) {
       // Refused or stopped where the path looked clear: plan afresh.
       have_route = plan_or_recover();

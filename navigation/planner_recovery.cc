@@ -1,5 +1,6 @@
 #include "navigation/planner_recovery.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/check.h"
@@ -110,7 +111,8 @@ NavRecoveryRecord RunRecoveryBehaviour(
       const Eigen::Vector2d back = came_from - world.position();
       if (back.norm() > 1e-9 && options.backup_distance > 0) {
         const MoveResult move = world.MoveTo(
-            world.position() + back.normalized() * options.backup_distance);
+            world.position() +
+            back.normalized() * std::min(options.backup_distance, back.norm()));
         events->insert(events->end(), move.events.begin(), move.events.end());
       }
       break;

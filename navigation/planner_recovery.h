@@ -20,7 +20,8 @@ enum class RecoveryBehaviour {
   kClearAround,  // forget the belief within clear_radius of the robot
   kClearRoute,   // forget it along the last route, a robot radius wide
   kClearAll,     // forget it all (Nav2's ClearEntireCostmap)
-  kBackUp,       // drive backup_distance back the way it came (Nav2's BackUp)
+  kBackUp,       // drive backup_distance back the way it came, at most to where
+                 // the last motion began (Nav2's BackUp)
   kWait,         // stand still for wait seconds (Nav2's Wait)
 };
 

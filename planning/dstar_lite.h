@@ -1,9 +1,10 @@
 // D* Lite (Koenig and Likhachev 2002, the optimised version of their
-// figure 4): the shortest path on a grid from a moving start to a fixed goal,
-// repaired after cells change instead of searched again. It searches from the
-// goal, so a robot that moves and sees a few cells change keeps almost all of
-// its last search. Same graph as GridAStar (planning/grid_astar.h): octile
-// costs, no corner cutting, or 4-connected; so the same path costs.
+// figure 4, with the first version's stopping test): the shortest path on a
+// grid from a moving start to a fixed goal, repaired after cells change instead
+// of searched again. It searches from the goal, so a robot that moves and sees
+// a few cells change keeps almost all of its last search. Same graph as
+// GridAStar (planning/grid_astar.h): octile costs, no corner cutting, or
+// 4-connected; so the same path costs.
 //
 // Costs are integers inside (a move is 2^30 units, a diagonal the nearest
 // integer to sqrt(2) times that): D* Lite compares keys that are equal in
@@ -15,7 +16,8 @@
 //
 // What a repair costs depends on where the change is: near the robot, a few
 // cells' values change; near the goal, most of the search behind it does, and
-// A* from scratch can be faster (bench/replanning_bench.cc measures both).
+// A* from scratch can be faster (bench/grid_replanning_bench.cc measures
+// both).
 #pragma once
 
 #include <cstdint>

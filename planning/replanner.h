@@ -64,9 +64,11 @@ class Replanner {
   // Call after each world-model update, with the robot at `position` heading
   // for waypoint `next_waypoint` of path(). Re-checks the remaining path and
   // replans from `position` when the trigger says so (a failed replan is
-  // retried at the next update). Returns the record when it replanned and
-  // the path changed, or a replan of an invalid path failed; the robot then
-  // heads for waypoint 1 of the new path. Every replan is in history().
+  // retried at the next update). Returns the record unless a periodic
+  // replan kept the current path (no shorter by keep_margin, or failed):
+  // then the path changed, or a replan of an invalid path or to a moved
+  // goal failed. After a taken path the robot heads for its waypoint 1.
+  // Every replan is in history().
   std::optional<ReplanRecord> Update(double time,
                                      const Eigen::Vector2d& position,
                                      size_t next_waypoint);

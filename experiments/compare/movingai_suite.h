@@ -6,12 +6,13 @@
 // and goal move to their cells, and an obstacle is dropped on the A* route
 // between them at a seeded position that keeps the goal reachable, on the
 // route ahead of where the planners stand when the world changes (the
-// scenario's timing.route_fraction of it): in the first third of that
-// stretch (near), the middle one (mid) or the last (far), or each problem
-// once per third (all); that is the scenarios' stratum. The learners meet
-// the change from the start, where each episode begins.
-// Problems whose start or goal lands in an obstacle cell, whose cells are
-// not connected, or whose route is too short to block are passed over.
+// scenario's timing.route_fraction of this 4-connected A* route; their own
+// routes, any-angle or 8-connected, run close to it but not on it): in the
+// first third of that stretch (near), the middle one (mid) or the last (far),
+// or each problem once per third (all); that is the scenarios' stratum. The
+// learners meet the change from the start, where each episode begins. Problems
+// whose start or goal lands in an obstacle cell, whose cells are not connected,
+// or whose route is too short to block are passed over.
 #pragma once
 
 #include <cstdint>

@@ -83,6 +83,28 @@ TEST(WorldModel, ForgetsWhatLiesInABoxAndNothingElse) {
   EXPECT_EQ(model.At({3.5, 3.5, 0.5}), Occupancy::kUnknown);
 }
 
+// At 0.1 m OctoMap's float centres of pruned leaves fall a hair off the
+// voxel grid: every voxel in the box goes all the same.
+TEST(WorldModel, ForgetsEveryVoxelOfAScannedBoxAtAFineResolution) {
+  for (const double resolution : {0.1, 0.05}) {
+    SCOPED_TRACE(resolution);
+    WorldModel model(WorldModelOptions{resolution});
+    core::Rng rng(1);
+    // Enough scans that free space clamps and prunes into large leaves.
+    for (int i = 0; i < 40; ++i) model.Insert(WallScan(rng));
+    const Eigen::Vector3d lo(0.33, -1.27, -0.5), hi(3.61, 1.42, 1.5);
+    const VoxelCounts before = model.CountVoxels(lo, hi);
+    ASSERT_GT(before.free + before.occupied, 100);
+    model.Forget({lo, hi});
+    // The voxels that reach into the box shrunk by half a voxel are those
+    // whose centres lie in the box.
+    const Eigen::Vector3d inset = Eigen::Vector3d::Constant(resolution / 2);
+    const VoxelCounts after = model.CountVoxels(lo + inset, hi - inset);
+    EXPECT_EQ(after.free + after.occupied, 0);
+    EXPECT_GT(model.CountVoxels({-5, -5, -5}, {10, 10, 5}).free, 0);
+  }
+}
+
 TEST(WorldModel, AForgottenVoxelSeenAgainIsDiscoveredNotChanged) {
   WorldModel model;
   core::Rng rng(1);
