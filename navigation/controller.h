@@ -3,8 +3,9 @@
 // a learner) through the scenario's change to recovery or the budget, and
 // returns what it did.
 //  - PlannerController (navigation/planner_controller.h): OMPL on the
-//    belief, the remaining path re-checked after every scan and replanned
-//    when it turns invalid.
+//    belief's octree or D* Lite on its cells, the remaining path re-checked
+//    after every scan and replanned when it turns invalid and at 1 Hz, with
+//    recovery behaviours when the belief holds no path.
 //  - LearnerController (navigation/learner_controller.h): subgoal Q-learning
 //    with an exploration rule, pre-trained to mastery.
 //  - HybridController (the same header): a learner whose values the
