@@ -9,29 +9,18 @@
 #include "navigation/nav_world.h"
 
 namespace volohm::navigation {
-namespace {
-
-constexpr RecoveryBehaviour kAll[] = {
-    RecoveryBehaviour::kClearAround, RecoveryBehaviour::kClearRoute,
-    RecoveryBehaviour::kClearAll, RecoveryBehaviour::kBackUp,
-    RecoveryBehaviour::kWait};
-
-}  // namespace
+const core::EnumNames<RecoveryBehaviour>& RecoveryBehaviourNames() {
+  static const core::EnumNames<RecoveryBehaviour> names = {
+      {"clear-around", RecoveryBehaviour::kClearAround},
+      {"clear-route", RecoveryBehaviour::kClearRoute},
+      {"clear-all", RecoveryBehaviour::kClearAll},
+      {"backup", RecoveryBehaviour::kBackUp},
+      {"wait", RecoveryBehaviour::kWait}};
+  return names;
+}
 
 const char* RecoveryBehaviourName(RecoveryBehaviour behaviour) {
-  switch (behaviour) {
-    case RecoveryBehaviour::kClearAround:
-      return "clear-around";
-    case RecoveryBehaviour::kClearRoute:
-      return "clear-route";
-    case RecoveryBehaviour::kClearAll:
-      return "clear-all";
-    case RecoveryBehaviour::kBackUp:
-      return "backup";
-    case RecoveryBehaviour::kWait:
-      return "wait";
-  }
-  return "?";
+  return core::NameOf(behaviour, RecoveryBehaviourNames());
 }
 
 std::vector<RecoveryBehaviour> RecoveryOptions::ParseBehaviours(
@@ -39,17 +28,13 @@ std::vector<RecoveryBehaviour> RecoveryOptions::ParseBehaviours(
   std::vector<RecoveryBehaviour> behaviours;
   if (list == "none") return behaviours;
   for (const std::string& item : core::SplitCommaList(list)) {
-    bool known = false;
-    for (RecoveryBehaviour b : kAll) {
-      if (item == RecoveryBehaviourName(b)) {
-        behaviours.push_back(b);
-        known = true;
-      }
-    }
-    VOLOHM_THROW_UNLESS(known, "unknown recovery behaviour '"
-                                   << item
-                                   << "'; expected clear-around, clear-route, "
-                                      "clear-all, backup or wait, or none");
+    const auto behaviour = core::ValueNamed(item, RecoveryBehaviourNames());
+    VOLOHM_THROW_UNLESS(behaviour, "unknown recovery behaviour '"
+                                       << item
+                                       << "'; expected clear-around, "
+                                          "clear-route, clear-all, backup or "
+                                          "wait, or none");
+    behaviours.push_back(*behaviour);
   }
   return behaviours;
 }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/serialize.h"
 #include "mapping/change_detector.h"
 
 namespace volohm::navigation {
@@ -26,6 +27,7 @@ enum class RecoveryBehaviour {
 };
 
 // "clear-around", "clear-route", "clear-all", "backup", "wait".
+const core::EnumNames<RecoveryBehaviour>& RecoveryBehaviourNames();
 const char* RecoveryBehaviourName(RecoveryBehaviour behaviour);
 
 struct RecoveryOptions {

@@ -303,29 +303,26 @@ std::string FormatCompareReport(const CompareSummary& summary) {
   const std::vector<std::string> columns = {
       "controller", "recovered",  "median s", "IQM s",     "episodes",
       "hazards",    "driven/opt", "detected", "latency s", "false alarms"};
-  if (summary.scenarios.size() > 1) {
-    std::vector<std::string> with_scenario = {"scenario"};
-    with_scenario.insert(with_scenario.end(), columns.begin(), columns.end());
-    core::TextTable per_scenario(with_scenario);
-    for (const ScenarioStats& s : summary.scenarios) {
+  // A recovery table of `groups`, each row headed by its group's id.
+  const auto grouped = [&](const char* heading,
+                           const std::vector<ScenarioStats>& groups) {
+    std::vector<std::string> headed = {heading};
+    headed.insert(headed.end(), columns.begin(), columns.end());
+    core::TextTable table(headed);
+    for (const ScenarioStats& s : groups) {
       for (const ControllerStats& c : s.controllers) {
-        AddRecoveryRow(per_scenario, &s.id, c);
+        AddRecoveryRow(table, &s.id, c);
       }
     }
-    out << "per scenario\n" << per_scenario.Render() << "\n";
+    return table.Render();
+  };
+  if (summary.scenarios.size() > 1) {
+    out << "per scenario\n" << grouped("scenario", summary.scenarios) << "\n";
   }
   if (!summary.strata.empty()) {
-    std::vector<std::string> with_stratum = {"change at"};
-    with_stratum.insert(with_stratum.end(), columns.begin(), columns.end());
-    core::TextTable per_stratum(with_stratum);
-    for (const ScenarioStats& s : summary.strata) {
-      for (const ControllerStats& c : s.controllers) {
-        AddRecoveryRow(per_stratum, &s.id, c);
-      }
-    }
     out << "per stratum (where on the route ahead of the planners the "
            "change lies: near, mid, far)\n"
-        << per_stratum.Render() << "\n";
+        << grouped("change at", summary.strata) << "\n";
   }
   if (summary.scenarios.size() > 1) out << "all scenarios\n";
   core::TextTable pooled(columns);
