@@ -126,6 +126,26 @@ std::string DrivenPath(const NavResult& r, const NavControllerResult& c,
   return dat.str();
 }
 
+// The shortest of a planner's trips from the start after the change's
+// (0 when it drove none, or reached the goal on none).
+int ShortestTrip(const NavControllerResult& c) {
+  int best = 0;
+  for (size_t i = 1; i < c.trips.size(); ++i) {
+    if (c.trips[i].length < (best > 0 ? c.trips[best].length : INFINITY)) {
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
+std::vector<Eigen::Vector2d> TripPath(const NavControllerResult& c, int trip) {
+  std::vector<Eigen::Vector2d> path;
+  for (const navigation::NavTrajectoryPoint& p : c.trajectory) {
+    if (trip > 0 && p.episode == trip) path.push_back(p.position);
+  }
+  return path;
+}
+
 std::string Points(const std::vector<Eigen::Vector2d>& path) {
   std::ostringstream dat;
   for (const Eigen::Vector2d& p : path) dat << p.x() << " " << p.y() << "\n";
@@ -151,6 +171,13 @@ std::string PanelTitle(const NavControllerResult& c) {
       << core::Fixed(c.goal_optimum, 1) << " m";
   } else {
     t << "\nnever reached the goal after the change";
+  }
+  if (const int trip = ShortestTrip(c)) {
+    const navigation::NavTripRecord& shortest = c.trips[trip];
+    t << "\nits shortest trip from the start (" << trip << " of "
+      << c.trips.size() - 1 << "): " << core::Fixed(shortest.length, 1)
+      << " m, " << core::Fixed(shortest.length / shortest.optimum, 2)
+      << "x the optimum";
   }
   return t.str();
 }
@@ -254,6 +281,10 @@ bool WriteNavigateMap(const std::string& dir, const NavResult& r) {
       core::WriteFileAtomically(dir + "/" + stem + "_recoveries.dat",
                                 Points(recoveries));
     }
+    const std::vector<Eigen::Vector2d> trip = TripPath(c, ShortestTrip(c));
+    if (!trip.empty()) {
+      core::WriteFileAtomically(dir + "/" + stem + "_trip.dat", Points(trip));
+    }
     const char* colour = kColours[i % 4];
     const double m_per_px = s.cell_size / scale;
     gp << "set title " << Quoted(PanelTitle(c)) << " font ',10'\n"
@@ -279,6 +310,10 @@ bool WriteNavigateMap(const std::string& dir, const NavResult& r) {
        << stem
        << "_marks.dat' every ::2::2 with points pt 9 ps 1.8 lc rgb 'black' "
           "title 'where it stood at the change'";
+    if (!trip.empty()) {
+      gp << ", '" << stem << "_trip.dat' with lines dt 3 lw 3 lc rgb '"
+         << colour << "' title 'its shortest later trip, from the start'";
+    }
     if (!recoveries.empty()) {
       gp << ", '" << stem
          << "_recoveries.dat' with points pt 3 ps 2 lw 2 lc rgb '#d00000' "

@@ -93,6 +93,21 @@ void WriteTimeline(const NavScenario& s, const NavControllerResult& c,
   }
 }
 
+// "trips from the start after the change: 3, the 2nd within the
+// tolerance (10.4 m, 1.04x the optimum 10.0 m)".
+void WriteTrips(const NavControllerResult& c, std::ostringstream& out) {
+  out << "  trips from the start after the change: " << c.trips.size() - 1;
+  const int optimal = c.optimal_trip();
+  if (optimal < 0) {
+    out << ", none within the tolerance\n";
+    return;
+  }
+  const NavTripRecord& t = c.trips[optimal];
+  out << ", trip " << optimal << " within the tolerance ("
+      << Number(t.length, 1) << " m, " << Number(t.length / t.optimum, 2)
+      << "x the optimum " << Number(t.optimum, 1) << " m)\n";
+}
+
 }  // namespace
 
 std::string FormatNavigateReport(const NavResult& r) {
@@ -124,6 +139,7 @@ std::string FormatNavigateReport(const NavResult& r) {
       }
       out << "\n";
     }
+    if (c.trips.size() > 1) WriteTrips(c, out);
     out << "  " << (c.recovered ? "recovered" : "did not recover");
     if (c.recovered) {
       out << " " << Number(c.recovery_time, 1) << " s after the change";
@@ -180,6 +196,19 @@ std::string FormatNavigateReport(const NavResult& r) {
   }
   out << "\nwhere the compute time went (wall clock)\n" << profile.Render();
   return out.str();
+}
+
+// The planner's trips after the change, times from it.
+nlohmann::json TripsJson(const NavControllerResult& c) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const NavTripRecord& t : c.trips) {
+    list.push_back(
+        {{"time_from_change", core::JsonNumber(t.start_time - c.change_time)},
+         {"length", core::JsonNumber(t.length)},
+         {"optimum", core::JsonNumber(t.optimum)},
+         {"within_tolerance", t.optimal}});
+  }
+  return list;
 }
 
 // The recovery behaviours run, times from the change (before it, negative).
@@ -253,6 +282,9 @@ nlohmann::json NavigateSummaryJson(const NavResult& r) {
         {"decisions", c.decisions},
         {"replans", c.replans},
         {"recoveries", RecoveriesJson(c)},
+        {"trips", TripsJson(c)},
+        {"optimal_trip", c.optimal_trip() > 0 ? nlohmann::json(c.optimal_trip())
+                                              : nlohmann::json()},
         {"route_before", PathJson(c.route_before)},
         {"route_after", PathJson(c.route_after)}};
   }

@@ -145,6 +145,8 @@ NavControllerResult PlannerController::Run(
     return true;
   };
   size_t next = 1;
+  // The trip under way, as the trajectory numbers it (NavTrajectoryPoint).
+  int trip_index = -1;
   int attempts = 0;  // plans and replans, bounded by the budget
   std::vector<Eigen::Vector2d> last_route;       // what a route clearing clears
   Eigen::Vector2d came_from = world.position();  // what backing up backs to
@@ -181,7 +183,7 @@ NavControllerResult PlannerController::Run(
         result.events.push_back(internal::Record(e));
       }
       driven += world.odometer() - odometer;  // a backup drives
-      result.trajectory.push_back({world.time(), world.position(), -1});
+      result.trajectory.push_back({world.time(), world.position(), trip_index});
       belief_cells.ForgetRefusals();
       found = replan_from_here();
       record.path_found = found;
@@ -192,89 +194,124 @@ NavControllerResult PlannerController::Run(
   bool have_route = plan_or_recover();
   const double route_length = planning::PathLength(replanner.path());
   result.route_before = replanner.path();
-  while (have_route && world.time() < time_budget && attempts <= budget &&
-         (world.position() - goal).norm() > 1e-6) {
-    if (!world.events_applied() &&
-        driven >= s.timing.route_fraction * route_length) {
-      result.belief_octree_before = internal::KeptBelief(options, world);
-      scans_before = world.scans();
-      world.ApplyEvents();
-      change_time = world.time();
-      odometer_at_change = world.odometer();
-      collisions_before = world.collisions();
-      if (on_grid) {
-        optimum = [o = std::make_shared<internal::GridOptimum>(world)](
-                      const Eigen::Vector2d& from) {
-          return o->LengthFrom(from);
-        };
-      } else {
-        optimum = [o = std::make_shared<internal::AnyAngleOptimum>(world)](
-                      const Eigen::Vector2d& from) {
-          return o->LengthFrom(from);
-        };
+  double trip_odometer = 0;  // where the trip under way began
+  const auto at_goal = [&] { return (world.position() - goal).norm() <= 1e-6; };
+  // Ends the trip just driven to the goal; starts the next one from the start
+  // unless this one was driven within the tolerance or none is left.
+  const auto next_trip = [&] {
+    NavTripRecord& trip = result.trips.back();
+    trip.length = world.odometer() - trip_odometer;
+    trip.optimal =
+        trip.length <=
+        (1 + options.planner_recovery_tolerance) * trip.optimum + 1e-9;
+    if ((trip.optimal && result.trips.size() > 1) ||
+        static_cast<int>(result.trips.size()) > options.planner_trips ||
+        world.time() >= time_budget) {
+      return false;
+    }
+    trip_index = static_cast<int>(result.trips.size());
+    world.Teleport(world.Centre(s.start));
+    came_from = world.position();
+    trip_odometer = world.odometer();
+    result.trips.push_back({world.time(), NAN, optimum(world.position())});
+    result.trajectory.push_back({world.time(), world.position(), trip_index});
+    if (auto event = world.Scan())
+      result.events.push_back(internal::Record(*event));
+    belief_cells.Refresh();
+    have_route = plan_or_recover();
+    if (have_route && !result.recovered) recovered_here(world.position(), 1);
+    return true;
+  };
+  while (true) {
+    while (have_route && world.time() < time_budget && attempts <= budget &&
+           !at_goal()) {
+      if (!world.events_applied() &&
+          driven >= s.timing.route_fraction * route_length) {
+        result.belief_octree_before = internal::KeptBelief(options, world);
+        scans_before = world.scans();
+        world.ApplyEvents();
+        change_time = world.time();
+        odometer_at_change = world.odometer();
+        collisions_before = world.collisions();
+        if (on_grid) {
+          optimum = [o = std::make_shared<internal::GridOptimum>(world)](
+                        const Eigen::Vector2d& from) {
+            return o->LengthFrom(from);
+          };
+        } else {
+          optimum = [o = std::make_shared<internal::AnyAngleOptimum>(world)](
+                        const Eigen::Vector2d& from) {
+            return o->LengthFrom(from);
+          };
+        }
+        result.goal_optimum = optimum(world.position());
+        trip_odometer = world.odometer();
+        result.trips.push_back({change_time, NAN, result.goal_optimum});
+        if (world.Centre(world.goal()) != goal) {
+          // A moved goal is the task's change: the planner is told at once.
+          goal = world.Centre(world.goal());
+          replanner.MoveGoal(goal);
+          have_route = plan_or_recover();
+          if (have_route) recovered_here(world.position(), 1);
+          continue;
+        }
+        // The change may have missed the route: nothing to recover from.
+        recovered_here(world.position(), next);
       }
-      result.goal_optimum = optimum(world.position());
-      if (world.Centre(world.goal()) != goal) {
-        // A moved goal is the task's change: the planner is told at once.
-        goal = world.Centre(world.goal());
-        replanner.MoveGoal(goal);
+      if (next >= replanner.path().size()) {
         have_route = plan_or_recover();
-        if (have_route) recovered_here(world.position(), 1);
         continue;
       }
-      // The change may have missed the route: nothing to recover from.
-      recovered_here(world.position(), next);
+      // The next piece: at most a cell towards the next waypoint.
+      const Eigen::Vector2d target = replanner.path()[next];
+      const Eigen::Vector2d to = target - world.position();
+      const Eigen::Vector2d stop =
+          to.norm() <= s.cell_size
+              ? target
+              : Eigen::Vector2d(world.position() +
+                                to.normalized() * s.cell_size);
+      const Eigen::Vector2d before_move = world.position();
+      const MoveResult move = world.MoveTo(stop);
+      if (move.distance > 0) came_from = before_move;
+      driven += move.distance;
+      for (const mapping::OmEvent& e : move.events) {
+        result.events.push_back(internal::Record(e));
+      }
+      if (move.outcome == MoveResult::Outcome::kInfeasible) {
+        belief_cells.Refuse(stop);
+      } else {
+        belief_cells.Refresh();
+      }
+      if (world.events_applied() && std::isnan(result.goal_distance) &&
+          (world.position() - goal).norm() <= 1e-6) {
+        result.goal_distance = world.odometer() - odometer_at_change;
+      }
+      result.trajectory.push_back({world.time(), world.position(), trip_index});
+      if (move.outcome == MoveResult::Outcome::kArrived && stop == target)
+        ++next;
+      bool replanned = false;
+      ++result.decisions;
+      if (const auto record = internal::Timed(result.planning_ms, [&] {
+            return replanner.Update(world.time(), world.position(), next);
+          })) {
+        // Periodic replans are the schedule's, not a failure's: uncounted.
+        if (record->reason != planning::ReplanReason::kPeriodic) ++attempts;
+        if (world.events_applied()) ++result.replans;
+        next = 1;
+        replanned = true;
+        have_route = record->status == planning::PlanStatus::kExact ||
+                     plan_or_recover(/*planned=*/true);
+      } else if (move.outcome != MoveResult::Outcome::kArrived) {
+        // Refused or stopped where the path looked clear: plan afresh.
+        have_route = plan_or_recover();
+        replanned = true;
+      }
+      if (replanned && have_route && world.events_applied() &&
+          !result.recovered) {
+        recovered_here(world.position(), 1);
+      }
     }
-    if (next >= replanner.path().size()) {
-      have_route = plan_or_recover();
-      continue;
-    }
-    // The next piece: at most a cell towards the next waypoint.
-    const Eigen::Vector2d target = replanner.path()[next];
-    const Eigen::Vector2d to = target - world.position();
-    const Eigen::Vector2d stop =
-        to.norm() <= s.cell_size
-            ? target
-            : Eigen::Vector2d(world.position() + to.normalized() * s.cell_size);
-    const Eigen::Vector2d before_move = world.position();
-    const MoveResult move = world.MoveTo(stop);
-    if (move.distance > 0) came_from = before_move;
-    driven += move.distance;
-    for (const mapping::OmEvent& e : move.events) {
-      result.events.push_back(internal::Record(e));
-    }
-    if (move.outcome == MoveResult::Outcome::kInfeasible) {
-      belief_cells.Refuse(stop);
-    } else {
-      belief_cells.Refresh();
-    }
-    if (world.events_applied() && std::isnan(result.goal_distance) &&
-        (world.position() - goal).norm() <= 1e-6) {
-      result.goal_distance = world.odometer() - odometer_at_change;
-    }
-    result.trajectory.push_back({world.time(), world.position(), -1});
-    if (move.outcome == MoveResult::Outcome::kArrived && stop == target) ++next;
-    bool replanned = false;
-    ++result.decisions;
-    if (const auto record = internal::Timed(result.planning_ms, [&] {
-          return replanner.Update(world.time(), world.position(), next);
-        })) {
-      // Periodic replans are the schedule's, not a failure's: uncounted.
-      if (record->reason != planning::ReplanReason::kPeriodic) ++attempts;
-      if (world.events_applied()) ++result.replans;
-      next = 1;
-      replanned = true;
-      have_route = record->status == planning::PlanStatus::kExact ||
-                   plan_or_recover(/*planned=*/true);
-    } else if (move.outcome != MoveResult::Outcome::kArrived) {
-      // Refused or stopped where the path looked clear: plan afresh.
-      have_route = plan_or_recover();
-      replanned = true;
-    }
-    if (replanned && have_route && world.events_applied() &&
-        !result.recovered) {
-      recovered_here(world.position(), 1);
-    }
+    if (!world.events_applied() || !at_goal() || !next_trip()) break;
   }
   if (result.route_after.empty()) result.route_after = replanner.path();
   result.detection = AttributeEvents(s, change_time, scans_before,

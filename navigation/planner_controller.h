@@ -9,6 +9,9 @@
 // recovered when a (re)planned path is clear on the truth and within the
 // recovery tolerance of the optimum from where it stands, in its own
 // motions (any-angle for OMPL's planners, the cells' neighbours for grids).
+// After the change's trip it drives the mission again from the start until
+// a trip is within that tolerance of the optimum from the start
+// (NavOptions::planner_trips): how a shortcut gets taken.
 #pragma once
 
 #include <functional>

@@ -161,8 +161,19 @@ void NavOptions::ValidateSettings() const {
                                                << ", expected a share in "
                                                   "[0, 1)");
   planner_recovery.Validate();
+  VOLOHM_THROW_UNLESS(planner_trips >= 0,
+                      "planner trips = " << planner_trips
+                                         << ", expected >= 0 (0: the trip the "
+                                            "change meets alone)");
   VOLOHM_THROW_UNLESS(local_radius >= 0,
                       "local_radius = " << local_radius << ", expected >= 0");
+}
+
+int NavControllerResult::optimal_trip() const {
+  for (size_t i = 1; i < trips.size(); ++i) {
+    if (trips[i].optimal) return static_cast<int>(i);
+  }
+  return -1;
 }
 
 std::string NavOptions::ControllerList() const {

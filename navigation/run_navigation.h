@@ -79,6 +79,14 @@ struct NavOptions {
   double planner_replan_period = 1.0;
   double planner_keep_margin = 0.1;
   RecoveryOptions planner_recovery;
+  // Planner controllers drive the mission again from the start after the
+  // trip the change met, the belief kept (a robot on a repeated route;
+  // Sutton and Barto's episodes), until a trip is driven within the recovery
+  // tolerance of the truth's optimum from the start, at most this many times
+  // (0: the change's trip alone). A change that only opens a shorter way (a
+  // shortcut) is often seen from its far side, too late for the trip under
+  // way: only a later trip can take it.
+  int planner_trips = 3;
   // volitional-local: the cells (Chebyshev distance) around an event's cells
   // where its spike applies.
   int local_radius = 2;
@@ -128,6 +136,7 @@ struct NavOptions {
       g->Visit("recovery_tolerance", planner_recovery_tolerance);
       g->Visit("replan_period", planner_replan_period);
       g->Visit("keep_margin", planner_keep_margin);
+      g->Visit("trips", planner_trips);
       g->Group("recovery", [&](auto* r) {
         r->Custom(
             "behaviours",
@@ -199,7 +208,19 @@ struct NavDetection {
 struct NavTrajectoryPoint {
   double time = 0;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
-  int episode = -1;  // -1 for the planner
+  // Learners: the episode. Planner controllers: -1 on the trip the change
+  // meets, then k on the k-th driven again from the start (NavTripRecord).
+  int episode = -1;
+};
+
+// A planner's trip after the change: the change's own (from where the robot
+// stood) and each driven again from the start.
+struct NavTripRecord {
+  double start_time = NAN;  // simulated seconds
+  double length = NAN;      // metres driven to the goal (NaN: never reached)
+  double optimum = NAN;     // the truth's, from where the trip began
+  // Whether `length` is within the recovery tolerance of `optimum`.
+  bool optimal = false;
 };
 
 struct NavControllerResult {
@@ -241,8 +262,13 @@ struct NavControllerResult {
   }
   int decisions = 0;  // subgoals chosen (learners), pieces driven (planner)
   int replans = 0;    // planner: replans after the change
-  // Planner controllers: the recovery behaviours they ran, from the start.
+  // Planner controllers: the recovery behaviours they ran, from the start,
+  // and their trips after the change.
   std::vector<NavRecoveryRecord> recoveries;
+  std::vector<NavTripRecord> trips;
+  // The first trip from the start driven within the tolerance (1 for the
+  // first after the change's), or -1.
+  int optimal_trip() const;
   std::vector<NavEventRecord> events;
   std::vector<NavEpisodeRecord> episodes;
   std::vector<NavTrajectoryPoint> trajectory;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <set>
 
 #include "navigation/builtin_scenarios.h"
 #include "planning/path_check.h"
@@ -175,6 +176,53 @@ TEST(RunNavigation, PlannersRecoverInTheBlockingMazeThroughRecoveryBehaviours) {
       EXPECT_TRUE(ClearOnTruth(c.route_after, options.scenario, true));
       EXPECT_LE(c.path_length,
                 (1 + options.planner_recovery_tolerance) * c.optimal_length);
+    }
+  }
+}
+
+// The shortcut maze opens a gap at the far end of the wall while the robot
+// drives round the near end. From there the gap is seen edge-on, if at all:
+// D* Lite, which meets the change at the wall's near end, cannot use it on
+// that trip. Driving the mission again from the start (the belief kept),
+// both planners take the shortcut.
+TEST(RunNavigation, PlannersTakeTheShortcutOnALaterTrip) {
+  for (const int trips : {0, 3}) {
+    SCOPED_TRACE("trips " + std::to_string(trips));
+    NavOptions options;
+    options.scenario = BuiltinScenario("shortcut-maze", kData);
+    options.controllers = ParseNavControllers("planner,dstar");
+    options.planner_trips = trips;
+    const NavResult r = RunNavigation(options);
+    const NavScenario& s = options.scenario;
+    const auto in_gap = [&](const Eigen::Vector2d& p) {  // cell [3, 8]
+      const Eigen::Vector2d cell = (p - s.origin) / s.cell_size;
+      return cell.y() > 3 && cell.y() < 4 && cell.x() > 8 && cell.x() < 9;
+    };
+    for (const NavControllerResult& c : r.controllers) {
+      SCOPED_TRACE(c.controller.name);
+      EXPECT_LE(static_cast<int>(c.trips.size()), 1 + trips);
+      std::set<int> through_gap;  // the trips, as the trajectory numbers them
+      for (const NavTrajectoryPoint& p : c.trajectory) {
+        if (p.time > c.change_time && in_gap(p.position)) {
+          through_gap.insert(p.episode);
+        }
+      }
+      if (c.controller.name == "dstar") EXPECT_EQ(through_gap.count(-1), 0u);
+      if (trips == 0) {
+        EXPECT_EQ(c.trips.size(), 1u);
+        continue;
+      }
+      ASSERT_GE(c.trips.size(), 2u);
+      ASSERT_FALSE(through_gap.empty());
+      const NavTripRecord& trip = c.trips[*through_gap.begin()];
+      EXPECT_LT(trip.length, r.optimal_before);  // shorter than the old way
+    }
+    if (trips > 0) {
+      // D* Lite's trip is the grid's optimum, and ends the trips.
+      const NavControllerResult& dstar = r.controllers[1];
+      ASSERT_GT(dstar.optimal_trip(), 0);
+      EXPECT_EQ(dstar.optimal_trip() + 1, static_cast<int>(dstar.trips.size()));
+      EXPECT_NEAR(dstar.trips.back().length, r.optimal_after, 1e-6);
     }
   }
 }
