@@ -25,6 +25,7 @@ TEST(NavConfig, WhatItWritesItReadsBack) {
   o.rewards.step_reward = -0.01;
   o.planner_time_limit = 0.5;
   o.planner_iterations = 1234;
+  o.planner_trips = 0;
   o.agent.learner.alpha = 0.25;
   o.agent.volitional.spike = 0.7;
   o.agent.volitional.decay = learning::VolitionalDecay::kExponential;
@@ -74,6 +75,10 @@ TEST(NavConfig, ErrorsNameTheFileTheLineAndTheKey) {
   EXPECT_THAT([&] { ApplyNavConfig("local_radius: -1\n", "c.yaml", o); },
               ThrowsMessage<core::InputError>(
                   AllOf(HasSubstr("c.yaml"), HasSubstr("local_radius = -1"))));
+  EXPECT_THAT([&] { ApplyNavConfig("planner: {trips: -2}\n", "c.yaml", o); },
+              ThrowsMessage<core::InputError>(
+                  AllOf(HasSubstr("c.yaml"), HasSubstr("planner trips = -2"),
+                        HasSubstr("expected >= 0"))));
 }
 
 }  // namespace
