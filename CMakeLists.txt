@@ -19,6 +19,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 option(VOLOHM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VOLOHM_BUILD_BENCH "Build volohm_bench (Google Benchmark)" ON)
+option(VOLOHM_BUILD_PYTHON "Build the Python module (pybind11) when Python is found" ON)
 option(VOLOHM_BUILD_FUZZERS "Build the libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -41,6 +42,9 @@ add_subdirectory(learning)
 add_subdirectory(navigation)
 add_subdirectory(experiments)
 add_subdirectory(apps)
+if(VOLOHM_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(fuzz)
 
 include(cmake/install.cmake)

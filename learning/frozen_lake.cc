@@ -108,16 +108,50 @@ const FrozenLake::Transition* FrozenLake::Sample(const Transition* begin,
                                                  const Transition* end,
                                                  core::Rng& rng) {
   if (end - begin == 1) return begin;  // absorbing entries
-  // Gymnasium's categorical_sample: the first entry whose cumulative
-  // probability exceeds u (numpy's argmax of an all-false mask is the first
-  // entry).
-  const double u = rng.Uniform01();
+  return Choose(begin, end, rng.Uniform01());
+}
+
+const FrozenLake::Transition* FrozenLake::Choose(const Transition* begin,
+                                                 const Transition* end,
+                                                 double u) {
+  // The first entry whose cumulative probability exceeds u (numpy's argmax
+  // of an all-false mask is the first entry).
   double cumulative = 0;
   for (const Transition* t = begin; t != end; ++t) {
     cumulative += t->probability;
     if (cumulative > u) return t;
   }
   return begin;
+}
+
+const FrozenLake::Transition& FrozenLake::StepWithDraw(int action, double u) {
+  VOLOHM_THROW_UNLESS(action >= 0 && action < kNumActions,
+                      "action " << action
+                                << " is out of range; expected 0 (left), 1 "
+                                   "(down), 2 (right) or 3 (up)");
+  const Transition* chosen = Choose(TransitionsBegin(state_, action),
+                                    TransitionsEnd(state_, action), u);
+  state_ = chosen->next_state;
+  ++steps_;
+  return *chosen;
+}
+
+int FrozenLake::ResetWithDraw(double u) {
+  steps_ = 0;
+  // Gymnasium's initial distribution: 1/k on each of the k start tiles, in
+  // row-major order, summed as numpy's cumsum does; when rounding leaves the
+  // sum below u, numpy's argmax picks cell 0, and so does this.
+  const double share = 1.0 / static_cast<double>(starts_.size());
+  double cumulative = 0;
+  state_ = 0;
+  for (const int start : starts_) {
+    cumulative += share;
+    if (cumulative > u) {
+      state_ = start;
+      break;
+    }
+  }
+  return state_;
 }
 
 }  // namespace volohm::learning

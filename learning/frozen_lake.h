@@ -67,6 +67,16 @@ class FrozenLake final : public Environment {
     return &transitions_[offsets_[state * kNumActions + action + 1]];
   }
 
+  // Gymnasium's own stepping, given the uniform draw in [0, 1) its np_random
+  // makes for every step, slippery or not (the Python module draws it from
+  // the environment's numpy generator, so its streams are Gymnasium's): the
+  // transition taken. The step cap is not applied: Gymnasium's is a wrapper
+  // (TimeLimit). Throws InputError for an action outside [0, 4).
+  const Transition& StepWithDraw(int action, double u);
+  // Gymnasium's reset: a start tile drawn with `u`, uniformly over them.
+  int ResetWithDraw(double u);
+  int state() const { return state_; }
+
   // Turns the given cells into holes and rebuilds the transitions (an Om
   // event).
   void SetHoles(const std::vector<int>& cells);
@@ -83,6 +93,9 @@ class FrozenLake final : public Environment {
   void BuildTransitions();
   static const Transition* Sample(const Transition* begin,
                                   const Transition* end, core::Rng& rng);
+  // Gymnasium's categorical_sample with its draw `u`.
+  static const Transition* Choose(const Transition* begin,
+                                  const Transition* end, double u);
 
   core::TileMap map_;
   FrozenLakeOptions options_;

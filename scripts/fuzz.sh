@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
 export BUILD_DIR=build-fuzz
 export BUILD_TYPE=RelWithDebInfo
-export EXTRA_CMAKE_ARGS="-DCMAKE_CXX_COMPILER=clang++ -DVOLOHM_BUILD_FUZZERS=ON -DVOLOHM_BUILD_TESTS=OFF -DVOLOHM_BUILD_BENCH=OFF"
+export EXTRA_CMAKE_ARGS="-DCMAKE_CXX_COMPILER=clang++ -DVOLOHM_BUILD_FUZZERS=ON -DVOLOHM_BUILD_TESTS=OFF -DVOLOHM_BUILD_BENCH=OFF -DVOLOHM_BUILD_PYTHON=OFF"
 export EXTRA_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 bash scripts/build.sh
 

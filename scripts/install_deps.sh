@@ -11,6 +11,8 @@ PACKAGES=(
   libboost-math-dev libboost-serialization-dev libboost-filesystem-dev
   libboost-system-dev libode-dev
   zlib1g-dev libpng-dev gnuplot-nox
+  python3-dev pybind11-dev python3-numpy python3-pytest
+  python3-cloudpickle python3-typing-extensions
   chromium
 )
 

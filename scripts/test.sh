@@ -9,7 +9,9 @@ cd "$(dirname "$0")/.."
 if [ "${SANITIZE:-0}" = "1" ]; then
   export BUILD_DIR="${BUILD_DIR:-build-asan}"
   export BUILD_TYPE=RelWithDebInfo
-  export EXTRA_CMAKE_ARGS="-DVOLOHM_BUILD_BENCH=OFF"
+  # The Python module is left out: an ASan extension loads only into an
+  # interpreter started with the ASan runtime preloaded.
+  export EXTRA_CMAKE_ARGS="-DVOLOHM_BUILD_BENCH=OFF -DVOLOHM_BUILD_PYTHON=OFF"
   export EXTRA_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
   export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
   CTEST_ARGS=(-LE slow)

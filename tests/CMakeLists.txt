@@ -162,3 +162,18 @@ add_test(NAME slow:InstallAndConsume
          COMMAND bash ${VOLOHM_ROOT}/scripts/consumer_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(slow:InstallAndConsume PROPERTIES LABELS slow
                      PASS_REGULAR_EXPRESSION "planner: recovered")
+
+# The Python module (python/) under pytest, against the real Gymnasium in
+# ../shared/third_party (tests only; not packaged in Debian).
+if(VOLOHM_PYTHON_FOUND)
+  get_filename_component(VOLOHM_GYMNASIUM
+    "${VOLOHM_ROOT}/../shared/third_party/gymnasium-1.4.0" ABSOLUTE)
+  foreach(suite frozen_lake vec_frozen_lake)
+    add_test(NAME python:${suite}
+      COMMAND ${VOLOHM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+              ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
+    set_tests_properties(python:${suite} PROPERTIES
+      LABELS python
+      ENVIRONMENT "PYTHONPATH=${VOLOHM_PYTHON_DIR}:${VOLOHM_GYMNASIUM};PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()

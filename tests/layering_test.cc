@@ -38,6 +38,9 @@ const std::map<std::string, std::set<std::string>>& Layers() {
       {"apps",
        {"experiments/tune", "experiments/compare", "experiments/replicate",
         "navigation", "learning", "planning", "mapping", "core"}},
+      {"python",
+       {"experiments/tune", "experiments/compare", "experiments/replicate",
+        "navigation", "learning", "planning", "mapping", "core"}},
   };
   return *layers;
 }

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/check.h"
+#include "core/frozen_lake_map.h"
 
 namespace volohm::learning {
 namespace {
@@ -131,6 +132,31 @@ TEST(FrozenLake, RewardScheduleIsApplied) {
   EXPECT_EQ(env.TransitionsBegin(0, 2)->reward, -0.01);
   EXPECT_EQ(env.TransitionsBegin(5, 2)->reward,
             0.0);  // absorbing entries stay 0
+}
+
+// Gymnasium's categorical_sample given its draw: the first entry whose
+// cumulative probability exceeds u. Slippery RIGHT from state 0 of 4x4 goes
+// DOWN (to 4), RIGHT (1) or UP (stays at 0), a third each.
+TEST(FrozenLake, StepWithDrawPicksAsGymnasiumsCategoricalSample) {
+  FrozenLakeOptions options;
+  options.slippery = true;
+  FrozenLake lake(core::NamedFrozenLakeMap("4x4"), options);
+  const std::vector<std::pair<double, int>> draws = {
+      {0.0, 4}, {0.3333, 4}, {0.34, 1}, {0.6666, 1}, {0.9999, 0}};
+  for (const auto& [u, next] : draws) {
+    EXPECT_EQ(lake.ResetWithDraw(0.5), 0);
+    EXPECT_EQ(lake.StepWithDraw(2, u).next_state, next) << "u = " << u;
+  }
+  EXPECT_THAT([&] { lake.StepWithDraw(4, 0.5); },
+              ThrowsMessage<core::InputError>(HasSubstr("action 4 is out")));
+}
+
+// Several start tiles: 1/k each, in row-major order.
+TEST(FrozenLake, ResetWithDrawSpreadsOverTheStartTiles) {
+  FrozenLake lake(core::ParseFrozenLakeMap("SFFS\nFHFF\nFFFG\n", "test"),
+                  FrozenLakeOptions());
+  EXPECT_EQ(lake.ResetWithDraw(0.2), 0);
+  EXPECT_EQ(lake.ResetWithDraw(0.7), 3);
 }
 
 TEST(FrozenLakeOptions, DefaultIsValid) {

@@ -1,0 +1,60 @@
+"""FrozenLake steps per second from Python, in one run: Gymnasium's own
+FrozenLake-v1 (gymnasium.make, its wrappers included), volohm.FrozenLakeEnv,
+and volohm.VecFrozenLake(256) (steps of all lakes). Slippery 4x4, seeded
+random actions.
+
+    PYTHONPATH=build/python:../shared/third_party/gymnasium-1.4.0 \
+        /usr/bin/python3 python/bench/frozen_lake_speed.py
+"""
+
+import time
+
+import numpy as np
+
+import volohm
+
+
+def rate(step, n):
+    start = time.perf_counter()
+    step(n)
+    return n / (time.perf_counter() - start)
+
+
+def single(env, n):
+    actions = np.random.default_rng(0).integers(4, size=n).tolist()
+    env.reset(seed=0)
+    for a in actions:
+        _, _, terminated, truncated, _ = env.step(a)
+        if terminated or truncated:
+            env.reset()
+
+
+def batched(env, n):
+    actions = np.random.default_rng(0).integers(4, size=(n // env.num_envs, env.num_envs))
+    env.reset(seed=0)
+    for row in actions:
+        env.step(row)
+
+
+def main():
+    results = {}
+    try:
+        import gymnasium
+
+        results["gymnasium FrozenLake-v1"] = rate(
+            lambda n: single(gymnasium.make("FrozenLake-v1"), n), 200_000
+        )
+    except ImportError:
+        print("gymnasium not importable: its row is left out")
+    results["volohm.FrozenLakeEnv"] = rate(
+        lambda n: single(volohm.FrozenLakeEnv(), n), 200_000
+    )
+    results["volohm.VecFrozenLake(256)"] = rate(
+        lambda n: batched(volohm.VecFrozenLake(256), n), 25_600_000
+    )
+    for name, steps in results.items():
+        print(f"{name:28s} {steps / 1e6:8.2f} M steps/s")
+
+
+if __name__ == "__main__":
+    main()

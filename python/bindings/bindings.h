@@ -1,0 +1,12 @@
+// The pieces of the `volohm._volohm` extension, one function per file.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace volohm::python {
+
+// FrozenLake as Gymnasium steps it, and a batch of them (python/volohm/
+// frozen_lake.py wraps both in the Gymnasium API).
+void BindFrozenLake(pybind11::module_& m);
+
+}  // namespace volohm::python

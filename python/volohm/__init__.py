@@ -1,0 +1,11 @@
+"""volohm from Python: Gymnasium environments stepped in C++.
+
+    import volohm
+    env = volohm.FrozenLakeEnv(is_slippery=False)
+    obs, info = env.reset(seed=0)
+    obs, reward, terminated, truncated, info = env.step(2)
+"""
+
+from .frozen_lake import MAPS, FrozenLakeEnv, VecFrozenLake
+
+__all__ = ["MAPS", "FrozenLakeEnv", "VecFrozenLake"]
