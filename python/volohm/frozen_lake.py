@@ -103,6 +103,12 @@ def _notify(notify):
     return notify
 
 
+def _check_reset_options(options):
+    unknown = set(options) - {"om_event"}
+    if unknown:
+        raise ValueError(f"reset options: unknown {sorted(unknown)}; expected om_event")
+
+
 def _action(action):
     if isinstance(action, (bool, np.bool_)) or not isinstance(
         action, (numbers.Integral, np.integer)
@@ -183,11 +189,7 @@ class FrozenLakeEnv(_gym.Env):
             self._life_steps = 0
         info = {"prob": 1}
         if options:
-            unknown = set(options) - {"om_event"}
-            if unknown:
-                raise ValueError(
-                    f"reset options: unknown {sorted(unknown)}; expected om_event"
-                )
+            _check_reset_options(options)
             cells = _cells(options["om_event"], self.nrow, self.ncol, "om_event")
             self._core.set_holes(cells)
             info.update(self._report(cells))
@@ -269,11 +271,7 @@ class VecFrozenLake(_gym.VectorEnv):
 
     def reset(self, *, seed=None, options=None):
         if options:
-            unknown = set(options) - {"om_event"}
-            if unknown:
-                raise ValueError(
-                    f"reset options: unknown {sorted(unknown)}; expected om_event"
-                )
+            _check_reset_options(options)
         if seed is None and not self._seeded:
             seed = int(np.random.SeedSequence().entropy % (2**63))
         if seed is not None:
