@@ -22,6 +22,12 @@ option(VOLOHM_BUILD_BENCH "Build volohm_bench (Google Benchmark)" ON)
 option(VOLOHM_BUILD_PYTHON "Build the Python module (pybind11) when Python is found" ON)
 option(VOLOHM_BUILD_FUZZERS "Build the libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 
+# The Python module is a shared object linking the static libraries: they
+# are built position-independent when it is built.
+if(VOLOHM_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.71 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

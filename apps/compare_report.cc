@@ -10,6 +10,7 @@
 #include "core/json_file.h"
 #include "core/statistics.h"
 #include "core/version.h"
+#include "experiments/compare/compare_sweep.h"
 
 namespace volohm::apps {
 namespace {
@@ -68,11 +69,9 @@ std::string BoxData(const compare::CompareSummary& summary, double first) {
 // the version.
 void WriteSummaryJson(const std::string& dir, nlohmann::json summary,
                       const nlohmann::json& config) {
-  summary["command"] = "compare";
-  summary["config"] = config;
-  summary["schema"] = core::kOutputSchema;
-  summary["version"] = core::Version();
-  core::WriteJsonAtomically(dir + "/summary.json", summary);
+  core::WriteJsonAtomically(
+      dir + "/summary.json",
+      compare::SweepSummaryJson(std::move(summary), config));
 }
 
 }  // namespace

@@ -15,5 +15,6 @@ add_library(volohm_learning
   simple_rules.cc
   sutton_barto.cc
   vdbe_rule.cc
+  vec_frozen_lake.cc
   volitional_rule.cc)
 target_link_libraries(volohm_learning PUBLIC volohm_core)

@@ -49,45 +49,44 @@ double AgentTableBytes(const std::string& name, double states, int actions) {
   return bytes;
 }
 
-Agent MakeAgent(const std::string& name, int num_states, int num_actions,
-                const AgentConfig& config) {
-  QLearner learner(num_states, num_actions, config.learner);
-  if (name == "fixed") {
-    return Agent(name, std::move(learner),
-                 std::make_unique<FixedEpsilonRule>(config.fixed));
-  }
+std::unique_ptr<ExplorationRule> MakeExplorationRule(
+    const std::string& name, int num_states, int num_actions,
+    const AgentConfig& config) {
+  if (name == "fixed") return std::make_unique<FixedEpsilonRule>(config.fixed);
   if (name == "random") {
-    return Agent(name, std::move(learner),
-                 std::make_unique<RandomEpsilonRule>(config.random));
+    return std::make_unique<RandomEpsilonRule>(config.random);
   }
   if (name == "volitional") {
-    return Agent(name, std::move(learner),
-                 std::make_unique<VolitionalRule>(config.volitional));
+    return std::make_unique<VolitionalRule>(config.volitional);
   }
   if (name == "volitional-local") {
-    return Agent(
-        name, std::move(learner),
-        std::make_unique<LocalVolitionalRule>(num_states, config.volitional));
+    return std::make_unique<LocalVolitionalRule>(num_states, config.volitional);
   }
   if (name == "vdbe") {
-    return Agent(
-        name, std::move(learner),
-        std::make_unique<VdbeRule>(num_states, num_actions, config.vdbe));
+    return std::make_unique<VdbeRule>(num_states, num_actions, config.vdbe);
   }
   if (name == "ph-reset") {
-    return Agent(name, std::move(learner),
-                 std::make_unique<PhResetRule>(config.ph_reset));
+    return std::make_unique<PhResetRule>(config.ph_reset);
   }
   if (name == "dyna-q" || name == "dyna-q-plus") {
-    DynaOptions dyna = config.dyna;
-    dyna.plus = name == "dyna-q-plus";
-    return Agent(name, std::move(learner),
-                 std::make_unique<FixedEpsilonRule>(
-                     FixedEpsilonOptions{config.dyna_epsilon}),
-                 dyna);
+    return std::make_unique<FixedEpsilonRule>(
+        FixedEpsilonOptions{config.dyna_epsilon});
   }
   VOLOHM_THROW_UNLESS(
       false, "unknown agent '" << name << "'; expected one of " << JoinNames());
+}
+
+Agent MakeAgent(const std::string& name, int num_states, int num_actions,
+                const AgentConfig& config) {
+  std::unique_ptr<ExplorationRule> rule =
+      MakeExplorationRule(name, num_states, num_actions, config);
+  QLearner learner(num_states, num_actions, config.learner);
+  if (name == "dyna-q" || name == "dyna-q-plus") {
+    DynaOptions dyna = config.dyna;
+    dyna.plus = name == "dyna-q-plus";
+    return Agent(name, std::move(learner), std::move(rule), dyna);
+  }
+  return Agent(name, std::move(learner), std::move(rule));
 }
 
 }  // namespace volohm::learning

@@ -86,6 +86,15 @@ const std::vector<std::string>& KnownAgentNames();
 // The paper's three agents: fixed, random, volitional.
 const std::vector<std::string>& PaperAgentNames();
 
+// The exploration rule of agent `name` (the Dyna agents: their fixed
+// epsilon), for learners other than ours (the Python module's rules).
+// Throws InputError naming the agent and the known names when `name` is
+// unknown.
+std::unique_ptr<ExplorationRule> MakeExplorationRule(const std::string& name,
+                                                     int num_states,
+                                                     int num_actions,
+                                                     const AgentConfig& config);
+
 // Throws InputError naming the agent and the known names when `name` is
 // unknown.
 Agent MakeAgent(const std::string& name, int num_states, int num_actions,

@@ -23,16 +23,16 @@ set(VOLOHM_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
 set(VOLOHM_PYTHON_DIR ${VOLOHM_PYTHON_DIR} PARENT_SCOPE)
 
 pybind11_add_module(volohm_python MODULE
+  bindings/experiments_bindings.cc
+  bindings/frozen_lake_bindings.cc
   bindings/module.cc
-  bindings/frozen_lake_bindings.cc)
+  bindings/rule_bindings.cc)
 target_include_directories(volohm_python PRIVATE ${VOLOHM_ROOT})
-target_link_libraries(volohm_python PRIVATE volohm_learning volohm_core)
+target_link_libraries(volohm_python PRIVATE volohm_compare volohm_replicate
+  volohm_navigation volohm_learning volohm_planning volohm_mapping volohm_core)
 set_target_properties(volohm_python PROPERTIES
   OUTPUT_NAME _volohm
   LIBRARY_OUTPUT_DIRECTORY ${VOLOHM_PYTHON_DIR}/volohm)
-# A shared module links the static libraries it uses: position-independent.
-set_target_properties(volohm_core volohm_learning PROPERTIES
-  POSITION_INDEPENDENT_CODE ON)
 
 file(GLOB VOLOHM_PY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/volohm/*.py)

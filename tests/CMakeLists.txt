@@ -168,12 +168,12 @@ set_tests_properties(slow:InstallAndConsume PROPERTIES LABELS slow
 if(VOLOHM_PYTHON_FOUND)
   get_filename_component(VOLOHM_GYMNASIUM
     "${VOLOHM_ROOT}/../shared/third_party/gymnasium-1.4.0" ABSOLUTE)
-  foreach(suite frozen_lake vec_frozen_lake)
+  foreach(suite frozen_lake vec_frozen_lake rules experiments)
     add_test(NAME python:${suite}
       COMMAND ${VOLOHM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
               ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
     set_tests_properties(python:${suite} PROPERTIES
       LABELS python
-      ENVIRONMENT "PYTHONPATH=${VOLOHM_PYTHON_DIR}:${VOLOHM_GYMNASIUM};PYTHONDONTWRITEBYTECODE=1")
+      ENVIRONMENT "PYTHONPATH=${VOLOHM_PYTHON_DIR}:${VOLOHM_GYMNASIUM};PYTHONDONTWRITEBYTECODE=1;VOLOHM_BINARY=$<TARGET_FILE:volohm>;VOLOHM_DATA_DIR=${VOLOHM_SHARED_DATA}")
   endforeach()
 endif()

@@ -8,6 +8,7 @@
 #include "core/check.h"
 #include "core/parallel.h"
 #include "core/split.h"
+#include "core/version.h"
 #include "learning/agent_factory.h"
 #include "navigation/navigation_config.h"
 #include "navigation/scenario_preview.h"
@@ -175,6 +176,21 @@ void SweepOptions::Validate() const {
           (scenarios.empty() && (suite.empty() || suite == "movingai")),
       "--map and --scen make the movingai suite; they go with neither "
       "--scenarios nor another --suite");
+}
+
+nlohmann::json SweepSummaryJson(nlohmann::json suite_summary,
+                                const nlohmann::json& config) {
+  suite_summary["command"] = "compare";
+  suite_summary["config"] = config;
+  suite_summary["schema"] = core::kOutputSchema;
+  suite_summary["version"] = core::Version();
+  return suite_summary;
+}
+
+nlohmann::json SweepSummary::ToJson() const {
+  return SweepSummaryJson(mazes ? SuttonBartoSummaryToJson(*mazes)
+                                : CompareSummaryToJson(*navigation),
+                          manifest.ToJson());
 }
 
 std::string SweepSummary::FormatReport() const {

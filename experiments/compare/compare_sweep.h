@@ -67,7 +67,14 @@ struct SweepSummary {
   std::optional<SuttonBartoSummary> mazes;
   // The text report of whichever summary it holds.
   std::string FormatReport() const;
+  // Its summary.json (SweepSummaryJson of the summary and the manifest).
+  nlohmann::json ToJson() const;
 };
+
+// A sweep's summary.json: its suite's summary with the command, the sweep's
+// config (the manifest), the output schema and the version.
+nlohmann::json SweepSummaryJson(nlohmann::json suite_summary,
+                                const nlohmann::json& config);
 
 struct SweepHooks {
   // Once, before the first run: the runs to go and those the store had.

@@ -1,7 +1,7 @@
 """FrozenLake steps per second from Python, in one run: Gymnasium's own
 FrozenLake-v1 (gymnasium.make, its wrappers included), volohm.FrozenLakeEnv,
 and volohm.VecFrozenLake(256) (steps of all lakes). Slippery 4x4, seeded
-random actions.
+random actions; and the same batch stepped from C++ alone, for the ratio.
 
     PYTHONPATH=build/python:../shared/third_party/gymnasium-1.4.0 \
         /usr/bin/python3 python/bench/frozen_lake_speed.py
@@ -12,6 +12,7 @@ import time
 import numpy as np
 
 import volohm
+from volohm import _volohm
 
 
 def rate(step, n):
@@ -52,8 +53,16 @@ def main():
     results["volohm.VecFrozenLake(256)"] = rate(
         lambda n: batched(volohm.VecFrozenLake(256), n), 25_600_000
     )
+    results["the same batch from C++ alone"] = 25_600_000 / _volohm.time_vec_frozen_lake(
+        256, 100_000
+    )
     for name, steps in results.items():
-        print(f"{name:28s} {steps / 1e6:8.2f} M steps/s")
+        print(f"{name:30s} {steps / 1e6:8.2f} M steps/s")
+    python, cpp = results["volohm.VecFrozenLake(256)"], results["the same batch from C++ alone"]
+    print(f"VecFrozenLake(256) from Python: {100 * python / cpp:.0f}% of the C++ rate")
+    if "gymnasium FrozenLake-v1" in results:
+        ratio = results["volohm.FrozenLakeEnv"] / results["gymnasium FrozenLake-v1"]
+        print(f"FrozenLakeEnv.step: {ratio:.1f}x Gymnasium's FrozenLake-v1")
 
 
 if __name__ == "__main__":

@@ -1,12 +1,14 @@
 // FrozenLake for Python: `FrozenLakeCore` steps one lake with the uniform
 // draws of the caller's numpy generator (so that a Python environment follows
 // Gymnasium's random stream exactly), `VecFrozenLakeCore` steps n lakes in
-// one call, each with its own seeded stream, on numpy arrays.
+// one call (learning::VecFrozenLake) on numpy arrays.
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include <array>
+#include <chrono>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,7 @@
 #include "core/frozen_lake_map.h"
 #include "core/rng.h"
 #include "learning/frozen_lake.h"
+#include "learning/vec_frozen_lake.h"
 #include "python/bindings/bindings.h"
 
 namespace volohm::python {
@@ -22,17 +25,32 @@ namespace {
 namespace py = pybind11;
 using learning::FrozenLake;
 
-// A lake from rows of S/F/H/G (Gymnasium's `desc`).
+// Rows of S/F/H/G (Gymnasium's `desc`) as a map.
+core::TileMap ParseDesc(const std::vector<std::string>& desc) {
+  std::string text;
+  for (const std::string& row : desc) text += row + "\n";
+  return core::ParseFrozenLakeMap(text, "desc");
+}
+
+learning::FrozenLakeOptions LakeOptions(
+    bool slippery, double success_rate,
+    const std::array<double, 3>& reward_schedule, int max_episode_steps) {
+  learning::FrozenLakeOptions o;
+  o.slippery = slippery;
+  o.success_rate = success_rate;
+  o.reward_schedule = reward_schedule;
+  o.max_episode_steps = max_episode_steps;
+  return o;
+}
+
+// One lake; the step cap is the Python layer's (Gymnasium's TimeLimit).
 FrozenLake MakeLake(const std::vector<std::string>& desc, bool slippery,
                     double success_rate,
                     const std::array<double, 3>& reward_schedule) {
-  std::string text;
-  for (const std::string& row : desc) text += row + "\n";
-  learning::FrozenLakeOptions options;
-  options.slippery = slippery;
-  options.success_rate = success_rate;
-  options.reward_schedule = reward_schedule;
-  return FrozenLake(core::ParseFrozenLakeMap(text, "desc"), options);
+  return FrozenLake(
+      ParseDesc(desc),
+      LakeOptions(slippery, success_rate, reward_schedule,
+                  learning::FrozenLakeOptions().max_episode_steps));
 }
 
 std::vector<std::string> Desc(const FrozenLake& lake) {
@@ -47,99 +65,74 @@ std::vector<std::string> Desc(const FrozenLake& lake) {
   return rows;
 }
 
-// n lakes stepped together, with Gymnasium's vector autoreset mode
-// NEXT_STEP: the step after an episode ends resets that lake (its action is
-// ignored, its reward 0) and returns the first observation.
-class VecFrozenLake {
+// learning::VecFrozenLake on numpy arrays: new output arrays every step (a
+// caller may keep them), the actions checked for an integer dtype and shape.
+class VecFrozenLakeArrays {
  public:
-  VecFrozenLake(int n, const std::vector<std::string>& desc, bool slippery,
-                double success_rate,
-                const std::array<double, 3>& reward_schedule,
-                int max_episode_steps)
-      : max_episode_steps_(max_episode_steps) {
-    VOLOHM_THROW_UNLESS(n >= 1, "num_envs = " << n << ", expected >= 1");
-    VOLOHM_THROW_UNLESS(
-        max_episode_steps >= 1,
-        "max_episode_steps = " << max_episode_steps << ", expected >= 1");
-    lakes_.reserve(n);
-    for (int i = 0; i < n; ++i) {
-      lakes_.push_back(MakeLake(desc, slippery, success_rate, reward_schedule));
-    }
-    rngs_.assign(n, core::Rng(0));
-    ended_.assign(n, 0);
-  }
+  VecFrozenLakeArrays(int n, const std::vector<std::string>& desc,
+                      bool slippery, double success_rate,
+                      const std::array<double, 3>& reward_schedule,
+                      int max_episode_steps)
+      : lakes_(n, ParseDesc(desc),
+               LakeOptions(slippery, success_rate, reward_schedule,
+                           max_episode_steps)) {}
 
-  int size() const { return static_cast<int>(lakes_.size()); }
-
-  // One stream per lake, from the caller's seeds.
-  void Seed(const std::vector<uint64_t>& seeds) {
-    VOLOHM_THROW_UNLESS(seeds.size() == lakes_.size(),
-                        "seed: got " << seeds.size() << " seeds for "
-                                     << lakes_.size() << " environments");
-    for (size_t i = 0; i < seeds.size(); ++i) rngs_[i] = core::Rng(seeds[i]);
-  }
+  learning::VecFrozenLake& lakes() { return lakes_; }
 
   py::array_t<int64_t> Reset() {
-    py::array_t<int64_t> obs(size());
-    auto o = obs.mutable_unchecked<1>();
-    for (int i = 0; i < size(); ++i) {
-      o(i) = lakes_[i].ResetWithDraw(rngs_[i].Uniform01());
-      ended_[i] = 0;
-    }
+    py::array_t<int64_t> obs(lakes_.size());
+    lakes_.Reset(obs.mutable_data());
     return obs;
   }
 
   py::tuple Step(const py::array& actions) {
+    const int n = lakes_.size();
     VOLOHM_THROW_UNLESS(
         actions.dtype().kind() == 'i' || actions.dtype().kind() == 'u',
         "actions must be integers, got an array of dtype "
             << std::string(py::str(actions.dtype())));
-    VOLOHM_THROW_UNLESS(actions.ndim() == 1 && actions.shape(0) == size(),
-                        "actions must have shape (" << size() << ",)");
-    const auto a = actions.cast<py::array_t<int64_t>>().unchecked<1>();
-    for (int i = 0; i < size(); ++i) {
-      VOLOHM_THROW_UNLESS(a(i) >= 0 && a(i) < FrozenLake::kNumActions,
-                          "actions[" << i << "] = " << a(i)
-                                     << " is out of range; expected 0 (left), "
-                                        "1 (down), 2 (right) or 3 (up)");
-    }
-    py::array_t<int64_t> obs(size());
-    py::array_t<double> rewards(size());
-    py::array_t<bool> terminated(size()), truncated(size());
-    auto o = obs.mutable_unchecked<1>();
-    auto r = rewards.mutable_unchecked<1>();
-    auto te = terminated.mutable_unchecked<1>();
-    auto tr = truncated.mutable_unchecked<1>();
-    for (int i = 0; i < size(); ++i) {
-      FrozenLake& lake = lakes_[i];
-      if (ended_[i]) {
-        o(i) = lake.ResetWithDraw(rngs_[i].Uniform01());
-        r(i) = 0;
-        te(i) = tr(i) = ended_[i] = 0;
-        continue;
-      }
-      const FrozenLake::Transition& t =
-          lake.StepWithDraw(static_cast<int>(a(i)), rngs_[i].Uniform01());
-      o(i) = t.next_state;
-      r(i) = t.reward;
-      te(i) = t.terminated;
-      tr(i) = lake.steps() >= max_episode_steps_;  // as TimeLimit does
-      ended_[i] = te(i) || tr(i);
-    }
+    VOLOHM_THROW_UNLESS(actions.ndim() == 1 && actions.shape(0) == n,
+                        "actions must have shape (" << n << ",)");
+    const auto a =
+        py::array_t<int64_t, py::array::c_style | py::array::forcecast>::ensure(
+            actions);
+    py::array_t<int64_t> obs(n);
+    py::array_t<double> rewards(n);
+    py::array_t<bool> terminated(n), truncated(n);
+    lakes_.Step(a.data(), obs.mutable_data(), rewards.mutable_data(),
+                terminated.mutable_data(), truncated.mutable_data());
     return py::make_tuple(obs, rewards, terminated, truncated);
   }
 
-  void SetHoles(const std::vector<int>& cells) {
-    for (FrozenLake& lake : lakes_) lake.SetHoles(cells);
-  }
-  const FrozenLake& lake(int i) const { return lakes_.at(i); }
-
  private:
-  int max_episode_steps_;
-  std::vector<FrozenLake> lakes_;
-  std::vector<core::Rng> rngs_;
-  std::vector<uint8_t> ended_;
+  learning::VecFrozenLake lakes_;
 };
+
+// The same batch stepped from C++ alone, for the Python speed script's
+// same-run ratio: `steps` steps of n slippery 4x4 lakes with seeded random
+// actions drawn beforehand, into reused buffers. Seconds.
+double TimeVecFrozenLake(int n, int steps, uint64_t seed) {
+  learning::FrozenLakeOptions options;
+  options.slippery = true;
+  learning::VecFrozenLake lakes(n, core::NamedFrozenLakeMap("4x4"), options);
+  std::vector<uint64_t> seeds(n);
+  for (int i = 0; i < n; ++i) seeds[i] = seed + i;
+  lakes.Seed(seeds);
+  core::Rng rng(seed);
+  std::vector<int64_t> actions(static_cast<size_t>(n) * steps);
+  for (int64_t& a : actions) a = rng.UniformInt(4);
+  std::vector<int64_t> obs(n);
+  std::vector<double> rewards(n);
+  std::unique_ptr<bool[]> terminated(new bool[n]), truncated(new bool[n]);
+  lakes.Reset(obs.data());
+  const auto start = std::chrono::steady_clock::now();
+  for (int s = 0; s < steps; ++s) {
+    lakes.Step(&actions[static_cast<size_t>(s) * n], obs.data(), rewards.data(),
+               terminated.get(), truncated.get());
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+      .count();
+}
 
 }  // namespace
 
@@ -164,20 +157,32 @@ void BindFrozenLake(py::module_& m) {
       .def_property_readonly("n_states", &FrozenLake::NumStates)
       .def_property_readonly("desc", &Desc);
 
-  py::class_<VecFrozenLake>(m, "VecFrozenLakeCore")
+  py::class_<VecFrozenLakeArrays>(m, "VecFrozenLakeCore")
       .def(py::init<int, const std::vector<std::string>&, bool, double,
                     const std::array<double, 3>&, int>(),
            py::arg("num_envs"), py::arg("desc"), py::arg("slippery"),
            py::arg("success_rate"), py::arg("reward_schedule"),
            py::arg("max_episode_steps"))
-      .def("seed", &VecFrozenLake::Seed, py::arg("seeds"))
-      .def("reset", &VecFrozenLake::Reset)
-      .def("step", &VecFrozenLake::Step, py::arg("actions"))
-      .def("set_holes", &VecFrozenLake::SetHoles, py::arg("cells"))
-      .def_property_readonly("num_envs", &VecFrozenLake::size)
-      .def_property_readonly("n_states", [](const VecFrozenLake& v) {
-        return v.lake(0).NumStates();
-      });
+      .def(
+          "seed",
+          [](VecFrozenLakeArrays& v, const std::vector<uint64_t>& seeds) {
+            v.lakes().Seed(seeds);
+          },
+          py::arg("seeds"))
+      .def("reset", &VecFrozenLakeArrays::Reset)
+      .def("step", &VecFrozenLakeArrays::Step, py::arg("actions"))
+      .def(
+          "set_holes",
+          [](VecFrozenLakeArrays& v, const std::vector<int>& cells) {
+            v.lakes().SetHoles(cells);
+          },
+          py::arg("cells"))
+      .def_property_readonly(
+          "num_envs", [](VecFrozenLakeArrays& v) { return v.lakes().size(); });
+  m.def("time_vec_frozen_lake", &TimeVecFrozenLake, py::arg("num_envs"),
+        py::arg("steps"), py::arg("seed") = 0,
+        "seconds for `steps` steps of num_envs slippery 4x4 lakes, stepped "
+        "from C++ alone");
 }
 
 }  // namespace volohm::python

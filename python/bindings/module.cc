@@ -15,4 +15,6 @@ PYBIND11_MODULE(_volohm, m) {
     }
   });
   volohm::python::BindFrozenLake(m);
+  volohm::python::BindRules(m);
+  volohm::python::BindExperiments(m);
 }

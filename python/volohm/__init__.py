@@ -6,6 +6,17 @@
     obs, reward, terminated, truncated, info = env.step(2)
 """
 
+from .experiments import compare, navigate, replicate
 from .frozen_lake import MAPS, FrozenLakeEnv, VecFrozenLake
+from .rules import ExplorationRule, agent_names
 
-__all__ = ["MAPS", "FrozenLakeEnv", "VecFrozenLake"]
+__all__ = [
+    "MAPS",
+    "FrozenLakeEnv",
+    "VecFrozenLake",
+    "ExplorationRule",
+    "agent_names",
+    "replicate",
+    "navigate",
+    "compare",
+]
