@@ -26,6 +26,7 @@ pybind11_add_module(volohm_python MODULE
   bindings/experiments_bindings.cc
   bindings/frozen_lake_bindings.cc
   bindings/module.cc
+  bindings/nav_bindings.cc
   bindings/rule_bindings.cc)
 target_include_directories(volohm_python PRIVATE ${VOLOHM_ROOT})
 target_link_libraries(volohm_python PRIVATE volohm_compare volohm_replicate

@@ -168,7 +168,7 @@ set_tests_properties(slow:InstallAndConsume PROPERTIES LABELS slow
 if(VOLOHM_PYTHON_FOUND)
   get_filename_component(VOLOHM_GYMNASIUM
     "${VOLOHM_ROOT}/../shared/third_party/gymnasium-1.4.0" ABSOLUTE)
-  foreach(suite frozen_lake vec_frozen_lake rules experiments examples)
+  foreach(suite frozen_lake vec_frozen_lake nav_env rules experiments examples)
     add_test(NAME python:${suite}
       COMMAND ${VOLOHM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
               ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)

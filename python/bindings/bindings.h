@@ -10,6 +10,8 @@ namespace volohm::python {
 void BindFrozenLake(pybind11::module_& m);
 // volohm's exploration rules for learners written in Python.
 void BindRules(pybind11::module_& m);
+// The subgoal navigation environment of any scenario.
+void BindNavigation(pybind11::module_& m);
 // replicate, navigate and compare, returning their summaries.
 void BindExperiments(pybind11::module_& m);
 

@@ -16,5 +16,6 @@ PYBIND11_MODULE(_volohm, m) {
   });
   volohm::python::BindFrozenLake(m);
   volohm::python::BindRules(m);
+  volohm::python::BindNavigation(m);
   volohm::python::BindExperiments(m);
 }

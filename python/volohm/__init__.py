@@ -8,12 +8,15 @@
 
 from .experiments import compare, navigate, replicate
 from .frozen_lake import MAPS, FrozenLakeEnv, VecFrozenLake
+from .navigation import NavEnv, VecNavEnv
 from .rules import ExplorationRule, agent_names
 
 __all__ = [
     "MAPS",
     "FrozenLakeEnv",
     "VecFrozenLake",
+    "NavEnv",
+    "VecNavEnv",
     "ExplorationRule",
     "agent_names",
     "replicate",
