@@ -41,3 +41,16 @@ foreach(source ${VOLOHM_PY_SOURCES})
   get_filename_component(name ${source} NAME)
   configure_file(${source} ${VOLOHM_PYTHON_DIR}/volohm/${name} COPYONLY)
 endforeach()
+
+# `cmake --install`: the package into PREFIX/lib/pythonX.Y/site-packages
+# (set VOLOHM_PYTHON_INSTALL_DIR for another place); the installed package
+# finds the shared data in PREFIX/share/volohm/data.
+include(GNUInstallDirs)
+set(VOLOHM_PYTHON_INSTALL_DIR
+  "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages"
+  CACHE PATH "where cmake --install puts the volohm Python package")
+set(VOLOHM_PYTHON_INSTALL_DIR ${VOLOHM_PYTHON_INSTALL_DIR} PARENT_SCOPE)
+install(TARGETS volohm_python
+        LIBRARY DESTINATION ${VOLOHM_PYTHON_INSTALL_DIR}/volohm)
+install(FILES ${VOLOHM_PY_SOURCES}
+        DESTINATION ${VOLOHM_PYTHON_INSTALL_DIR}/volohm)

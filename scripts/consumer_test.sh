@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs the build at $1 into a scratch prefix, then builds and runs
 # examples/consumer against it with find_package(volohm): the installed tree
-# is a library another project can use. Run by ctest (InstallAndConsume).
+# is a library another project can use. With a Python module built (its
+# site-packages path as $2), the installed package imports and runs too.
+# Run by ctest (InstallAndConsume).
 set -euo pipefail
 build_dir="$1"
 source_dir="$(cd "$(dirname "$0")/.." && pwd)"
@@ -13,3 +15,10 @@ cmake -S "$source_dir/examples/consumer" -B "$scratch/build" \
   > "$scratch/configure.log"
 cmake --build "$scratch/build" -j "${JOBS:-2}" > "$scratch/build.log"
 "$scratch/build/consumer"
+if [ -n "${2:-}" ]; then
+  (cd "$scratch" && PYTHONPATH="$scratch/prefix/$2" /usr/bin/python3 -c '
+import volohm
+env = volohm.NavEnv("builtin:geb079")
+print("python: installed package at", volohm.__file__.rsplit("/", 2)[0],
+      "data", volohm.data_dir(), "first step", env.reset(seed=0))')
+fi

@@ -158,10 +158,18 @@ target_compile_definitions(layering_tests PRIVATE VOLOHM_ROOT="${VOLOHM_ROOT}")
 
 # The installed tree as a library: cmake --install, then examples/consumer
 # built against it with find_package(volohm) and run (about 30 s).
-add_test(NAME slow:InstallAndConsume
-         COMMAND bash ${VOLOHM_ROOT}/scripts/consumer_test.sh ${CMAKE_BINARY_DIR})
-set_tests_properties(slow:InstallAndConsume PROPERTIES LABELS slow
-                     PASS_REGULAR_EXPRESSION "planner: recovered")
+if(VOLOHM_PYTHON_FOUND)
+  add_test(NAME slow:InstallAndConsume
+           COMMAND bash ${VOLOHM_ROOT}/scripts/consumer_test.sh ${CMAKE_BINARY_DIR}
+                   ${VOLOHM_PYTHON_INSTALL_DIR})
+  set_tests_properties(slow:InstallAndConsume PROPERTIES LABELS slow
+    PASS_REGULAR_EXPRESSION "planner: recovered.*python: installed package.*share/volohm/data")
+else()
+  add_test(NAME slow:InstallAndConsume
+           COMMAND bash ${VOLOHM_ROOT}/scripts/consumer_test.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(slow:InstallAndConsume PROPERTIES LABELS slow
+                       PASS_REGULAR_EXPRESSION "planner: recovered")
+endif()
 
 # The Python module (python/) under pytest, against the real Gymnasium in
 # ../shared/third_party (tests only; not packaged in Debian).

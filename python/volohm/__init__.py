@@ -6,6 +6,7 @@
     obs, reward, terminated, truncated, info = env.step(2)
 """
 
+from ._data import data_dir
 from .experiments import compare, navigate, replicate
 from .frozen_lake import MAPS, FrozenLakeEnv, VecFrozenLake
 from .navigation import NavEnv, VecNavEnv
@@ -22,4 +23,5 @@ __all__ = [
     "replicate",
     "navigate",
     "compare",
+    "data_dir",
 ]

@@ -4,6 +4,7 @@ holds (the CLI's `--out` files, pictures and traces are not written)."""
 import json
 
 from . import _volohm
+from ._data import data_dir as _data_dir
 
 
 def _config_text(config):
@@ -20,10 +21,11 @@ def replicate(config=None):
     return json.loads(_volohm.replicate(_config_text(config)))
 
 
-def navigate(scenario="builtin:warehouse", config=None, data_dir=""):
+def navigate(scenario="builtin:warehouse", config=None, data_dir=None):
     """One scenario (builtin:NAME or a scenario file) and its controllers;
     `config`: the keys of `volohm navigate --config` (seed, controllers,
     planner, learner, ...)."""
+    data_dir = _data_dir() if data_dir is None else data_dir
     return json.loads(_volohm.navigate(scenario, _config_text(config), data_dir))
 
 
@@ -35,7 +37,8 @@ def compare(suite="", scenarios="", controllers="", trials=20, seed=1, threads=1
     options.suite, options.scenarios, options.controllers = suite, scenarios, controllers
     options.trials, options.seed, options.threads = int(trials), int(seed), int(threads)
     options.episodes, options.notify, options.config = int(episodes), notify, config
-    if data_dir is not None:
+    data_dir = _data_dir() if data_dir is None else data_dir
+    if data_dir:
         options.data_dir = data_dir
     return json.loads(_volohm.compare(options))
 

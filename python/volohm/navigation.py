@@ -20,6 +20,7 @@ import numbers
 import numpy as np
 
 from . import _gym
+from ._data import data_dir as _data_dir
 from ._volohm import NavEnvCore, NavRewards, VecNavEnvCore, nav_outcome_names
 from .frozen_lake import _action, _notify
 
@@ -37,7 +38,7 @@ class NavEnv(_gym.Env):
 
     def __init__(self, scenario="builtin:warehouse", render_mode=None, notify="cells",
                  events_at_episode=None, goal_reward=1.0, hazard_reward=0.0,
-                 step_reward=0.0, data_dir=""):
+                 step_reward=0.0, data_dir=None):
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode = {render_mode!r}; expected None or 'rgb_array'")
         if events_at_episode is not None and (
@@ -49,7 +50,7 @@ class NavEnv(_gym.Env):
         self.render_mode = render_mode
         self.notify = _notify(notify)
         self.scenario = scenario
-        self._core = NavEnvCore(scenario, data_dir,
+        self._core = NavEnvCore(scenario, _data_dir() if data_dir is None else data_dir,
                                 _rewards(goal_reward, hazard_reward, step_reward),
                                 events_at_episode or 0)
         self.max_episode_steps = self._core.max_steps
@@ -104,12 +105,13 @@ class VecNavEnv(_gym.VectorEnv):
     confirmed an Om event at that step)."""
 
     def __init__(self, num_envs, scenario="builtin:warehouse", events_at_episode=None,
-                 goal_reward=1.0, hazard_reward=0.0, step_reward=0.0, data_dir="",
+                 goal_reward=1.0, hazard_reward=0.0, step_reward=0.0, data_dir=None,
                  threads=1):
         if not isinstance(num_envs, numbers.Integral) or num_envs < 1:
             raise ValueError(f"num_envs = {num_envs!r}; expected an integer >= 1")
         self.num_envs = int(num_envs)
-        self._core = VecNavEnvCore(self.num_envs, scenario, data_dir,
+        self._core = VecNavEnvCore(self.num_envs, scenario,
+                                   _data_dir() if data_dir is None else data_dir,
                                    _rewards(goal_reward, hazard_reward, step_reward),
                                    events_at_episode or 0, int(threads))
         first = self._core.env(0)
