@@ -29,6 +29,8 @@ const std::vector<std::pair<std::string, std::string>>& Descriptions() {
       {"BM_FrozenLakeStepWithQUpdate",
        "FrozenLake step + epsilon-greedy Q update"},
       {"BM_ReferenceStepWithQUpdate", "hand-inlined reference step + Q update"},
+      {"BM_VecFrozenLakeStep",
+       "a batch of slippery 4x4 lakes stepped together (steps of all lakes)"},
       {"BM_ReplicateTrials",
        "replicate trials, default experiment, one thread"},
       {"BM_WorldModelInsert",

@@ -2,6 +2,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/frozen_lake_map.h"
@@ -9,6 +10,7 @@
 #include "learning/agent_factory.h"
 #include "learning/episode.h"
 #include "learning/frozen_lake.h"
+#include "learning/vec_frozen_lake.h"
 
 namespace volohm {
 namespace {
@@ -116,6 +118,37 @@ void BM_ReplicateTrials(benchmark::State& state) {
   state.SetItemsProcessed(trials);
 }
 BENCHMARK(BM_ReplicateTrials)->Arg(50)->Unit(benchmark::kMillisecond);
+
+// n slippery 4x4 lakes stepped together (learning::VecFrozenLake, what the
+// Python module's VecFrozenLake calls), seeded random actions drawn
+// beforehand: steps of all lakes per second.
+void BM_VecFrozenLakeStep(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  learning::FrozenLakeOptions options;
+  options.slippery = true;
+  learning::VecFrozenLake lakes(n, core::NamedFrozenLakeMap("4x4"), options);
+  std::vector<uint64_t> seeds(n);
+  for (int i = 0; i < n; ++i) seeds[i] = i;
+  lakes.Seed(seeds);
+  core::Rng rng(3);
+  constexpr int kRows = 1024;
+  std::vector<int64_t> actions(static_cast<size_t>(n) * kRows);
+  for (int64_t& a : actions) a = rng.UniformInt(4);
+  std::vector<int64_t> obs(n);
+  std::vector<double> rewards(n);
+  std::unique_ptr<bool[]> terminated(new bool[n]), truncated(new bool[n]);
+  lakes.Reset(obs.data());
+  int64_t steps = 0, row = 0;
+  for (auto _ : state) {
+    lakes.Step(&actions[static_cast<size_t>(row) * n], obs.data(),
+               rewards.data(), terminated.get(), truncated.get());
+    row = (row + 1) % kRows;
+    steps += n;
+  }
+  benchmark::DoNotOptimize(obs.data());
+  state.SetItemsProcessed(steps);
+}
+BENCHMARK(BM_VecFrozenLakeStep)->Arg(256)->ArgName("lakes");
 
 }  // namespace
 }  // namespace volohm

@@ -15,26 +15,27 @@ import volohm
 from volohm import _volohm
 
 
-def rate(step, n):
-    start = time.perf_counter()
-    step(n)
-    return n / (time.perf_counter() - start)
-
-
 def single(env, n):
+    """Steps per second of one environment; the actions drawn beforehand."""
     actions = np.random.default_rng(0).integers(4, size=n).tolist()
     env.reset(seed=0)
+    start = time.perf_counter()
     for a in actions:
         _, _, terminated, truncated, _ = env.step(a)
         if terminated or truncated:
             env.reset()
+    return n / (time.perf_counter() - start)
 
 
 def batched(env, n):
-    actions = np.random.default_rng(0).integers(4, size=(n // env.num_envs, env.num_envs))
+    """Steps (of all environments) per second of a vector environment."""
+    rows = n // env.num_envs
+    actions = np.random.default_rng(0).integers(4, size=(rows, env.num_envs))
     env.reset(seed=0)
+    start = time.perf_counter()
     for row in actions:
         env.step(row)
+    return rows * env.num_envs / (time.perf_counter() - start)
 
 
 def main():
@@ -42,17 +43,11 @@ def main():
     try:
         import gymnasium
 
-        results["gymnasium FrozenLake-v1"] = rate(
-            lambda n: single(gymnasium.make("FrozenLake-v1"), n), 200_000
-        )
+        results["gymnasium FrozenLake-v1"] = single(gymnasium.make("FrozenLake-v1"), 200_000)
     except ImportError:
         print("gymnasium not importable: its row is left out")
-    results["volohm.FrozenLakeEnv"] = rate(
-        lambda n: single(volohm.FrozenLakeEnv(), n), 200_000
-    )
-    results["volohm.VecFrozenLake(256)"] = rate(
-        lambda n: batched(volohm.VecFrozenLake(256), n), 25_600_000
-    )
+    results["volohm.FrozenLakeEnv"] = single(volohm.FrozenLakeEnv(), 200_000)
+    results["volohm.VecFrozenLake(256)"] = batched(volohm.VecFrozenLake(256), 25_600_000)
     results["the same batch from C++ alone"] = 25_600_000 / _volohm.time_vec_frozen_lake(
         256, 100_000
     )
