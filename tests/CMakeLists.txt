@@ -86,6 +86,7 @@ volohm_test(learning_tests LIB volohm_learning
   learning/environment_contract_test.cc
   learning/exploration_rules_test.cc
   learning/frozen_lake_test.cc
+  learning/vec_frozen_lake_test.cc
   learning/frozen_lake_values_test.cc
   learning/page_hinkley_test.cc
   learning/q_learner_test.cc

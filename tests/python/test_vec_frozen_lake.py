@@ -92,3 +92,17 @@ def test_bad_actions_raise_with_volohms_message():
         volohm.VecFrozenLake(0)
     with pytest.raises(ValueError, match="seeds for 3"):
         env.reset(seed=[1, 2])
+
+
+def test_works_under_gymnasiums_vector_wrappers():
+    from gymnasium.wrappers.vector import RecordEpisodeStatistics
+
+    env = RecordEpisodeStatistics(volohm.VecFrozenLake(8, is_slippery=False))
+    env.reset(seed=0)
+    finished = 0
+    for _ in range(50):
+        _, _, terminated, truncated, info = env.step(np.full(8, 1))  # down: 4, 8, hole
+        if "episode" in info:
+            finished += int(info["_episode"].sum())
+            assert np.all(info["episode"]["l"][info["_episode"]] == 3)
+    assert finished > 50
