@@ -44,9 +44,11 @@ void WriteTrials(const std::string& dir, const ReplicateResult& r) {
   t.WriteAtomically(dir + "/trials.csv");
 }
 
+// Streamed: 1000 trials of three agents are about a million rows.
 void WriteEpisodes(const std::string& dir, const ReplicateResult& r) {
-  core::CsvTable t({"agent", "trial", "episode", "return", "steps", "epsilon",
-                    "sampen", "policy_entropy"});
+  core::CsvStreamWriter t(dir + "/episodes.csv",
+                          {"agent", "trial", "episode", "return", "steps",
+                           "epsilon", "sampen", "policy_entropy"});
   for (const auto& trial : r.trials) {
     for (const auto& e : trial.trace) {
       t.AddRow({trial.agent, std::to_string(trial.trial),
@@ -56,7 +58,7 @@ void WriteEpisodes(const std::string& dir, const ReplicateResult& r) {
                 core::FormatDouble(e.policy_entropy)});
     }
   }
-  t.WriteAtomically(dir + "/episodes.csv");
+  t.Commit();
 }
 
 // Means over trials per relative episode: return, epsilon, SampEn (finite

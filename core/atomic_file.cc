@@ -52,29 +52,53 @@ void SyncDirectoryOf(const std::string& path) {
 
 }  // namespace
 
-void WriteFileAtomically(const std::string& path, const std::string& contents) {
-  std::string temporary;
-  std::FILE* file = CreateTemporary(path, temporary);
-  if (file == nullptr) {
-    std::remove(temporary.c_str());
+AtomicFileWriter::AtomicFileWriter(const std::string& path) : path_(path) {
+  file_ = CreateTemporary(path, temporary_);
+  if (file_ == nullptr) {
+    std::remove(temporary_.c_str());
     throw std::runtime_error(
         path + ": cannot open for writing: " + std::strerror(errno));
   }
-  const bool written =
-      std::fwrite(contents.data(), 1, contents.size(), file) == contents.size();
-  const bool flushed = std::fflush(file) == 0 && ::fsync(::fileno(file)) == 0;
-  const bool closed = std::fclose(file) == 0;
-  if (!written || !flushed || !closed) {
-    std::remove(temporary.c_str());
-    throw std::runtime_error(path + ": write failed: " + std::strerror(errno));
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (file_ == nullptr) return;  // committed
+  std::fclose(file_);
+  std::remove(temporary_.c_str());
+}
+
+void AtomicFileWriter::Write(std::string_view text) {
+  if (written_ &&
+      std::fwrite(text.data(), 1, text.size(), file_) != text.size()) {
+    written_ = false;
+    write_errno_ = errno;
   }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+}
+
+void AtomicFileWriter::Commit() {
+  VOLOHM_DEMAND(file_ != nullptr && "Commit once");
+  const bool flushed =
+      written_ && std::fflush(file_) == 0 && ::fsync(::fileno(file_)) == 0;
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
+  if (!flushed || !closed) {
+    const std::string reason = std::strerror(written_ ? errno : write_errno_);
+    std::remove(temporary_.c_str());
+    throw std::runtime_error(path_ + ": write failed: " + reason);
+  }
+  if (std::rename(temporary_.c_str(), path_.c_str()) != 0) {
     const std::string reason = std::strerror(errno);
-    std::remove(temporary.c_str());
-    throw std::runtime_error(path +
+    std::remove(temporary_.c_str());
+    throw std::runtime_error(path_ +
                              ": cannot rename the temporary file: " + reason);
   }
-  SyncDirectoryOf(path);
+  SyncDirectoryOf(path_);
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& contents) {
+  AtomicFileWriter file(path);
+  file.Write(contents);
+  file.Commit();
 }
 
 void EnsureDirectory(const std::string& dir) {

@@ -52,6 +52,29 @@ void CsvTable::WriteAtomically(const std::string& path) const {
   WriteFileAtomically(path, ToString());
 }
 
+CsvStreamWriter::CsvStreamWriter(const std::string& path,
+                                 std::vector<std::string> header)
+    : columns_(header.size()), file_(path) {
+  VOLOHM_DEMAND(!header.empty());
+  AppendRow(header, buffer_);
+}
+
+void CsvStreamWriter::AddRow(const std::vector<std::string>& fields) {
+  VOLOHM_DEMAND(fields.size() == columns_);
+  AppendRow(fields, buffer_);
+  if (buffer_.size() >= (1 << 16)) Flush();
+}
+
+void CsvStreamWriter::Flush() {
+  file_.Write(buffer_);
+  buffer_.clear();
+}
+
+void CsvStreamWriter::Commit() {
+  Flush();
+  file_.Commit();
+}
+
 std::string FormatDouble(double value) {
   if (std::isnan(value)) return "nan";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";

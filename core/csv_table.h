@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/atomic_file.h"
+
 namespace volohm::core {
 
 class CsvTable {
@@ -22,6 +24,23 @@ class CsvTable {
  private:
   std::vector<std::string> header_;
   std::vector<std::vector<std::string>> rows_;
+};
+
+// A CSV table written as its rows come (for tables too large to hold), to
+// a file that appears whole when Commit renames it over `path`
+// (AtomicFileWriter); without a Commit, nothing is written.
+class CsvStreamWriter {
+ public:
+  CsvStreamWriter(const std::string& path, std::vector<std::string> header);
+  // One row; it must have as many fields as the header.
+  void AddRow(const std::vector<std::string>& fields);
+  void Commit();
+
+ private:
+  void Flush();
+  size_t columns_;
+  AtomicFileWriter file_;
+  std::string buffer_;
 };
 
 // A CSV file read back: its header and rows (RFC 4180 quotes honoured). Every

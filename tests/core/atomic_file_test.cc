@@ -61,6 +61,31 @@ TEST(AtomicFile, WritesContentsAndLeavesNoTemporary) {
   EXPECT_EQ(files, 1);
 }
 
+// Written piece by piece: nothing under the name until Commit; destroyed
+// uncommitted, the earlier file stays and no temporary is left.
+TEST(AtomicFileWriter, AppearsWholeOnCommitAndNotAtAllWithout) {
+  const std::string dir = TempDir("atomic_writer");
+  const std::string path = dir + "/out.csv";
+  WriteFileAtomically(path, "old\n");
+  {
+    AtomicFileWriter file(path);
+    file.Write("new ");
+    EXPECT_EQ(Read(path), "old\n");
+  }
+  EXPECT_EQ(Read(path), "old\n");
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir),
+                          std::filesystem::directory_iterator()),
+            1);
+  AtomicFileWriter file(path);
+  file.Write("new ");
+  file.Write("rows\n");
+  file.Commit();
+  EXPECT_EQ(Read(path), "new rows\n");
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir),
+                          std::filesystem::directory_iterator()),
+            1);
+}
+
 TEST(AtomicFile, UnwritableDirectoryIsNamed) {
   try {
     WriteFileAtomically("/nonexistent_dir/x.txt", "x");

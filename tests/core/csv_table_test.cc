@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "core/check.h"
 
@@ -22,6 +24,25 @@ TEST(CsvTable, FormatDoubleRoundTrips) {
   EXPECT_EQ(std::stod(FormatDouble(1.0 / 3)), 1.0 / 3);
   EXPECT_EQ(FormatDouble(NAN), "nan");
   EXPECT_EQ(FormatDouble(-INFINITY), "-inf");
+}
+
+// Streamed rows (past the writer's 64 KB buffer) give the bytes CsvTable
+// gives.
+TEST(CsvStreamWriter, WritesWhatCsvTableWrites) {
+  const std::string path = testing::TempDir() + "/stream.csv";
+  CsvTable table({"name", "value"});
+  CsvStreamWriter stream(path, {"name", "value"});
+  for (int i = 0; i < 20000; ++i) {
+    const std::vector<std::string> row = {i % 7 ? "plain" : "a, \"quoted\"",
+                                          std::to_string(i)};
+    table.AddRow(row);
+    stream.AddRow(row);
+  }
+  stream.Commit();
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), table.ToString());
 }
 
 TEST(CsvDocument, ReadsBackWhatCsvTableWrites) {
