@@ -37,14 +37,20 @@ FrozenLake::FrozenLake(core::TileMap map, const FrozenLakeOptions& options)
 }
 
 void FrozenLake::SetHoles(const std::vector<int>& cells) {
+  core::TileMap map = map_;
   for (const int cell : cells) {
-    VOLOHM_THROW_UNLESS(cell >= 0 && cell < map_.size(),
+    VOLOHM_THROW_UNLESS(cell >= 0 && cell < map.size(),
                         "hole cell " << cell << " lies outside the "
-                                     << map_.rows() << "x" << map_.cols()
+                                     << map.rows() << "x" << map.cols()
                                      << " map");
-    map_[cell] = Tile::kHole;
+    map[cell] = Tile::kHole;
   }
-  starts_ = core::CellsWithTile(map_, Tile::kStart);
+  std::vector<int> starts = core::CellsWithTile(map, Tile::kStart);
+  VOLOHM_THROW_UNLESS(!starts.empty(),
+                      "the holes would cover every start tile; an Om event "
+                      "must leave the lake a start");
+  map_ = std::move(map);
+  starts_ = std::move(starts);
   BuildTransitions();
 }
 

@@ -17,12 +17,12 @@ import volohm
 ALPHA, GAMMA, EVENT = 0.5, 0.99, 9
 
 
-def lake(use_gymnasium, desc, np_random=None):
+def lake(use_gymnasium, desc, slippery, np_random=None):
     if not use_gymnasium:
-        return volohm.FrozenLakeEnv(desc=desc, is_slippery=False)
+        return volohm.FrozenLakeEnv(desc=desc, is_slippery=slippery)
     import gymnasium
 
-    env = gymnasium.make("FrozenLake-v1", desc=desc, is_slippery=False)
+    env = gymnasium.make("FrozenLake-v1", desc=desc, is_slippery=slippery)
     if np_random is not None:
         env.unwrapped.np_random = np_random  # the stream goes on
     return env
@@ -47,10 +47,10 @@ def episodes_to_converge(env, rule, q, rng, cap, options=None):
     return len(returns)
 
 
-def trial(agent, seed, use_gymnasium):
+def trial(agent, seed, use_gymnasium, slippery):
     rule = volohm.ExplorationRule(agent, n_states=16, seed=seed)
     q, rng = np.zeros((16, 4)), np.random.default_rng(seed)
-    env = lake(use_gymnasium, volohm.MAPS["4x4"])
+    env = lake(use_gymnasium, volohm.MAPS["4x4"], slippery)
     env.reset(seed=seed)
     episodes_to_converge(env, rule, q, rng, cap=500)
     rule.on_mastery()
@@ -58,7 +58,7 @@ def trial(agent, seed, use_gymnasium):
     desc = [list(row) for row in volohm.MAPS["4x4"]]
     desc[EVENT // 4][EVENT % 4] = "H"
     if use_gymnasium:
-        env = lake(True, ["".join(row) for row in desc], env.unwrapped.np_random)
+        env = lake(True, ["".join(row) for row in desc], slippery, env.unwrapped.np_random)
         return episodes_to_converge(env, rule, q, rng, cap=1000)
     return episodes_to_converge(env, rule, q, rng, cap=1000, options={"om_event": [EVENT]})
 
@@ -67,9 +67,11 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--trials", type=int, default=50)
     parser.add_argument("--gymnasium", action="store_true")
+    parser.add_argument("--slippery", action="store_true", help="the slippery lake")
     args = parser.parse_args()
     for agent in ("fixed", "random", "volitional"):
-        n = np.array([trial(agent, seed, args.gymnasium) for seed in range(args.trials)])
+        n = np.array([trial(agent, seed, args.gymnasium, args.slippery)
+                      for seed in range(args.trials)])
         print(f"{agent:10s} episodes to converge after the event: mean {n.mean():.2f}, "
               f"SD {n.std():.2f}, median {np.median(n):.0f} ({args.trials} trials)")
 

@@ -42,7 +42,7 @@ std::string Navigate(const std::string& scenario, const std::string& config,
       .dump();
 }
 
-std::string Compare(const compare::SweepOptions& options) {
+std::string Compare(compare::SweepOptions options) {  // a copy: no GIL
   py::gil_scoped_release release;
   return compare::RunSweep(options).ToJson().dump();
 }

@@ -112,6 +112,10 @@ class VecFrozenLakeArrays {
 // same-run ratio: `steps` steps of n slippery 4x4 lakes with seeded random
 // actions drawn beforehand, into reused buffers. Seconds.
 double TimeVecFrozenLake(int n, int steps, uint64_t seed) {
+  VOLOHM_THROW_UNLESS(steps >= 1 && static_cast<int64_t>(n) * steps <= 1e9,
+                      "time_vec_frozen_lake: steps = "
+                          << steps << " for " << n
+                          << " lakes; expected >= 1 and at most 1e9 in all");
   learning::FrozenLakeOptions options;
   options.slippery = true;
   learning::VecFrozenLake lakes(n, core::NamedFrozenLakeMap("4x4"), options);

@@ -55,8 +55,13 @@ class NavEnvCore {
   }
 
   // A new world (an empty belief, the scenario's truth) when `seed` is
-  // given or none exists yet; then the robot at the start, and a scan.
-  int Reset(std::optional<uint64_t> seed) {
+  // given or none exists yet; the scenario's events when `apply_events`
+  // asks or the episode count reaches `events_at_episode`; then the robot at
+  // the start, and a scan (its Om events: TakeResetEvents).
+  int Reset(std::optional<uint64_t> seed, bool apply_events = false) {
+    VOLOHM_THROW_UNLESS(
+        !apply_events || !world_ || seed || !world_->events_applied(),
+        "the scenario's events were applied already");
     if (seed || !world_) {
       env_.reset();
       world_ = std::make_unique<navigation::NavWorld>(
@@ -66,12 +71,20 @@ class NavEnvCore {
       log_seen_ = 0;
       episodes_ = 0;
     }
-    if (++episodes_ == events_at_episode_ && !world_->events_applied()) {
+    ++episodes_;
+    if ((apply_events || episodes_ == events_at_episode_) &&
+        !world_->events_applied()) {
       world_->ApplyEvents();
     }
     const int state = env_->Reset(rng_);
-    env_->TakeEvents();  // what the reset's scan confirmed: in Changes()
+    reset_events_ = env_->TakeEvents();
     return state;
+  }
+  // The Om events the last reset's scan confirmed.
+  py::list TakeResetEvents() {
+    py::list events = Events(reset_events_);
+    reset_events_.clear();
+    return events;
   }
 
   // One step, without Python: what the vector environment collects.
@@ -109,14 +122,6 @@ class NavEnvCore {
     info["time"] = world_->time();
     return py::make_tuple(s.result.state, s.result.reward, s.result.terminated,
                           s.result.truncated, info);
-  }
-
-  // The scenario's change, now (the learner is not told: the map may see it).
-  void ApplyEvents() {
-    VOLOHM_THROW_UNLESS(world_, "apply the events after reset()");
-    VOLOHM_THROW_UNLESS(!world_->events_applied(),
-                        "the scenario's events were applied already");
-    world_->ApplyEvents();
   }
 
   // The belief's abstract cells as an RGB image, `scale` pixels a cell:
@@ -192,6 +197,7 @@ class NavEnvCore {
   navigation::SubgoalNavOptions rewards_;
   int events_at_episode_;
   int episodes_ = 0;
+  std::vector<mapping::OmEvent> reset_events_;
   core::Rng rng_{0};  // SubgoalNavEnv draws none
   std::unique_ptr<navigation::NavWorld> world_;
   std::unique_ptr<navigation::SubgoalNavEnv> env_;
@@ -248,6 +254,12 @@ class VecNavEnvCore {
         py::array_t<int64_t, py::array::c_style | py::array::forcecast>::ensure(
             actions);
     const int64_t* act = a.data();
+    for (int i = 0; i < n; ++i) {  // all checked before any robot moves
+      VOLOHM_THROW_UNLESS(
+          ended_[i] || (act[i] >= 0 && act[i] < envs_[i]->n_actions()),
+          "actions[" << i << "] = " << act[i] << " is out of range; expected 0-"
+                     << envs_[i]->n_actions() - 1);
+    }
     py::array_t<int64_t> obs(n);
     py::array_t<double> rewards(n);
     py::array_t<bool> terminated(n), truncated(n), collision(n), om_event(n);
@@ -303,9 +315,10 @@ void BindNavigation(py::module_& m) {
                     const navigation::SubgoalNavOptions&, int>(),
            py::arg("scenario"), py::arg("data_dir"), py::arg("rewards"),
            py::arg("events_at_episode"))
-      .def("reset", &NavEnvCore::Reset, py::arg("seed") = py::none())
+      .def("reset", &NavEnvCore::Reset, py::arg("seed") = py::none(),
+           py::arg("apply_events") = false)
+      .def("take_reset_events", &NavEnvCore::TakeResetEvents)
       .def("step", &NavEnvCore::Step, py::arg("action"))
-      .def("apply_events", &NavEnvCore::ApplyEvents)
       .def("render", &NavEnvCore::Render, py::arg("scale") = 16)
       .def_property_readonly("n_states", &NavEnvCore::n_states)
       .def_property_readonly("n_actions", &NavEnvCore::n_actions)

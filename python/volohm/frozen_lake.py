@@ -40,7 +40,13 @@ MAPS = {
 NOTIFY_LEVELS = ("none", "flag", "cells")
 
 
+def _text(tile):
+    return tile.decode() if isinstance(tile, (bytes, np.bytes_)) else str(tile)
+
+
 def _desc(desc, map_name):
+    """Rows of S/F/H/G from Gymnasium's forms: strings, bytes, or a 2-D
+    array of characters (an env's `unwrapped.desc`)."""
     if desc is None:
         if map_name not in MAPS:
             raise ValueError(
@@ -48,8 +54,21 @@ def _desc(desc, map_name):
                 f"{', '.join(MAPS)}, or a desc"
             )
         return list(MAPS[map_name])
-    rows = [row.decode() if isinstance(row, bytes) else "".join(row) for row in desc]
+    rows = []
+    for row in desc:
+        if isinstance(row, (str, bytes, np.bytes_)):
+            rows.append(_text(row))
+        else:
+            rows.append("".join(_text(tile) for tile in row))
     return rows
+
+
+def _schedule(reward_schedule):
+    if len(reward_schedule) != 3:
+        raise ValueError(
+            f"reward_schedule = {reward_schedule!r}; expected 3 rewards (goal, hole, frozen)"
+        )
+    return tuple(float(r) for r in reward_schedule)
 
 
 def _step_cap(max_episode_steps, desc, map_name):
@@ -109,14 +128,17 @@ def _check_reset_options(options):
         raise ValueError(f"reset options: unknown {sorted(unknown)}; expected om_event")
 
 
-def _action(action):
+def _action(action, n=4):
+    """The action as an int in [0, n), checked before anything moves."""
     if isinstance(action, (bool, np.bool_)) or not isinstance(
         action, (numbers.Integral, np.integer)
     ):
         raise TypeError(
-            f"action must be an integer in [0, 4), got {action!r} "
+            f"action must be an integer in [0, {n}), got {action!r} "
             f"({type(action).__name__})"
         )
+    if not 0 <= action < n:
+        raise ValueError(f"action {int(action)} is out of range; expected 0-{n - 1}")
     return int(action)
 
 
@@ -143,11 +165,9 @@ class FrozenLakeEnv(_gym.Env):
             )
         self.render_mode = render_mode
         self._desc0 = _desc(desc, map_name)
-        self._options = (
-            bool(is_slippery),
-            float(success_rate),
-            tuple(float(r) for r in reward_schedule),
-        )
+        self._options = (bool(is_slippery), float(success_rate), _schedule(reward_schedule))
+        # Gymnasium returns the schedule's own values: ints for (1, 0, 0).
+        self._int_rewards = all(isinstance(r, numbers.Integral) for r in reward_schedule)
         self._core = FrozenLakeCore(self._desc0, *self._options)
         self.nrow, self.ncol = len(self._desc0), len(self._desc0[0])
         self.max_episode_steps = _step_cap(max_episode_steps, desc, map_name)
@@ -208,6 +228,8 @@ class FrozenLakeEnv(_gym.Env):
             self._core.set_holes(self._schedule[1])
             info.update(self._report(self._schedule[1]))
         state, reward, terminated, prob = self._core.step(a, self.np_random.random())
+        if self._int_rewards:
+            reward = int(reward)
         self._elapsed += 1
         truncated = self._elapsed >= self.max_episode_steps
         info["prob"] = prob
@@ -256,7 +278,7 @@ class VecFrozenLake(_gym.VectorEnv):
             rows,
             bool(is_slippery),
             float(success_rate),
-            tuple(float(r) for r in reward_schedule),
+            _schedule(reward_schedule),
             _step_cap(max_episode_steps, desc, map_name),
         )
         self._nrow, self._ncol = len(rows), len(rows[0])
@@ -267,7 +289,7 @@ class VecFrozenLake(_gym.VectorEnv):
         self.action_space = _gym.MultiDiscrete([4] * self.num_envs)
         self.metadata = {"autoreset_mode": _gym.NEXT_STEP}
         self.render_mode = None
-        self._seeded = False
+        self._seeded = False  # reset() has run
 
     def reset(self, *, seed=None, options=None):
         if options:
@@ -289,5 +311,7 @@ class VecFrozenLake(_gym.VectorEnv):
         return self._core.reset(), info
 
     def step(self, actions):
+        if not self._seeded:
+            raise RuntimeError("step() before reset(): call reset() first")
         obs, rewards, terminated, truncated = self._core.step(np.asarray(actions))
         return obs, rewards, terminated, truncated, {}

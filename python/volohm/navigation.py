@@ -31,6 +31,15 @@ def _rewards(goal, hazard, step):
     return rewards
 
 
+def _check_events_at(events_at_episode):
+    if events_at_episode is not None and (
+        not isinstance(events_at_episode, numbers.Integral) or events_at_episode < 1
+    ):
+        raise ValueError(
+            f"events_at_episode = {events_at_episode!r}; expected an integer >= 1"
+        )
+
+
 class NavEnv(_gym.Env):
     """One robot in a volohm scenario (builtin:NAME or a scenario file)."""
 
@@ -41,12 +50,7 @@ class NavEnv(_gym.Env):
                  step_reward=0.0, data_dir=None):
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode = {render_mode!r}; expected None or 'rgb_array'")
-        if events_at_episode is not None and (
-            not isinstance(events_at_episode, numbers.Integral) or events_at_episode < 1
-        ):
-            raise ValueError(
-                f"events_at_episode = {events_at_episode!r}; expected an integer >= 1"
-            )
+        _check_events_at(events_at_episode)
         self.render_mode = render_mode
         self.notify = _notify(notify)
         self.scenario = scenario
@@ -57,6 +61,7 @@ class NavEnv(_gym.Env):
         self.observation_space = _gym.Discrete(self._core.n_states)
         self.action_space = _gym.Discrete(self._core.n_actions)
         self.shape = (self._core.rows, self._core.cols)
+        self._has_world = False
 
     def _report(self, events):
         if not events:
@@ -75,17 +80,17 @@ class NavEnv(_gym.Env):
                 raise ValueError(
                     f"reset options: unknown {sorted(unknown)}; expected apply_events"
                 )
-        world_seed = None if seed is None else int(self.np_random.integers(2**63))
-        if (options or {}).get("apply_events"):
-            if world_seed is not None:  # a new world first
-                self._core.reset(world_seed)
-                world_seed = None
-            self._core.apply_events()
-        state = self._core.reset(world_seed)
-        return int(state), {"events_applied": self._core.events_applied}
+        world_seed = None
+        if seed is not None or not self._has_world:  # a new world
+            world_seed = int(self.np_random.integers(2**63))
+            self._has_world = True
+        state = self._core.reset(world_seed, bool((options or {}).get("apply_events")))
+        info = {"events_applied": self._core.events_applied}
+        info.update(self._report(self._core.take_reset_events()))
+        return int(state), info
 
     def step(self, action):
-        a = _action(action)
+        a = _action(action, self.action_space.n)
         state, reward, terminated, truncated, info = self._core.step(a)
         info.update(self._report(info.pop("om_events")))
         return int(state), float(reward), bool(terminated), bool(truncated), info
@@ -109,7 +114,9 @@ class VecNavEnv(_gym.VectorEnv):
                  threads=1):
         if not isinstance(num_envs, numbers.Integral) or num_envs < 1:
             raise ValueError(f"num_envs = {num_envs!r}; expected an integer >= 1")
+        _check_events_at(events_at_episode)
         self.num_envs = int(num_envs)
+        self._seeded = False
         self._core = VecNavEnvCore(self.num_envs, scenario,
                                    _data_dir() if data_dir is None else data_dir,
                                    _rewards(goal_reward, hazard_reward, step_reward),
@@ -126,13 +133,18 @@ class VecNavEnv(_gym.VectorEnv):
     def reset(self, *, seed=None, options=None):
         if options:
             raise ValueError(f"reset options: unknown {sorted(options)}; expected none")
+        if seed is None and not self._seeded:  # fresh worlds, unseeded
+            seed = int(np.random.SeedSequence().entropy % (2**62))
         seeds = []
         if seed is not None:
             seeds = ([int(seed) + i for i in range(self.num_envs)]
                      if isinstance(seed, numbers.Integral) else [int(s) for s in seed])
+            self._seeded = True
         return self._core.reset(seeds), {}
 
     def step(self, actions):
+        if not self._seeded:
+            raise RuntimeError("step() before reset(): call reset() first")
         obs, rewards, terminated, truncated, outcome, collision, om_event = self._core.step(
             np.asarray(actions))
         hazard = np.isin(outcome, [4, 5])  # infeasible, collision

@@ -19,3 +19,8 @@ def test_three_agents_print_the_same_on_volohm_and_on_gymnasium():
     ours = run("--trials", "4")
     assert ours.count("episodes to converge after the event") == 3
     assert run("--trials", "4", "--gymnasium") == ours
+
+
+def test_and_on_the_slippery_lake_where_the_streams_matter():
+    ours = run("--trials", "2", "--slippery")
+    assert run("--trials", "2", "--slippery", "--gymnasium") == ours

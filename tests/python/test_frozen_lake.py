@@ -154,3 +154,44 @@ def test_bad_steps_and_options_raise_with_volohms_message():
     with pytest.raises(ValueError, match="state index or a"):
         env.reset(options={"om_event": ["a"]})
     assert env.step(np.int64(1))[0] in range(16)  # still usable
+
+
+def test_the_default_step_caps_are_gymnasiums_registered_ones():
+    for ours, theirs, cap in [
+        (volohm.FrozenLakeEnv(is_slippery=False), "FrozenLake-v1", 100),
+        (volohm.FrozenLakeEnv(map_name="8x8", is_slippery=False), "FrozenLake8x8-v1", 200),
+    ]:
+        theirs = gymnasium.make(theirs, is_slippery=False)
+        ours.reset(seed=0)
+        theirs.reset(seed=0)
+        for step in range(1, cap + 1):  # left into the wall: never an end
+            a, b = ours.step(0), theirs.step(0)
+            assert a == b
+        assert a[3] and step == cap
+
+
+def test_a_refused_action_moves_nothing_and_draws_nothing():
+    ours = volohm.FrozenLakeEnv()
+    theirs = gymnasium.make("FrozenLake-v1")
+    ours.reset(seed=0)
+    theirs.reset(seed=0)
+    with pytest.raises(ValueError):
+        ours.step(5)
+    with pytest.raises(KeyError):
+        theirs.step(5)
+    for _ in range(30):
+        assert ours.step(1) == theirs.step(1)
+
+
+def test_an_om_event_may_not_cover_every_start():
+    env = volohm.FrozenLakeEnv()
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match="every start tile"):
+        env.reset(options={"om_event": [0]})
+    assert env.desc[0] == "SFFF"
+
+
+def test_takes_gymnasiums_own_desc_array():
+    theirs = gymnasium.make("FrozenLake-v1", map_name="8x8")
+    ours = volohm.FrozenLakeEnv(desc=theirs.unwrapped.desc)
+    assert ours.desc == volohm.MAPS["8x8"]

@@ -52,6 +52,7 @@ def test_the_map_reports_the_change_at_the_notify_level():
 
 def test_a_subgoal_into_the_new_pillar_is_refused_once_the_belief_holds_it():
     env = volohm.NavEnv(LAKE)
+    assert env.reset(options={"apply_events": True})[1]["events_applied"]  # first call
     env.reset(seed=0, options={"apply_events": True})
     env.step(1)
     env.step(1)  # at (2, 0): the pillar is in view
@@ -59,19 +60,19 @@ def test_a_subgoal_into_the_new_pillar_is_refused_once_the_belief_holds_it():
     assert (obs, info["outcome"], terminated) == (8, "known_blocked", False)
 
 
-def test_the_same_seed_gives_the_same_run():
+def test_the_seed_decides_the_sensor_noise():
+    """geb079's lidar is noisy (2 cm): the seed decides what the belief sees."""
+
     def run(seed):
-        env = volohm.NavEnv("builtin:warehouse")
+        env = volohm.NavEnv("builtin:geb079")
         out = [env.reset(seed=seed)[0]]
-        rng = np.random.default_rng(1)
-        for _ in range(60):
-            obs, _, terminated, truncated, info = env.step(int(rng.integers(4)))
+        for action in [2, 2, 1, 3]:
+            obs, _, _, _, info = env.step(action)
             out.append((obs, info["outcome"], len(info["belief_changes"])))
-            if terminated or truncated:
-                out.append(env.reset()[0])
         return out
 
     assert run(4) == run(4)
+    assert run(4) != run(5)
 
 
 def test_the_vector_env_steps_as_its_environments_do_alone():
@@ -117,5 +118,18 @@ def test_bad_input_raises_with_volohms_message():
     vec.reset(seed=0)
     with pytest.raises(ValueError, match=r"shape \(2,\)"):
         vec.step(np.array([1, 2, 3]))
-    with pytest.raises(ValueError, match="out of range"):
+    with pytest.raises(ValueError, match=r"actions\[1\] = 7 is out of range"):
         vec.step(np.array([1, 7]))
+    fresh = volohm.VecNavEnv(2, LAKE)
+    fresh.reset(seed=0)
+    # A refused batch moved no robot.
+    np.testing.assert_array_equal(vec.step(np.array([1, 1]))[0],
+                                  fresh.step(np.array([1, 1]))[0])
+    with pytest.raises(RuntimeError, match="reset"):
+        volohm.VecNavEnv(1, LAKE).step(np.array([0]))
+    with pytest.raises(ValueError, match="events_at_episode"):
+        volohm.VecNavEnv(1, LAKE, events_at_episode=0)
+    with pytest.raises(ValueError, match="applied already"):
+        env = volohm.NavEnv(LAKE, events_at_episode=1)
+        env.reset(seed=0)
+        env.reset(options={"apply_events": True})

@@ -65,8 +65,11 @@ def test_seeds_decide_the_streams():
     np.testing.assert_array_equal(rollout(env, 5), first)
     np.testing.assert_array_equal(rollout(volohm.VecFrozenLake(32), 5), first)
     assert not np.array_equal(rollout(env, 6), first)
-    # seed + i per environment: its lakes do not repeat one another.
-    assert len({tuple(first[:, i]) for i in range(32)}) > 1
+    # Lake i is seeded with seed + i: a one-lake vector seeded so repeats it.
+    for i in (0, 5, 31):
+        np.testing.assert_array_equal(rollout(volohm.VecFrozenLake(1), 5 + i)[:, 0], first[:, i])
+    with pytest.raises(RuntimeError, match="reset"):
+        volohm.VecFrozenLake(2).step(np.array([0, 0]))
 
 
 def test_an_om_event_at_reset_turns_cells_into_holes_everywhere():
