@@ -213,6 +213,44 @@ void CountPairs(const std::vector<double>& x, int m, Within within, int64_t& a,
 
 }  // namespace
 
+namespace {
+
+// The absolute tolerance `options` gives for `x`.
+double SampEnTolerance(const std::vector<double>& x,
+                       const SampleEntropyOptions& options) {
+  switch (options.tolerance) {
+    case ToleranceRule::kSdPopulation:
+      return options.r *
+             StandardDeviationWithDivisor(x, SdDivisor::kPopulation);
+    case ToleranceRule::kSdSample:
+      return options.r * StandardDeviationWithDivisor(x, SdDivisor::kSample);
+    default:
+      return options.r;
+  }
+}
+
+// Whether tolerance `t` admits only exact matches of `x`'s values.
+bool ExactMatchesOnly(const std::vector<double>& x, double t,
+                      const SampleEntropyOptions& options) {
+  const bool strict = options.comparison == MatchComparison::kStrict;
+  const bool exact_only = strict ? t <= 1.0 : t < 1.0;
+  return exact_only && AllIntegers(x) && (strict ? t > 0 : t >= 0);
+}
+
+// -ln(A / B) of the counts, +inf or NaN where that is undefined.
+void SetValue(SampleEntropyResult& result) {
+  if (result.b == 0) {
+    result.value = std::numeric_limits<double>::quiet_NaN();
+  } else if (result.a == 0) {
+    result.value = std::numeric_limits<double>::infinity();
+  } else {
+    result.value = -std::log(static_cast<double>(result.a) /
+                             static_cast<double>(result.b));
+  }
+}
+
+}  // namespace
+
 SampleEntropyResult SampleEntropy(const std::vector<double>& x,
                                   const SampleEntropyOptions& options) {
   options.Validate();
@@ -221,26 +259,12 @@ SampleEntropyResult SampleEntropy(const std::vector<double>& x,
                         "sampen input value " << v << " is not finite");
   }
   SampleEntropyResult result;
-  switch (options.tolerance) {
-    case ToleranceRule::kAbsolute:
-      result.tolerance = options.r;
-      break;
-    case ToleranceRule::kSdPopulation:
-      result.tolerance =
-          options.r * StandardDeviationWithDivisor(x, SdDivisor::kPopulation);
-      break;
-    case ToleranceRule::kSdSample:
-      result.tolerance =
-          options.r * StandardDeviationWithDivisor(x, SdDivisor::kSample);
-      break;
-  }
-  const bool strict = options.comparison == MatchComparison::kStrict;
+  result.tolerance = SampEnTolerance(x, options);
   if (static_cast<int>(x.size()) > options.m + 1) {
     const double t = result.tolerance;
-    const bool exact_only = strict ? t <= 1.0 : t < 1.0;
-    if (exact_only && AllIntegers(x) && (strict ? t > 0 : t >= 0)) {
+    if (ExactMatchesOnly(x, t, options)) {
       CountExactMatches(x, options.m, result.a, result.b);
-    } else if (strict) {
+    } else if (options.comparison == MatchComparison::kStrict) {
       CountPairs(
           x, options.m, [t](double d) { return std::fabs(d) < t; }, result.a,
           result.b);
@@ -250,14 +274,101 @@ SampleEntropyResult SampleEntropy(const std::vector<double>& x,
           result.b);
     }
   }
-  if (result.b == 0) {
-    result.value = std::numeric_limits<double>::quiet_NaN();
-  } else if (result.a == 0) {
-    result.value = std::numeric_limits<double>::infinity();
-  } else {
-    result.value = -std::log(static_cast<double>(result.a) /
-                             static_cast<double>(result.b));
+  SetValue(result);
+  return result;
+}
+
+SlidingSampleEntropy::SlidingSampleEntropy(int window,
+                                           const SampleEntropyOptions& options)
+    : window_(window), options_(options), flat_(options.m + 1 <= kSmallLength) {
+  options_.Validate();
+  VOLOHM_THROW_UNLESS(window >= 1,
+                      "sampen window = " << window << ", expected >= 1");
+  if (flat_) {
+    int codes = 1;
+    for (int k = 0; k < options_.m; ++k) codes *= kSmall;
+    flat_short_.assign(codes, 0);
+    flat_long_.assign(static_cast<size_t>(codes) * kSmall, 0);
   }
+}
+
+void SlidingSampleEntropy::UseMaps() {
+  // Recount what the window holds, template by template, into the maps.
+  flat_ = false;
+  flat_long_.clear();
+  flat_short_.clear();
+  a_ = b_ = 0;
+  for (int start = 0; start + options_.m + 1 <= size(); ++start) {
+    Count(start, 1);
+  }
+}
+
+void SlidingSampleEntropy::Push(int value) {
+  if (flat_ && (value < 0 || value >= kSmall)) {
+    values_.push_back(value);  // not counted yet: UseMaps counts the window
+    if (size() > window_) values_.pop_front();
+    UseMaps();
+    return;
+  }
+  values_.push_back(value);
+  const int n = size(), m = options_.m;
+  // The template whose (m+1)-th value just came is complete: it counts.
+  if (n >= m + 1) Count(n - m - 1, 1);
+  if (n > window_) {
+    // The oldest value's template (counted once the window held m + 1
+    // values) leaves with it.
+    if (n >= m + 1) Count(0, -1);
+    values_.pop_front();
+  }
+}
+
+void SlidingSampleEntropy::Count(int start, int direction) {
+  if (flat_) {
+    size_t code = 0;
+    for (int k = 0; k < options_.m; ++k)
+      code = code * kSmall + values_[start + k];
+    int64_t& short_count = flat_short_[code];
+    int64_t& long_count =
+        flat_long_[code * kSmall + values_[start + options_.m]];
+    if (direction > 0) {
+      b_ += short_count++;
+      a_ += long_count++;
+    } else {
+      b_ -= --short_count;
+      a_ -= --long_count;
+    }
+    return;
+  }
+  std::vector<int> key(values_.begin() + start,
+                       values_.begin() + start + options_.m + 1);
+  const auto count = [direction](std::map<std::vector<int>, int64_t>& counts,
+                                 const std::vector<int>& k, int64_t& pairs) {
+    int64_t& c = counts[k];
+    if (direction > 0) {
+      pairs += c++;
+    } else {
+      pairs -= --c;
+      if (c == 0) counts.erase(k);
+    }
+  };
+  count(long_counts_, key, a_);
+  key.pop_back();
+  count(short_counts_, key, b_);
+}
+
+SampleEntropyResult SlidingSampleEntropy::Result() const {
+  const std::vector<double> x(values_.begin(), values_.end());
+  SampleEntropyResult result;
+  result.tolerance = SampEnTolerance(x, options_);
+  if (size() > options_.m + 1) {
+    if (!ExactMatchesOnly(x, result.tolerance, options_)) {
+      return SampleEntropy(x, options_);
+    }
+    // The window's N - m templates are exactly those counted.
+    result.a = a_;
+    result.b = b_;
+  }
+  SetValue(result);
   return result;
 }
 

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <vector>
 
 #include "core/serialize.h"
@@ -95,5 +96,37 @@ struct SampleEntropyResult {
 // sequence takes the exact O(N^2) pair count.
 SampleEntropyResult SampleEntropy(const std::vector<double>& x,
                                   const SampleEntropyOptions& options);
+
+// SampEn over the last `window` of a stream of integers (actions), kept up
+// to date as values come and go: the exact-match counts are updated
+// incrementally (a value's arrival completes one template, the oldest
+// value's departure retires one), so Result() costs the window's standard
+// deviation instead of a sort. It equals SampleEntropy of the window bit for
+// bit; a window whose tolerance admits more than exact matches is handed to
+// SampleEntropy itself.
+class SlidingSampleEntropy {
+ public:
+  SlidingSampleEntropy(int window, const SampleEntropyOptions& options);
+  void Push(int value);
+  int size() const { return static_cast<int>(values_.size()); }
+  SampleEntropyResult Result() const;
+
+ private:
+  // Adds (direction 1) or retires (-1) the (m+1)-template at `start` of the
+  // window and its m-prefix, with the pairs they make.
+  void Count(int start, int direction);
+  // Templates of values in [0, kSmall) with m + 1 <= kSmallLength (actions)
+  // are counted in flat arrays by their base-kSmall code; any other value
+  // moves the counts into maps keyed by the template.
+  static constexpr int kSmall = 16, kSmallLength = 4;
+  void UseMaps();
+  int window_;
+  SampleEntropyOptions options_;
+  std::deque<int> values_;
+  bool flat_;
+  std::vector<int64_t> flat_long_, flat_short_;
+  std::map<std::vector<int>, int64_t> long_counts_, short_counts_;
+  int64_t a_ = 0, b_ = 0;
+};
 
 }  // namespace volohm::core

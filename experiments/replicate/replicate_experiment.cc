@@ -78,7 +78,13 @@ std::vector<int> DrawAutomaticEvent(const learning::FrozenLake& env,
   return {candidates[rng.UniformInt(static_cast<uint32_t>(candidates.size()))]};
 }
 
-// SampEn of the actions in [begin, end); NaN when undefined or too short.
+// SampEn's value; NaN when undefined (or the sequence too short).
+double DefinedValue(const core::SampleEntropyResult& result) {
+  return result.defined() ? result.value
+                          : std::numeric_limits<double>::quiet_NaN();
+}
+
+// SampEn of the actions in [begin, end).
 template <typename Iterator>
 double SampEnOf(Iterator begin, Iterator end,
                 const core::SampleEntropyOptions& options) {
@@ -86,9 +92,7 @@ double SampEnOf(Iterator begin, Iterator end,
   if (static_cast<int>(x.size()) <= options.m + 1) {
     return std::numeric_limits<double>::quiet_NaN();
   }
-  const auto result = core::SampleEntropy(x, options);
-  return result.defined() ? result.value
-                          : std::numeric_limits<double>::quiet_NaN();
+  return DefinedValue(core::SampleEntropy(x, options));
 }
 
 }  // namespace
@@ -108,17 +112,15 @@ TrialResult RunReplicateTrial(const ReplicateOptions& options,
   learning::Agent agent = learning::MakeAgent(agent_name, env.NumStates(),
                                               env.NumActions(), config);
 
-  // The recent actions across episodes, for the SampEn trace.
-  std::deque<int> recent_actions;
+  // SampEn of the recent actions across episodes, for the trace.
+  core::SlidingSampleEntropy recent_sampen(options.sampen_window,
+                                           options.sampen);
   core::PolicyEntropyWindow entropy(env.NumStates(), env.NumActions(),
                                     options.entropy_window);
   const auto remember = [&](int state, int action) {
     if (!options.keep_traces) return;
     entropy.Add(state, action);
-    recent_actions.push_back(action);
-    if (static_cast<int>(recent_actions.size()) > options.sampen_window) {
-      recent_actions.pop_front();
-    }
+    recent_sampen.Push(action);
   };
   std::deque<EpisodeTrace> pre_trace;
 
@@ -192,8 +194,7 @@ TrialResult RunReplicateTrial(const ReplicateOptions& options,
     if (options.keep_traces) {
       result.trace.push_back({episode, outcome.episode_return, outcome.steps,
                               agent.episode_epsilon(),
-                              SampEnOf(recent_actions.begin(),
-                                       recent_actions.end(), options.sampen),
+                              DefinedValue(recent_sampen.Result()),
                               entropy.Bits()});
     }
     window.push_back(outcome.episode_return);

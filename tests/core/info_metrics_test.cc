@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <deque>
+#include <vector>
 
 #include "core/check.h"
 #include "core/rng.h"
@@ -134,6 +136,52 @@ TEST(PolicyEntropyWindow, IsTheConditionalEntropyOfTheWindowsPairs) {
   w.Clear();
   EXPECT_DOUBLE_EQ(w.Bits(), 0.0);
   EXPECT_THROW(PolicyEntropyWindow(2, 4, 0), InputError);
+}
+
+// The sliding window equals SampleEntropy of the window after every push:
+// small alphabets (the flat counts), values that force the maps (negative,
+// large), template lengths past the flat limit, windows shorter than a
+// template, both tolerance rules and comparisons, and tolerances wide enough
+// to leave the exact-match path.
+TEST(SlidingSampleEntropy, EqualsSampleEntropyOfTheWindowAfterEveryPush) {
+  Rng rng(11);
+  int checks = 0;
+  for (int round = 0; round < 300; ++round) {
+    SampleEntropyOptions options;
+    options.m = static_cast<int>(rng.UniformInt(6));
+    options.r = round % 7 == 0 ? 2.0 : 0.2;
+    options.tolerance = round % 3 == 0   ? ToleranceRule::kSdSample
+                        : round % 3 == 1 ? ToleranceRule::kSdPopulation
+                                         : ToleranceRule::kAbsolute;
+    if (options.tolerance == ToleranceRule::kAbsolute) options.r = 0.5;
+    options.comparison =
+        round % 2 ? MatchComparison::kStrict : MatchComparison::kInclusive;
+    const int window = 1 + static_cast<int>(rng.UniformInt(60));
+    const int alphabet = 1 + static_cast<int>(rng.UniformInt(5));
+    SlidingSampleEntropy sliding(window, options);
+    std::deque<int> recent;
+    for (int step = 0; step < 150; ++step) {
+      int value = static_cast<int>(rng.UniformInt(alphabet));
+      if (round % 5 == 4 && step == 90) value = -3;  // maps from here on
+      if (round % 11 == 10 && step == 40) value = 99;
+      sliding.Push(value);
+      recent.push_back(value);
+      if (static_cast<int>(recent.size()) > window) recent.pop_front();
+      const SampleEntropyResult got = sliding.Result();
+      const SampleEntropyResult want = SampleEntropy(
+          std::vector<double>(recent.begin(), recent.end()), options);
+      ASSERT_EQ(got.a, want.a) << "round " << round << " step " << step;
+      ASSERT_EQ(got.b, want.b) << "round " << round << " step " << step;
+      ASSERT_EQ(got.tolerance, want.tolerance);
+      if (std::isnan(want.value)) {
+        ASSERT_TRUE(std::isnan(got.value));
+      } else {
+        ASSERT_EQ(got.value, want.value);
+      }
+      ++checks;
+    }
+  }
+  EXPECT_EQ(checks, 300 * 150);
 }
 
 }  // namespace
