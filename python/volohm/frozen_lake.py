@@ -122,10 +122,12 @@ def _notify(notify):
     return notify
 
 
-def _check_reset_options(options):
-    unknown = set(options) - {"om_event"}
+def _check_reset_options(options, allowed=("om_event",)):
+    unknown = set(options) - set(allowed)
     if unknown:
-        raise ValueError(f"reset options: unknown {sorted(unknown)}; expected om_event")
+        raise ValueError(
+            f"reset options: unknown {sorted(unknown)}; expected {', '.join(allowed) or 'none'}"
+        )
 
 
 def _action(action, n=4):

@@ -22,7 +22,7 @@ import numpy as np
 from . import _gym
 from ._data import data_dir as _data_dir
 from ._volohm import NavEnvCore, NavRewards, VecNavEnvCore, nav_outcome_names
-from .frozen_lake import _action, _notify
+from .frozen_lake import _action, _check_reset_options, _notify
 
 
 def _rewards(goal, hazard, step):
@@ -75,11 +75,7 @@ class NavEnv(_gym.Env):
     def reset(self, *, seed=None, options=None):
         super().reset(seed=seed)
         if options:
-            unknown = set(options) - {"apply_events"}
-            if unknown:
-                raise ValueError(
-                    f"reset options: unknown {sorted(unknown)}; expected apply_events"
-                )
+            _check_reset_options(options, ("apply_events",))
         world_seed = None
         if seed is not None or not self._has_world:  # a new world
             world_seed = int(self.np_random.integers(2**63))
@@ -132,7 +128,7 @@ class VecNavEnv(_gym.VectorEnv):
 
     def reset(self, *, seed=None, options=None):
         if options:
-            raise ValueError(f"reset options: unknown {sorted(options)}; expected none")
+            _check_reset_options(options, ())
         if seed is None and not self._seeded:  # fresh worlds, unseeded
             seed = int(np.random.SeedSequence().entropy % (2**62))
         seeds = []
