@@ -175,9 +175,11 @@ std::string PanelTitle(const NavControllerResult& c) {
   if (const int trip = ShortestTrip(c)) {
     const navigation::NavTripRecord& shortest = c.trips[trip];
     t << "\nits shortest trip from the start (" << trip << " of "
-      << c.trips.size() - 1 << "): " << core::Fixed(shortest.length, 1)
-      << " m, " << core::Fixed(shortest.length / shortest.optimum, 2)
-      << "x the optimum";
+      << c.trips.size() - 1 << "): " << core::Fixed(shortest.length, 1) << " m";
+    if (shortest.optimum > 0) {
+      t << ", " << core::Fixed(shortest.length / shortest.optimum, 2)
+        << "x the optimum";
+    }
   }
   return t.str();
 }

@@ -68,6 +68,7 @@ AtomicFileWriter::~AtomicFileWriter() {
 }
 
 void AtomicFileWriter::Write(std::string_view text) {
+  VOLOHM_DEMAND(file_ != nullptr && "no Write after Commit");
   if (written_ &&
       std::fwrite(text.data(), 1, text.size(), file_) != text.size()) {
     written_ = false;

@@ -52,10 +52,19 @@ void CsvTable::WriteAtomically(const std::string& path) const {
   WriteFileAtomically(path, ToString());
 }
 
+namespace {
+
+// A header's width, checked before any file is made for it.
+size_t Columns(const std::vector<std::string>& header) {
+  VOLOHM_DEMAND(!header.empty());
+  return header.size();
+}
+
+}  // namespace
+
 CsvStreamWriter::CsvStreamWriter(const std::string& path,
                                  std::vector<std::string> header)
-    : columns_(header.size()), file_(path) {
-  VOLOHM_DEMAND(!header.empty());
+    : columns_(Columns(header)), file_(path) {
   AppendRow(header, buffer_);
 }
 

@@ -104,8 +104,12 @@ void WriteTrips(const NavControllerResult& c, std::ostringstream& out) {
   }
   const NavTripRecord& t = c.trips[optimal];
   out << ", trip " << optimal << " within the tolerance ("
-      << Number(t.length, 1) << " m, " << Number(t.length / t.optimum, 2)
-      << "x the optimum " << Number(t.optimum, 1) << " m)\n";
+      << Number(t.length, 1) << " m";
+  if (t.optimum > 0) {
+    out << ", " << Number(t.length / t.optimum, 2) << "x the optimum "
+        << Number(t.optimum, 1) << " m";
+  }
+  out << ")\n";
 }
 
 }  // namespace

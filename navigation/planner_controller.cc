@@ -206,7 +206,7 @@ NavControllerResult PlannerController::Run(
         (1 + options.planner_recovery_tolerance) * trip.optimum + 1e-9;
     if ((trip.optimal && result.trips.size() > 1) ||
         static_cast<int>(result.trips.size()) > options.planner_trips ||
-        world.time() >= time_budget) {
+        world.time() >= time_budget || attempts >= budget) {
       return false;
     }
     trip_index = static_cast<int>(result.trips.size());

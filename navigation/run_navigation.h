@@ -232,7 +232,11 @@ struct NavControllerResult {
   double recovery_time = NAN;  // simulated seconds from the true change
   // Simulated seconds from the true change to the end of the run: the
   // censoring time of a run that did not recover (NaN if the change never
-  // came).
+  // came). For planner controllers the run includes their later trips
+  // (NavOptions::planner_trips), and a recovery may come on one: its time
+  // then counts the trips driven before it, and the recovery fields below
+  // (path_length, optimal_length, route_after), collisions and replans cover
+  // every trip after the change.
   double post_time = NAN;
   int recovery_episodes = -1;  // learners; -1 when not recovered
   int hazards = 0;             // during recovery

@@ -213,8 +213,9 @@ TEST(RunNavigation, PlannersTakeTheShortcutOnALaterTrip) {
         continue;
       }
       ASSERT_GE(c.trips.size(), 2u);
-      ASSERT_FALSE(through_gap.empty());
-      const NavTripRecord& trip = c.trips[*through_gap.begin()];
+      const auto later = through_gap.lower_bound(1);  // a trip from the start
+      ASSERT_NE(later, through_gap.end());
+      const NavTripRecord& trip = c.trips[*later];
       EXPECT_LT(trip.length, r.optimal_before);  // shorter than the old way
     }
     if (trips > 0) {
