@@ -122,6 +122,13 @@ def _notify(notify):
     return notify
 
 
+def _om_info(notify, cells):
+    """What `info` says of an Om event's cells at a notify level."""
+    if not cells or notify == "none":
+        return {}
+    return {"om_event": list(cells) if notify == "cells" else True}
+
+
 def _check_reset_options(options, allowed=("om_event",)):
     unknown = set(options) - set(allowed)
     if unknown:
@@ -191,6 +198,8 @@ class FrozenLakeEnv(_gym.Env):
                 int(step),
                 _cells(om_schedule["cells"], self.nrow, self.ncol, "om_schedule"),
             )
+            # Checked now (it may not cover every start), not at its step.
+            FrozenLakeCore(self._desc0, *self._options).set_holes(self._schedule[1])
         self.observation_space = _gym.Discrete(self.nrow * self.ncol)
         self.action_space = _gym.Discrete(4)
         self._life_steps = 0
@@ -198,11 +207,7 @@ class FrozenLakeEnv(_gym.Env):
         self._needs_reset = True
 
     def _report(self, cells):
-        if self.notify == "cells":
-            return {"om_event": list(cells)}
-        if self.notify == "flag":
-            return {"om_event": True}
-        return {}
+        return _om_info(self.notify, cells)
 
     def reset(self, *, seed=None, options=None):
         super().reset(seed=seed)

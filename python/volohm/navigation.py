@@ -22,7 +22,7 @@ import numpy as np
 from . import _gym
 from ._data import data_dir as _data_dir
 from ._volohm import NavEnvCore, NavRewards, VecNavEnvCore, nav_outcome_names
-from .frozen_lake import _action, _check_reset_options, _notify
+from .frozen_lake import _action, _check_reset_options, _notify, _om_info
 
 
 def _rewards(goal, hazard, step):
@@ -64,13 +64,7 @@ class NavEnv(_gym.Env):
         self._has_world = False
 
     def _report(self, events):
-        if not events:
-            return {}
-        if self.notify == "cells":
-            return {"om_event": events}
-        if self.notify == "flag":
-            return {"om_event": True}
-        return {}
+        return _om_info(self.notify, events)
 
     def reset(self, *, seed=None, options=None):
         super().reset(seed=seed)

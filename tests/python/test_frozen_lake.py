@@ -189,6 +189,8 @@ def test_an_om_event_may_not_cover_every_start():
     with pytest.raises(ValueError, match="every start tile"):
         env.reset(options={"om_event": [0]})
     assert env.desc[0] == "SFFF"
+    with pytest.raises(ValueError, match="every start tile"):
+        volohm.FrozenLakeEnv(om_schedule={"step": 2, "cells": [0]})
 
 
 def test_takes_gymnasiums_own_desc_array():
