@@ -222,7 +222,7 @@ NavControllerResult PlannerController::Run(
     if (have_route && !result.recovered) recovered_here(world.position(), 1);
     return true;
   };
-  while (true) {
+  do {
     while (have_route && world.time() < time_budget && attempts <= budget &&
            !at_goal()) {
       if (!world.events_applied() &&
@@ -283,7 +283,7 @@ NavControllerResult PlannerController::Run(
         belief_cells.Refresh();
       }
       if (world.events_applied() && std::isnan(result.goal_distance) &&
-          (world.position() - goal).norm() <= 1e-6) {
+          at_goal()) {
         result.goal_distance = world.odometer() - odometer_at_change;
       }
       result.trajectory.push_back({world.time(), world.position(), trip_index});
@@ -311,8 +311,7 @@ NavControllerResult PlannerController::Run(
         recovered_here(world.position(), 1);
       }
     }
-    if (!world.events_applied() || !at_goal() || !next_trip()) break;
-  }
+  } while (world.events_applied() && at_goal() && next_trip());
   if (result.route_after.empty()) result.route_after = replanner.path();
   result.detection = AttributeEvents(s, change_time, scans_before,
                                      result.trajectory, result.events);

@@ -23,6 +23,7 @@ set(VOLOHM_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
 set(VOLOHM_PYTHON_DIR ${VOLOHM_PYTHON_DIR} PARENT_SCOPE)
 
 pybind11_add_module(volohm_python MODULE
+  bindings/actions.cc
   bindings/experiments_bindings.cc
   bindings/frozen_lake_bindings.cc
   bindings/module.cc

@@ -66,7 +66,7 @@ std::vector<std::string> Desc(const FrozenLake& lake) {
 }
 
 // learning::VecFrozenLake on numpy arrays: new output arrays every step (a
-// caller may keep them), the actions checked for an integer dtype and shape.
+// caller may keep them).
 class VecFrozenLakeArrays {
  public:
   VecFrozenLakeArrays(int n, const std::vector<std::string>& desc,
@@ -87,15 +87,7 @@ class VecFrozenLakeArrays {
 
   py::tuple Step(const py::array& actions) {
     const int n = lakes_.size();
-    VOLOHM_THROW_UNLESS(
-        actions.dtype().kind() == 'i' || actions.dtype().kind() == 'u',
-        "actions must be integers, got an array of dtype "
-            << std::string(py::str(actions.dtype())));
-    VOLOHM_THROW_UNLESS(actions.ndim() == 1 && actions.shape(0) == n,
-                        "actions must have shape (" << n << ",)");
-    const auto a =
-        py::array_t<int64_t, py::array::c_style | py::array::forcecast>::ensure(
-            actions);
+    const py::array_t<int64_t> a = IntegerActions(actions, n);
     py::array_t<int64_t> obs(n);
     py::array_t<double> rewards(n);
     py::array_t<bool> terminated(n), truncated(n);

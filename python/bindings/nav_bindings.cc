@@ -242,17 +242,11 @@ class VecNavEnvCore {
     return obs;
   }
 
-  // (obs, rewards, terminated, truncated, outcome codes, collision,
-  // om_event): outcome -1 for a lake reset by autoreset.
+  // (obs, rewards, terminated, truncated, outcome codes, hazard, collision,
+  // om_event): outcome -1 for a robot reset by autoreset.
   py::tuple Step(const py::array& actions) {
     const int n = size();
-    VOLOHM_THROW_UNLESS(
-        (actions.dtype().kind() == 'i' || actions.dtype().kind() == 'u') &&
-            actions.ndim() == 1 && actions.shape(0) == n,
-        "actions must be integers of shape (" << n << ",)");
-    const auto a =
-        py::array_t<int64_t, py::array::c_style | py::array::forcecast>::ensure(
-            actions);
+    const py::array_t<int64_t> a = IntegerActions(actions, n);
     const int64_t* act = a.data();
     for (int i = 0; i < n; ++i) {  // all checked before any robot moves
       VOLOHM_THROW_UNLESS(
@@ -262,12 +256,14 @@ class VecNavEnvCore {
     }
     py::array_t<int64_t> obs(n);
     py::array_t<double> rewards(n);
-    py::array_t<bool> terminated(n), truncated(n), collision(n), om_event(n);
+    py::array_t<bool> terminated(n), truncated(n), hazard(n), collision(n),
+        om_event(n);
     py::array_t<int8_t> outcome(n);
     int64_t* o = obs.mutable_data();
     double* r = rewards.mutable_data();
     bool *te = terminated.mutable_data(), *tr = truncated.mutable_data(),
-         *co = collision.mutable_data(), *om = om_event.mutable_data();
+         *hz = hazard.mutable_data(), *co = collision.mutable_data(),
+         *om = om_event.mutable_data();
     int8_t* oc = outcome.mutable_data();
     {
       py::gil_scoped_release release;
@@ -275,7 +271,7 @@ class VecNavEnvCore {
         if (ended_[i]) {
           o[i] = envs_[i]->Reset(std::nullopt);
           r[i] = 0;
-          te[i] = tr[i] = co[i] = om[i] = false;
+          te[i] = tr[i] = hz[i] = co[i] = om[i] = false;
           oc[i] = -1;
           ended_[i] = 0;
           return;
@@ -286,13 +282,14 @@ class VecNavEnvCore {
         r[i] = s.result.reward;
         te[i] = s.result.terminated;
         tr[i] = s.result.truncated;
+        hz[i] = navigation::IsHazard(s.outcome);
         co[i] = s.collision;
         om[i] = !s.events.empty();
         oc[i] = static_cast<int8_t>(s.outcome);
         ended_[i] = te[i] || tr[i];
       });
     }
-    return py::make_tuple(obs, rewards, terminated, truncated, outcome,
+    return py::make_tuple(obs, rewards, terminated, truncated, outcome, hazard,
                           collision, om_event);
   }
 

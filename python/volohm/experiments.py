@@ -4,15 +4,8 @@ holds (the CLI's `--out` files, pictures and traces are not written)."""
 import json
 
 from . import _volohm
+from ._common import _config_text
 from ._data import data_dir as _data_dir
-
-
-def _config_text(config):
-    if config is None:
-        return ""
-    if not isinstance(config, dict):
-        raise TypeError(f"config must be a dict, got {type(config).__name__}")
-    return json.dumps(config)
 
 
 def replicate(config=None):

@@ -21,6 +21,14 @@ import numbers
 import numpy as np
 
 from . import _gym
+from ._common import (
+    _action,
+    _check_reset_options,
+    _num_envs,
+    _notify,
+    _om_info,
+    _vector_seeds,
+)
 from ._volohm import FrozenLakeCore, VecFrozenLakeCore
 
 # Gymnasium's named maps.
@@ -37,7 +45,6 @@ MAPS = {
         "FFFHFFFG",
     ],
 }
-NOTIFY_LEVELS = ("none", "flag", "cells")
 
 
 def _text(tile):
@@ -112,43 +119,6 @@ def _cells(cells, rows, cols, what):
             )
         out.append(index)
     return out
-
-
-def _notify(notify):
-    if notify not in NOTIFY_LEVELS:
-        raise ValueError(
-            f"notify = {notify!r}; expected one of {', '.join(NOTIFY_LEVELS)}"
-        )
-    return notify
-
-
-def _om_info(notify, cells):
-    """What `info` says of an Om event's cells at a notify level."""
-    if not cells or notify == "none":
-        return {}
-    return {"om_event": list(cells) if notify == "cells" else True}
-
-
-def _check_reset_options(options, allowed=("om_event",)):
-    unknown = set(options) - set(allowed)
-    if unknown:
-        raise ValueError(
-            f"reset options: unknown {sorted(unknown)}; expected {', '.join(allowed) or 'none'}"
-        )
-
-
-def _action(action, n=4):
-    """The action as an int in [0, n), checked before anything moves."""
-    if isinstance(action, (bool, np.bool_)) or not isinstance(
-        action, (numbers.Integral, np.integer)
-    ):
-        raise TypeError(
-            f"action must be an integer in [0, {n}), got {action!r} "
-            f"({type(action).__name__})"
-        )
-    if not 0 <= action < n:
-        raise ValueError(f"action {int(action)} is out of range; expected 0-{n - 1}")
-    return int(action)
 
 
 class FrozenLakeEnv(_gym.Env):
@@ -276,10 +246,8 @@ class VecFrozenLake(_gym.VectorEnv):
         reward_schedule=(1, 0, 0),
         max_episode_steps=None,
     ):
-        if not isinstance(num_envs, numbers.Integral) or num_envs < 1:
-            raise ValueError(f"num_envs = {num_envs!r}; expected an integer >= 1")
         rows = _desc(desc, map_name)
-        self.num_envs = int(num_envs)
+        self.num_envs = _num_envs(num_envs)
         self._core = VecFrozenLakeCore(
             self.num_envs,
             rows,
@@ -301,13 +269,8 @@ class VecFrozenLake(_gym.VectorEnv):
     def reset(self, *, seed=None, options=None):
         if options:
             _check_reset_options(options)
-        if seed is None and not self._seeded:
-            seed = int(np.random.SeedSequence().entropy % (2**63))
-        if seed is not None:
-            if isinstance(seed, numbers.Integral):
-                seeds = [int(seed) + i for i in range(self.num_envs)]
-            else:
-                seeds = [int(s) for s in seed]
+        seeds = _vector_seeds(seed, self.num_envs, self._seeded)
+        if seeds is not None:
             self._core.seed(seeds)
             self._seeded = True
         info = {}

@@ -22,7 +22,14 @@ import numpy as np
 from . import _gym
 from ._data import data_dir as _data_dir
 from ._volohm import NavEnvCore, NavRewards, VecNavEnvCore, nav_outcome_names
-from .frozen_lake import _action, _check_reset_options, _notify, _om_info
+from ._common import (
+    _action,
+    _check_reset_options,
+    _num_envs,
+    _notify,
+    _om_info,
+    _vector_seeds,
+)
 
 
 def _rewards(goal, hazard, step):
@@ -102,10 +109,8 @@ class VecNavEnv(_gym.VectorEnv):
     def __init__(self, num_envs, scenario="builtin:warehouse", events_at_episode=None,
                  goal_reward=1.0, hazard_reward=0.0, step_reward=0.0, data_dir=None,
                  threads=1):
-        if not isinstance(num_envs, numbers.Integral) or num_envs < 1:
-            raise ValueError(f"num_envs = {num_envs!r}; expected an integer >= 1")
         _check_events_at(events_at_episode)
-        self.num_envs = int(num_envs)
+        self.num_envs = _num_envs(num_envs)
         self._seeded = False
         self._core = VecNavEnvCore(self.num_envs, scenario,
                                    _data_dir() if data_dir is None else data_dir,
@@ -123,21 +128,15 @@ class VecNavEnv(_gym.VectorEnv):
     def reset(self, *, seed=None, options=None):
         if options:
             _check_reset_options(options, ())
-        if seed is None and not self._seeded:  # fresh worlds, unseeded
-            seed = int(np.random.SeedSequence().entropy % (2**62))
-        seeds = []
-        if seed is not None:
-            seeds = ([int(seed) + i for i in range(self.num_envs)]
-                     if isinstance(seed, numbers.Integral) else [int(s) for s in seed])
-            self._seeded = True
-        return self._core.reset(seeds), {}
+        seeds = _vector_seeds(seed, self.num_envs, self._seeded)
+        self._seeded = True
+        return self._core.reset(seeds or []), {}
 
     def step(self, actions):
         if not self._seeded:
             raise RuntimeError("step() before reset(): call reset() first")
-        obs, rewards, terminated, truncated, outcome, collision, om_event = self._core.step(
-            np.asarray(actions))
-        hazard = np.isin(outcome, [4, 5])  # infeasible, collision
+        obs, rewards, terminated, truncated, outcome, hazard, collision, om_event = (
+            self._core.step(np.asarray(actions)))
         info = {"outcome": self._outcomes[outcome], "hazard": hazard,
                 "collision": collision, "om_event": om_event}
         return obs, rewards, terminated, truncated, info

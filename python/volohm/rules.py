@@ -7,8 +7,7 @@
     rule.on_om_event(cells)          # the map changed (cells: optional)
 """
 
-import json
-
+from ._common import _config_text
 from ._volohm import ExplorationRuleCore, agent_names
 
 
@@ -19,10 +18,8 @@ class ExplorationRule:
     volitional, vdbe, ph_reset, dyna), e.g. {"volitional": {"spike": 0.8}}."""
 
     def __init__(self, name="volitional", n_states=16, n_actions=4, config=None, seed=0):
-        if config is not None and not isinstance(config, dict):
-            raise TypeError(f"config must be a dict, got {type(config).__name__}")
         self._rule = ExplorationRuleCore(
-            name, int(n_states), int(n_actions), json.dumps(config) if config else "", int(seed)
+            name, int(n_states), int(n_actions), _config_text(config), int(seed)
         )
 
     name = property(lambda self: self._rule.name)
