@@ -10,7 +10,10 @@ add_library(volohm_mapping
   movingai.cc
   range_sensor.cc
   world_model.cc
-  internal/octree_file_check.cc)
+  internal/box_grid.cc
+  internal/octree_file_check.cc
+  internal/scan_insertion.cc
+  internal/voxel_mirror.cc)
 target_link_libraries(volohm_mapping
   PUBLIC volohm_core
   PRIVATE octomap octomath PNG::PNG)

@@ -54,11 +54,15 @@ GroundTruthWorld GroundTruthWorld::FromGrid(const core::Grid<uint8_t>& blocked,
 
 int GroundTruthWorld::AddBox(const Box& box) {
   VOLOHM_THROW_UNLESS(
-      (box.min.array() < box.max.array()).all(),
+      box.min.allFinite() && box.max.allFinite() &&
+          (box.min.array() < box.max.array()).all(),
       "box [" << box.min.transpose() << "] to [" << box.max.transpose()
-              << "] is empty; expected min < max on every axis");
+              << "] is invalid; expected finite corners, min < max on every "
+                 "axis");
   boxes_.push_back({box, true});
-  return static_cast<int>(boxes_.size()) - 1;
+  const int id = static_cast<int>(boxes_.size()) - 1;
+  grid_.Add(id, box.min.head<2>(), box.max.head<2>());
+  return id;
 }
 
 void GroundTruthWorld::RemoveBox(int id) {
@@ -73,31 +77,44 @@ int GroundTruthWorld::num_boxes() const {
       boxes_.begin(), boxes_.end(), [](const Entry& e) { return e.present; }));
 }
 
+std::optional<double> RayBoxEntry(const Box& box, const Eigen::Vector3d& origin,
+                                  const Eigen::Vector3d& direction,
+                                  double max_range) {
+  // The entry distance is the largest of the per-axis entries.
+  double t_near = 0, t_far = max_range;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double d = direction[axis];
+    if (std::fabs(d) < 1e-15) {
+      if (origin[axis] < box.min[axis] || origin[axis] > box.max[axis]) {
+        return std::nullopt;
+      }
+      continue;
+    }
+    double t0 = (box.min[axis] - origin[axis]) / d;
+    double t1 = (box.max[axis] - origin[axis]) / d;
+    if (t0 > t1) std::swap(t0, t1);
+    t_near = std::max(t_near, t0);
+    t_far = std::min(t_far, t1);
+    if (t_near > t_far) return std::nullopt;
+  }
+  return t_near;
+}
+
 std::optional<double> GroundTruthWorld::CastRay(
     const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
     double max_range) const {
   double best = std::numeric_limits<double>::infinity();
-  for (const Entry& e : boxes_) {
-    if (!e.present) continue;
-    // Slab test: the entry distance is the largest of the per-axis entries.
-    double t_near = 0, t_far = max_range;
-    bool hit = true;
-    for (int axis = 0; axis < 3 && hit; ++axis) {
-      const double d = direction[axis];
-      if (std::fabs(d) < 1e-15) {
-        hit =
-            origin[axis] >= e.box.min[axis] && origin[axis] <= e.box.max[axis];
-        continue;
-      }
-      double t0 = (e.box.min[axis] - origin[axis]) / d;
-      double t1 = (e.box.max[axis] - origin[axis]) / d;
-      if (t0 > t1) std::swap(t0, t1);
-      t_near = std::max(t_near, t0);
-      t_far = std::min(t_far, t1);
-      hit = t_near <= t_far;
-    }
-    if (hit) best = std::min(best, t_near);
-  }
+  grid_.Along(origin, direction, max_range,
+              [&](const std::vector<int>& ids, double t_exit) {
+                for (const int id : ids) {
+                  if (!boxes_[id].present) continue;
+                  if (const auto t = RayBoxEntry(boxes_[id].box, origin,
+                                                 direction, max_range)) {
+                    best = std::min(best, *t);
+                  }
+                }
+                return best <= t_exit;  // no box beyond is entered sooner
+              });
   if (floor_z_ && direction.z() < -1e-15) {
     const double t = (*floor_z_ - origin.z()) / direction.z();
     if (t >= 0) best = std::min(best, t);
@@ -132,15 +149,17 @@ double DistanceToRectangle(const Eigen::Vector2d& p, const Eigen::Vector2d& lo,
 
 bool GroundTruthWorld::Collides(const Eigen::Vector2d& xy, double radius,
                                 double z_min, double z_max) const {
-  for (const Entry& e : boxes_) {
-    if (!e.present || e.box.max.z() < z_min || e.box.min.z() > z_max) continue;
-    if (DistanceToRectangle(xy, e.box.min.head<2>(), e.box.max.head<2>()) <
-        radius) {
-      return true;
-    }
-  }
-  if (!octree_) return false;
   bool hit = false;
+  const Eigen::Vector2d reach = Eigen::Vector2d::Constant(radius);
+  grid_.Overlapping(xy - reach, xy + reach, [&](int id) {
+    const Entry& e = boxes_[id];
+    if (hit || !e.present || e.box.max.z() < z_min || e.box.min.z() > z_max) {
+      return;
+    }
+    hit = DistanceToRectangle(xy, e.box.min.head<2>(), e.box.max.head<2>()) <
+          radius;
+  });
+  if (hit || !octree_) return hit;
   const Eigen::Vector3d lo(xy.x() - radius, xy.y() - radius, z_min);
   const Eigen::Vector3d hi(xy.x() + radius, xy.y() + radius, z_max);
   octree_->ForEachLeaf(

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/grid.h"
+#include "mapping/internal/box_grid.h"
 
 namespace volohm::mapping {
 
@@ -22,6 +23,12 @@ struct Box {
     return (p.array() >= min.array()).all() && (p.array() <= max.array()).all();
   }
 };
+
+// Where the ray from `origin` along the unit `direction` enters `box` (0 when
+// it starts inside), if it does within `max_range`: the slab test.
+std::optional<double> RayBoxEntry(const Box& box, const Eigen::Vector3d& origin,
+                                  const Eigen::Vector3d& direction,
+                                  double max_range);
 
 struct GridWorldOptions {
   double cell_size = 1.0;        // metres per grid cell, > 0
@@ -65,8 +72,8 @@ class GroundTruthWorld {
   const Eigen::Vector2d& goal() const { return goal_; }
 
   // Distance along the unit direction `direction` from `origin` to the nearest
-  // surface within `max_range` (slab test against every box, and the floor), or
-  // nothing.
+  // surface within `max_range` (RayBoxEntry against the boxes the ray passes
+  // near, the floor, and the static octree), or nothing.
   std::optional<double> CastRay(const Eigen::Vector3d& origin,
                                 const Eigen::Vector3d& direction,
                                 double max_range) const;
@@ -102,6 +109,7 @@ class GroundTruthWorld {
     bool present = true;
   };
   std::vector<Entry> boxes_;
+  internal::BoxGrid grid_;  // of every box ever added, by id
   std::optional<double> floor_z_;
   std::shared_ptr<const WorldModel> octree_;
   Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();

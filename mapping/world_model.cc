@@ -15,6 +15,7 @@
 #include "core/check.h"
 #include "core/text_file.h"
 #include "mapping/internal/octree_file_check.h"
+#include "mapping/internal/scan_insertion.h"
 
 namespace volohm::mapping {
 
@@ -48,10 +49,13 @@ void WorldModelOptions::Validate() const {
 }
 
 struct WorldModel::Impl {
+  // The inserter reports the changes: OctoMap's own change detection stays
+  // off.
   explicit Impl(std::unique_ptr<octomap::OcTree> t) : tree(std::move(t)) {
-    tree->enableChangeDetection(true);
+    tree->enableChangeDetection(false);
   }
   std::unique_ptr<octomap::OcTree> tree;
+  internal::ScanInserter inserter;
 };
 
 namespace {
@@ -184,7 +188,6 @@ WorldModel& WorldModel::operator=(const WorldModel& other) {
 }
 
 VoxelChanges WorldModel::Insert(const Scan& scan) {
-  octomap::OcTree& tree = *impl_->tree;
   octomap::Pointcloud cloud;
   cloud.reserve(scan.hits.size() + scan.misses.size());
   for (const auto& p : scan.hits) cloud.push_back(ToOctomap(p));
@@ -194,22 +197,8 @@ VoxelChanges WorldModel::Insert(const Scan& scan) {
   for (const auto& p : scan.misses) {
     cloud.push_back(ToOctomap(origin + (p - origin) * (1.0 + 1e-3)));
   }
-  tree.insertPointCloud(cloud, ToOctomap(origin), scan.max_range);
-  VoxelChanges changes;
-  for (auto it = tree.changedKeysBegin(); it != tree.changedKeysEnd(); ++it) {
-    const octomap::OcTreeNode* node = tree.search(it->first);
-    if (node == nullptr) continue;
-    const bool occupied = tree.isNodeOccupied(node);
-    const bool was_unknown = it->second;
-    const Eigen::Vector3d center = ToEigen(tree.keyToCoord(it->first));
-    if (was_unknown) {
-      (occupied ? changes.discovered : changes.newly_free).push_back(center);
-    } else {
-      (occupied ? changes.occupied : changes.freed).push_back(center);
-    }
-  }
-  tree.resetChangeDetection();
-  return changes;
+  return impl_->inserter.Insert(*impl_->tree, cloud, ToOctomap(origin),
+                                scan.max_range);
 }
 
 void WorldModel::FillBox(const Box& box, Fill fill) { FillBoxes({box}, fill); }
@@ -237,7 +226,7 @@ void WorldModel::FillBoxes(const std::vector<Box>& boxes, Fill fill) {
   }
   // Inner nodes once, after every voxel is set.
   tree.updateInnerOccupancy();
-  tree.resetChangeDetection();
+  impl_->inserter.Invalidate();
 }
 
 long WorldModel::Forget(const Box& unclipped) {
@@ -283,7 +272,7 @@ long WorldModel::Forget(const Box& unclipped) {
   const unsigned finest = tree.getTreeDepth();
   for (const octomap::OcTreeKey& key : voxels) RemoveLeaf(tree, key, finest);
   if (tree.getRoot() != nullptr) tree.updateInnerOccupancy();
-  tree.resetChangeDetection();
+  impl_->inserter.Invalidate();
   return forgotten;
 }
 

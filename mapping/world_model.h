@@ -80,8 +80,9 @@ class WorldModel {
   WorldModel(const WorldModel& other);
   WorldModel& operator=(const WorldModel& other);
 
-  // Inserts a scan through OcTree::insertPointCloud with change detection on,
-  // and returns the changes; the change set is reset afterwards.
+  // Inserts a scan as OcTree::insertPointCloud does (the same tree results,
+  // faster: mapping/internal/scan_insertion.h), and returns the voxels whose
+  // state it changed.
   VoxelChanges Insert(const Scan& scan);
 
   // What FillBox sets a voxel to: the clamped occupied or free value.

@@ -58,7 +58,10 @@ volohm_test(mapping_tests LIB volohm_mapping
   mapping/ground_truth_world_test.cc
   mapping/movingai_test.cc
   mapping/range_sensor_test.cc
+  mapping/scan_insertion_test.cc
   mapping/world_model_test.cc)
+# scan_insertion_test holds the world model to OctoMap's own insertion.
+target_link_libraries(mapping_tests PRIVATE octomap octomath)
 find_package(PNG REQUIRED)
 target_link_libraries(mapping_tests PRIVATE PNG::PNG)  # writes test PNGs
 

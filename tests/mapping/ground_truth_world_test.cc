@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/check.h"
+#include "core/rng.h"
 #include "mapping/world_model.h"
 
 namespace volohm::mapping {
@@ -142,6 +143,72 @@ TEST(GroundTruthWorld, CollisionGridDrawsBoxesGrownByTheRadius) {
   // Above the band, nothing.
   EXPECT_EQ(count(world.CollisionGrid({0.0, 0.0}, 0.1, 30, 30, 0.2, 1.5, 2.0)),
             0);
+}
+
+// Rays and discs find what testing every box finds, to the bit: the grid of
+// boxes only spares the boxes they cannot meet.
+TEST(GroundTruthWorld, BoxGridFindsWhatEveryBoxFinds) {
+  core::Rng rng(3);
+  GroundTruthWorld world;
+  std::vector<Box> boxes;
+  for (int i = 0; i < 300; ++i) {
+    const Eigen::Vector3d lo(rng.Uniform(-20, 20), rng.Uniform(-20, 20),
+                             rng.Uniform(0, 2));
+    const Eigen::Vector3d size(rng.Uniform(0.01, 3), rng.Uniform(0.01, 3),
+                               rng.Uniform(0.1, 2));
+    boxes.push_back({lo, lo + size});
+    world.AddBox(boxes.back());  // the grid grows as the boxes spread
+    if (i % 7 == 0) {
+      world.RemoveBox(i);
+      boxes.back().min.z() = 1e9;  // out of every ray's way below
+      boxes.back().max.z() = 2e9;
+    }
+  }
+  long hits = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Eigen::Vector3d origin(rng.Uniform(-30, 30), rng.Uniform(-30, 30),
+                                 rng.Uniform(0, 2));
+    Eigen::Vector3d direction(rng.Uniform(-1, 1), rng.Uniform(-1, 1),
+                              i % 3 == 0 ? 0.0 : rng.Uniform(-0.5, 0.5));
+    if (i % 50 == 0) direction = {0, 0, i % 100 == 0 ? 1.0 : -1.0};
+    if (i % 50 == 1) direction = {1, 0, 0};  // along a bucket boundary or not
+    direction.normalize();
+    const double range = rng.Uniform(0.1, 40);
+    double best = std::numeric_limits<double>::infinity();
+    for (const Box& box : boxes) {
+      if (const auto t = RayBoxEntry(box, origin, direction, range))
+        best = std::min(best, *t);
+    }
+    const auto found = world.CastRay(origin, direction, range);
+    ASSERT_EQ(found.has_value(), best <= range) << "ray " << i;
+    if (found) {
+      ASSERT_EQ(*found, best) << "ray " << i;
+      ++hits;
+    }
+    const Eigen::Vector2d xy = origin.head<2>();
+    const double radius = rng.Uniform(0, 1.5);
+    bool collides = false;
+    for (const Box& box : boxes) {
+      if (box.max.z() < 0.5 || box.min.z() > 1.0) continue;
+      const Eigen::Vector2d outside = (box.min.head<2>() - xy)
+                                          .cwiseMax(xy - box.max.head<2>())
+                                          .cwiseMax(Eigen::Vector2d::Zero());
+      collides = collides || outside.norm() < radius;
+    }
+    ASSERT_EQ(world.Collides(xy, radius, 0.5, 1.0), collides) << "disc " << i;
+  }
+  EXPECT_GT(hits, 2000);
+}
+
+TEST(GroundTruthWorld, ABoxWithoutFiniteCornersIsRefused) {
+  GroundTruthWorld world;
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_THAT(
+      [&] {
+        world.AddBox({{0, 0, 0}, {inf, 1, 1}});
+      },
+      ::testing::ThrowsMessage<core::InputError>(
+          ::testing::HasSubstr("expected finite corners")));
 }
 
 }  // namespace

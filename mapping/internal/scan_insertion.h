@@ -1,0 +1,50 @@
+// OctoMap's insertPointCloud (OccupancyOcTreeBase::computeUpdate, then one
+// updateNode per distinct key, an endpoint's hit winning over another ray's
+// miss) with its change detection, built to leave the same tree and report the
+// same changes, faster: the keys are the same (OctoMap's computeRayKeys and
+// coordToKeyChecked), but they are de-duplicated by a stamp in a VoxelMirror
+// instead of two hash sets, OctoMap's early abort (a voxel already clamped the
+// update's way is left alone) is answered from the mirror instead of a search
+// from the root, and a voxel's state before and after its update is read from
+// the mirror instead of a hash map of changed keys and a search per change.
+// Each key is updated once per scan, so the order of the updates does not
+// change the tree (tests/mapping/scan_insertion_test.cc holds it to OctoMap's
+// own insertion). Internal to mapping/.
+#pragma once
+
+#include <octomap/OcTree.h>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "mapping/internal/voxel_mirror.h"
+#include "mapping/world_model.h"
+
+namespace volohm::mapping::internal {
+
+class ScanInserter {
+ public:
+  // Inserts `cloud` seen from `origin` into `tree` as insertPointCloud(cloud,
+  // origin, max_range) would, and returns the voxels whose state changed. The
+  // tree must have changed only through this inserter since the last call,
+  // or Invalidate() must have been called.
+  VoxelChanges Insert(octomap::OcTree& tree, const octomap::Pointcloud& cloud,
+                      const octomap::point3d& origin, double max_range);
+
+  // The tree was changed another way: the mirror is rebuilt at the next
+  // insertion.
+  void Invalidate() { mirror_.reset(); }
+
+ private:
+  // Files `key` for this scan: a hit, or a ray passing through.
+  void Touch(const octomap::OcTreeKey& key, bool hit);
+
+  std::optional<VoxelMirror> mirror_;
+  uint32_t stamp_ = 0;
+  // This scan's distinct keys, and their voxels.
+  std::vector<std::pair<octomap::OcTreeKey, VoxelMirror::Voxel*>> keys_;
+  std::unique_ptr<octomap::KeyRay> ray_;  // 600 KB: made at the first scan
+};
+
+}  // namespace volohm::mapping::internal
