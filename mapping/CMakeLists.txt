@@ -11,6 +11,7 @@ add_library(volohm_mapping
   range_sensor.cc
   world_model.cc
   internal/box_grid.cc
+  internal/occupied_voxels.cc
   internal/octree_file_check.cc
   internal/scan_insertion.cc
   internal/voxel_mirror.cc)

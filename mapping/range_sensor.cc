@@ -20,11 +20,12 @@ void ValidateCommon(const char* name, double max_range, double noise,
       name << ".dropout = " << dropout << " is invalid; expected [0, 1)");
 }
 
-// Casts one beam and files its result in `scan`.
-void Beam(const GroundTruthWorld& world, const Eigen::Vector3d& direction,
-          double noise_sd, double dropout, core::Rng& rng, Scan& scan) {
+// Files one beam's measurement of a surface at `range` (nothing: none within
+// max range) in `scan`, with dropout and noise drawn from `rng`.
+void Measure(const std::optional<double>& range,
+             const Eigen::Vector3d& direction, double noise_sd, double dropout,
+             core::Rng& rng, Scan& scan) {
   if (dropout > 0 && rng.Bernoulli(dropout)) return;
-  const auto range = world.CastRay(scan.origin, direction, scan.max_range);
   if (!range) {
     scan.misses.push_back(scan.origin + scan.max_range * direction);
     return;
@@ -36,6 +37,35 @@ void Beam(const GroundTruthWorld& world, const Eigen::Vector3d& direction,
   } else {
     scan.hits.push_back(scan.origin + measured * direction);
   }
+}
+
+// Casts one beam and files its result in `scan`.
+void Beam(const GroundTruthWorld& world, const Eigen::Vector3d& direction,
+          double noise_sd, double dropout, core::Rng& rng, Scan& scan) {
+  if (dropout > 0 && rng.Bernoulli(dropout)) return;
+  Measure(world.CastRay(scan.origin, direction, scan.max_range), direction,
+          noise_sd, /*dropout=*/0, rng, scan);
+}
+
+// The lidar's beam directions from `pose`, in beam order.
+template <class Visit>
+void ForEachLidarBeam(const Pose2& pose, const LidarOptions& options,
+                      Visit&& visit) {
+  const bool full_circle = options.field_of_view >= 2 * M_PI - 1e-12;
+  const double step =
+      full_circle ? options.field_of_view / options.beams
+                  : options.field_of_view / std::max(1, options.beams - 1);
+  const double first =
+      pose.yaw - (full_circle ? 0.0 : options.field_of_view / 2);
+  for (int i = 0; i < options.beams; ++i) {
+    const double angle = first + i * step;
+    visit(i, Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0));
+  }
+}
+
+Eigen::Vector3d LidarOrigin(const Pose2& pose, double floor_z,
+                            const LidarOptions& options) {
+  return {pose.x, pose.y, floor_z + options.mount_height};
 }
 
 }  // namespace
@@ -77,21 +107,35 @@ void DepthCameraOptions::Validate() const {
 
 Scan ScanLidar(const GroundTruthWorld& world, const Pose2& pose, double floor_z,
                const LidarOptions& options, core::Rng& rng) {
+  return LidarScanFromRanges(LidarTrueRanges(world, pose, floor_z, options),
+                             pose, floor_z, options, rng);
+}
+
+TrueRanges LidarTrueRanges(const GroundTruthWorld& world, const Pose2& pose,
+                           double floor_z, const LidarOptions& options) {
   options.Validate();
+  const Eigen::Vector3d origin = LidarOrigin(pose, floor_z, options);
+  TrueRanges ranges(options.beams);
+  ForEachLidarBeam(pose, options, [&](int i, const Eigen::Vector3d& d) {
+    ranges[i] = world.CastRay(origin, d, options.max_range);
+  });
+  return ranges;
+}
+
+Scan LidarScanFromRanges(const TrueRanges& ranges, const Pose2& pose,
+                         double floor_z, const LidarOptions& options,
+                         core::Rng& rng) {
+  options.Validate();
+  VOLOHM_THROW_UNLESS(static_cast<int>(ranges.size()) == options.beams,
+                      ranges.size()
+                          << " true ranges for a lidar of " << options.beams
+                          << " beams; expected one per beam");
   Scan scan;
-  scan.origin = Eigen::Vector3d(pose.x, pose.y, floor_z + options.mount_height);
+  scan.origin = LidarOrigin(pose, floor_z, options);
   scan.max_range = options.max_range;
-  const bool full_circle = options.field_of_view >= 2 * M_PI - 1e-12;
-  const double step =
-      full_circle ? options.field_of_view / options.beams
-                  : options.field_of_view / std::max(1, options.beams - 1);
-  const double first =
-      pose.yaw - (full_circle ? 0.0 : options.field_of_view / 2);
-  for (int i = 0; i < options.beams; ++i) {
-    const double angle = first + i * step;
-    Beam(world, Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0),
-         options.range_noise_sd, options.dropout, rng, scan);
-  }
+  ForEachLidarBeam(pose, options, [&](int i, const Eigen::Vector3d& d) {
+    Measure(ranges[i], d, options.range_noise_sd, options.dropout, rng, scan);
+  });
   return scan;
 }
 

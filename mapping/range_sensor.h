@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "core/rng.h"
@@ -57,9 +58,24 @@ struct DepthCameraOptions {
   void Validate() const;
 };
 
-// One planar sweep from `pose` at height floor_z + mount_height.
+// One planar sweep from `pose` at height floor_z + mount_height:
+// LidarScanFromRanges of LidarTrueRanges.
 Scan ScanLidar(const GroundTruthWorld& world, const Pose2& pose, double floor_z,
                const LidarOptions& options, core::Rng& rng);
+
+// What each beam of that sweep would measure without noise or dropout, in
+// beam order: the distance to the first surface, or nothing within max range.
+// A pure function of the world and the pose, which a caller may keep for as
+// long as the world does not change.
+using TrueRanges = std::vector<std::optional<double>>;
+TrueRanges LidarTrueRanges(const GroundTruthWorld& world, const Pose2& pose,
+                           double floor_z, const LidarOptions& options);
+
+// The sweep those true ranges give: dropout and range noise drawn from `rng`
+// beam by beam, as ScanLidar draws them.
+Scan LidarScanFromRanges(const TrueRanges& ranges, const Pose2& pose,
+                         double floor_z, const LidarOptions& options,
+                         core::Rng& rng);
 
 // One depth image from `pose`; rays fan out over both fields of view.
 Scan ScanDepthCamera(const GroundTruthWorld& world, const Pose2& pose,

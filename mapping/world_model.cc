@@ -14,6 +14,7 @@
 #include "core/atomic_file.h"
 #include "core/check.h"
 #include "core/text_file.h"
+#include "mapping/internal/occupied_voxels.h"
 #include "mapping/internal/octree_file_check.h"
 #include "mapping/internal/scan_insertion.h"
 
@@ -56,6 +57,12 @@ struct WorldModel::Impl {
   }
   std::unique_ptr<octomap::OcTree> tree;
   internal::ScanInserter inserter;
+  // IndexOccupiedVoxels's bitset; dropped by any change.
+  std::shared_ptr<const internal::OccupiedVoxels> occupied;
+  void Changed() {
+    inserter.Invalidate();
+    occupied.reset();
+  }
 };
 
 namespace {
@@ -180,7 +187,9 @@ WorldModel& WorldModel::operator=(WorldModel&&) noexcept = default;
 
 WorldModel::WorldModel(const WorldModel& other)
     : impl_(std::make_unique<Impl>(
-          std::make_unique<octomap::OcTree>(*other.impl_->tree))) {}
+          std::make_unique<octomap::OcTree>(*other.impl_->tree))) {
+  impl_->occupied = other.impl_->occupied;
+}
 
 WorldModel& WorldModel::operator=(const WorldModel& other) {
   if (this != &other) *this = WorldModel(other);
@@ -197,6 +206,7 @@ VoxelChanges WorldModel::Insert(const Scan& scan) {
   for (const auto& p : scan.misses) {
     cloud.push_back(ToOctomap(origin + (p - origin) * (1.0 + 1e-3)));
   }
+  impl_->occupied.reset();
   return impl_->inserter.Insert(*impl_->tree, cloud, ToOctomap(origin),
                                 scan.max_range);
 }
@@ -226,7 +236,7 @@ void WorldModel::FillBoxes(const std::vector<Box>& boxes, Fill fill) {
   }
   // Inner nodes once, after every voxel is set.
   tree.updateInnerOccupancy();
-  impl_->inserter.Invalidate();
+  impl_->Changed();
 }
 
 long WorldModel::Forget(const Box& unclipped) {
@@ -272,7 +282,7 @@ long WorldModel::Forget(const Box& unclipped) {
   const unsigned finest = tree.getTreeDepth();
   for (const octomap::OcTreeKey& key : voxels) RemoveLeaf(tree, key, finest);
   if (tree.getRoot() != nullptr) tree.updateInnerOccupancy();
-  impl_->inserter.Invalidate();
+  impl_->Changed();
   return forgotten;
 }
 
@@ -280,16 +290,24 @@ std::optional<double> WorldModel::CastRay(const Eigen::Vector3d& origin,
                                           const Eigen::Vector3d& direction,
                                           double max_range) const {
   octomap::point3d end;
-  if (!impl_->tree->castRay(ToOctomap(origin), ToOctomap(direction), end,
-                            /*ignoreUnknownCells=*/true, max_range)) {
-    return std::nullopt;
-  }
+  const bool hit =
+      impl_->occupied
+          ? impl_->occupied->CastRay(*impl_->tree, ToOctomap(origin),
+                                     ToOctomap(direction), end, max_range)
+          : impl_->tree->castRay(ToOctomap(origin), ToOctomap(direction), end,
+                                 /*ignoreUnknownCells=*/true, max_range);
+  if (!hit) return std::nullopt;
   // castRay returns the hit voxel's centre: the surface is about half a voxel
   // nearer.
   const double distance = std::max(
       0.0, (ToEigen(end) - origin).norm() - impl_->tree->getResolution() / 2);
   if (distance > max_range) return std::nullopt;
   return distance;
+}
+
+bool WorldModel::IndexOccupiedVoxels() {
+  impl_->occupied = internal::OccupiedVoxels::Of(*impl_->tree);
+  return impl_->occupied != nullptr;
 }
 
 Occupancy WorldModel::At(const Eigen::Vector3d& point) const {

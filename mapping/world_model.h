@@ -105,6 +105,13 @@ class WorldModel {
                                 const Eigen::Vector3d& direction,
                                 double max_range) const;
 
+  // For a model that will not change (a ground truth): keeps a bitset of its
+  // occupied voxels, one bit each over their bounding box, which CastRay
+  // then reads instead of searching the tree (the same hits: the same walk).
+  // Any change drops it. Returns false, keeping none, when the box holds more
+  // than 2^31 voxels.
+  bool IndexOccupiedVoxels();
+
   Occupancy At(const Eigen::Vector3d& point) const;
   // Leaf voxels (at full resolution) with centres inside [min, max], by state.
   VoxelCounts CountVoxels(const Eigen::Vector3d& min,

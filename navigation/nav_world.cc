@@ -63,9 +63,11 @@ std::shared_ptr<const mapping::WorldModel> LoadStaticOctree(
   static std::map<std::string, std::weak_ptr<const mapping::WorldModel>> cache;
   std::lock_guard<std::mutex> lock(mutex);
   if (auto shared = cache[key].lock()) return shared;
-  auto loaded = std::make_shared<const mapping::WorldModel>(
+  mapping::WorldModel octree =
       s.octree.empty() ? mapping::MapServerWorldOctree(s.map, obstacles)
-                       : mapping::WorldModel::Load(s.octree));
+                       : mapping::WorldModel::Load(s.octree);
+  octree.IndexOccupiedVoxels();  // the lidar's rays read bits
+  auto loaded = std::make_shared<const mapping::WorldModel>(std::move(octree));
   cache[key] = loaded;
   return loaded;
 }
@@ -179,6 +181,7 @@ NavWorld::NavWorld(const NavWorld& other)
       cell_boxes_(other.cell_boxes_),
       belief_(other.belief_),
       belief_log_(other.belief_log_),
+      true_ranges_(other.true_ranges_),
       detector_(other.detector_),
       abstraction_(
           std::make_unique<mapping::GridAbstraction>(*other.abstraction_)),
@@ -311,8 +314,18 @@ std::optional<mapping::OmEvent> NavWorld::Scan() {
   mapping::Scan scan;
   {
     ScopedTimer timer(timings_.sensing_ms);
-    scan = mapping::ScanLidar(truth_, {position_.x(), position_.y(), 0.0}, 0.0,
-                              scenario_.lidar, rng_);
+    const mapping::Pose2 pose{position_.x(), position_.y(), 0.0};
+    // The truth's ranges from a place do not change until an event does:
+    // kept (learners scan from cell centres, again and again); the noise is
+    // drawn anew.
+    if (true_ranges_.size() >= kMaxKeptScanPlaces) true_ranges_.clear();
+    auto [kept, is_new] = true_ranges_.try_emplace({pose.x, pose.y});
+    if (is_new) {
+      kept->second =
+          mapping::LidarTrueRanges(truth_, pose, 0.0, scenario_.lidar);
+    }
+    scan = mapping::LidarScanFromRanges(kept->second, pose, 0.0,
+                                        scenario_.lidar, rng_);
   }
   ScopedTimer timer(timings_.mapping_ms);
   const mapping::VoxelChanges changes = belief_.Insert(scan);
@@ -388,6 +401,7 @@ void NavWorld::ApplyEvents() {
     }
   }
   detector_.NoteTrueChange(time_);
+  true_ranges_.clear();
 }
 
 core::Grid<uint8_t> NavWorld::TrueBlockedCells() const {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -156,6 +157,11 @@ class NavWorld {
   std::vector<std::pair<core::Cell, int>> cell_boxes_;
   mapping::WorldModel belief_;
   std::vector<BeliefCellChange> belief_log_;
+  // The lidar's true ranges by where it stood, since the truth last changed;
+  // cleared when it grows past kMaxKeptScanPlaces (a robot that never stands
+  // in the same place twice).
+  static constexpr size_t kMaxKeptScanPlaces = 4096;
+  std::map<std::pair<double, double>, mapping::TrueRanges> true_ranges_;
   mapping::ChangeDetector detector_;
   std::unique_ptr<mapping::GridAbstraction> abstraction_;
   std::unique_ptr<planning::OctreeCollisionChecker> checker_;

@@ -1,5 +1,6 @@
 #include "mapping/internal/scan_insertion.h"
 
+#include <cmath>
 #include <limits>
 
 namespace volohm::mapping::internal {
@@ -9,16 +10,78 @@ Eigen::Vector3d ToEigen(const octomap::point3d& p) {
   return {p.x(), p.y(), p.z()};
 }
 
+// OcTreeBaseImpl::computeRayKeys(origin, end, ray), step for step (its
+// warning aside), calling visit(key) for each key it would put in `ray`.
+template <class Visit>
+bool ForEachRayKey(const octomap::OcTree& tree, const octomap::point3d& origin,
+                   const octomap::point3d& end, Visit&& visit) {
+  octomap::OcTreeKey key_origin, key_end;
+  if (!tree.coordToKeyChecked(origin, key_origin) ||
+      !tree.coordToKeyChecked(end, key_end)) {
+    return false;
+  }
+  if (key_origin == key_end) return true;  // the same voxel: no free space
+  visit(key_origin);
+  octomap::point3d direction = end - origin;
+  const float length = static_cast<float>(direction.norm());
+  direction /= length;
+  const double resolution = tree.getResolution();
+  // OctoMap keeps step, tMax and tDelta in arrays indexed by axis; here they
+  // are one variable each (registers), with the same values.
+  struct Axis {
+    int step = 0;
+    double t_max = std::numeric_limits<double>::max();
+    double t_delta = std::numeric_limits<double>::max();
+  };
+  Axis axes[3];
+  for (unsigned i = 0; i < 3; ++i) {
+    Axis& a = axes[i];
+    a.step = direction(i) > 0.0 ? 1 : direction(i) < 0.0 ? -1 : 0;
+    if (a.step != 0) {
+      double border = tree.keyToCoord(key_origin[i]);
+      border += static_cast<float>(a.step * resolution * 0.5);
+      a.t_max = (border - origin(i)) / direction(i);
+      a.t_delta = resolution / std::fabs(direction(i));
+    }
+  }
+  double tx = axes[0].t_max, ty = axes[1].t_max, tz = axes[2].t_max;
+  const double dx = axes[0].t_delta, dy = axes[1].t_delta, dz = axes[2].t_delta;
+  const int sx = axes[0].step, sy = axes[1].step, sz = axes[2].step;
+  uint16_t kx = key_origin[0], ky = key_origin[1], kz = key_origin[2];
+  while (true) {
+    if (tx < ty) {
+      if (tx < tz) {
+        kx = static_cast<uint16_t>(kx + sx);
+        tx += dx;
+      } else {
+        kz = static_cast<uint16_t>(kz + sz);
+        tz += dz;
+      }
+    } else if (ty < tz) {
+      ky = static_cast<uint16_t>(ky + sy);
+      ty += dy;
+    } else {
+      kz = static_cast<uint16_t>(kz + sz);
+      tz += dz;
+    }
+    if (kx == key_end[0] && ky == key_end[1] && kz == key_end[2]) return true;
+    // Past the end by accumulated rounding: OctoMap stops too.
+    if (std::min(std::min(tx, ty), tz) > length) return true;
+    visit(octomap::OcTreeKey(kx, ky, kz));
+  }
+}
+
 }  // namespace
 
-void ScanInserter::Touch(const octomap::OcTreeKey& key, bool hit) {
-  VoxelMirror::Voxel& v = mirror_->At(key);
-  if (v.stamp != stamp_) {
-    v.stamp = stamp_;
-    v.hit = hit;
-    keys_.emplace_back(key, &v);
+void ScanInserter::File(const VoxelMirror::Slot& slot,
+                        const octomap::OcTreeKey& key, bool hit) {
+  if (slot.stamp() != stamp_) {
+    slot.stamp() = stamp_;
+    slot.flags() = hit ? slot.flags() | VoxelMirror::kHit
+                       : slot.flags() & ~VoxelMirror::kHit;
+    keys_.emplace_back(key, slot);
   } else if (hit) {
-    v.hit = true;  // an endpoint wins over another ray passing through
+    slot.flags() |= VoxelMirror::kHit;  // an endpoint wins over a pass
   }
 }
 
@@ -32,49 +95,52 @@ VoxelChanges ScanInserter::Insert(octomap::OcTree& tree,
   }
   ++stamp_;
   if (!mirror_) mirror_.emplace(tree);
-  if (!ray_) ray_ = std::make_unique<octomap::KeyRay>();
   keys_.clear();
+  const float hit_update = tree.getProbHitLog();
+  const float miss_update = tree.getProbMissLog();
+  const float clamp_max = tree.getClampingThresMaxLog();
+  // A ray passing through a voxel already clamped free changes nothing
+  // (OctoMap's early abort, without its search), whether or not this scan
+  // also hits it (which files it as a hit).
+  const bool miss_aborts = miss_update <= 0;
+  const auto pass = [&](const octomap::OcTreeKey& key) {
+    const VoxelMirror::Slot slot = mirror_->At(key);
+    if (miss_aborts && (slot.flags() & VoxelMirror::kClampedFree)) return;
+    File(slot, key, false);
+  };
   // The keys of OccupancyOcTreeBase::computeUpdate, in the same arithmetic.
   for (const octomap::point3d& p : cloud) {
     if (max_range < 0.0 || (p - origin).norm() <= max_range) {
-      if (tree.computeRayKeys(origin, p, *ray_)) {
-        for (const octomap::OcTreeKey& key : *ray_) Touch(key, false);
-      }
+      ForEachRayKey(tree, origin, p, pass);
       octomap::OcTreeKey key;
-      if (tree.coordToKeyChecked(p, key)) Touch(key, true);
+      if (tree.coordToKeyChecked(p, key)) File(mirror_->At(key), key, true);
     } else {
       const octomap::point3d direction = (p - origin).normalized();
-      const octomap::point3d end =
-          origin + direction * static_cast<float>(max_range);
-      if (tree.computeRayKeys(origin, end, *ray_)) {
-        for (const octomap::OcTreeKey& key : *ray_) Touch(key, false);
-      }
+      ForEachRayKey(tree, origin,
+                    origin + direction * static_cast<float>(max_range), pass);
     }
   }
 
-  const float hit_update = tree.getProbHitLog();
-  const float miss_update = tree.getProbMissLog();
   const float clamp_min = tree.getClampingThresMinLog();
-  const float clamp_max = tree.getClampingThresMaxLog();
   const float occupied_from = tree.getOccupancyThresLog();
   VoxelChanges changes;
-  for (const auto& [key, voxel] : keys_) {
-    VoxelMirror::Voxel& v = *voxel;
-    const float update = v.hit ? hit_update : miss_update;
+  for (const auto& [key, slot] : keys_) {
+    const uint8_t flags = slot.flags();
+    const bool was_known = flags & VoxelMirror::kKnown;
+    const float before = slot.log_odds();
+    const float update = (flags & VoxelMirror::kHit) ? hit_update : miss_update;
     // OccupancyOcTreeBase::updateNode's early abort.
-    if (v.known && ((update >= 0 && v.log_odds >= clamp_max) ||
-                    (update <= 0 && v.log_odds <= clamp_min))) {
+    if (was_known && ((update >= 0 && before >= clamp_max) ||
+                      (update <= 0 && before <= clamp_min))) {
       continue;
     }
     // The updated leaf, or the parent it was pruned into: the voxel's value
     // either way.
     const octomap::OcTreeNode* node =
         tree.updateNode(key, update, /*lazy_eval=*/false);
-    const bool was_known = v.known;
-    const bool was_occupied = v.log_odds >= occupied_from;
-    v.known = true;
-    v.log_odds = node->getLogOdds();
-    const bool occupied = v.log_odds >= occupied_from;
+    mirror_->Set(slot, node->getLogOdds());
+    const bool was_occupied = before >= occupied_from;
+    const bool occupied = slot.log_odds() >= occupied_from;
     if (!was_known) {
       (occupied ? changes.discovered : changes.newly_free)
           .push_back(ToEigen(tree.keyToCoord(key)));

@@ -1,12 +1,13 @@
 // OctoMap's insertPointCloud (OccupancyOcTreeBase::computeUpdate, then one
 // updateNode per distinct key, an endpoint's hit winning over another ray's
 // miss) with its change detection, built to leave the same tree and report the
-// same changes, faster: the keys are the same (OctoMap's computeRayKeys and
-// coordToKeyChecked), but they are de-duplicated by a stamp in a VoxelMirror
-// instead of two hash sets, OctoMap's early abort (a voxel already clamped the
-// update's way is left alone) is answered from the mirror instead of a search
-// from the root, and a voxel's state before and after its update is read from
-// the mirror instead of a hash map of changed keys and a search per change.
+// same changes, faster: the keys are the same (OctoMap's computeRayKeys walk,
+// replayed in its arithmetic, and coordToKeyChecked), but each is looked up
+// in a VoxelMirror as it is walked: a pass through a voxel already clamped
+// free is dropped at once (OctoMap's early abort, without a search from the
+// root), the rest are de-duplicated by a stamp instead of two hash sets, and
+// a voxel's state before and after its update is read from the mirror
+// instead of a hash map of changed keys and a search per change.
 // Each key is updated once per scan, so the order of the updates does not
 // change the tree (tests/mapping/scan_insertion_test.cc holds it to OctoMap's
 // own insertion). Internal to mapping/.
@@ -14,7 +15,6 @@
 
 #include <octomap/OcTree.h>
 
-#include <memory>
 #include <optional>
 #include <vector>
 
@@ -37,14 +37,14 @@ class ScanInserter {
   void Invalidate() { mirror_.reset(); }
 
  private:
-  // Files `key` for this scan: a hit, or a ray passing through.
-  void Touch(const octomap::OcTreeKey& key, bool hit);
+  // Files `key` for this scan, once: a hit, or a ray passing through.
+  void File(const VoxelMirror::Slot& slot, const octomap::OcTreeKey& key,
+            bool hit);
 
   std::optional<VoxelMirror> mirror_;
   uint32_t stamp_ = 0;
   // This scan's distinct keys, and their voxels.
-  std::vector<std::pair<octomap::OcTreeKey, VoxelMirror::Voxel*>> keys_;
-  std::unique_ptr<octomap::KeyRay> ray_;  // 600 KB: made at the first scan
+  std::vector<std::pair<octomap::OcTreeKey, VoxelMirror::Slot>> keys_;
 };
 
 }  // namespace volohm::mapping::internal

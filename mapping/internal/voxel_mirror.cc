@@ -2,7 +2,8 @@
 
 namespace volohm::mapping::internal {
 
-VoxelMirror::VoxelMirror(const octomap::OcTree& tree) {
+VoxelMirror::VoxelMirror(const octomap::OcTree& tree)
+    : clamp_min_(static_cast<float>(tree.getClampingThresMinLog())) {
   const unsigned depth = tree.getTreeDepth();
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
     // A leaf at depth d covers n = 2^(depth - d) keys a side: [k - n/2,
@@ -14,30 +15,26 @@ VoxelMirror::VoxelMirror(const octomap::OcTree& tree) {
     for (int i = 0; i < n; ++i) {
       for (int j = 0; j < n; ++j) {
         for (int k = 0; k < n; ++k) {
-          const octomap::OcTreeKey key(
-              static_cast<uint16_t>(centre[0] - lo + i),
-              static_cast<uint16_t>(centre[1] - lo + j),
-              static_cast<uint16_t>(centre[2] - lo + k));
-          Voxel& v = At(key);
-          v.known = true;
-          v.log_odds = value;
+          Set(At(octomap::OcTreeKey(static_cast<uint16_t>(centre[0] - lo + i),
+                                    static_cast<uint16_t>(centre[1] - lo + j),
+                                    static_cast<uint16_t>(centre[2] - lo + k))),
+              value);
         }
       }
     }
   }
 }
 
-void VoxelMirror::Find(uint64_t id) {
+VoxelMirror::Brick* VoxelMirror::Find(uint64_t id) {
   std::unique_ptr<Brick>& brick = bricks_[id];
   if (!brick) brick = std::make_unique<Brick>();
-  last_id_ = id;
-  last_ = brick.get();
+  return brick.get();
 }
 
 long VoxelMirror::CountKnown() const {
   long known = 0;
   for (const auto& [id, brick] : bricks_) {
-    for (const Voxel& v : brick->voxels) known += v.known;
+    for (const uint8_t flags : brick->flags) known += (flags & kKnown) != 0;
   }
   return known;
 }

@@ -1,9 +1,10 @@
 // A dense copy of an OctoMap tree's voxels at full resolution: whether each is
-// known and its log-odds, in bricks of 8^3 voxels found by hash (the last
-// brick is kept, and rays are coherent). OctoMap answers "what is this voxel"
-// by walking up to 16 levels from the root; the mirror answers in a lookup.
-// It is only as true as its owner keeps it: whoever changes the tree sets the
-// same values here, or drops the mirror. Internal to mapping/.
+// known, its log-odds and whether it is clamped free, in bricks of 8^3 voxels
+// found by hash (behind a small cache: rays are coherent). OctoMap answers
+// "what is this voxel" by walking up to 16 levels from the root; the mirror
+// answers in a lookup, usually from a byte of flags. It is only as true as its
+// owner keeps it: whoever changes the tree sets the same values here, or drops
+// the mirror. Internal to mapping/.
 #pragma once
 
 #include <octomap/OcTree.h>
@@ -16,47 +17,75 @@ namespace volohm::mapping::internal {
 
 class VoxelMirror {
  public:
-  struct Voxel {
-    float log_odds = 0;
-    // Scratch for one scan: the scan that last touched the voxel, and whether
-    // that scan hit it (else only passed through it).
-    uint32_t stamp = 0;
-    bool hit = false;
-    bool known = false;
+  static constexpr int kBits = 3;  // 8 voxels a side
+  static constexpr int kSide = 1 << kBits;
+  static constexpr int kVoxels = kSide * kSide * kSide;
+
+  enum Flags : uint8_t {
+    kKnown = 1,
+    kClampedFree = 2,  // at the tree's lower clamping threshold or below
+    kHit = 4,          // scratch for a scan: hit by it (else passed through)
+  };
+  // Structure of arrays: the flags a ray reads most are dense.
+  struct Brick {
+    uint8_t flags[kVoxels] = {};
+    uint32_t stamps[kVoxels] = {};  // scratch: the scan that last filed it
+    float log_odds[kVoxels] = {};
+  };
+  struct Slot {
+    Brick* brick;
+    unsigned index;
+    uint8_t& flags() const { return brick->flags[index]; }
+    uint32_t& stamp() const { return brick->stamps[index]; }
+    float log_odds() const { return brick->log_odds[index]; }
   };
 
   // Every known voxel of `tree`, a pruned leaf voxel by voxel.
   explicit VoxelMirror(const octomap::OcTree& tree);
 
-  // The voxel at `key`, unknown until set; the reference lives as long as
-  // the mirror.
-  Voxel& At(const octomap::OcTreeKey& key) {
-    const uint64_t id = BrickId(key);
-    if (id != last_id_) Find(id);
+  // The voxel at `key`, unknown until set; the slot lives as long as the
+  // mirror.
+  Slot At(const octomap::OcTreeKey& key) {
     constexpr unsigned kMask = kSide - 1;
-    return last_->voxels[(key[0] & kMask) | (key[1] & kMask) << kBits |
-                         (key[2] & kMask) << (2 * kBits)];
+    const unsigned index = (key[0] & kMask) | (key[1] & kMask) << kBits |
+                           (key[2] & kMask) << (2 * kBits);
+    const uint64_t id = BrickId(key);
+    CacheEntry& entry = cache_[CacheIndex(id)];
+    if (entry.id != id) entry = {id, Find(id)};
+    return {entry.brick, index};
+  }
+
+  // Makes the voxel known with `log_odds`.
+  void Set(const Slot& slot, float log_odds) {
+    slot.brick->log_odds[slot.index] = log_odds;
+    uint8_t& flags = slot.flags();
+    flags =
+        (flags & kHit) | kKnown | (log_odds <= clamp_min_ ? kClampedFree : 0);
   }
 
   // Known voxels in the mirror.
   long CountKnown() const;
 
  private:
-  static constexpr int kBits = 3;  // 8 voxels a side
-  static constexpr int kSide = 1 << kBits;
-  struct Brick {
-    Voxel voxels[kSide * kSide * kSide];
-  };
   static uint64_t BrickId(const octomap::OcTreeKey& key) {
     return uint64_t{key[0]} >> kBits | (uint64_t{key[1]} >> kBits) << 16 |
            (uint64_t{key[2]} >> kBits) << 32;
   }
-  // Makes brick `id` (created when new) the last one.
-  void Find(uint64_t id);
+  static constexpr int kCacheSize = 1024;
+  static unsigned CacheIndex(uint64_t id) {
+    return static_cast<unsigned>((id ^ (id >> 16) * 31 ^ (id >> 32) * 977) &
+                                 (kCacheSize - 1));
+  }
+  // Brick `id`, created when new.
+  Brick* Find(uint64_t id);
 
+  float clamp_min_;
   std::unordered_map<uint64_t, std::unique_ptr<Brick>> bricks_;
-  uint64_t last_id_ = ~uint64_t{0};
-  Brick* last_ = nullptr;
+  struct CacheEntry {
+    uint64_t id = ~uint64_t{0};
+    Brick* brick = nullptr;
+  };
+  CacheEntry cache_[kCacheSize];
 };
 
 }  // namespace volohm::mapping::internal

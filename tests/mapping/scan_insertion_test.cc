@@ -190,7 +190,7 @@ TEST(VoxelMirror, AgreesWithSearchOnEveryVoxelPrunedLeavesIncluded) {
   }
   ASSERT_LT(tree.getNumLeafNodes(), tree.calcNumNodes());  // some pruned
   internal::VoxelMirror mirror(tree);
-  long known = 0;
+  long known_voxels = 0;
   const octomap::OcTreeKey lo = tree.coordToKey(-1.2, -1.2, -1.2);
   const octomap::OcTreeKey hi = tree.coordToKey(2.2, 2.2, 2.2);
   for (int x = lo[0]; x <= hi[0]; ++x) {
@@ -198,16 +198,19 @@ TEST(VoxelMirror, AgreesWithSearchOnEveryVoxelPrunedLeavesIncluded) {
       for (int z = lo[2]; z <= hi[2]; ++z) {
         const octomap::OcTreeKey key(x, y, z);
         const octomap::OcTreeNode* node = tree.search(key);
-        const internal::VoxelMirror::Voxel& v = mirror.At(key);
-        ASSERT_EQ(v.known, node != nullptr) << x << " " << y << " " << z;
+        const internal::VoxelMirror::Slot v = mirror.At(key);
+        const bool known = v.flags() & internal::VoxelMirror::kKnown;
+        ASSERT_EQ(known, node != nullptr) << x << " " << y << " " << z;
         if (node != nullptr) {
-          ASSERT_EQ(v.log_odds, node->getLogOdds());
-          ++known;
+          ASSERT_EQ(v.log_odds(), node->getLogOdds());
+          ASSERT_EQ((v.flags() & internal::VoxelMirror::kClampedFree) != 0,
+                    node->getLogOdds() <= tree.getClampingThresMinLog());
+          ++known_voxels;
         }
       }
     }
   }
-  EXPECT_EQ(mirror.CountKnown(), known);
+  EXPECT_EQ(mirror.CountKnown(), known_voxels);
 }
 
 }  // namespace
