@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <thread>
 
 #include "apps/navigate_report.h"
 #include "apps/shared_flags.h"
@@ -38,6 +39,10 @@ struct NavigateFlags {
   bool print_scenario = false;
   bool dry_run = false;
   bool quiet = false;
+  // Controllers in parallel: the machine's cores (results do not depend on
+  // it).
+  int threads =
+      static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool force = false;
   // Flags given on the command line win over the config file.
   CLI::Option* seed_flag = nullptr;
@@ -90,7 +95,7 @@ void RunOne(const NavigateFlags& flags, const navigation::NavOptions& options,
   {
     core::Progress progress("navigate", options.ProgressUnits(), !flags.quiet);
     result = navigation::RunNavigation(
-        options, [&](long units) { progress.Tick(units); });
+        options, [&](long units) { progress.Tick(units); }, flags.threads);
   }
   std::cout << navigation::FormatNavigateReport(result);
   if (out.empty()) return;
@@ -216,6 +221,11 @@ std::function<int()> AddNavigateCommand(CLI::App& app) {
                 "check --scenario (and --config) and exit: print the world, "
                 "the true shortest routes before and after the events, and "
                 "the most a run can cost, from scans timed here");
+  cmd->add_option("--threads", flags->threads,
+                  "controllers run in parallel (results do not depend on "
+                  "it); default: the machine's cores")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", flags->quiet, "no progress line");
   return [flags] { return RunNavigate(*flags); };
 }

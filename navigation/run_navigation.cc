@@ -8,6 +8,7 @@
 
 #include "core/check.h"
 #include "core/memory_budget.h"
+#include "core/parallel.h"
 #include "core/split.h"
 #include "navigation/internal/controller_support.h"
 #include "navigation/learner_controller.h"
@@ -203,8 +204,11 @@ int NavOptions::EpisodeBudget() const {
 }
 
 NavResult RunNavigation(const NavOptions& options,
-                        const std::function<void(long)>& progress) {
+                        const std::function<void(long)>& progress,
+                        int threads) {
   options.Validate();
+  VOLOHM_THROW_UNLESS(threads >= 1,
+                      "threads = " << threads << " is invalid; expected >= 1");
   planning::SeedOmplProcess(options.seed);
   NavResult result;
   result.options = options;
@@ -219,26 +223,48 @@ NavResult RunNavigation(const NavOptions& options,
     result.goal_point = world.Centre(world.goal());
   }
   // One pre-trained learner per rule; every learner and hybrid recovers on
-  // a fork of its rule's.
-  std::map<std::string, LearnerController> pretrained;
-  for (const NavController& spec : options.controllers) {
-    std::unique_ptr<Controller> controller;
-    if (spec.kind == NavControllerKind::kPlanner) {
-      controller = std::make_unique<PlannerController>(options);
-    } else {
-      auto it = pretrained.find(spec.rule);
-      if (it == pretrained.end()) {
-        it = pretrained.try_emplace(spec.rule, options, spec.rule).first;
-        it->second.Pretrain(progress);
-      }
-      if (spec.kind == NavControllerKind::kHybrid) {
-        controller = std::make_unique<HybridController>(it->second);
-      } else {
-        controller = std::make_unique<LearnerController>(it->second);
-      }
+  // a fork of its rule's. First the planners' runs and the pre-training, in
+  // parallel, then the learners' and hybrids' runs.
+  const std::vector<NavController>& specs = options.controllers;
+  result.controllers.resize(specs.size());
+  std::vector<std::string> rules;
+  for (const NavController& spec : specs) {
+    if (spec.kind != NavControllerKind::kPlanner &&
+        std::find(rules.begin(), rules.end(), spec.rule) == rules.end()) {
+      rules.push_back(spec.rule);
     }
-    result.controllers.push_back(controller->Run(spec, progress));
   }
+  std::vector<int> planners, learners;
+  for (int i = 0; i < static_cast<int>(specs.size()); ++i) {
+    (specs[i].kind == NavControllerKind::kPlanner ? planners : learners)
+        .push_back(i);
+  }
+  std::vector<std::unique_ptr<LearnerController>> pretrained(rules.size());
+  const int first_stage = static_cast<int>(planners.size() + rules.size());
+  core::ParallelFor(first_stage, threads, [&](int task) {
+    if (task < static_cast<int>(planners.size())) {
+      const int i = planners[task];
+      result.controllers[i] =
+          PlannerController(options).Run(specs[i], progress);
+      return;
+    }
+    const size_t rule = task - planners.size();
+    pretrained[rule] =
+        std::make_unique<LearnerController>(options, rules[rule]);
+    pretrained[rule]->Pretrain(progress);
+  });
+  core::ParallelFor(static_cast<int>(learners.size()), threads, [&](int task) {
+    const int i = learners[task];
+    const size_t rule =
+        std::find(rules.begin(), rules.end(), specs[i].rule) - rules.begin();
+    std::unique_ptr<Controller> controller;
+    if (specs[i].kind == NavControllerKind::kHybrid) {
+      controller = std::make_unique<HybridController>(*pretrained[rule]);
+    } else {
+      controller = std::make_unique<LearnerController>(*pretrained[rule]);
+    }
+    result.controllers[i] = controller->Run(specs[i], progress);
+  });
   return result;
 }
 

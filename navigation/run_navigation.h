@@ -307,7 +307,12 @@ struct NavResult {
 // `progress(units)` reports work done, NavOptions::ProgressUnits() in all:
 // an episode is a unit; a phase that ends early (mastery, recovery) credits
 // the episodes it did not need; the planner's run counts as its budget.
+// The controllers run on up to `threads` threads (each on its own world, a
+// learner's and a hybrid's forked from their rule's pre-trained one), so the
+// results do not depend on it; `progress` must then be thread-safe
+// (core::Progress is).
 NavResult RunNavigation(const NavOptions& options,
-                        const std::function<void(long)>& progress = {});
+                        const std::function<void(long)>& progress = {},
+                        int threads = 1);
 
 }  // namespace volohm::navigation

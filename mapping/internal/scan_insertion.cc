@@ -48,6 +48,24 @@ bool ForEachRayKey(const octomap::OcTree& tree, const octomap::point3d& origin,
   const double dx = axes[0].t_delta, dy = axes[1].t_delta, dz = axes[2].t_delta;
   const int sx = axes[0].step, sy = axes[1].step, sz = axes[2].step;
   uint16_t kx = key_origin[0], ky = key_origin[1], kz = key_origin[2];
+  if (sz == 0) {
+    // A level ray (a planar lidar's): tz stays at the largest double, so
+    // OctoMap's choice is x when tx < ty, else y, and the least tMax is
+    // min(tx, ty).
+    const bool level_end = kz == key_end[2];
+    while (true) {
+      if (tx < ty) {
+        kx = static_cast<uint16_t>(kx + sx);
+        tx += dx;
+      } else {
+        ky = static_cast<uint16_t>(ky + sy);
+        ty += dy;
+      }
+      if (level_end && kx == key_end[0] && ky == key_end[1]) return true;
+      if (std::min(tx, ty) > length) return true;
+      visit(octomap::OcTreeKey(kx, ky, kz));
+    }
+  }
   while (true) {
     if (tx < ty) {
       if (tx < tz) {
