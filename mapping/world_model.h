@@ -31,6 +31,10 @@ inline constexpr double kMaxOctreeResolution = 1e3;
 // MemoryEstimates (tests/apps/hostile_input_test.cc) holds the estimates
 // above the peak.
 inline constexpr double kBytesPerOctreeVoxel = 96;
+// And what Insert's mirror of the voxels adds per voxel a scan filled, beside
+// the octree (mapping/internal/voxel_mirror.h; a copy of a model has none
+// until it is inserted into).
+inline constexpr double kBytesPerMirroredVoxel = 18;
 
 // OctoMap addresses 2^16 voxels per axis, centred on the origin: an octree of
 // this resolution holds coordinates in [-h, h) on every axis, h the half

@@ -318,7 +318,10 @@ std::optional<mapping::OmEvent> NavWorld::Scan() {
     // The truth's ranges from a place do not change until an event does:
     // kept (learners scan from cell centres, again and again); the noise is
     // drawn anew.
-    if (true_ranges_.size() >= kMaxKeptScanPlaces) true_ranges_.clear();
+    const long beams = scenario_.lidar.beams;
+    if (static_cast<long>(true_ranges_.size() + 1) * beams > kMaxKeptBeams) {
+      true_ranges_.clear();
+    }
     auto [kept, is_new] = true_ranges_.try_emplace({pose.x, pose.y});
     if (is_new) {
       kept->second =

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "core/check.h"
@@ -12,6 +13,7 @@
 #include "core/split.h"
 #include "navigation/internal/controller_support.h"
 #include "navigation/learner_controller.h"
+#include "navigation/nav_world.h"
 #include "navigation/planner_controller.h"
 #include "planning/ompl_planner.h"
 
@@ -106,9 +108,12 @@ void NavOptions::Validate() const {
   scenario.Validate();
   ValidateSettings();
   // What grows with the scenario: two agents per learner or hybrid (its
-  // pre-training and its recovering fork), and one belief per controller,
-  // filled over the map's whole height band (mapping::kBytesPerOctreeVoxel),
-  // three with keep_beliefs (the copies before and after the change).
+  // pre-training and its recovering fork), and the worlds alive at once (the
+  // controllers run in parallel): one per controller and one pre-trained per
+  // rule, each a belief filled over the map's whole height band
+  // (mapping::kBytesPerOctreeVoxel, and kBytesPerMirroredVoxel for its
+  // insertion) and the lidar ranges it keeps; with keep_beliefs, two copies
+  // of each controller's belief (before and after the change).
   const double states = static_cast<double>(scenario.rows) * scenario.cols;
   const int actions = scenario.eight_connected ? 8 : 4;
   // And what every run holds whatever its size (the planner's and the
@@ -116,17 +121,27 @@ void NavOptions::Validate() const {
   // measured, on frozenlake8x8 (tests/apps/hostile_input_test.cc).
   constexpr double kFixedBytes = 8 << 20;
   double bytes = kFixedBytes;
+  std::vector<std::string> rules;
   for (const NavController& c : controllers) {
-    if (c.learns()) {
-      bytes += 2 * learning::AgentTableBytes(c.rule, states, actions);
+    if (!c.learns()) continue;
+    bytes += 2 * learning::AgentTableBytes(c.rule, states, actions);
+    if (std::find(rules.begin(), rules.end(), c.rule) == rules.end()) {
+      rules.push_back(c.rule);
     }
   }
   const double side = scenario.cell_size / scenario.voxel_size;
   const double layers =
       std::max(1.0, (scenario.z_max - scenario.z_min) / scenario.voxel_size);
-  const int beliefs = keep_beliefs ? 3 : 1;
-  bytes += beliefs * controllers.size() * states * side * side * layers *
-           mapping::kBytesPerOctreeVoxel;
+  const double voxels = states * side * side * layers;
+  const double worlds = static_cast<double>(controllers.size() + rules.size());
+  const double kept_ranges =
+      std::min<double>(NavWorld::kMaxKeptBeams, states * scenario.lidar.beams);
+  bytes += worlds * (voxels * (mapping::kBytesPerOctreeVoxel +
+                               mapping::kBytesPerMirroredVoxel) +
+                     kept_ranges * sizeof(std::optional<double>));
+  if (keep_beliefs) {
+    bytes += 2.0 * controllers.size() * voxels * mapping::kBytesPerOctreeVoxel;
+  }
   std::ostringstream what;
   what << "scenario " << scenario.name << " (" << scenario.rows << " x "
        << scenario.cols << " cells, " << actions << " actions, "

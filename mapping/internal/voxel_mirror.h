@@ -1,10 +1,11 @@
 // A dense copy of an OctoMap tree's voxels at full resolution: whether each is
-// known, its log-odds and whether it is clamped free, in bricks of 8^3 voxels
-// found by hash (behind a small cache: rays are coherent). OctoMap answers
-// "what is this voxel" by walking up to 16 levels from the root; the mirror
-// answers in a lookup, usually from a byte of flags. It is only as true as its
-// owner keeps it: whoever changes the tree sets the same values here, or drops
-// the mirror. Internal to mapping/.
+// known, its log-odds and whether it is clamped free, in bricks of 16 x 16 x 2
+// voxels (flat: a level lidar fills one layer of a brick) found by hash (behind
+// a small cache: rays are coherent). OctoMap answers "what is this voxel" by
+// walking up to 16 levels from the root; the mirror answers in a lookup,
+// usually from a byte of flags. It is only as true as its owner keeps it:
+// whoever changes the tree sets the same values here, or drops the mirror.
+// Internal to mapping/.
 #pragma once
 
 #include <octomap/OcTree.h>
@@ -17,9 +18,12 @@ namespace volohm::mapping::internal {
 
 class VoxelMirror {
  public:
-  static constexpr int kBits = 3;  // 8 voxels a side
-  static constexpr int kSide = 1 << kBits;
-  static constexpr int kVoxels = kSide * kSide * kSide;
+  static constexpr int kBitsXY = 4;  // 16 voxels a side in x and y
+  static constexpr int kBitsZ = 1;   // 2 layers
+  static constexpr int kVoxels = 1 << (2 * kBitsXY + kBitsZ);
+  // A brick's bytes per voxel (kBytesPerMirroredVoxel counts two: a level
+  // scan fills half a brick).
+  static constexpr int kBytesPerVoxel = 1 + 4 + 4;
 
   enum Flags : uint8_t {
     kKnown = 1,
@@ -46,9 +50,10 @@ class VoxelMirror {
   // The voxel at `key`, unknown until set; the slot lives as long as the
   // mirror.
   Slot At(const octomap::OcTreeKey& key) {
-    constexpr unsigned kMask = kSide - 1;
-    const unsigned index = (key[0] & kMask) | (key[1] & kMask) << kBits |
-                           (key[2] & kMask) << (2 * kBits);
+    constexpr unsigned kMaskXY = (1u << kBitsXY) - 1;
+    constexpr unsigned kMaskZ = (1u << kBitsZ) - 1;
+    const unsigned index = (key[0] & kMaskXY) | (key[1] & kMaskXY) << kBitsXY |
+                           (key[2] & kMaskZ) << (2 * kBitsXY);
     const uint64_t id = BrickId(key);
     CacheEntry& entry = cache_[CacheIndex(id)];
     if (entry.id != id) entry = {id, Find(id)};
@@ -68,8 +73,8 @@ class VoxelMirror {
 
  private:
   static uint64_t BrickId(const octomap::OcTreeKey& key) {
-    return uint64_t{key[0]} >> kBits | (uint64_t{key[1]} >> kBits) << 16 |
-           (uint64_t{key[2]} >> kBits) << 32;
+    return uint64_t{key[0]} >> kBitsXY | (uint64_t{key[1]} >> kBitsXY) << 16 |
+           (uint64_t{key[2]} >> kBitsZ) << 32;
   }
   static constexpr int kCacheSize = 1024;
   static unsigned CacheIndex(uint64_t id) {
