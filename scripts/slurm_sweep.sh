@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# A `volohm compare` sweep as a Slurm job array: each array task runs its shard
+# of the run list into SWEEP_DIR/shardK. Submit it from the checkout:
+#
+#   sbatch --array=1-8 scripts/slurm_sweep.sh
+#   COMPARE_ARGS="--scenarios builtin:warehouse,builtin:blocking-maze --trials 8" \
+#     sbatch --array=1-4 --export=ALL scripts/slurm_sweep.sh
+#
+# then, once every task has finished, merge the shards:
+#
+#   build/bin/volohm compare --merge sweep/shard* --out sweep/all
+#
+# A task that failed (or was killed) is submitted again alone, saying how many
+# shards there are, and resumes where it stopped (every task runs with
+# --resume, which skips the runs its shard already holds):
+#
+#   SHARDS=8 sbatch --array=3 --export=ALL scripts/slurm_sweep.sh
+#
+# Settings (environment): VOLOHM, the binary (build/bin/volohm of the
+# checkout); SWEEP_DIR, where the shards go (sweep); COMPARE_ARGS, the sweep
+# ("--suite builtin --trials 20"); SHARDS, how many (the array's last index);
+# THREADS, runs in parallel within a task (the CPUs Slurm gave it). Set them
+# in sbatch's environment with --export=ALL (its --export=NAME=VALUE list
+# splits at commas); every task of a sweep must see the same settings.
+#SBATCH --job-name=volohm-sweep
+#SBATCH --cpus-per-task=1
+#SBATCH --output=slurm-%A_%a.out
+set -euo pipefail
+# Under sbatch the script runs from Slurm's spool: the checkout is where it
+# was submitted from.
+ROOT="${SLURM_SUBMIT_DIR:-$(cd "$(dirname "$0")/.." && pwd)}"
+VOLOHM="${VOLOHM:-$ROOT/build/bin/volohm}"
+SWEEP_DIR="${SWEEP_DIR:-$ROOT/sweep}"
+COMPARE_ARGS="${COMPARE_ARGS:---suite builtin --trials 20}"
+THREADS="${THREADS:-${SLURM_CPUS_PER_TASK:-1}}"
+if [ -z "${SLURM_ARRAY_TASK_ID:-}" ]; then
+  echo "slurm_sweep: not an array task; submit it with sbatch --array=1-N" >&2
+  exit 2
+fi
+SHARD="$SLURM_ARRAY_TASK_ID"
+COUNT="${SHARDS:-$SLURM_ARRAY_TASK_MAX}"
+# shellcheck disable=SC2086  # COMPARE_ARGS is a list of flags
+exec "$VOLOHM" compare $COMPARE_ARGS --threads "$THREADS" \
+  --shard "$SHARD/$COUNT" --out "$SWEEP_DIR/shard$SHARD" --resume --quiet
