@@ -36,6 +36,8 @@ const std::vector<std::pair<std::string, std::string>>& Descriptions() {
       {"BM_WorldModelInsert",
        "scan insertion into the world model (with change detection)"},
       {"BM_RawOctomapInsert", "the same scan into raw OctoMap"},
+      {"BM_Geb079TruthRays",
+       "level rays into geb079's truth octree (bitset:1 walks its bitset)"},
       {"BM_ChangeToEvent", "change-to-event latency (box appears to Om event)"},
       {"BM_AbstractionUpdateOneBox",
        "grid abstraction: incremental update for one box"},
@@ -75,6 +77,9 @@ const std::vector<Pair>& Pairs() {
        "volohm's step + update against the hand-inlined loop (time)"},
       {"BM_WorldModelInsert", "BM_RawOctomapInsert/change_detection:1",
        "world model against raw OctoMap with change detection (time)"},
+      {"BM_Geb079TruthRays/bitset:1", "BM_Geb079TruthRays/bitset:0",
+       "castRay's walk over the occupied-voxel bitset against OctoMap's "
+       "(time)"},
       {"BM_AbstractionUpdateOneBox/side_m:80",
        "BM_AbstractionRebuild/side_m:80",
        "incremental abstraction update against a rebuild, 80 m (time)"},

@@ -91,6 +91,40 @@ BENCHMARK(BM_RawOctomapInsert)
     ->ArgName("change_detection")
     ->Unit(benchmark::kMicrosecond);
 
+// A 720-beam level lidar's rays into geb079's truth octree (0.08 m) from 64
+// places in its corridor: OctoMap's castRay (arg 0), and the same walk over
+// the bitset of the occupied voxels (arg 1, WorldModel::IndexOccupiedVoxels);
+// items are rays.
+void BM_Geb079TruthRays(benchmark::State& state) {
+  static const mapping::WorldModel octree = mapping::WorldModel::Load(
+      std::string(VOLOHM_SHARED_DATA) + "/octomap/geb079.bt");
+  static const mapping::WorldModel indexed = [] {
+    mapping::WorldModel model = octree;
+    model.IndexOccupiedVoxels();
+    return model;
+  }();
+  const mapping::WorldModel& model = state.range(0) ? indexed : octree;
+  core::Rng rng(5);
+  std::vector<Eigen::Vector3d> origins(64);
+  for (auto& o : origins)
+    o = {rng.Uniform(-7, 30), rng.Uniform(-1.5, 1.5), 0.5};
+  long rays = 0, hits = 0;
+  for (auto _ : state) {
+    const Eigen::Vector3d& origin = origins[rays / 720 % origins.size()];
+    const double angle = 2 * M_PI * (rays % 720) / 720;
+    hits += model.CastRay(origin, {std::cos(angle), std::sin(angle), 0}, 8.0)
+                .has_value();
+    ++rays;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["hit_share"] = static_cast<double>(hits) / rays;
+}
+BENCHMARK(BM_Geb079TruthRays)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("bitset")
+    ->Unit(benchmark::kMicrosecond);
+
 // From the end of the insertion that confirms a new obstacle to its OmEvent:
 // the time of the ChangeDetector::Observe call that returns the event (manual
 // time), 1000-beam scans at 0.1 m.
