@@ -378,7 +378,9 @@ PolicyEntropyWindow::PolicyEntropyWindow(int num_states, int num_actions,
       window_episodes_(window_episodes),
       counts_(static_cast<size_t>(num_states) * num_actions, 0.0),
       state_counts_(num_states, 0.0),
-      episodes_(1) {
+      episodes_(1),
+      state_bits_(num_states, 0.0),
+      stale_(num_states, 1) {
   VOLOHM_THROW_UNLESS(num_states > 0 && num_actions > 0,
                       "policy entropy: needs states and actions, got "
                           << num_states << " x " << num_actions);
@@ -393,6 +395,7 @@ void PolicyEntropyWindow::Add(int state, int action) {
   const int pair = state * num_actions_ + action;
   counts_[pair] += 1;
   state_counts_[state] += 1;
+  stale_[state] = 1;
   total_ += 1;
   episodes_.back().push_back(pair);
 }
@@ -402,6 +405,7 @@ void PolicyEntropyWindow::EndEpisode() {
     for (const int pair : episodes_.front()) {
       counts_[pair] -= 1;
       state_counts_[pair / num_actions_] -= 1;
+      stale_[pair / num_actions_] = 1;
       total_ -= 1;
     }
     episodes_.pop_front();
@@ -412,18 +416,24 @@ void PolicyEntropyWindow::EndEpisode() {
 void PolicyEntropyWindow::Clear() {
   std::fill(counts_.begin(), counts_.end(), 0.0);
   std::fill(state_counts_.begin(), state_counts_.end(), 0.0);
+  std::fill(stale_.begin(), stale_.end(), 1);
   episodes_.assign(1, {});
   total_ = 0;
 }
 
-double PolicyEntropyWindow::Bits() const {
+double PolicyEntropyWindow::Bits() {
   if (total_ <= 0) return 0;
   double bits = 0;
-  std::vector<double> row(num_actions_);
+  std::vector<double> row;
   for (size_t s = 0; s < state_counts_.size(); ++s) {
     if (state_counts_[s] <= 0) continue;
-    std::copy_n(counts_.begin() + s * num_actions_, num_actions_, row.begin());
-    bits += state_counts_[s] / total_ * EntropyBits(row);
+    if (stale_[s]) {
+      row.assign(counts_.begin() + s * num_actions_,
+                 counts_.begin() + (s + 1) * num_actions_);
+      state_bits_[s] = EntropyBits(row);
+      stale_[s] = 0;
+    }
+    bits += state_counts_[s] / total_ * state_bits_[s];
   }
   return bits;
 }

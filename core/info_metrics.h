@@ -39,7 +39,9 @@ class PolicyEntropyWindow {
   // Forgets every episode (at an Om event, so that the post-event trace sees
   // post-event behaviour only).
   void Clear();
-  double Bits() const;
+  // Recomputes the entropy of the states whose counts changed since the last
+  // call only (a learner's episode touches few), hence not const.
+  double Bits();
 
  private:
   int num_actions_;
@@ -48,6 +50,10 @@ class PolicyEntropyWindow {
   std::vector<double> state_counts_;       // [state]
   std::deque<std::vector<int>> episodes_;  // pair indices, oldest first
   double total_ = 0;
+  // H(A | S = s) in bits as of the last Bits(), and whether s's counts have
+  // changed since.
+  std::vector<double> state_bits_;
+  std::vector<uint8_t> stale_;
 };
 
 enum class ToleranceRule {
