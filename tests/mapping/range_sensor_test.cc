@@ -70,5 +70,29 @@ TEST(RangeSensor, OptionsValidate) {
                   ::testing::HasSubstr("lidar.dropout = 1 is invalid")));
 }
 
+// A scan is its true ranges and then its noise: kept ranges give the scan
+// that casting again would, draw for draw.
+TEST(RangeSensor, TrueRangesThenNoiseAreTheScan) {
+  LidarOptions o;
+  o.beams = 90;
+  o.range_noise_sd = 0.05;
+  o.dropout = 0.2;
+  o.max_range = 5;
+  const Pose2 pose{0.5, -0.2, 0.3};
+  const TrueRanges ranges = LidarTrueRanges(Wall(), pose, 0.0, o);
+  ASSERT_EQ(ranges.size(), 90u);
+  core::Rng a(7), b(7);
+  const Scan cast = ScanLidar(Wall(), pose, 0.0, o, a);
+  const Scan kept = LidarScanFromRanges(ranges, pose, 0.0, o, b);
+  EXPECT_EQ(kept.hits, cast.hits);
+  EXPECT_EQ(kept.misses, cast.misses);
+  EXPECT_GT(kept.hits.size(), 0u);
+  EXPECT_GT(kept.misses.size(), 0u);
+  EXPECT_EQ(a.NextU64(), b.NextU64());  // the same draws, no more
+  EXPECT_THAT([&] { LidarScanFromRanges({}, pose, 0.0, o, b); },
+              ::testing::ThrowsMessage<core::InputError>(
+                  ::testing::HasSubstr("expected one per beam")));
+}
+
 }  // namespace
 }  // namespace volohm::mapping

@@ -8,6 +8,7 @@
 #include <iterator>
 
 #include "core/check.h"
+#include "core/rng.h"
 
 namespace volohm::mapping {
 namespace {
@@ -267,6 +268,43 @@ TEST(WorldModel, RejectsCorruptFilesNamingThem) {
   EXPECT_THAT(
       [&] { model.Save(TempPath("x.png")); },
       ThrowsMessage<core::InputError>(HasSubstr("expected .bt or .ot")));
+}
+
+// IndexOccupiedVoxels's bitset walks OctoMap's castRay: the same hits at the
+// same distances, level rays and slanted ones, from inside the building and
+// from beyond its box; and any change drops the index.
+TEST(WorldModel, OccupiedVoxelIndexCastsOctomapsRays) {
+  const WorldModel octree =
+      WorldModel::Load(std::string(VOLOHM_SHARED_DATA) + "/octomap/geb079.bt");
+  WorldModel indexed = octree;
+  ASSERT_TRUE(indexed.IndexOccupiedVoxels());
+  core::Rng rng(9);
+  long hits = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Eigen::Vector3d origin(rng.Uniform(-12, 40), rng.Uniform(-6, 6),
+                                 rng.Uniform(-1, 4));
+    Eigen::Vector3d direction(rng.Uniform(-1, 1), rng.Uniform(-1, 1),
+                              i % 2 ? 0.0 : rng.Uniform(-0.3, 0.3));
+    direction.normalize();
+    const double range = rng.Uniform(0.5, 12);
+    const auto expected = octree.CastRay(origin, direction, range);
+    const auto found = indexed.CastRay(origin, direction, range);
+    ASSERT_EQ(found.has_value(), expected.has_value()) << "ray " << i;
+    if (found) {
+      ASSERT_EQ(*found, *expected) << "ray " << i;
+      ++hits;
+    }
+  }
+  EXPECT_GT(hits, 5000);
+  // A box filled across a free ray: the index is dropped, the ray sees it.
+  const Eigen::Vector3d origin(0, 0, 0.5), east(1, 0, 0);
+  const auto before = indexed.CastRay(origin, east, 20);
+  ASSERT_TRUE(!before || *before > 1.0);
+  indexed.FillBox({{0.8, -0.3, 0.2}, {1.2, 0.3, 0.9}},
+                  WorldModel::Fill::kOccupied);
+  const auto after = indexed.CastRay(origin, east, 20);
+  ASSERT_TRUE(after.has_value());
+  EXPECT_LT(*after, 1.0);
 }
 
 }  // namespace

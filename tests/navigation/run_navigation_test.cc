@@ -343,5 +343,37 @@ TEST(NavOptions, RefusesAnUnboundedPlanner) {
   EXPECT_THROW(options.ValidateSettings(), core::InputError);
 }
 
+// Controllers on two threads: every result as on one (each has its own world;
+// learners and hybrids fork their rule's pre-trained one).
+TEST(RunNavigation, ThreadsDoNotChangeTheResults) {
+  NavOptions options;
+  options.scenario = BuiltinScenario("frozenlake4x4", kData);
+  options.controllers = ParseNavControllers("planner,hybrid,learner,fixed");
+  options.seed = 3;
+  options.episodes = 40;
+  const NavResult one = RunNavigation(options, {}, 1);
+  const NavResult two = RunNavigation(options, {}, 2);
+  ASSERT_EQ(one.controllers.size(), two.controllers.size());
+  for (size_t i = 0; i < one.controllers.size(); ++i) {
+    const auto& x = one.controllers[i];
+    const auto& y = two.controllers[i];
+    EXPECT_EQ(x.controller.name, y.controller.name);
+    EXPECT_EQ(x.pre_episodes, y.pre_episodes);
+    EXPECT_EQ(x.recovery_episodes, y.recovery_episodes);
+    EXPECT_EQ(x.recovery_time, y.recovery_time);
+    ASSERT_EQ(x.trajectory.size(), y.trajectory.size());
+    for (size_t k = 0; k < x.trajectory.size(); ++k) {
+      EXPECT_EQ(x.trajectory[k].position, y.trajectory[k].position);
+    }
+    ASSERT_EQ(x.episodes.size(), y.episodes.size());
+    for (size_t k = 0; k < x.episodes.size(); ++k) {
+      EXPECT_EQ(x.episodes[k].episode_return, y.episodes[k].episode_return);
+    }
+  }
+  EXPECT_THAT([&] { RunNavigation(options, {}, 0); },
+              ::testing::ThrowsMessage<core::InputError>(
+                  ::testing::HasSubstr("threads = 0 is invalid")));
+}
+
 }  // namespace
 }  // namespace volohm::navigation
