@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/check.h"
+#include "mapping/internal/box_grid.h"
 #include "mapping/world_model.h"
 
 namespace volohm::mapping {
@@ -52,6 +53,24 @@ GroundTruthWorld GroundTruthWorld::FromGrid(const core::Grid<uint8_t>& blocked,
   return world;
 }
 
+GroundTruthWorld::GroundTruthWorld()
+    : grid_(std::make_unique<internal::BoxGrid>()) {}
+GroundTruthWorld::~GroundTruthWorld() = default;
+GroundTruthWorld::GroundTruthWorld(const GroundTruthWorld& other)
+    : boxes_(other.boxes_),
+      grid_(std::make_unique<internal::BoxGrid>(*other.grid_)),
+      floor_z_(other.floor_z_),
+      octree_(other.octree_),
+      goal_(other.goal_),
+      pending_(other.pending_) {}
+GroundTruthWorld& GroundTruthWorld::operator=(const GroundTruthWorld& other) {
+  if (this != &other) *this = GroundTruthWorld(other);
+  return *this;
+}
+GroundTruthWorld::GroundTruthWorld(GroundTruthWorld&&) noexcept = default;
+GroundTruthWorld& GroundTruthWorld::operator=(GroundTruthWorld&&) noexcept =
+    default;
+
 int GroundTruthWorld::AddBox(const Box& box) {
   VOLOHM_THROW_UNLESS(
       box.min.allFinite() && box.max.allFinite() &&
@@ -61,7 +80,7 @@ int GroundTruthWorld::AddBox(const Box& box) {
                  "axis");
   boxes_.push_back({box, true});
   const int id = static_cast<int>(boxes_.size()) - 1;
-  grid_.Add(id, box.min.head<2>(), box.max.head<2>());
+  grid_->Add(id, box.min.head<2>(), box.max.head<2>());
   return id;
 }
 
@@ -104,17 +123,17 @@ std::optional<double> GroundTruthWorld::CastRay(
     const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
     double max_range) const {
   double best = std::numeric_limits<double>::infinity();
-  grid_.Along(origin, direction, max_range,
-              [&](const std::vector<int>& ids, double t_exit) {
-                for (const int id : ids) {
-                  if (!boxes_[id].present) continue;
-                  if (const auto t = RayBoxEntry(boxes_[id].box, origin,
-                                                 direction, max_range)) {
-                    best = std::min(best, *t);
-                  }
-                }
-                return best <= t_exit;  // no box beyond is entered sooner
-              });
+  grid_->Along(origin, direction, max_range,
+               [&](const std::vector<int>& ids, double t_exit) {
+                 for (const int id : ids) {
+                   if (!boxes_[id].present) continue;
+                   if (const auto t = RayBoxEntry(boxes_[id].box, origin,
+                                                  direction, max_range)) {
+                     best = std::min(best, *t);
+                   }
+                 }
+                 return best <= t_exit;  // no box beyond is entered sooner
+               });
   if (floor_z_ && direction.z() < -1e-15) {
     const double t = (*floor_z_ - origin.z()) / direction.z();
     if (t >= 0) best = std::min(best, t);
@@ -151,7 +170,7 @@ bool GroundTruthWorld::Collides(const Eigen::Vector2d& xy, double radius,
                                 double z_min, double z_max) const {
   bool hit = false;
   const Eigen::Vector2d reach = Eigen::Vector2d::Constant(radius);
-  grid_.Overlapping(xy - reach, xy + reach, [&](int id) {
+  grid_->Overlapping(xy - reach, xy + reach, [&](int id) {
     const Entry& e = boxes_[id];
     if (hit || !e.present || e.box.max.z() < z_min || e.box.min.z() > z_max) {
       return;

@@ -10,11 +10,13 @@
 #include <vector>
 
 #include "core/grid.h"
-#include "mapping/internal/box_grid.h"
 
 namespace volohm::mapping {
 
 class WorldModel;
+namespace internal {
+class BoxGrid;
+}
 
 struct Box {
   Eigen::Vector3d min = Eigen::Vector3d::Zero();
@@ -51,7 +53,12 @@ struct WorldChange {
 
 class GroundTruthWorld {
  public:
-  GroundTruthWorld() = default;
+  GroundTruthWorld();
+  ~GroundTruthWorld();
+  GroundTruthWorld(const GroundTruthWorld& other);
+  GroundTruthWorld& operator=(const GroundTruthWorld& other);
+  GroundTruthWorld(GroundTruthWorld&&) noexcept;
+  GroundTruthWorld& operator=(GroundTruthWorld&&) noexcept;
 
   // One box per horizontal run of blocked cells in each row (fewer boxes, same
   // shape).
@@ -109,7 +116,8 @@ class GroundTruthWorld {
     bool present = true;
   };
   std::vector<Entry> boxes_;
-  internal::BoxGrid grid_;  // of every box ever added, by id
+  // Every box ever added, by id, filed over the plane (a copy is a copy).
+  std::unique_ptr<internal::BoxGrid> grid_;
   std::optional<double> floor_z_;
   std::shared_ptr<const WorldModel> octree_;
   Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();

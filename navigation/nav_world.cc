@@ -319,7 +319,8 @@ std::optional<mapping::OmEvent> NavWorld::Scan() {
     // kept (learners scan from cell centres, again and again); the noise is
     // drawn anew.
     const long beams = scenario_.lidar.beams;
-    if (static_cast<long>(true_ranges_.size() + 1) * beams > kMaxKeptBeams) {
+    const long places = static_cast<long>(true_ranges_.size()) + 1;
+    if (places * beams > kMaxKeptBeams || places > kMaxKeptPlaces) {
       true_ranges_.clear();
     }
     auto [kept, is_new] = true_ranges_.try_emplace({pose.x, pose.y});

@@ -44,8 +44,10 @@ struct BeliefCellChange {
 class NavWorld {
  public:
   // The most lidar ranges a world keeps (16 bytes each), for the places it
-  // scans from again.
+  // scans from again, and the most places (a map node each).
   static constexpr long kMaxKeptBeams = 1 << 20;
+  static constexpr long kMaxKeptPlaces = 1 << 14;
+  static constexpr long kBytesPerKeptPlace = 128;
 
   // The belief starts empty: the robot knows only what it will scan.
   NavWorld(const NavScenario& scenario, uint64_t seed);
@@ -162,8 +164,8 @@ class NavWorld {
   mapping::WorldModel belief_;
   std::vector<BeliefCellChange> belief_log_;
   // The lidar's true ranges by where it stood, since the truth last changed;
-  // cleared when it would hold more than kMaxKeptBeams (a robot that never
-  // stands in the same place twice).
+  // cleared when it would hold more than kMaxKeptBeams or kMaxKeptPlaces (a
+  // robot that never stands in the same place twice).
   std::map<std::pair<double, double>, mapping::TrueRanges> true_ranges_;
   mapping::ChangeDetector detector_;
   std::unique_ptr<mapping::GridAbstraction> abstraction_;

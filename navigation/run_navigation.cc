@@ -134,11 +134,14 @@ void NavOptions::Validate() const {
       std::max(1.0, (scenario.z_max - scenario.z_min) / scenario.voxel_size);
   const double voxels = states * side * side * layers;
   const double worlds = static_cast<double>(controllers.size() + rules.size());
-  const double kept_ranges =
-      std::min<double>(NavWorld::kMaxKeptBeams, states * scenario.lidar.beams);
+  const double beams = scenario.lidar.beams;
+  const double kept_places =
+      std::min(static_cast<double>(NavWorld::kMaxKeptPlaces),
+               NavWorld::kMaxKeptBeams / beams);
   bytes += worlds * (voxels * (mapping::kBytesPerOctreeVoxel +
                                mapping::kBytesPerMirroredVoxel) +
-                     kept_ranges * sizeof(std::optional<double>));
+                     kept_places * (beams * sizeof(std::optional<double>) +
+                                    NavWorld::kBytesPerKeptPlace));
   if (keep_beliefs) {
     bytes += 2.0 * controllers.size() * voxels * mapping::kBytesPerOctreeVoxel;
   }
@@ -253,6 +256,15 @@ NavResult RunNavigation(const NavOptions& options,
   for (int i = 0; i < static_cast<int>(specs.size()); ++i) {
     (specs[i].kind == NavControllerKind::kPlanner ? planners : learners)
         .push_back(i);
+  }
+  // OMPL planners that are repeatable in a sequential run only (their
+  // samplers draw from OMPL's process-wide seed stream in creation order)
+  // keep the run on one thread, so that its results stay its own.
+  for (const int i : planners) {
+    if (!planning::IsGridPlanner(specs[i].planner) &&
+        !planning::IsRepeatable(specs[i].planner)) {
+      threads = 1;
+    }
   }
   std::vector<std::unique_ptr<LearnerController>> pretrained(rules.size());
   const int first_stage = static_cast<int>(planners.size() + rules.size());

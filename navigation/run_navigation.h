@@ -309,8 +309,10 @@ struct NavResult {
 // the episodes it did not need; the planner's run counts as its budget.
 // The controllers run on up to `threads` threads (each on its own world, a
 // learner's and a hybrid's forked from their rule's pre-trained one), so the
-// results do not depend on it; `progress` must then be thread-safe
-// (core::Progress is).
+// results do not depend on it, as long as the planners' iteration budget
+// binds before their time-limit guard; a run with an OMPL planner that is
+// repeatable in a sequential run only (planning::IsRepeatable) stays on one
+// thread. `progress` must be thread-safe (core::Progress is).
 NavResult RunNavigation(const NavOptions& options,
                         const std::function<void(long)>& progress = {},
                         int threads = 1);

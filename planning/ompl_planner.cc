@@ -23,11 +23,6 @@ using internal::SeededSimplifier;
 using internal::SeedStream;
 using internal::XyOf;
 
-// See the class comment.
-bool IsRepeatable(PlannerKind kind) {
-  return kind == PlannerKind::kRrtConnect || kind == PlannerKind::kRrtStar;
-}
-
 std::vector<Eigen::Vector2d> Waypoints(const og::PathGeometric& path,
                                        StateSpaceKind kind) {
   std::vector<Eigen::Vector2d> points;
@@ -95,6 +90,10 @@ void OmplPlannerOptions::Validate() const {
   VOLOHM_THROW_UNLESS(
       range >= 0 && std::isfinite(range),
       "planner range = " << range << " m, expected >= 0 (0: default)");
+}
+
+bool IsRepeatable(PlannerKind kind) {
+  return kind == PlannerKind::kRrtConnect || kind == PlannerKind::kRrtStar;
 }
 
 void SeedOmplProcess(uint64_t seed) {

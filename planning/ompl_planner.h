@@ -52,6 +52,8 @@ void SeedOmplProcess(uint64_t seed);
 // for InformedRRT* and BIT* (their informed samplers keep generators that no
 // subclass reaches, seeded from OMPL's process-wide stream in creation order:
 // repeatable in a sequential run only).
+bool IsRepeatable(PlannerKind kind);
+
 class OmplPlanner : public Planner {
  public:
   // Borrows `checker`, which must outlive the planner.

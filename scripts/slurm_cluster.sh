@@ -9,7 +9,8 @@
 #   scripts/slurm_cluster.sh stop DIR    stops them
 #
 # Needs root (slurmd runs jobs as their user) and Debian's slurm-wlm and munge
-# (installed when missing). The node offers this machine's CPUs and memory.
+# (installed when missing). The node offers this machine's CPUs and memory;
+# the daemons listen on SLURM_PORT and the next port (16817, 16818).
 set -euo pipefail
 MODE="${1:-}"
 DIR="${2:-}"
@@ -21,9 +22,24 @@ DIR="$(mkdir -p "$DIR" && cd "$DIR" && pwd)"
 CONF="$DIR/slurm.conf"
 
 stop() {
+  # Jobs first (slurmd's end does not end them), then the daemons; each is
+  # waited for, so that nothing writes into DIR afterwards.
+  if [ -f "$CONF" ] && [ -f "$DIR/slurmctld.pid" ]; then
+    SLURM_CONF="$CONF" scancel --full --quiet --user="$(id -un)" 2>/dev/null || true
+    for _ in $(seq 20); do
+      [ -z "$(SLURM_CONF="$CONF" squeue -h -o %i 2>/dev/null)" ] && break
+      sleep 0.5
+    done
+  fi
   for daemon in slurmd slurmctld munged; do
     if [ -f "$DIR/$daemon.pid" ]; then
-      kill "$(cat "$DIR/$daemon.pid")" 2>/dev/null || true
+      pid="$(cat "$DIR/$daemon.pid")"
+      kill "$pid" 2>/dev/null || true
+      for _ in $(seq 40); do
+        kill -0 "$pid" 2>/dev/null || break
+        sleep 0.25
+      done
+      kill -9 "$pid" 2>/dev/null || true
       rm -f "$DIR/$daemon.pid"
     fi
   done
@@ -42,9 +58,13 @@ fi
 for pkg in slurm-wlm munge; do
   if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
     echo "slurm_cluster: installing slurm-wlm and munge" >&2
-    DEBIAN_FRONTEND=noninteractive apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
-      slurm-wlm munge >&2
+    if ! { DEBIAN_FRONTEND=noninteractive apt-get update -qq &&
+      DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+        --no-install-recommends slurm-wlm munge >&2; }; then
+      echo "slurm_cluster: cannot install slurm-wlm and munge (apt-get failed);" \
+        "install them, then start again" >&2
+      exit 1
+    fi
     break
   fi
 done
@@ -62,6 +82,9 @@ munged --force --socket="$SOCKET" --key-file="$DIR/munge/munge.key" \
   --seed-file="$DIR/munge/munged.seed"
 
 HOST="$(hostname -s)"
+# SLURM_PORT (16817) and the next one: another cluster on this machine
+# needs others.
+PORT="${SLURM_PORT:-16817}"
 # slurmd -C prints this node's line (CPUs, boards, sockets, cores, memory).
 NODE="$(slurmd -C | head -1)"
 cat > "$CONF" <<EOF
@@ -74,8 +97,8 @@ AuthInfo=socket=$SOCKET
 CredType=cred/munge
 SlurmUser=root
 SlurmdUser=root
-SlurmctldPort=16817
-SlurmdPort=16818
+SlurmctldPort=$PORT
+SlurmdPort=$((PORT + 1))
 StateSaveLocation=$DIR/state
 SlurmdSpoolDir=$DIR/spool
 SlurmctldPidFile=$DIR/slurmctld.pid

@@ -38,6 +38,11 @@ if [ -z "${SLURM_ARRAY_TASK_ID:-}" ]; then
   exit 2
 fi
 SHARD="$SLURM_ARRAY_TASK_ID"
+if [ -z "${SHARDS:-}" ] && [ "${SLURM_ARRAY_TASK_COUNT:-1}" -le 1 ]; then
+  echo "slurm_sweep: a lone task (--array=$SHARD) needs SHARDS, the sweep's" \
+    "number of shards (SHARDS=8 sbatch --array=$SHARD --export=ALL ...)" >&2
+  exit 2
+fi
 COUNT="${SHARDS:-$SLURM_ARRAY_TASK_MAX}"
 # shellcheck disable=SC2086  # COMPARE_ARGS is a list of flags
 exec "$VOLOHM" compare $COMPARE_ARGS --threads "$THREADS" \

@@ -103,6 +103,11 @@ RunStore::RunStore(const std::string& dir, const CompareManifest& manifest,
                               << "); --resume continues the same suite, "
                                  "scenarios, controllers, trials, seed and "
                                  "episodes");
+      VOLOHM_THROW_UNLESS(old.shard == manifest.shard,
+                          dir << " holds shard " << old.shard
+                              << " of this sweep, not " << manifest.shard
+                              << "; --resume continues the same shard (--shard "
+                              << old.shard << ")");
     } else {
       VOLOHM_THROW_UNLESS(finished_.empty(),
                           runs_path << " holds runs but " << manifest_path

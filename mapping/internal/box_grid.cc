@@ -43,7 +43,11 @@ void BoxGrid::Rebuild(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
       (extent - (hi - lo)) / 2 + Eigen::Vector2d::Constant(0.5);
   origin_ = lo - margin;
   const Eigen::Vector2d span = hi + margin - origin_;
-  bucket_ = std::max(1.0, std::sqrt(span.x() * span.y() / kMaxBuckets));
+  // At least a metre, and few enough buckets in all and on either axis (the
+  // square roots keep a vast world's area from overflowing).
+  bucket_ = std::max(
+      {1.0, std::sqrt(span.x()) * std::sqrt(span.y()) / std::sqrt(kMaxBuckets),
+       span.x() / kMaxBuckets, span.y() / kMaxBuckets});
   cols_ = static_cast<int>(std::ceil(span.x() / bucket_));
   rows_ = static_cast<int>(std::ceil(span.y() / bucket_));
   buckets_.assign(static_cast<size_t>(cols_) * rows_, {});

@@ -98,6 +98,13 @@ TEST_F(CompareCli, TwoShardsMergeIntoTheUnshardedSummary) {
       Volohm("compare --merge " + a + " " + b + " --out " + m);
   ASSERT_EQ(merge.exit_code, 0) << merge.output;
   EXPECT_EQ(Summary(m), Summary(*reference_));
+  // Resuming a shard's directory as another shard would compute runs that
+  // shard does not hold: refused, naming the shard it holds.
+  const CommandRun wrong = Volohm(kSweep + " --shard 2/2 --resume --out " + a);
+  EXPECT_EQ(wrong.exit_code, 2);
+  EXPECT_THAT(wrong.output,
+              HasSubstr("holds shard 1/2 of this sweep, not 2/2; --resume "
+                        "continues the same shard (--shard 1/2)"));
   for (const auto& d : {a, b, m}) std::filesystem::remove_all(d);
 }
 
