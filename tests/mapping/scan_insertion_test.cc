@@ -6,6 +6,7 @@
 
 #include <set>
 #include <sstream>
+#include <string>
 #include <tuple>
 
 #include "core/rng.h"
@@ -115,6 +116,21 @@ Scan RandomScan(const GroundTruthWorld& world, core::Rng& rng, int i) {
   return ScanLidar(world, pose, 0.0, lidar, rng);
 }
 
+// Inserts one scan into `model` and `reference` and checks that both report
+// the same changes and, when `compare_trees` (the whole text is slow to
+// write), hold the same tree. Returns the voxels that changed state.
+long InsertBoth(WorldModel& model, Reference& reference, const Scan& scan,
+                bool compare_trees) {
+  const VoxelChanges changes = model.Insert(scan);
+  reference.Insert(scan);
+  EXPECT_EQ(ModelChanges(model.octree(), changes),
+            OctomapChanges(reference.tree()));
+  if (compare_trees) {
+    EXPECT_EQ(Serialized(model.octree()), Serialized(reference.tree()));
+  }
+  return static_cast<long>(changes.occupied.size() + changes.freed.size());
+}
+
 TEST(ScanInsertion, LeavesOctomapsTreeAndReportsItsChanges) {
   core::Rng rng(7);
   GroundTruthWorld world = ClutteredRoom(rng);
@@ -124,19 +140,11 @@ TEST(ScanInsertion, LeavesOctomapsTreeAndReportsItsChanges) {
   Reference reference(model.octree());
   long changed = 0;
   for (int i = 0; i < 60; ++i) {
+    SCOPED_TRACE("scan " + std::to_string(i));
     if (i == 30) world.AddBox({{5, 5, 0}, {6, 6, 1}});  // something changes
-    const Scan scan = RandomScan(world, rng, i);
-    const VoxelChanges changes = model.Insert(scan);
-    reference.Insert(scan);
-    ASSERT_EQ(ModelChanges(model.octree(), changes),
-              OctomapChanges(reference.tree()))
-        << "scan " << i;
-    if (i % 10 == 9) {  // the tree itself (its whole text is slow to write)
-      ASSERT_EQ(Serialized(model.octree()), Serialized(reference.tree()))
-          << "scan " << i;
-    }
-    changed +=
-        static_cast<long>(changes.occupied.size() + changes.freed.size());
+    changed += InsertBoth(model, reference, RandomScan(world, rng, i),
+                          /*compare_trees=*/i % 10 == 9);
+    if (::testing::Test::HasFailure()) return;
   }
   EXPECT_GT(changed, 0);  // the comparison covered real changes
 }
@@ -150,15 +158,9 @@ TEST(ScanInsertion, FollowsTheTreeAfterForgetAndFill) {
   // insertions must see it.
   const auto insert_and_compare = [&](int scans) {
     Reference reference(model.octree());
-    for (int i = 0; i < scans; ++i) {
-      const Scan scan = RandomScan(world, rng, i);
-      const VoxelChanges changes = model.Insert(scan);
-      reference.Insert(scan);
-      ASSERT_EQ(ModelChanges(model.octree(), changes),
-                OctomapChanges(reference.tree()))
-          << "scan " << i;
-      ASSERT_EQ(Serialized(model.octree()), Serialized(reference.tree()))
-          << "scan " << i;
+    for (int i = 0; i < scans && !::testing::Test::HasFailure(); ++i) {
+      SCOPED_TRACE("scan " + std::to_string(i));
+      InsertBoth(model, reference, RandomScan(world, rng, i), true);
     }
   };
   model.Forget({{2, 2, -1}, {8, 8, 3}});

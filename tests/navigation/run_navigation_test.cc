@@ -270,12 +270,15 @@ TEST(RunNavigation, NotificationLevelsDecideWhetherTheMapsEventSpikesEpsilon) {
             learning::VolitionalTrigger::kOmEvent);
 }
 
-TEST(RunNavigation, TheSameSeedGivesTheSameRun) {
-  const NavResult a = Navigate("frozenlake4x4", "learner,hybrid", 8);
-  const NavResult b = Navigate("frozenlake4x4", "learner,hybrid", 8);
+// Every controller of `a` ran as its namesake in `b`: the same episodes,
+// recovery and path.
+void ExpectSameRuns(const NavResult& a, const NavResult& b) {
+  ASSERT_EQ(a.controllers.size(), b.controllers.size());
   for (size_t i = 0; i < a.controllers.size(); ++i) {
     const auto& x = a.controllers[i];
     const auto& y = b.controllers[i];
+    SCOPED_TRACE(x.controller.name);
+    EXPECT_EQ(x.controller.name, y.controller.name);
     EXPECT_EQ(x.pre_episodes, y.pre_episodes);
     EXPECT_EQ(x.recovery_episodes, y.recovery_episodes);
     EXPECT_EQ(x.recovery_time, y.recovery_time);
@@ -284,7 +287,16 @@ TEST(RunNavigation, TheSameSeedGivesTheSameRun) {
       EXPECT_EQ(x.episodes[k].episode_return, y.episodes[k].episode_return);
       EXPECT_EQ(x.episodes[k].steps, y.episodes[k].steps);
     }
+    ASSERT_EQ(x.trajectory.size(), y.trajectory.size());
+    for (size_t k = 0; k < x.trajectory.size(); ++k) {
+      EXPECT_EQ(x.trajectory[k].position, y.trajectory[k].position);
+    }
   }
+}
+
+TEST(RunNavigation, TheSameSeedGivesTheSameRun) {
+  ExpectSameRuns(Navigate("frozenlake4x4", "learner,hybrid", 8),
+                 Navigate("frozenlake4x4", "learner,hybrid", 8));
 }
 
 // The event walls the goal in: nobody can recover, and every controller says
@@ -351,25 +363,7 @@ TEST(RunNavigation, ThreadsDoNotChangeTheResults) {
   options.controllers = ParseNavControllers("planner,hybrid,learner,fixed");
   options.seed = 3;
   options.episodes = 40;
-  const NavResult one = RunNavigation(options, {}, 1);
-  const NavResult two = RunNavigation(options, {}, 2);
-  ASSERT_EQ(one.controllers.size(), two.controllers.size());
-  for (size_t i = 0; i < one.controllers.size(); ++i) {
-    const auto& x = one.controllers[i];
-    const auto& y = two.controllers[i];
-    EXPECT_EQ(x.controller.name, y.controller.name);
-    EXPECT_EQ(x.pre_episodes, y.pre_episodes);
-    EXPECT_EQ(x.recovery_episodes, y.recovery_episodes);
-    EXPECT_EQ(x.recovery_time, y.recovery_time);
-    ASSERT_EQ(x.trajectory.size(), y.trajectory.size());
-    for (size_t k = 0; k < x.trajectory.size(); ++k) {
-      EXPECT_EQ(x.trajectory[k].position, y.trajectory[k].position);
-    }
-    ASSERT_EQ(x.episodes.size(), y.episodes.size());
-    for (size_t k = 0; k < x.episodes.size(); ++k) {
-      EXPECT_EQ(x.episodes[k].episode_return, y.episodes[k].episode_return);
-    }
-  }
+  ExpectSameRuns(RunNavigation(options, {}, 1), RunNavigation(options, {}, 2));
   EXPECT_THAT([&] { RunNavigation(options, {}, 0); },
               ::testing::ThrowsMessage<core::InputError>(
                   ::testing::HasSubstr("threads = 0 is invalid")));
