@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # A `volohm compare` sweep as a Slurm job array: each array task runs its shard
-# of the run list into SWEEP_DIR/shardK. Submit it from the checkout:
+# of the run list into SWEEP_DIR/shardK. Submit it:
 #
 #   sbatch --array=1-8 scripts/slurm_sweep.sh
 #   COMPARE_ARGS="--scenarios builtin:warehouse,builtin:blocking-maze --trials 8" \
 #     sbatch --array=1-4 --export=ALL scripts/slurm_sweep.sh
 #
-# then, once every task has finished, merge the shards:
+# (from any directory: the binary and sweep/ are the checkout's unless VOLOHM
+# and SWEEP_DIR say otherwise); then, once every task has finished, merge the
+# shards:
 #
 #   build/bin/volohm compare --merge sweep/shard* --out sweep/all
 #
@@ -26,10 +28,27 @@
 #SBATCH --cpus-per-task=1
 #SBATCH --output=slurm-%A_%a.out
 set -euo pipefail
-# Under sbatch the script runs from Slurm's spool: the checkout is where it
-# was submitted from.
-ROOT="${SLURM_SUBMIT_DIR:-$(cd "$(dirname "$0")/.." && pwd)}"
+# Under sbatch the script runs from a copy in Slurm's spool: the checkout is
+# the one the submitted script lies in (the job's Command), wherever it was
+# submitted from.
+script="$0"
+if [ -n "${SLURM_JOB_ID:-}" ]; then
+  # An array's tasks share its first job's record, which holds the Command.
+  submitted="$(scontrol show job -o "${SLURM_ARRAY_JOB_ID:-$SLURM_JOB_ID}" \
+    2>/dev/null | sed -n 's/.* Command=\([^ ]*\).*/\1/p' | head -n 1)"
+  if [ -f "$submitted" ]; then
+    script="$submitted"
+  elif [ -f "${SLURM_SUBMIT_DIR:-}/scripts/slurm_sweep.sh" ]; then
+    script="$SLURM_SUBMIT_DIR/scripts/slurm_sweep.sh"
+  fi
+fi
+ROOT="$(cd "$(dirname "$script")/.." && pwd)"
 VOLOHM="${VOLOHM:-$ROOT/build/bin/volohm}"
+if [ ! -x "$VOLOHM" ]; then
+  echo "slurm_sweep: $VOLOHM is not an executable; set VOLOHM to the volohm" \
+    "binary (the checkout's build/bin/volohm by default)" >&2
+  exit 2
+fi
 SWEEP_DIR="${SWEEP_DIR:-$ROOT/sweep}"
 COMPARE_ARGS="${COMPARE_ARGS:---suite builtin --trials 20}"
 THREADS="${THREADS:-${SLURM_CPUS_PER_TASK:-1}}"
