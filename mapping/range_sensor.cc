@@ -21,11 +21,10 @@ void ValidateCommon(const char* name, double max_range, double noise,
 }
 
 // Files one beam's measurement of a surface at `range` (nothing: none within
-// max range) in `scan`, with dropout and noise drawn from `rng`.
+// max range) in `scan`, with noise drawn from `rng`.
 void Measure(const std::optional<double>& range,
-             const Eigen::Vector3d& direction, double noise_sd, double dropout,
-             core::Rng& rng, Scan& scan) {
-  if (dropout > 0 && rng.Bernoulli(dropout)) return;
+             const Eigen::Vector3d& direction, double noise_sd, core::Rng& rng,
+             Scan& scan) {
   if (!range) {
     scan.misses.push_back(scan.origin + scan.max_range * direction);
     return;
@@ -44,7 +43,7 @@ void Beam(const GroundTruthWorld& world, const Eigen::Vector3d& direction,
           double noise_sd, double dropout, core::Rng& rng, Scan& scan) {
   if (dropout > 0 && rng.Bernoulli(dropout)) return;
   Measure(world.CastRay(scan.origin, direction, scan.max_range), direction,
-          noise_sd, /*dropout=*/0, rng, scan);
+          noise_sd, rng, scan);
 }
 
 // The lidar's beam directions from `pose`, in beam order.
@@ -134,7 +133,8 @@ Scan LidarScanFromRanges(const TrueRanges& ranges, const Pose2& pose,
   scan.origin = LidarOrigin(pose, floor_z, options);
   scan.max_range = options.max_range;
   ForEachLidarBeam(pose, options, [&](int i, const Eigen::Vector3d& d) {
-    Measure(ranges[i], d, options.range_noise_sd, options.dropout, rng, scan);
+    if (options.dropout > 0 && rng.Bernoulli(options.dropout)) return;
+    Measure(ranges[i], d, options.range_noise_sd, rng, scan);
   });
   return scan;
 }

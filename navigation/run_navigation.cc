@@ -121,19 +121,17 @@ void NavOptions::Validate() const {
   // measured, on frozenlake8x8 (tests/apps/hostile_input_test.cc).
   constexpr double kFixedBytes = 8 << 20;
   double bytes = kFixedBytes;
-  std::vector<std::string> rules;
   for (const NavController& c : controllers) {
-    if (!c.learns()) continue;
-    bytes += 2 * learning::AgentTableBytes(c.rule, states, actions);
-    if (std::find(rules.begin(), rules.end(), c.rule) == rules.end()) {
-      rules.push_back(c.rule);
+    if (c.learns()) {
+      bytes += 2 * learning::AgentTableBytes(c.rule, states, actions);
     }
   }
   const double side = scenario.cell_size / scenario.voxel_size;
   const double layers =
       std::max(1.0, (scenario.z_max - scenario.z_min) / scenario.voxel_size);
   const double voxels = states * side * side * layers;
-  const double worlds = static_cast<double>(controllers.size() + rules.size());
+  const double worlds =
+      static_cast<double>(controllers.size() + PretrainedRules().size());
   const double beams = scenario.lidar.beams;
   const double kept_places =
       std::min(static_cast<double>(NavWorld::kMaxKeptPlaces),
@@ -203,18 +201,21 @@ std::string NavOptions::ControllerList() const {
   return list;
 }
 
-long NavOptions::ProgressUnits() const {
-  long units = 0;
+std::vector<std::string> NavOptions::PretrainedRules() const {
   std::vector<std::string> rules;
   for (const NavController& c : controllers) {
-    units += EpisodeBudget();
-    if (!c.learns()) continue;
-    if (std::find(rules.begin(), rules.end(), c.rule) == rules.end()) {
+    if (c.learns() &&
+        std::find(rules.begin(), rules.end(), c.rule) == rules.end()) {
       rules.push_back(c.rule);
-      units += scenario.timing.max_episodes;
     }
   }
-  return units;
+  return rules;
+}
+
+long NavOptions::ProgressUnits() const {
+  return static_cast<long>(controllers.size()) * EpisodeBudget() +
+         static_cast<long>(PretrainedRules().size()) *
+             scenario.timing.max_episodes;
 }
 
 int NavOptions::EpisodeBudget() const {
@@ -245,13 +246,7 @@ NavResult RunNavigation(const NavOptions& options,
   // parallel, then the learners' and hybrids' runs.
   const std::vector<NavController>& specs = options.controllers;
   result.controllers.resize(specs.size());
-  std::vector<std::string> rules;
-  for (const NavController& spec : specs) {
-    if (spec.kind != NavControllerKind::kPlanner &&
-        std::find(rules.begin(), rules.end(), spec.rule) == rules.end()) {
-      rules.push_back(spec.rule);
-    }
-  }
+  const std::vector<std::string> rules = options.PretrainedRules();
   std::vector<int> planners, learners;
   for (int i = 0; i < static_cast<int>(specs.size()); ++i) {
     (specs[i].kind == NavControllerKind::kPlanner ? planners : learners)

@@ -104,6 +104,9 @@ struct NavOptions {
   int EpisodeBudget() const;
   // "planner,learner,hybrid": the controllers' names, comma-separated.
   std::string ControllerList() const;
+  // The rules of the learners and hybrids, each once, in the order listed:
+  // one pre-training each.
+  std::vector<std::string> PretrainedRules() const;
   // The work RunNavigation reports through its progress callback: each
   // rule's pre-training at most, and every controller's budget.
   long ProgressUnits() const;

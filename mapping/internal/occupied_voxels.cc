@@ -4,25 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "mapping/internal/leaf_keys.h"
+
 namespace volohm::mapping::internal {
-namespace {
-
-// The keys a leaf covers on each axis: [first, first + n), n = 2^(depth - d)
-// around its key k (k itself when n = 1).
-struct LeafKeys {
-  int first[3];
-  int n;
-};
-template <class Iterator>
-LeafKeys KeysOf(const Iterator& it, unsigned tree_depth) {
-  LeafKeys keys;
-  keys.n = 1 << (tree_depth - it.getDepth());
-  const octomap::OcTreeKey k = it.getKey();
-  for (int axis = 0; axis < 3; ++axis) keys.first[axis] = k[axis] - keys.n / 2;
-  return keys;
-}
-
-}  // namespace
 
 std::unique_ptr<OccupiedVoxels> OccupiedVoxels::Of(
     const octomap::OcTree& tree) {

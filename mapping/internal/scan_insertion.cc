@@ -11,16 +11,17 @@ Eigen::Vector3d ToEigen(const octomap::point3d& p) {
 }
 
 // OcTreeBaseImpl::computeRayKeys(origin, end, ray), step for step (its
-// warning aside), calling visit(key) for each key it would put in `ray`.
+// warning aside), calling visit(key) for each key it would put in `ray`
+// (none when either end lies outside the tree).
 template <class Visit>
-bool ForEachRayKey(const octomap::OcTree& tree, const octomap::point3d& origin,
+void ForEachRayKey(const octomap::OcTree& tree, const octomap::point3d& origin,
                    const octomap::point3d& end, Visit&& visit) {
   octomap::OcTreeKey key_origin, key_end;
   if (!tree.coordToKeyChecked(origin, key_origin) ||
       !tree.coordToKeyChecked(end, key_end)) {
-    return false;
+    return;
   }
-  if (key_origin == key_end) return true;  // the same voxel: no free space
+  if (key_origin == key_end) return;  // the same voxel: no free space
   visit(key_origin);
   octomap::point3d direction = end - origin;
   const float length = static_cast<float>(direction.norm());
@@ -61,8 +62,8 @@ bool ForEachRayKey(const octomap::OcTree& tree, const octomap::point3d& origin,
         ky = static_cast<uint16_t>(ky + sy);
         ty += dy;
       }
-      if (level_end && kx == key_end[0] && ky == key_end[1]) return true;
-      if (std::min(tx, ty) > length) return true;
+      if (level_end && kx == key_end[0] && ky == key_end[1]) return;
+      if (std::min(tx, ty) > length) return;
       visit(octomap::OcTreeKey(kx, ky, kz));
     }
   }
@@ -82,9 +83,9 @@ bool ForEachRayKey(const octomap::OcTree& tree, const octomap::point3d& origin,
       kz = static_cast<uint16_t>(kz + sz);
       tz += dz;
     }
-    if (kx == key_end[0] && ky == key_end[1] && kz == key_end[2]) return true;
+    if (kx == key_end[0] && ky == key_end[1] && kz == key_end[2]) return;
     // Past the end by accumulated rounding: OctoMap stops too.
-    if (std::min(std::min(tx, ty), tz) > length) return true;
+    if (std::min(std::min(tx, ty), tz) > length) return;
     visit(octomap::OcTreeKey(kx, ky, kz));
   }
 }

@@ -1,23 +1,21 @@
 #include "mapping/internal/voxel_mirror.h"
 
+#include "mapping/internal/leaf_keys.h"
+
 namespace volohm::mapping::internal {
 
 VoxelMirror::VoxelMirror(const octomap::OcTree& tree)
     : clamp_min_(static_cast<float>(tree.getClampingThresMinLog())) {
   const unsigned depth = tree.getTreeDepth();
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
-    // A leaf at depth d covers n = 2^(depth - d) keys a side: [k - n/2,
-    // k + n/2 - 1] around its key k (k itself when n = 1).
-    const int n = 1 << (depth - it.getDepth());
-    const octomap::OcTreeKey centre = it.getKey();
-    const int lo = n / 2;
+    const LeafKeys keys = KeysOf(it, depth);
     const float value = it->getLogOdds();
-    for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < n; ++j) {
-        for (int k = 0; k < n; ++k) {
-          Set(At(octomap::OcTreeKey(static_cast<uint16_t>(centre[0] - lo + i),
-                                    static_cast<uint16_t>(centre[1] - lo + j),
-                                    static_cast<uint16_t>(centre[2] - lo + k))),
+    for (int i = 0; i < keys.n; ++i) {
+      for (int j = 0; j < keys.n; ++j) {
+        for (int k = 0; k < keys.n; ++k) {
+          Set(At(octomap::OcTreeKey(static_cast<uint16_t>(keys.first[0] + i),
+                                    static_cast<uint16_t>(keys.first[1] + j),
+                                    static_cast<uint16_t>(keys.first[2] + k))),
               value);
         }
       }
