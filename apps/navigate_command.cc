@@ -113,6 +113,8 @@ int RunNavigate(const NavigateFlags& flags) {
     return 0;
   }
   // Every scenario and its options are checked before the first one runs.
+  VOLOHM_THROW_UNLESS(flags.threads >= 1,
+                      "--threads " << flags.threads << ": expected >= 1");
   std::vector<navigation::NavOptions> runs;
   for (const std::string& spec : core::SplitCommaList(flags.scenario)) {
     navigation::NavScenario scenario =
@@ -224,8 +226,7 @@ std::function<int()> AddNavigateCommand(CLI::App& app) {
   cmd->add_option("--threads", flags->threads,
                   "controllers run in parallel (results do not depend on "
                   "it); default: the machine's cores")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->capture_default_str();
   cmd->add_flag("--quiet", flags->quiet, "no progress line");
   return [flags] { return RunNavigate(*flags); };
 }

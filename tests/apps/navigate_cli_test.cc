@@ -240,6 +240,15 @@ TEST(NavigateCli, ADryRunChecksAndShowsTheScenario) {
                                         "1 x 3 grid"));
 }
 
+// --threads below 1 is refused in the words compare uses, before anything
+// runs.
+TEST(NavigateCli, ThreadsBelowOneAreRefused) {
+  const CommandRun refused = Volohm("navigate --quiet --threads 0");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_THAT(refused.output, HasSubstr("--threads 0: expected >= 1"));
+  EXPECT_THAT(refused.output, Not(HasSubstr("recovered")));
+}
+
 // A scenario whose events wall the goal in is refused before it runs (it
 // ran its whole budget without a word), unless it expects no recovery.
 TEST(NavigateCli, AScenarioThatCannotRecoverIsRefusedUnlessExpected) {
