@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -111,14 +112,20 @@ void KillAndResume(const std::string& name, const std::string& args,
   const auto start = std::chrono::steady_clock::now();
   const CommandRun ref = Volohm(args + " --out " + reference);
   ASSERT_EQ(ref.exit_code, 0) << ref.output;
-  const auto duration = std::chrono::steady_clock::now() - start;
+  // The reference's wall time bounds the kill moments. A run that ended
+  // before its kill was shorter than the delay, which then bounds the rest
+  // (the reference may have run slower, beside another test's load).
+  auto duration = std::chrono::duration_cast<std::chrono::microseconds>(
+      std::chrono::steady_clock::now() - start);
   volohm::core::Rng rng(seed);
   int landed = 0;
   for (int i = 0; i < kKills; ++i) {
     const std::string dir = Temp(name + "_" + std::to_string(i));
     const auto delay = std::chrono::duration_cast<std::chrono::microseconds>(
         duration * rng.Uniform(0.0, 1.1));
-    landed += KillAfter(args + " --out " + dir, delay);
+    const bool killed = KillAfter(args + " --out " + dir, delay);
+    landed += killed;
+    if (!killed) duration = std::min(duration, delay);
     ExpectWholeFiles(dir, name + " kill " + std::to_string(i));
     const CommandRun resumed = Volohm(resume_args + " --out " + dir);
     ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
