@@ -177,7 +177,7 @@ MapInfo DescribeMap(const std::string& path, const SliceOptions& slice) {
   info.format = DetectMapFormat(path);
   TopDownMap top;
   if (info.format == MapFormat::kOctree) {
-    const WorldModel model = WorldModel::Load(path);
+    const WorldModel model = WorldModel::Load(path, &info.octree_type);
     info.octree_nodes = model.num_nodes();
     info.octree_leaves = model.num_leaf_nodes();
     info.octree_occupied_leaves = model.num_occupied_leaves();
@@ -221,9 +221,10 @@ std::string FormatMapInfo(const std::string& path, const MapInfo& info) {
       << "  bounds      [" << info.min.transpose() << "] to ["
       << info.max.transpose() << "] m\n";
   if (info.format == MapFormat::kOctree) {
-    out << "  octree      " << info.octree_nodes << " nodes, "
-        << info.octree_leaves << " leaves, " << info.octree_occupied_leaves
-        << " occupied leaves\n";
+    out << "  octree      " << info.octree_type
+        << (info.octree_type == "OcTree" ? "" : " (read as occupancy)") << ", "
+        << info.octree_nodes << " nodes, " << info.octree_leaves << " leaves, "
+        << info.octree_occupied_leaves << " occupied leaves\n";
   }
   return out.str();
 }

@@ -72,7 +72,8 @@ struct MapInfo {
   long unknown = 0;
   Eigen::Vector3d min = Eigen::Vector3d::Zero();  // metres
   Eigen::Vector3d max = Eigen::Vector3d::Zero();
-  size_t octree_nodes = 0;  // octrees only
+  std::string octree_type;  // octrees only: the file's id, e.g. ColorOcTree
+  size_t octree_nodes = 0;
   size_t octree_leaves = 0;
   size_t octree_occupied_leaves = 0;
 };

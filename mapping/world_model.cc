@@ -373,32 +373,24 @@ void WorldModel::Save(const std::string& path) const {
   core::WriteFileAtomically(path, data.str());
 }
 
-WorldModel WorldModel::Load(const std::string& path) {
+WorldModel WorldModel::Load(const std::string& path, std::string* tree_type) {
   std::istringstream in(core::ReadTextFile(path, "octree file"));
   // OctoMap's readers trust their input (see octree_file_check.h): only a
   // file that passes the check reaches them.
   const internal::OctreeFileFacts facts = internal::CheckOctreeFile(in, path);
-  in.clear();
-  in.seekg(0);
-  std::unique_ptr<octomap::OcTree> tree;
+  auto tree = std::make_unique<octomap::OcTree>(facts.resolution);
   const QuietStderr quiet;
   if (facts.binary) {
-    tree = std::make_unique<octomap::OcTree>(facts.resolution);
-    VOLOHM_THROW_UNLESS(
-        tree->readBinary(in) && tree->size() > 0,
-        path << ": corrupt binary octree; expected a .bt file written by "
-                "OctoMap (header, id OcTree, size, res, data)");
+    // Every occupancy type writes the same .bt stream.
+    in.clear();
+    in.seekg(facts.data_begin);
+    tree->readBinaryData(in);
   } else {
-    std::unique_ptr<octomap::AbstractOcTree> abstract(
-        octomap::AbstractOcTree::read(in));
-    auto* octree = dynamic_cast<octomap::OcTree*>(abstract.get());
-    VOLOHM_THROW_UNLESS(
-        octree != nullptr,
-        path << ": corrupt or non-OcTree .ot file; expected an OcTree written "
-                "by OctoMap");
-    abstract.release();
-    tree.reset(octree);
+    std::istringstream nodes(internal::OcTreeNodeStream(in, facts));
+    tree->readData(nodes);
   }
+  VOLOHM_DEMAND(static_cast<long long>(tree->size()) == facts.nodes);
+  if (tree_type != nullptr) *tree_type = facts.tree_type;
   WorldModel model;
   model.impl_ = std::make_unique<Impl>(std::move(tree));
   return model;

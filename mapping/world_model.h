@@ -129,9 +129,13 @@ class WorldModel {
 
   // `.bt` (maximum-likelihood binary) or `.ot` (full), by extension.
   void Save(const std::string& path) const;
-  // Throws InputError naming the file when it is missing, corrupt or not an
-  // OcTree.
-  static WorldModel Load(const std::string& path);
+  // Reads an OctoMap file of any occupancy octree type (OcTree, ColorOcTree,
+  // OcTreeStamped) as occupancy: the same nodes and log-odds, colours and
+  // time stamps dropped; `tree_type`, when given, receives the file's type.
+  // Throws InputError naming the file when it is missing, corrupt or of
+  // another type.
+  static WorldModel Load(const std::string& path,
+                         std::string* tree_type = nullptr);
 
   double resolution() const;
   size_t num_nodes() const;

@@ -1,8 +1,10 @@
 #include "mapping/internal/octree_file_check.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <iterator>
 #include <sstream>
 #include <vector>
 
@@ -15,6 +17,13 @@ namespace {
 
 constexpr int kTreeDepth = 16;          // OcTree's levels below the root
 constexpr double kBytesPerNode = 80.0;  // a node and its share of child arrays
+
+// Bytes an .ot node of `tree_type` holds between its log-odds and its child
+// bits: ColorOcTreeNode::writeData adds its colour (r, g, b).
+constexpr int kMaxOtherBytes = 3;
+int OtherBytesPerNode(const std::string& tree_type) {
+  return tree_type == "ColorOcTree" ? 3 : 0;
+}
 
 // The header after OctoMap's first line: "id", "size", "res" and "data"
 // lines, comments (#) and blank lines; the data start after "data".
@@ -34,14 +43,19 @@ OctreeFileFacts ReadHeader(std::istream& in, const std::string& path,
     words >> key;
     const std::string where = path + ":" + std::to_string(number) + ": ";
     if (key == "data") {
-      VOLOHM_THROW_UNLESS(id == "OcTree",
-                          where << "the header's id is '" << id
-                                << "'; expected 'id OcTree' (other octree "
-                                   "types are not supported)");
+      VOLOHM_THROW_UNLESS(
+          std::find(std::begin(kOccupancyTreeTypes),
+                    std::end(kOccupancyTreeTypes),
+                    id) != std::end(kOccupancyTreeTypes),
+          where << "the header's id is '" << id
+                << "'; expected an occupancy octree: 'id OcTree', 'id "
+                   "ColorOcTree' or 'id OcTreeStamped'");
       VOLOHM_THROW_UNLESS(have_size && have_res,
                           where << "the header lacks its "
                                 << (have_size ? "res" : "size")
                                 << " line before 'data'");
+      facts.tree_type = id;
+      facts.data_begin = in.tellg();
       return facts;
     }
     if (key == "id") {
@@ -76,6 +90,7 @@ void WalkNodes(std::istream& in, const std::string& path,
   core::RequireMemory(
       static_cast<double>(facts.nodes) * kBytesPerNode,
       path + " (" + std::to_string(facts.nodes) + " octree nodes)");
+  const int other_bytes = OtherBytesPerNode(facts.tree_type);
   long long nodes = 1;             // the root
   std::vector<int> pending = {0};  // depths of the nodes still to read
   while (!pending.empty()) {
@@ -102,9 +117,11 @@ void WalkNodes(std::istream& in, const std::string& path,
       }
     } else {
       float log_odds = 0;
+      char other[kMaxOtherBytes];
       unsigned char children = 0;
       VOLOHM_THROW_UNLESS(
           in.read(reinterpret_cast<char*>(&log_odds), sizeof log_odds) &&
+              in.read(other, other_bytes) &&
               in.read(reinterpret_cast<char*>(&children), 1),
           path << ": the node data end after " << nodes
                << " nodes; the header promises " << facts.nodes);
@@ -143,6 +160,27 @@ OctreeFileFacts CheckOctreeFile(std::istream& in, const std::string& path) {
   const OctreeFileFacts facts = ReadHeader(in, path, binary);
   WalkNodes(in, path, facts);
   return facts;
+}
+
+std::string OcTreeNodeStream(std::istream& in, const OctreeFileFacts& facts) {
+  const int other_bytes = OtherBytesPerNode(facts.tree_type);
+  in.clear();
+  in.seekg(facts.data_begin);
+  std::string nodes;
+  nodes.reserve(static_cast<size_t>(facts.nodes) * 5);
+  char log_odds[4], other[kMaxOtherBytes], children = 0;
+  // Pre-order: a node, then each child's subtree; `pending` counts the nodes
+  // announced by child bits and not read yet.
+  for (long long pending = 1; pending > 0; --pending) {
+    in.read(log_odds, sizeof log_odds);
+    in.read(other, other_bytes);
+    in.read(&children, 1);
+    VOLOHM_DEMAND(in.good());  // CheckOctreeFile read the same bytes
+    nodes.append(log_odds, sizeof log_odds).push_back(children);
+    const auto bits = static_cast<unsigned char>(children);
+    for (int child = 0; child < 8; ++child) pending += bits >> child & 1;
+  }
+  return nodes;
 }
 
 }  // namespace volohm::mapping::internal

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "tests/apps/volohm_process.h"
@@ -34,6 +35,27 @@ TEST(VolohmMapCli, InfoOnEveryFormat) {
   EXPECT_THAT(geb.output, HasSubstr("532566 nodes"));
   EXPECT_THAT(geb.output, HasSubstr("143729 occupied leaves"));
   EXPECT_THAT(geb.output, HasSubstr("resolution  0.08 m"));
+  EXPECT_THAT(geb.output, HasSubstr("octree      OcTree, 532566 nodes"));
+  // Every occupancy type writes the OcTree's .bt stream: geb079 under
+  // ColorOcTree's id is a ColorOcTree file.
+  std::string text;
+  {
+    std::ifstream in(kData + "/octomap/geb079.bt", std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const size_t id_at = text.find("id OcTree\n");
+  ASSERT_NE(id_at, std::string::npos);
+  const std::string color = Temp("color.bt");
+  std::ofstream(color, std::ios::binary)
+      << text.substr(0, id_at) << "id ColorOcTree\n"
+      << text.substr(id_at + 10);
+  const CommandRun colored = Volohm("map info " + color);
+  ASSERT_EQ(colored.exit_code, 0) << colored.output;
+  EXPECT_THAT(colored.output,
+              HasSubstr("octree      ColorOcTree (read as occupancy), 532566 "
+                        "nodes, "));
+  EXPECT_THAT(colored.output, HasSubstr("143729 occupied leaves"));
+  std::filesystem::remove(color);
   const CommandRun maze =
       Volohm("map info " + kData + "/movingai/maze/maze512-1-0.map");
   ASSERT_EQ(maze.exit_code, 0) << maze.output;

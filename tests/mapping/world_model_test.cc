@@ -2,7 +2,11 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <octomap/ColorOcTree.h>
+#include <octomap/OcTree.h>
+#include <octomap/OcTreeStamped.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -214,6 +218,79 @@ TEST(WorldModel, LoadsGeb079) {
   EXPECT_NEAR(model.resolution(), 0.08, 1e-9);
 }
 
+// Every node of `read` (an OcTree) is the node of `source` at the same place
+// in OctoMap's tree order: the same key, depth, log-odds and leafness.
+template <class Tree>
+void ExpectSameOccupancy(const Tree& source, const octomap::OcTree& read) {
+  ASSERT_EQ(read.size(), source.size());
+  EXPECT_EQ(read.getResolution(), source.getResolution());
+  auto it = read.begin_tree();
+  for (auto s = source.begin_tree(), end = source.end_tree(); s != end;
+       ++s, ++it) {
+    ASSERT_EQ(it.getDepth(), s.getDepth());
+    ASSERT_EQ(it.getKey(), s.getKey());
+    ASSERT_EQ(it->getLogOdds(), s->getLogOdds());
+    ASSERT_EQ(it.isLeaf(), s.isLeaf());
+  }
+}
+
+// A tree of `Tree` type made through OctoMap's API: a scan of a box room
+// from two poses, so that log-odds vary and some leaves are pruned.
+template <class Tree>
+void FillThroughOctomap(Tree& tree) {
+  octomap::Pointcloud cloud;
+  for (int i = 0; i < 400; ++i) {
+    const double a = 2 * M_PI * i / 400;
+    cloud.push_back(static_cast<float>(2.0 * std::cos(a)),
+                    static_cast<float>(1.5 * std::sin(a)),
+                    static_cast<float>(0.2 + 0.6 * (i % 7) / 7.0));
+  }
+  tree.insertPointCloud(cloud, octomap::point3d(0, 0, 0.5));
+  tree.insertPointCloud(cloud, octomap::point3d(0.3, -0.2, 0.4));
+}
+
+// The real 3D files: OctoMap's ColorOcTree and OcTreeStamped, written
+// by OctoMap in both formats, load as occupancy: the .ot's every node and
+// log-odds (colours and stamps dropped), the .bt's as OctoMap's own reader of
+// that type reads it.
+TEST(WorldModel, LoadsEveryOccupancyOctreeTypeAsOccupancy) {
+  octomap::ColorOcTree color(0.1);
+  FillThroughOctomap(color);
+  for (auto it = color.begin_leafs(); it != color.end_leafs(); ++it) {
+    color.setNodeColor(it.getKey(), 200, static_cast<uint8_t>(it.getDepth()),
+                       40);
+  }
+  octomap::OcTreeStamped stamped(0.1);
+  FillThroughOctomap(stamped);
+  octomap::OcTree plain(0.1);
+  FillThroughOctomap(plain);
+  const auto check = [&](auto& source, const std::string& name,
+                         auto&& make_empty) {
+    SCOPED_TRACE(name);
+    const std::string ot = TempPath(name + ".ot"), bt = TempPath(name + ".bt");
+    ASSERT_TRUE(source.write(ot));
+    {
+      std::ofstream out(bt, std::ios::binary);
+      ASSERT_TRUE(source.writeBinaryConst(out));  // writeBinary would prune
+    }
+    std::string type;
+    ExpectSameOccupancy(source, WorldModel::Load(ot, &type).octree());
+    EXPECT_EQ(type, name);
+    auto octomap_read = make_empty();
+    {
+      std::ifstream in(bt, std::ios::binary);
+      ASSERT_TRUE(octomap_read.readBinary(in));
+    }
+    ExpectSameOccupancy(octomap_read, WorldModel::Load(bt, &type).octree());
+    EXPECT_EQ(type, name);
+    std::filesystem::remove(ot);
+    std::filesystem::remove(bt);
+  };
+  check(color, "ColorOcTree", [] { return octomap::ColorOcTree(0.1); });
+  check(stamped, "OcTreeStamped", [] { return octomap::OcTreeStamped(0.1); });
+  check(plain, "OcTree", [] { return octomap::OcTree(0.1); });
+}
+
 TEST(WorldModel, RejectsCorruptFilesNamingThem) {
   const std::string bad_header = TempPath("bad.bt");
   std::ofstream(bad_header) << "hello\n";
@@ -256,11 +333,12 @@ TEST(WorldModel, RejectsCorruptFilesNamingThem) {
   const size_t id_at = text.find("id OcTree");
   const std::string other_type = TempPath("type.bt");
   std::ofstream(other_type, std::ios::binary)
-      << text.substr(0, id_at) << "id ColorOcTree" << text.substr(id_at + 9);
+      << text.substr(0, id_at) << "id CountingOcTree" << text.substr(id_at + 9);
   EXPECT_THAT([&] { WorldModel::Load(other_type); },
-              ThrowsMessage<core::InputError>(
-                  HasSubstr("the header's id is 'ColorOcTree'; expected 'id "
-                            "OcTree'")));
+              ThrowsMessage<core::InputError>(HasSubstr(
+                  "the header's id is 'CountingOcTree'; expected an "
+                  "occupancy octree: 'id OcTree', 'id ColorOcTree' or 'id "
+                  "OcTreeStamped'")));
   EXPECT_THAT([&] { WorldModel::Load("/nonexistent.bt"); },
               ThrowsMessage<core::InputError>(
                   HasSubstr("/nonexistent.bt: cannot open")));
