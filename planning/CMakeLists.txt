@@ -5,6 +5,7 @@ add_library(volohm_planning
   any_angle_path.cc
   dstar_lite.cc
   grid_astar.cc
+  grid_astar_3d.cc
   grid_planner.cc
   ompl_benchmark.cc
   ompl_planner.cc

@@ -69,6 +69,7 @@ volohm_test(planning_tests LIB volohm_planning
   planning/any_angle_path_test.cc
   planning/dstar_lite_test.cc
   planning/grid_astar_movingai_test.cc
+  planning/grid_astar_3d_test.cc
   planning/grid_astar_test.cc
   planning/grid_planner_test.cc
   planning/plan_job_test.cc

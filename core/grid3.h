@@ -1,0 +1,89 @@
+// Layered 3D grids and their cells, for flight: layer 0 is the lowest, and
+// within a layer rows and columns run as in Grid (a 2D map is the one-layer
+// case). A cell's linear index is (layer * rows + row) * cols + col.
+#pragma once
+
+#include <cstddef>
+#include <ostream>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "core/check.h"
+
+namespace volohm::core {
+
+struct Cell3 {
+  int layer = 0;  // z
+  int row = 0;    // y
+  int col = 0;    // x
+  friend bool operator==(const Cell3& a, const Cell3& b) {
+    return a.layer == b.layer && a.row == b.row && a.col == b.col;
+  }
+  friend bool operator!=(const Cell3& a, const Cell3& b) { return !(a == b); }
+  friend std::ostream& operator<<(std::ostream& os, const Cell3& c) {
+    return os << "(" << c.layer << "," << c.row << "," << c.col << ")";
+  }
+};
+
+// "[layer, row, col]": a 3D cell as scenario files write it.
+inline std::string CellText(Cell3 c) {
+  return "[" + std::to_string(c.layer) + ", " + std::to_string(c.row) + ", " +
+         std::to_string(c.col) + "]";
+}
+
+template <typename T>
+class Grid3 {
+  static_assert(!std::is_same_v<T, bool>,
+                "std::vector<bool> has no references; use Grid3<uint8_t>");
+
+ public:
+  static constexpr long long kMaxCells = 1LL << 30;  // indices stay ints
+
+  Grid3() = default;
+  Grid3(int layers, int rows, int cols, T fill)
+      : layers_(layers), rows_(rows), cols_(cols) {
+    VOLOHM_THROW_UNLESS(layers > 0 && rows > 0 && cols > 0,
+                        "grid size " << layers << "x" << rows << "x" << cols
+                                     << " is invalid; expected positive "
+                                        "layers, rows and cols");
+    VOLOHM_THROW_UNLESS(
+        static_cast<long long>(layers) * rows * cols <= kMaxCells,
+        "grid size " << layers << "x" << rows << "x" << cols
+                     << " is invalid; expected at most " << kMaxCells
+                     << " cells");
+    cells_.assign(static_cast<size_t>(layers) * rows * cols, fill);
+  }
+
+  int layers() const { return layers_; }
+  int rows() const { return rows_; }
+  int cols() const { return cols_; }
+  int size() const { return static_cast<int>(cells_.size()); }
+
+  bool Contains(Cell3 c) const {
+    return c.layer >= 0 && c.layer < layers_ && c.row >= 0 && c.row < rows_ &&
+           c.col >= 0 && c.col < cols_;
+  }
+  int Index(Cell3 c) const { return (c.layer * rows_ + c.row) * cols_ + c.col; }
+  Cell3 CellOf(int index) const {
+    return {index / (rows_ * cols_), index / cols_ % rows_, index % cols_};
+  }
+
+  const T& operator[](int index) const { return cells_[index]; }
+  T& operator[](int index) { return cells_[index]; }
+  const T& at(Cell3 c) const { return cells_[Index(c)]; }
+  T& at(Cell3 c) { return cells_[Index(c)]; }
+
+  friend bool operator==(const Grid3& a, const Grid3& b) {
+    return a.layers_ == b.layers_ && a.rows_ == b.rows_ && a.cols_ == b.cols_ &&
+           a.cells_ == b.cells_;
+  }
+
+ private:
+  int layers_ = 0;
+  int rows_ = 0;
+  int cols_ = 0;
+  std::vector<T> cells_;
+};
+
+}  // namespace volohm::core
