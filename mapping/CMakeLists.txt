@@ -1,8 +1,10 @@
 find_package(octomap REQUIRED)
 find_package(PNG REQUIRED)
 add_library(volohm_mapping
+  cell_frame_3d.cc
   change_detector.cc
   grid_abstraction.cc
+  grid_abstraction_3d.cc
   map_files.cc
   map_image.cc
   map_server.cc

@@ -14,16 +14,17 @@
 #include "core/atomic_file.h"
 #include "core/check.h"
 #include "core/text_file.h"
+#include "mapping/internal/leaf_keys.h"
 #include "mapping/internal/occupied_voxels.h"
 #include "mapping/internal/octree_file_check.h"
 #include "mapping/internal/scan_insertion.h"
 
 namespace volohm::mapping {
+namespace {
+constexpr int kCentreKey = 32768;  // OctoMap's tree_max_val: the key of 0 m
+}  // namespace
 
-double OctreeHalfExtent(double resolution) {
-  constexpr double kKeysPerHalfAxis = 32768;  // OctoMap's tree_max_val
-  return kKeysPerHalfAxis * resolution;
-}
+double OctreeHalfExtent(double resolution) { return kCentreKey * resolution; }
 
 void CheckOctreeResolution(double resolution, const std::string& what) {
   VOLOHM_THROW_UNLESS(
@@ -328,6 +329,38 @@ void WorldModel::ForEachLeaf(
             end = tree.end_leafs_bbx();
        it != end; ++it) {
     visit(ToEigen(it.getCoordinate()), it.getSize(), tree.isNodeOccupied(*it));
+  }
+}
+
+std::optional<Eigen::Vector3i> WorldModel::VoxelIndexOf(
+    const Eigen::Vector3d& point) const {
+  octomap::OcTreeKey key;
+  if (!impl_->tree->coordToKeyChecked(ToOctomap(point), key)) {
+    return std::nullopt;
+  }
+  return Eigen::Vector3i(key[0], key[1], key[2]) -
+         Eigen::Vector3i::Constant(kCentreKey);
+}
+
+void WorldModel::ForEachKnownBlock(
+    const Eigen::Vector3i& lo, const Eigen::Vector3i& hi,
+    const std::function<void(const Eigen::Vector3i&, int, bool)>& visit) const {
+  const octomap::OcTree& tree = *impl_->tree;
+  octomap::OcTreeKey min, max;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int a = std::max(lo[axis] + kCentreKey, 0);
+    const int b = std::min(hi[axis] + kCentreKey, 2 * kCentreKey - 1);
+    if (a > b) return;
+    min[axis] = static_cast<octomap::key_type>(a);
+    max[axis] = static_cast<octomap::key_type>(b);
+  }
+  const unsigned depth = tree.getTreeDepth();
+  for (auto it = tree.begin_leafs_bbx(min, max), end = tree.end_leafs_bbx();
+       it != end; ++it) {
+    const internal::LeafKeys keys = internal::KeysOf(it, depth);
+    visit(Eigen::Vector3i(keys.first[0], keys.first[1], keys.first[2]) -
+              Eigen::Vector3i::Constant(kCentreKey),
+          keys.n, tree.isNodeOccupied(*it));
   }
 }
 

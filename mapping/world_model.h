@@ -127,6 +127,19 @@ class WorldModel {
                    const std::function<void(const Eigen::Vector3d&, double,
                                             bool)>& visit) const;
 
+  // Voxel indices: voxel (i, j, k) is the cube [i, i + 1) x [j, j + 1) x
+  // [k, k + 1) times the resolution (OctoMap's key less its centre key).
+  // The voxel holding `point`; none beyond the tree's key range.
+  std::optional<Eigen::Vector3i> VoxelIndexOf(
+      const Eigen::Vector3d& point) const;
+  // Calls visit(first, n, occupied) for every known leaf that meets the voxel
+  // box [lo, hi] (inclusive; clipped to the key range): the leaf is the n^3
+  // voxels from `first`, some of which may lie outside the box.
+  void ForEachKnownBlock(
+      const Eigen::Vector3i& lo, const Eigen::Vector3i& hi,
+      const std::function<void(const Eigen::Vector3i& first, int n,
+                               bool occupied)>& visit) const;
+
   // `.bt` (maximum-likelihood binary) or `.ot` (full), by extension.
   void Save(const std::string& path) const;
   // Reads an OctoMap file of any occupancy octree type (OcTree, ColorOcTree,
