@@ -1,6 +1,7 @@
 find_package(octomap REQUIRED)
 find_package(PNG REQUIRED)
 add_library(volohm_mapping
+  cell_change_logic.cc
   cell_frame_3d.cc
   change_detector.cc
   grid_abstraction.cc

@@ -24,13 +24,11 @@
 #pragma once
 
 #include <cmath>
-#include <map>
 #include <optional>
-#include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 #include "core/grid.h"
+#include "mapping/cell_change_logic.h"
 #include "mapping/world_model.h"
 
 namespace volohm::mapping {
@@ -49,27 +47,6 @@ struct CellFrame {
   void Validate() const;
 
   std::optional<core::Cell> CellAt(double x, double y) const;
-};
-
-struct ChangeDetectorOptions {
-  // Occupied voxels that make a cell blocked, >= 1.
-  int min_voxels = 2;
-  // Occupied voxels at most, for a blocked cell to turn free (hysteresis).
-  int max_free_voxels = 0;
-  // Consecutive insertions a flipped state must hold, >= 1.
-  int persistence = 2;
-  // Insertions a cell must have been known before it can flip, >= 0.
-  int settle = 5;
-  // Distinct voxels of the cell that must have changed the same way since its
-  // state was last set, before a flip is an event, >= 1. Glancing rays and new
-  // viewpoints flip a voxel or two in cluttered scans; an obstacle's face flips
-  // many.
-  int min_changed_voxels = 5;
-  // The share of one layer of a cell's voxels ((cell size / voxel size)^2)
-  // that must have been known free at once before the cell turning blocked
-  // is an event, in [0, 1].
-  double min_free_fraction = 0.25;
-  void Validate() const;
 };
 
 struct CellChange {
@@ -91,8 +68,6 @@ struct OmEvent {
                       const CellFrame& frame) const;
 };
 
-enum class CellState : char { kUnknown, kFree, kBlocked };
-
 class ChangeDetector {
  public:
   ChangeDetector(const CellFrame& frame,
@@ -112,43 +87,18 @@ class ChangeDetector {
   // not), so that events carry their detection latency.
   void NoteTrueChange(double time) { true_change_time_ = time; }
 
-  CellState state(core::Cell cell) const { return reported_.at(cell); }
+  CellState state(core::Cell cell) const {
+    return logic_.state(grid_.Index(cell));
+  }
   const CellFrame& frame() const { return frame_; }
 
  private:
-  struct Measurement {
-    CellState state = CellState::kUnknown;
-    long free_voxels = 0;
-  };
-  Measurement Measure(const WorldModel& model, core::Cell cell,
-                      CellState current) const;
+  CellChangeLogic::Measurement Measure(const WorldModel& model, core::Cell cell,
+                                       CellState current) const;
 
   CellFrame frame_;
-  ChangeDetectorOptions options_;
-  core::Grid<CellState> reported_;
-  // The insertion at which each cell became known.
-  core::Grid<long> known_since_;
-  // The distinct voxels of each cell that turned occupied, and free, since
-  // its state was last set (by cell index; a cell without evidence is not
-  // there).
-  using VoxelSets = std::unordered_map<int, std::unordered_set<uint64_t>>;
-  static uint64_t VoxelKey(const Eigen::Vector3d& centre, double resolution);
-  VoxelSets occupied_since_;
-  VoxelSets freed_since_;
-  // The most voxels of each cell known free at once while it was free.
-  core::Grid<long> free_seen_;
-  long insertions_ = 0;
-  struct Pending {
-    CellState state = CellState::kUnknown;
-    int streak = 0;
-    // Held for `persistence` insertions without enough evidence: looked at
-    // again only when the cell's voxels change, so that a face seen in a
-    // voxel or two from afar (a sparse lidar) and completed up close counts.
-    bool waiting = false;
-  };
-  // Sets a cell's state, silently or as an event, and forgets its evidence.
-  void Settle(int index, CellState state);
-  std::map<int, Pending> pending_;  // by cell index
+  core::Grid<char> grid_;  // the cells' numbering (row-major)
+  CellChangeLogic logic_;
   double true_change_time_ = NAN;
 };
 
