@@ -4,6 +4,7 @@ add_library(volohm_mapping
   cell_change_logic.cc
   cell_frame_3d.cc
   change_detector.cc
+  change_detector_3d.cc
   grid_abstraction.cc
   grid_abstraction_3d.cc
   map_files.cc
