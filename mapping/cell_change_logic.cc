@@ -30,6 +30,10 @@ void ChangeDetectorOptions::Validate() const {
       "persistence = " << persistence << " is invalid; expected >= 1");
 }
 
+namespace {
+
+// A voxel's key for evidence sets, from its centre: 21 bits per axis (OctoMap's
+// keys are 16 bits, so every voxel fits).
 uint64_t EvidenceKey(const Eigen::Vector3d& centre, double resolution) {
   const auto axis = [&](double v) {
     return static_cast<uint64_t>(std::llround(v / resolution - 0.5) +
@@ -38,6 +42,8 @@ uint64_t EvidenceKey(const Eigen::Vector3d& centre, double resolution) {
   };
   return axis(centre.x()) << 42 | axis(centre.y()) << 21 | axis(centre.z());
 }
+
+}  // namespace
 
 CellChangeLogic::CellChangeLogic(int cells,
                                  const ChangeDetectorOptions& options)
@@ -48,9 +54,24 @@ CellChangeLogic::CellChangeLogic(int cells,
   options_.Validate();
 }
 
-void CellChangeLogic::AddEvidence(int index, uint64_t voxel_key,
-                                  bool occupied) {
-  (occupied ? occupied_since_ : freed_since_)[index].insert(voxel_key);
+void CellChangeLogic::AddChanges(
+    const VoxelChanges& changes, double resolution,
+    const std::function<std::optional<int>(const Eigen::Vector3d&)>& cell_of) {
+  const auto touch = [&](const std::vector<Eigen::Vector3d>& voxels,
+                         VoxelSets* evidence) {
+    for (const Eigen::Vector3d& v : voxels) {
+      const std::optional<int> index = cell_of(v);
+      if (!index) continue;
+      touched_.insert(*index);
+      if (evidence != nullptr) {
+        (*evidence)[*index].insert(EvidenceKey(v, resolution));
+      }
+    }
+  };
+  touch(changes.occupied, &occupied_since_);
+  touch(changes.freed, &freed_since_);
+  touch(changes.discovered, nullptr);
+  touch(changes.newly_free, nullptr);
 }
 
 CellChangeLogic::Measurement CellChangeLogic::Classify(

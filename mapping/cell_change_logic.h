@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <unordered_map>
 #include <unordered_set>
@@ -48,11 +49,13 @@ class CellChangeLogic {
  public:
   CellChangeLogic(int cells, const ChangeDetectorOptions& options);
 
-  // One insertion's evidence: `index` is looked at; with a voxel key, that
-  // voxel of it turned occupied (or free) since its state was set: a voxel
-  // that flickers with range noise counts once, however often it flips.
-  void Touch(int index) { touched_.insert(index); }
-  void AddEvidence(int index, uint64_t voxel_key, bool occupied);
+  // One insertion's changes: every voxel that `cell_of` places in a cell has
+  // the cell looked at, and a voxel that turned occupied (or free) is
+  // evidence for it, counted once however often it flickers with range noise.
+  void AddChanges(
+      const VoxelChanges& changes, double resolution,
+      const std::function<std::optional<int>(const Eigen::Vector3d& voxel)>&
+          cell_of);
 
   // The state of cell `index` by its voxels now (given its reported state,
   // for the hysteresis) and the voxels of it known free.
@@ -104,9 +107,5 @@ class CellChangeLogic {
   };
   std::map<int, Pending> pending_;  // by cell index
 };
-
-// A voxel's key for evidence sets, from its centre: 21 bits per axis (OctoMap's
-// keys are 16 bits, so every voxel fits).
-uint64_t EvidenceKey(const Eigen::Vector3d& centre, double resolution);
 
 }  // namespace volohm::mapping

@@ -89,22 +89,15 @@ std::optional<OmEvent> ChangeDetector::Observe(const WorldModel& model,
   // voxels that turned occupied or free as evidence; cells that only learnt
   // something new are looked at too.
   const double resolution = model.resolution();
-  const auto touch = [&](const std::vector<Eigen::Vector3d>& voxels,
-                         bool evidence, bool occupied) {
-    for (const auto& v : voxels) {
-      if (v.z() < frame_.z_min || v.z() > frame_.z_max) continue;
-      const auto cell = frame_.CellAt(v.x(), v.y());
-      if (!cell) continue;
-      const int index = grid_.Index(*cell);
-      logic_.Touch(index);
-      if (evidence)
-        logic_.AddEvidence(index, EvidenceKey(v, resolution), occupied);
-    }
-  };
-  touch(changes.occupied, true, true);
-  touch(changes.freed, true, false);
-  touch(changes.discovered, false, false);
-  touch(changes.newly_free, false, false);
+  logic_.AddChanges(changes, resolution,
+                    [&](const Eigen::Vector3d& v) -> std::optional<int> {
+                      if (v.z() < frame_.z_min || v.z() > frame_.z_max) {
+                        return std::nullopt;
+                      }
+                      const auto cell = frame_.CellAt(v.x(), v.y());
+                      if (!cell) return std::nullopt;
+                      return grid_.Index(*cell);
+                    });
   const double side = frame_.cell_size / resolution;
   OmEvent event;
   const auto confirmed = logic_.Decide(

@@ -24,22 +24,12 @@ std::optional<OmEvent3d> ChangeDetector3d::Observe(const WorldModel& model,
                                                    const VoxelChanges& changes,
                                                    double time) {
   const double resolution = model.resolution();
-  const auto touch = [&](const std::vector<Eigen::Vector3d>& voxels,
-                         bool evidence, bool occupied) {
-    for (const Eigen::Vector3d& v : voxels) {
-      const std::optional<core::Cell3> cell = frame_.CellAt(v);
-      if (!cell) continue;
-      const int index = grid_.Index(*cell);
-      logic_.Touch(index);
-      if (evidence) {
-        logic_.AddEvidence(index, EvidenceKey(v, resolution), occupied);
-      }
-    }
-  };
-  touch(changes.occupied, true, true);
-  touch(changes.freed, true, false);
-  touch(changes.discovered, false, false);
-  touch(changes.newly_free, false, false);
+  logic_.AddChanges(changes, resolution,
+                    [&](const Eigen::Vector3d& v) -> std::optional<int> {
+                      const std::optional<core::Cell3> cell = frame_.CellAt(v);
+                      if (!cell) return std::nullopt;
+                      return grid_.Index(*cell);
+                    });
   // A cube stops just short of the next, so that a voxel on a face counts
   // once.
   const double s = frame_.cell_size, edge = 1e-6;
