@@ -100,8 +100,9 @@ void CellChangeLogic::Settle(int index, CellState state) {
 
 std::vector<std::pair<int, bool>> CellChangeLogic::Decide(
     const std::function<Measurement(int, CellState)>& measure,
-    double layer_voxels, int& voxels) {
-  const double free_needed = options_.min_free_fraction * layer_voxels;
+    double side_voxels, int& voxels) {
+  const double free_needed =
+      options_.min_free_fraction * side_voxels * side_voxels;
   for (const auto& [index, p] : pending_) {
     if (!p.waiting) touched_.insert(index);
   }

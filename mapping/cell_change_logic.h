@@ -67,13 +67,13 @@ class CellChangeLogic {
   Measurement Classify(const VoxelCounts& counts, CellState current) const;
 
   // Decides this insertion: the touched cells, and the cells awaiting
-  // confirmation, are measured. `layer_voxels` is the voxels in one layer of
-  // a cell ((cell size / voxel size)^2), of which min_free_fraction must have
-  // been seen free. Returns the cells confirmed as changed, in index order
+  // confirmation, are measured. `side_voxels` is a cell's side in voxels
+  // (cell size / voxel size): min_free_fraction of side^2 must have been
+  // seen free. Returns the cells confirmed as changed, in index order
   // (true: turned blocked), and adds their supporting voxels to `voxels`.
   std::vector<std::pair<int, bool>> Decide(
       const std::function<Measurement(int index, CellState current)>& measure,
-      double layer_voxels, int& voxels);
+      double side_voxels, int& voxels);
 
   // The cell is unknown again, its evidence dropped.
   void Forget(int index) { Settle(index, CellState::kUnknown); }

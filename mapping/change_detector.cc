@@ -104,7 +104,7 @@ std::optional<OmEvent> ChangeDetector::Observe(const WorldModel& model,
       [&](int index, CellState current) {
         return Measure(model, grid_.CellOf(index), current);
       },
-      side * side, event.voxels);
+      side, event.voxels);
   for (const auto& [index, blocked] : confirmed) {
     event.cells.push_back({grid_.CellOf(index), blocked});
   }

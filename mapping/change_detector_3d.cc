@@ -44,7 +44,7 @@ std::optional<OmEvent3d> ChangeDetector3d::Observe(const WorldModel& model,
   const double side = s / resolution;
   OmEvent3d event;
   for (const auto& [index, blocked] :
-       logic_.Decide(measure, side * side, event.voxels)) {
+       logic_.Decide(measure, side, event.voxels)) {
     event.cells.push_back({grid_.CellOf(index), blocked});
   }
   if (event.cells.empty()) return std::nullopt;

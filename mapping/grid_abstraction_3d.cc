@@ -9,8 +9,10 @@
 namespace volohm::mapping {
 namespace {
 
-// The voxel index holding coordinate `x`, in OctoMap's arithmetic
-// (coordToKey: floor of the coordinate times the inverse resolution).
+// The voxel index holding coordinate `x` ([i, i + 1) times the resolution),
+// in double: the sample box's bounds, which also take in the centre's voxel
+// as OctoMap places it (VoxelIndexOf, in float), so the two cannot disagree
+// about what the box holds.
 int VoxelOf(double x, double resolution) {
   return static_cast<int>(std::floor(x * (1.0 / resolution)));
 }

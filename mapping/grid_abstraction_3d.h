@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "core/grid3.h"
+#include "mapping/cell_change_logic.h"
 #include "mapping/cell_frame_3d.h"
-#include "mapping/change_detector.h"
 #include "mapping/world_model.h"
 
 namespace volohm::mapping {

@@ -1,10 +1,10 @@
 #include "mapping/world_model.h"
 
 #include <fcntl.h>
-#include <octomap/AbstractOcTree.h>
 #include <octomap/OcTree.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -418,6 +418,10 @@ WorldModel WorldModel::Load(const std::string& path, std::string* tree_type) {
     in.clear();
     in.seekg(facts.data_begin);
     tree->readBinaryData(in);
+  } else if (facts.tree_type == "OcTree") {
+    in.clear();
+    in.seekg(facts.data_begin);
+    tree->readData(in);
   } else {
     std::istringstream nodes(internal::OcTreeNodeStream(in, facts));
     tree->readData(nodes);

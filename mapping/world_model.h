@@ -129,12 +129,15 @@ class WorldModel {
 
   // Voxel indices: voxel (i, j, k) is the cube [i, i + 1) x [j, j + 1) x
   // [k, k + 1) times the resolution (OctoMap's key less its centre key).
-  // The voxel holding `point`; none beyond the tree's key range.
+  // The voxel OctoMap's coordToKey gives for `point` (taken in float, as
+  // OctoMap takes it: a point on a voxel face may fall either side); none
+  // beyond the tree's key range.
   std::optional<Eigen::Vector3i> VoxelIndexOf(
       const Eigen::Vector3d& point) const;
   // Calls visit(first, n, occupied) for every known leaf that meets the voxel
-  // box [lo, hi] (inclusive; clipped to the key range): the leaf is the n^3
-  // voxels from `first`, some of which may lie outside the box.
+  // box [lo, hi] (inclusive; clipped to the key range), and perhaps a few
+  // coarse leaves beside it (OctoMap's box test): the leaf is the n^3 voxels
+  // from `first`; callers clip it to the box.
   void ForEachKnownBlock(
       const Eigen::Vector3i& lo, const Eigen::Vector3i& hi,
       const std::function<void(const Eigen::Vector3i& first, int n,

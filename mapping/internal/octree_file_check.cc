@@ -82,9 +82,10 @@ OctreeFileFacts ReadHeader(std::istream& in, const std::string& path,
   return facts;
 }
 
-// Walks the node stream level by level. .bt: each inner node holds 2 bytes,
+// Walks the node stream depth first. .bt: each inner node holds 2 bytes,
 // 2 bits per child (01 and 10 a leaf, 11 a child with children of its own).
-// .ot: each node holds a float log-odds and a byte with one bit per child.
+// .ot: each node holds a float log-odds, its type's other bytes
+// (OtherBytesPerNode) and a byte with one bit per child.
 void WalkNodes(std::istream& in, const std::string& path,
                const OctreeFileFacts& facts) {
   core::RequireMemory(

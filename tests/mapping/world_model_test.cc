@@ -291,6 +291,33 @@ TEST(WorldModel, LoadsEveryOccupancyOctreeTypeAsOccupancy) {
   check(plain, "OcTree", [] { return octomap::OcTree(0.1); });
 }
 
+// A ColorOcTree .ot cut inside its last node's colour is refused by name,
+// before OctoMap reads it; read as an OcTree's layout (no colour bytes) the
+// same file holds too many nodes' worth of data and is refused too.
+TEST(WorldModel, RejectsATruncatedOrMislabelledColorOcTree) {
+  octomap::ColorOcTree color(0.1);
+  FillThroughOctomap(color);
+  const std::string whole = TempPath("whole_color.ot");
+  ASSERT_TRUE(color.write(whole));
+  std::string text;
+  {
+    std::ifstream in(whole, std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::string cut = TempPath("cut_color.ot");
+  std::ofstream(cut, std::ios::binary) << text.substr(0, text.size() - 2);
+  EXPECT_THAT([&] { WorldModel::Load(cut); },
+              ThrowsMessage<core::InputError>(
+                  HasSubstr("cut_color.ot: the node data end after")));
+  const size_t id_at = text.find("id ColorOcTree");
+  ASSERT_NE(id_at, std::string::npos);
+  const std::string relabelled = TempPath("relabelled_color.ot");
+  std::ofstream(relabelled, std::ios::binary)
+      << text.substr(0, id_at) << "id OcTree" << text.substr(id_at + 14);
+  EXPECT_THROW(WorldModel::Load(relabelled), core::InputError);
+  for (const auto& p : {whole, cut, relabelled}) std::filesystem::remove(p);
+}
+
 TEST(WorldModel, RejectsCorruptFilesNamingThem) {
   const std::string bad_header = TempPath("bad.bt");
   std::ofstream(bad_header) << "hello\n";

@@ -63,7 +63,7 @@ Grid3<uint8_t> RandomGrid(core::Rng& rng, double density) {
   return g;
 }
 
-TEST(GridAStar3d, MatchesABruteForceDijkstraOnRandomSmallGrids) {
+TEST(GridAStar3d, MatchesABruteForceShortestPathOnRandomSmallGrids) {
   core::Rng rng(20);
   int found = 0, unreachable = 0;
   for (int trial = 0; trial < 150; ++trial) {
