@@ -16,7 +16,8 @@ add_library(volohm_planning
   planner.cc
   planning_world.cc
   replanner.cc
-  state_validity.cc)
+  state_validity.cc
+  internal/ompl_search.cc)
 target_link_libraries(volohm_planning
   PUBLIC volohm_mapping volohm_core
   PRIVATE fcl octomap octomath ${OMPL_LIBRARIES})

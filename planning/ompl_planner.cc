@@ -1,56 +1,17 @@
 #include "planning/ompl_planner.h"
 
-#include <ompl/base/ProblemDefinition.h>
-#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <thread>
+#include <mutex>
 
-#include "planning/internal/ompl_setup.h"
+#include "planning/internal/ompl_search.h"
 
 namespace volohm::planning {
-namespace {
 
-namespace ob = ompl::base;
-namespace og = ompl::geometric;
-using internal::MakePlanner;
-using internal::MakeSpace;
 using internal::QuietOmplOnce;
-using internal::SeededSimplifier;
-using internal::SeedStream;
-using internal::XyOf;
-
-std::vector<Eigen::Vector2d> Waypoints(const og::PathGeometric& path,
-                                       StateSpaceKind kind) {
-  std::vector<Eigen::Vector2d> points;
-  points.reserve(path.getStateCount());
-  for (size_t i = 0; i < path.getStateCount(); ++i) {
-    points.push_back(XyOf(path.getState(i), kind));
-  }
-  return points;
-}
-
-// Vertex reduction and shortcutting over the whole path, repeated until two
-// rounds in a row shorten it by less than a millimetre. Deterministic for a
-// seeded simplifier (no time limit inside).
-void Simplify(og::PathSimplifier& simplifier, og::PathGeometric& path) {
-  constexpr double kWholePath = 1.0;  // shortcuts may span the whole path
-  double length = path.length();
-  int idle_rounds = 0;
-  for (int round = 0; round < 50 && idle_rounds < 2; ++round) {
-    simplifier.reduceVertices(path, 0, 0, kWholePath);
-    simplifier.shortcutPath(path, 0, 0, kWholePath);
-    simplifier.collapseCloseVertices(path);
-    const double shorter = path.length();
-    idle_rounds = shorter > length - 1e-3 ? idle_rounds + 1 : 0;
-    length = shorter;
-  }
-}
-
-}  // namespace
 
 const char* StateSpaceKindName(StateSpaceKind kind) {
   return kind == StateSpaceKind::kSE2 ? "se2" : "r2";
@@ -142,61 +103,27 @@ PlanResult OmplPlanner::Plan(const PlanRequest& request) {
     return finish();
   }
 
-  auto seeds = std::make_shared<SeedStream>(
-      core::SplitMix64(options_.seed ^ core::SplitMix64(calls_++)));
-  const StateSpaceKind kind = options_.space;
-  ob::StateSpacePtr space = MakeSpace(options_, seeds);
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(
-      [&](const ob::State* s) { return valid(XyOf(s, kind)); });
-  si->setStateValidityCheckingResolution(options_.motion_resolution /
-                                         space->getMaximumExtent());
-  si->setup();
-
-  const internal::StartGoal states = internal::StatesOf(space, kind, request);
-  auto problem = std::make_shared<ob::ProblemDefinition>(si);
-  problem->setStartAndGoalStates(states.start, states.goal,
-                                 internal::kGoalThreshold);
-  problem->setOptimizationObjective(
-      std::make_shared<ob::PathLengthOptimizationObjective>(si));
-
-  ob::PlannerPtr planner =
-      MakePlanner(options_.planner, si, *seeds, options_.range);
-  planner->setProblemDefinition(problem);
-  planner->setup();
-
-  // Iterations are the termination checks of the planning thread (PRM checks
-  // for a solution from a second thread, which is not counted).
-  const std::thread::id planning_thread = std::this_thread::get_id();
-  const auto deadline =
-      t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-               std::chrono::duration<double>(options_.time_limit));
-  long iterations = 0;
-  std::atomic<bool> out_of_iterations{false};
-  ob::PlannerTerminationCondition budget([&] {
-    if (std::this_thread::get_id() == planning_thread) {
-      ++iterations;
-      if (options_.max_iterations > 0 && iterations > options_.max_iterations) {
-        out_of_iterations = true;
-      }
-    }
-    return out_of_iterations || std::chrono::steady_clock::now() > deadline;
-  });
-  const ob::PlannerStatus status = planner->solve(budget);
-  result.stats.iterations = options_.max_iterations > 0
-                                ? std::min(iterations, options_.max_iterations)
-                                : iterations;
-  if (status == ob::PlannerStatus::EXACT_SOLUTION ||
-      status == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
-    auto& path = *problem->getSolutionPath()->as<og::PathGeometric>();
-    const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
-    if (exact && options_.simplify) {
-      SeededSimplifier simplifier(si, seeds->Next());
-      Simplify(simplifier, path);
-    }
-    result.path = Waypoints(path, kind);
-    result.status = exact ? PlanStatus::kExact : PlanStatus::kApproximate;
-  }
+  internal::OmplSearch search;
+  search.planner = options_.planner;
+  search.layout = internal::LayoutOf(options_.space);
+  search.bounds_min = options_.bounds_min;
+  search.bounds_max = options_.bounds_max;
+  search.time_limit = options_.time_limit;
+  search.max_iterations = options_.max_iterations;
+  search.motion_resolution = options_.motion_resolution;
+  search.range = options_.range;
+  search.simplify = options_.simplify;
+  const internal::OmplFound found = internal::SearchWithOmpl(
+      search, core::SplitMix64(options_.seed ^ core::SplitMix64(calls_++)),
+      request.start, request.goal,
+      [&](const internal::Position& p) {
+        return valid({p[0], p[1]});
+      },
+      t0);
+  result.status = found.status;
+  result.stats.iterations = found.iterations;
+  for (const internal::Position& p : found.path)
+    result.path.push_back({p[0], p[1]});
   result.stats.validity_checks = checks;
   return finish();
 }

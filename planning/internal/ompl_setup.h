@@ -77,55 +77,106 @@ inline void QuietOmplOnce() {
   std::call_once(once, [] { ompl::msg::setLogLevel(ompl::msg::LOG_ERROR); });
 }
 
-inline Eigen::Vector2d XyOf(const ob::State* state, StateSpaceKind kind) {
-  if (kind == StateSpaceKind::kSE2) {
-    const auto* s = state->as<ob::SE2StateSpace::StateType>();
-    return {s->getX(), s->getY()};
-  }
-  const auto* s = state->as<ob::RealVectorStateSpace::StateType>();
-  return {s->values[0], s->values[1]};
+// A point of the space a planner searches: x, y (and z in flight), metres;
+// storage for three, so that a state check allocates nothing.
+using Position = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;
+
+// The state spaces: the plane (R2, or SE2 with a heading) and flight (R3, or
+// R3 x SO2 with a yaw). Headings and yaws do not matter to the round robots
+// here; they only shape the space the planner samples.
+struct SpaceLayout {
+  int dims = 2;      // 2 or 3
+  bool yaw = false;  // with a heading (SE2) or a yaw (R3 x SO2)
+};
+
+inline SpaceLayout LayoutOf(StateSpaceKind kind) {
+  return {2, kind == StateSpaceKind::kSE2};
 }
 
-inline void SetXy(ob::State* state, StateSpaceKind kind,
-                  const Eigen::Vector2d& xy, double yaw) {
-  if (kind == StateSpaceKind::kSE2) {
+inline Position PositionOf(const ob::State* state, SpaceLayout layout) {
+  Position p(layout.dims);
+  if (layout.dims == 2 && layout.yaw) {
+    const auto* s = state->as<ob::SE2StateSpace::StateType>();
+    p << s->getX(), s->getY();
+    return p;
+  }
+  const ob::State* position =
+      layout.yaw ? state->as<ob::CompoundState>()->components[0] : state;
+  const auto* values = position->as<ob::RealVectorStateSpace::StateType>();
+  for (int i = 0; i < layout.dims; ++i) p[i] = values->values[i];
+  return p;
+}
+
+inline void SetPosition(ob::State* state, SpaceLayout layout, const Position& p,
+                        double yaw) {
+  if (layout.dims == 2 && layout.yaw) {
     auto* s = state->as<ob::SE2StateSpace::StateType>();
-    s->setXY(xy.x(), xy.y());
+    s->setXY(p[0], p[1]);
     s->setYaw(yaw);
     return;
   }
-  auto* s = state->as<ob::RealVectorStateSpace::StateType>();
-  s->values[0] = xy.x();
-  s->values[1] = xy.y();
+  ob::State* position = state;
+  if (layout.yaw) {
+    auto* compound = state->as<ob::CompoundState>();
+    position = compound->components[0];
+    compound->components[1]->as<ob::SO2StateSpace::StateType>()->value = yaw;
+  }
+  auto* values = position->as<ob::RealVectorStateSpace::StateType>();
+  for (int i = 0; i < layout.dims; ++i) values->values[i] = p[i];
 }
 
-// The plane, with samplers that draw from `seeds`.
-inline ob::StateSpacePtr MakeSpace(const OmplPlannerOptions& options,
+inline Eigen::Vector2d XyOf(const ob::State* state, StateSpaceKind kind) {
+  const Position p = PositionOf(state, LayoutOf(kind));
+  return {p[0], p[1]};
+}
+
+// The space over the box [lo, hi], with samplers that draw from `seeds`.
+inline ob::StateSpacePtr MakeSpace(SpaceLayout layout, const Position& lo,
+                                   const Position& hi,
                                    const std::shared_ptr<SeedStream>& seeds) {
-  ob::RealVectorBounds bounds(2);
-  for (int i = 0; i < 2; ++i) {
-    bounds.setLow(i, options.bounds_min[i]);
-    bounds.setHigh(i, options.bounds_max[i]);
+  ob::RealVectorBounds bounds(layout.dims);
+  for (int i = 0; i < layout.dims; ++i) {
+    bounds.setLow(i, lo[i]);
+    bounds.setHigh(i, hi[i]);
   }
-  auto seeded_r2 = [seeds](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+  auto seeded_rn = [seeds](const ob::StateSpace* s) -> ob::StateSamplerPtr {
     return std::make_shared<SeededSampler<ob::RealVectorStateSampler>>(
         s, seeds->Next());
   };
-  if (options.space == StateSpaceKind::kR2) {
-    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  auto seeded_so2 = [seeds](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+    return std::make_shared<SeededSampler<ob::SO2StateSampler>>(s,
+                                                                seeds->Next());
+  };
+  if (!layout.yaw) {
+    auto space = std::make_shared<ob::RealVectorStateSpace>(layout.dims);
     space->setBounds(bounds);
-    space->setStateSamplerAllocator(seeded_r2);
+    space->setStateSamplerAllocator(seeded_rn);
     return space;
   }
-  auto space = std::make_shared<ob::SE2StateSpace>();
-  space->setBounds(bounds);
-  space->getSubspace(0)->setStateSamplerAllocator(seeded_r2);
-  space->getSubspace(1)->setStateSamplerAllocator(
-      [seeds](const ob::StateSpace* s) -> ob::StateSamplerPtr {
-        return std::make_shared<SeededSampler<ob::SO2StateSampler>>(
-            s, seeds->Next());
-      });
+  if (layout.dims == 2) {
+    auto space = std::make_shared<ob::SE2StateSpace>();
+    space->setBounds(bounds);
+    space->getSubspace(0)->setStateSamplerAllocator(seeded_rn);
+    space->getSubspace(1)->setStateSamplerAllocator(seeded_so2);
+    return space;
+  }
+  // R3 x SO2, weighted as SE2 weighs its heading.
+  auto position = std::make_shared<ob::RealVectorStateSpace>(3);
+  position->setBounds(bounds);
+  position->setStateSamplerAllocator(seeded_rn);
+  auto yaw = std::make_shared<ob::SO2StateSpace>();
+  yaw->setStateSamplerAllocator(seeded_so2);
+  auto space = std::make_shared<ob::CompoundStateSpace>();
+  space->addSubspace(position, 1.0);
+  space->addSubspace(yaw, 0.5);
+  space->lock();
   return space;
+}
+
+inline ob::StateSpacePtr MakeSpace(const OmplPlannerOptions& options,
+                                   const std::shared_ptr<SeedStream>& seeds) {
+  return MakeSpace(LayoutOf(options.space), options.bounds_min,
+                   options.bounds_max, seeds);
 }
 
 inline ob::PlannerPtr MakePlanner(PlannerKind kind,
@@ -167,21 +218,25 @@ inline bool InsideBounds(const OmplPlannerOptions& options,
          (p.array() <= options.bounds_max.array()).all();
 }
 
-// The request's start and goal as OMPL states; in SE2 both face from start to
-// goal (the robot is a cylinder: its heading does not matter).
+// Start and goal as OMPL states; with a heading or yaw, both face from start
+// to goal in the plane (the robots are round: it does not matter).
 struct StartGoal {
   ob::ScopedState<> start;
   ob::ScopedState<> goal;
 };
 
+inline StartGoal StatesOf(const ob::StateSpacePtr& space, SpaceLayout layout,
+                          const Position& start, const Position& goal) {
+  const double yaw = std::atan2(goal[1] - start[1], goal[0] - start[0]);
+  StartGoal states{ob::ScopedState<>(space), ob::ScopedState<>(space)};
+  SetPosition(states.start.get(), layout, start, yaw);
+  SetPosition(states.goal.get(), layout, goal, yaw);
+  return states;
+}
+
 inline StartGoal StatesOf(const ob::StateSpacePtr& space, StateSpaceKind kind,
                           const PlanRequest& request) {
-  const Eigen::Vector2d heading = request.goal - request.start;
-  const double yaw = std::atan2(heading.y(), heading.x());
-  StartGoal states{ob::ScopedState<>(space), ob::ScopedState<>(space)};
-  SetXy(states.start.get(), kind, request.start, yaw);
-  SetXy(states.goal.get(), kind, request.goal, yaw);
-  return states;
+  return StatesOf(space, LayoutOf(kind), request.start, request.goal);
 }
 
 // The distance within which a state counts as the goal, in OMPL units.
