@@ -9,6 +9,7 @@ add_library(volohm_planning
   grid_planner.cc
   ompl_benchmark.cc
   ompl_planner.cc
+  ompl_planner_3d.cc
   path_check.cc
   plan_job.cc
   plan_run.cc

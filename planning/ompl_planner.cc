@@ -24,33 +24,26 @@ StateSpaceKind ParseStateSpaceKind(const std::string& name) {
   return StateSpaceKind::kSE2;
 }
 
+namespace {
+
+internal::OmplSearch SearchOf(const OmplPlannerOptions& options) {
+  internal::OmplSearch search;
+  search.planner = options.planner;
+  search.layout = internal::LayoutOf(options.space);
+  search.bounds_min = options.bounds_min;
+  search.bounds_max = options.bounds_max;
+  search.time_limit = options.time_limit;
+  search.max_iterations = options.max_iterations;
+  search.motion_resolution = options.motion_resolution;
+  search.range = options.range;
+  search.simplify = options.simplify;
+  return search;
+}
+
+}  // namespace
+
 void OmplPlannerOptions::Validate() const {
-  VOLOHM_THROW_UNLESS(
-      !IsGridPlanner(planner),
-      "planner = " << PlannerKindName(planner) << " is not an OMPL planner");
-  VOLOHM_THROW_UNLESS(bounds_min.allFinite() && bounds_max.allFinite() &&
-                          (bounds_max.array() > bounds_min.array()).all(),
-                      "planner bounds [" << bounds_min.transpose() << "] to ["
-                                         << bounds_max.transpose()
-                                         << "], expected min < max");
-  VOLOHM_THROW_UNLESS(time_limit > 0,
-                      "time limit = " << time_limit << " s, expected > 0");
-  VOLOHM_THROW_UNLESS(
-      max_iterations >= 0,
-      "iteration limit = " << max_iterations << ", expected >= 0 (0: none)");
-  VOLOHM_THROW_UNLESS(
-      motion_resolution > 0 && std::isfinite(motion_resolution),
-      "motion resolution = " << motion_resolution << " m, expected > 0");
-  // OMPL takes it as a fraction of the space's extent, at most 1.
-  const double diagonal = (bounds_max - bounds_min).norm();
-  VOLOHM_THROW_UNLESS(
-      motion_resolution <= diagonal,
-      "motion resolution = " << motion_resolution
-                             << " m is longer than the map's diagonal ("
-                             << diagonal << " m); expected a shorter step");
-  VOLOHM_THROW_UNLESS(
-      range >= 0 && std::isfinite(range),
-      "planner range = " << range << " m, expected >= 0 (0: default)");
+  internal::ValidateSearch(SearchOf(*this));
 }
 
 bool IsRepeatable(PlannerKind kind) {
@@ -77,55 +70,13 @@ OmplPlanner::OmplPlanner(const StateValidityChecker& checker,
 OmplPlanner::~OmplPlanner() = default;
 
 PlanResult OmplPlanner::Plan(const PlanRequest& request) {
-  const auto t0 = std::chrono::steady_clock::now();
-  PlanResult result;
-  result.stats.repeatable = IsRepeatable(options_.planner);
-  auto finish = [&] {
-    result.length = PathLength(result.path);
-    result.stats.plan_ms = std::chrono::duration<double, std::milli>(
-                               std::chrono::steady_clock::now() - t0)
-                               .count();
-    return result;
-  };
-  std::atomic<long> checks{0};
-  auto valid = [&](const Eigen::Vector2d& p) {
-    ++checks;
-    return internal::InsideBounds(options_, p) && checker_.IsValid(p);
-  };
-  if (!valid(request.start)) {
-    result.status = PlanStatus::kInvalidStart;
-    result.stats.validity_checks = checks;
-    return finish();
-  }
-  if (!valid(request.goal)) {
-    result.status = PlanStatus::kInvalidGoal;
-    result.stats.validity_checks = checks;
-    return finish();
-  }
-
-  internal::OmplSearch search;
-  search.planner = options_.planner;
-  search.layout = internal::LayoutOf(options_.space);
-  search.bounds_min = options_.bounds_min;
-  search.bounds_max = options_.bounds_max;
-  search.time_limit = options_.time_limit;
-  search.max_iterations = options_.max_iterations;
-  search.motion_resolution = options_.motion_resolution;
-  search.range = options_.range;
-  search.simplify = options_.simplify;
-  const internal::OmplFound found = internal::SearchWithOmpl(
-      search, core::SplitMix64(options_.seed ^ core::SplitMix64(calls_++)),
-      request.start, request.goal,
-      [&](const internal::Position& p) {
-        return valid({p[0], p[1]});
+  return internal::PlanThroughOmpl<PlanResult, Eigen::Vector2d>(
+      SearchOf(options_),
+      [&] {
+        return core::SplitMix64(options_.seed ^ core::SplitMix64(calls_++));
       },
-      t0);
-  result.status = found.status;
-  result.stats.iterations = found.iterations;
-  for (const internal::Position& p : found.path)
-    result.path.push_back({p[0], p[1]});
-  result.stats.validity_checks = checks;
-  return finish();
+      request.start, request.goal,
+      [&](const Eigen::Vector2d& p) { return checker_.IsValid(p); });
 }
 
 }  // namespace volohm::planning

@@ -11,9 +11,11 @@ double AutomaticMotionResolution(double voxel, double robot_radius) {
   return std::min(voxel, 2 * robot_radius * std::sqrt(1 - 0.98 * 0.98));
 }
 
-bool IsMotionValid(const StateValidityChecker& checker,
-                   const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                   double resolution) {
+namespace {
+
+template <class Checker, class Point>
+bool MotionValid(const Checker& checker, const Point& a, const Point& b,
+                 double resolution) {
   VOLOHM_THROW_UNLESS(resolution > 0,
                       "motion resolution = " << resolution << ", expected > 0");
   const int steps =
@@ -24,6 +26,20 @@ bool IsMotionValid(const StateValidityChecker& checker,
     }
   }
   return true;
+}
+
+}  // namespace
+
+bool IsMotionValid(const StateValidityChecker& checker,
+                   const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                   double resolution) {
+  return MotionValid(checker, a, b, resolution);
+}
+
+bool IsMotionValid(const StateValidityChecker3d& checker,
+                   const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                   double resolution) {
+  return MotionValid(checker, a, b, resolution);
 }
 
 std::optional<size_t> FirstInvalidWaypoint(

@@ -21,6 +21,11 @@ bool IsMotionValid(const StateValidityChecker& checker,
                    const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                    double resolution);
 
+// The same for a drone's motion in space.
+bool IsMotionValid(const StateValidityChecker3d& checker,
+                   const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                   double resolution);
+
 // The remaining path of a robot at `position` heading for waypoint
 // `next_waypoint`: the motion to that waypoint, then the path from it on.
 // Returns the index of the waypoint that ends the first invalid motion, or

@@ -73,11 +73,24 @@ const char* PlanStatusName(PlanStatus status) {
   return "?";
 }
 
-double PathLength(const std::vector<Eigen::Vector2d>& path) {
+namespace {
+
+template <class Point>
+double LengthOf(const std::vector<Point>& path) {
   double length = 0;
   for (size_t i = 1; i < path.size(); ++i)
     length += (path[i] - path[i - 1]).norm();
   return length;
+}
+
+}  // namespace
+
+double PathLength(const std::vector<Eigen::Vector2d>& path) {
+  return LengthOf(path);
+}
+
+double PathLength(const std::vector<Eigen::Vector3d>& path) {
+  return LengthOf(path);
 }
 
 }  // namespace volohm::planning

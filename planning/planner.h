@@ -69,7 +69,28 @@ class Planner {
   virtual PlanResult Plan(const PlanRequest& request) = 0;
 };
 
+// Flight: points in space, metres, world frame (mapping/'s, z up).
+struct PlanRequest3d {
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();
+  Eigen::Vector3d goal = Eigen::Vector3d::Zero();
+};
+
+struct PlanResult3d {
+  PlanStatus status = PlanStatus::kNoSolution;
+  std::vector<Eigen::Vector3d> path;  // waypoints, start first; empty if none
+  double length = 0;                  // metres along `path`
+  PlanStats stats;
+  bool solved() const { return status == PlanStatus::kExact; }
+};
+
+class Planner3d {
+ public:
+  virtual ~Planner3d() = default;
+  virtual PlanResult3d Plan(const PlanRequest3d& request) = 0;
+};
+
 // The length of a polyline, metres.
 double PathLength(const std::vector<Eigen::Vector2d>& path);
+double PathLength(const std::vector<Eigen::Vector3d>& path);
 
 }  // namespace volohm::planning

@@ -1,6 +1,7 @@
-// What a planner asks of the world: is the robot, standing at a point of the
-// plane, clear of obstacles? The robot is a vertical cylinder; planning is in
-// the plane (x, y in metres, the world frame of mapping/).
+// What a planner asks of the world: is the robot clear of obstacles where it
+// stands? A ground robot is a vertical cylinder at a point of the plane (x, y
+// in metres, the world frame of mapping/); a drone is a sphere at a point in
+// space (x, y, z).
 #pragma once
 
 #include <Eigen/Core>
@@ -58,6 +59,35 @@ class OctreeCollisionChecker : public StateValidityChecker {
   struct Impl;
   RobotShape robot_;
   const mapping::WorldModel& model_;
+  std::unique_ptr<Impl> impl_;
+  mutable long queries_ = 0;
+};
+
+// The same question in flight: one call on a point in space, metres.
+class StateValidityChecker3d {
+ public:
+  virtual ~StateValidityChecker3d() = default;
+  virtual bool IsValid(const Eigen::Vector3d& xyz) const = 0;
+};
+
+// A drone's sphere (radius in [kMinRobotRadius, kMaxRobotRadius] metres)
+// against the world model's octree in FCL, on the terms of
+// OctreeCollisionChecker: the octree read in place, unknown space free, an
+// empty octree never queried, one checker per thread.
+class OctreeSphereChecker : public StateValidityChecker3d {
+ public:
+  // Borrows `model`, which must outlive the checker.
+  OctreeSphereChecker(const mapping::WorldModel& model, double radius);
+  ~OctreeSphereChecker() override;
+
+  bool IsValid(const Eigen::Vector3d& xyz) const override;
+
+  double radius() const { return radius_; }
+  long queries() const { return queries_; }
+
+ private:
+  struct Impl;
+  double radius_;
   std::unique_ptr<Impl> impl_;
   mutable long queries_ = 0;
 };

@@ -76,6 +76,7 @@ volohm_test(planning_tests LIB volohm_planning
   planning/grid_planner_test.cc
   planning/plan_job_test.cc
   planning/plan_run_test.cc
+  planning/planner_contract_3d_test.cc
   planning/planner_contract_test.cc
   planning/replanner_test.cc
   planning/state_validity_test.cc)

@@ -4,6 +4,7 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 
 #include <atomic>
+#include <cmath>
 #include <thread>
 
 namespace volohm::planning::internal {
@@ -27,6 +28,37 @@ void Simplify(og::PathSimplifier& simplifier, og::PathGeometric& path) {
 }
 
 }  // namespace
+
+void ValidateSearch(const OmplSearch& search) {
+  VOLOHM_THROW_UNLESS(!IsGridPlanner(search.planner),
+                      "planner = " << PlannerKindName(search.planner)
+                                   << " is not an OMPL planner");
+  const Position& lo = search.bounds_min;
+  const Position& hi = search.bounds_max;
+  VOLOHM_THROW_UNLESS(
+      lo.allFinite() && hi.allFinite() && (hi.array() > lo.array()).all(),
+      "planner bounds [" << lo.transpose() << "] to [" << hi.transpose()
+                         << "], expected min < max");
+  VOLOHM_THROW_UNLESS(
+      search.time_limit > 0,
+      "time limit = " << search.time_limit << " s, expected > 0");
+  VOLOHM_THROW_UNLESS(search.max_iterations >= 0,
+                      "iteration limit = " << search.max_iterations
+                                           << ", expected >= 0 (0: none)");
+  VOLOHM_THROW_UNLESS(
+      search.motion_resolution > 0 && std::isfinite(search.motion_resolution),
+      "motion resolution = " << search.motion_resolution << " m, expected > 0");
+  // OMPL takes it as a fraction of the space's extent, at most 1.
+  const double diagonal = (hi - lo).norm();
+  VOLOHM_THROW_UNLESS(
+      search.motion_resolution <= diagonal,
+      "motion resolution = " << search.motion_resolution
+                             << " m is longer than the map's diagonal ("
+                             << diagonal << " m); expected a shorter step");
+  VOLOHM_THROW_UNLESS(
+      search.range >= 0 && std::isfinite(search.range),
+      "planner range = " << search.range << " m, expected >= 0 (0: default)");
+}
 
 OmplFound SearchWithOmpl(const OmplSearch& search, uint64_t seed,
                          const Position& start, const Position& goal,

@@ -3,6 +3,7 @@
 // and the path. Internal to planning/: included from .cc files only.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -35,5 +36,50 @@ OmplFound SearchWithOmpl(const OmplSearch& search, uint64_t seed,
                          const Position& start, const Position& goal,
                          const std::function<bool(const Position&)>& valid,
                          std::chrono::steady_clock::time_point start_time);
+
+// The checks every OMPL planner's options pass: the planner is OMPL's, the
+// box is finite and not empty, the budget and resolutions are sound. Throws
+// InputError naming the value.
+void ValidateSearch(const OmplSearch& search);
+
+// A whole Plan() call for points of type Point (Vector2d or Vector3d) and
+// results of type Result (PlanResult or PlanResult3d): start and goal checked
+// (inside the box and valid by `is_valid`), the search, the path, its length,
+// the counts and the wall time. `next_seed` is called once a search begins
+// (not for an invalid start or goal).
+template <class Result, class Point>
+Result PlanThroughOmpl(const OmplSearch& search,
+                       const std::function<uint64_t()>& next_seed,
+                       const Point& start, const Point& goal,
+                       const std::function<bool(const Point&)>& is_valid) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Result result;
+  result.stats.repeatable = IsRepeatable(search.planner);
+  std::atomic<long> checks{0};
+  const auto valid = [&](const Point& p) {
+    ++checks;
+    const auto inside = (p.array() >= search.bounds_min.array()).all() &&
+                        (p.array() <= search.bounds_max.array()).all();
+    return inside && is_valid(p);
+  };
+  if (!valid(start)) {
+    result.status = PlanStatus::kInvalidStart;
+  } else if (!valid(goal)) {
+    result.status = PlanStatus::kInvalidGoal;
+  } else {
+    const OmplFound found = SearchWithOmpl(
+        search, next_seed(), start, goal,
+        [&](const Position& p) { return valid(Point(p)); }, t0);
+    result.status = found.status;
+    result.stats.iterations = found.iterations;
+    for (const Position& p : found.path) result.path.push_back(Point(p));
+  }
+  result.stats.validity_checks = checks;
+  result.length = PathLength(result.path);
+  result.stats.plan_ms = std::chrono::duration<double, std::milli>(
+                             std::chrono::steady_clock::now() - t0)
+                             .count();
+  return result;
+}
 
 }  // namespace volohm::planning::internal
