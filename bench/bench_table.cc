@@ -38,6 +38,9 @@ const std::vector<std::pair<std::string, std::string>>& Descriptions() {
       {"BM_RawOctomapInsert", "the same scan into raw OctoMap"},
       {"BM_Geb079TruthRays",
        "level rays into geb079's truth octree (bitset:1 walks its bitset)"},
+      {"BM_DepthFrameInsert",
+       "a drone's 64 x 48 depth frame into the world model (raw_octomap:1: "
+       "into raw OctoMap with change detection)"},
       {"BM_ChangeToEvent", "change-to-event latency (box appears to Om event)"},
       {"BM_AbstractionUpdateOneBox",
        "grid abstraction: incremental update for one box"},
@@ -77,6 +80,9 @@ const std::vector<Pair>& Pairs() {
        "volohm's step + update against the hand-inlined loop (time)"},
       {"BM_WorldModelInsert", "BM_RawOctomapInsert/change_detection:1",
        "world model against raw OctoMap with change detection (time)"},
+      {"BM_DepthFrameInsert/raw_octomap:0", "BM_DepthFrameInsert/raw_octomap:1",
+       "a depth frame into the world model against raw OctoMap with change "
+       "detection (time)"},
       {"BM_Geb079TruthRays/bitset:1", "BM_Geb079TruthRays/bitset:0",
        "castRay's walk over the occupied-voxel bitset against OctoMap's "
        "(time)"},

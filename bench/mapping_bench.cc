@@ -4,6 +4,7 @@
 #include <octomap/OcTree.h>
 
 #include <chrono>
+#include <cmath>
 #include <memory>
 
 #include "mapping/change_detector.h"
@@ -57,38 +58,96 @@ void BM_WorldModelInsert(benchmark::State& state) {
 }
 BENCHMARK(BM_WorldModelInsert)->Unit(benchmark::kMicrosecond);
 
-// The same scans through a raw OcTree::insertPointCloud; arg 1 turns OctoMap's
-// own change detection on (reset after each scan, as the world model does).
-void BM_RawOctomapInsert(benchmark::State& state) {
-  const Setup& s = Shared();
+// A scan as the point cloud a raw insertPointCloud takes: the hits, and the
+// misses just past max range (which OctoMap then clips to it).
+octomap::Pointcloud CloudOf(const mapping::Scan& scan) {
+  octomap::Pointcloud cloud;
+  for (const auto& p : scan.hits) cloud.push_back(p.x(), p.y(), p.z());
+  for (const auto& p : scan.misses) {
+    const Eigen::Vector3d q = scan.origin + (p - scan.origin) * (1.0 + 1e-3);
+    cloud.push_back(q.x(), q.y(), q.z());
+  }
+  return cloud;
+}
+
+// `scans` through a raw OcTree::insertPointCloud at 0.1 m, OctoMap's own
+// change detection on or off (reset after each scan, as the world model
+// does).
+void RawInsertLoop(benchmark::State& state,
+                   const std::vector<mapping::Scan>& scans,
+                   bool change_detection) {
   octomap::OcTree tree(0.1);
-  const bool change_detection = state.range(0) != 0;
   tree.enableChangeDetection(change_detection);
   std::vector<octomap::Pointcloud> clouds;
-  for (const auto& scan : s.scans) {
-    octomap::Pointcloud cloud;
-    for (const auto& p : scan.hits) cloud.push_back(p.x(), p.y(), p.z());
-    for (const auto& p : scan.misses) {
-      const Eigen::Vector3d q = scan.origin + (p - scan.origin) * (1.0 + 1e-3);
-      cloud.push_back(q.x(), q.y(), q.z());
-    }
-    clouds.push_back(cloud);
-  }
+  for (const auto& scan : scans) clouds.push_back(CloudOf(scan));
   size_t i = 0;
   for (auto _ : state) {
-    const auto& scan = s.scans[i % s.scans.size()];
+    const auto& scan = scans[i % scans.size()];
     tree.insertPointCloud(
         clouds[i++ % clouds.size()],
         octomap::point3d(scan.origin.x(), scan.origin.y(), scan.origin.z()),
         scan.max_range);
     if (change_detection) tree.resetChangeDetection();
   }
+}
+
+// The same scans through a raw OcTree::insertPointCloud; arg 1 turns OctoMap's
+// own change detection on.
+void BM_RawOctomapInsert(benchmark::State& state) {
+  const Setup& s = Shared();
+  RawInsertLoop(state, s.scans, state.range(0) != 0);
   state.SetItemsProcessed(state.iterations() * s.lidar.beams);
 }
 BENCHMARK(BM_RawOctomapInsert)
     ->Arg(0)
     ->Arg(1)
     ->ArgName("change_detection")
+    ->Unit(benchmark::kMicrosecond);
+
+// Issue 20's frame: a drone's 64 x 48 depth camera (2 cm noise) in a 10 m x
+// 10 m x 4 m room of shelves and hanging boxes, 16 frames from 16 poses at
+// 0.6-3 m; arg 0 inserts them through WorldModel::Insert (change detection and
+// reporting included), arg 1 through OctoMap's insertPointCloud with its
+// change detection. Items are pixels.
+void BM_DepthFrameInsert(benchmark::State& state) {
+  static const std::vector<mapping::Scan> frames = [] {
+    mapping::GroundTruthWorld world;
+    world.AddBox({{-1, -1, -0.2}, {11, 11, 0}});
+    for (int i = 0; i < 4; ++i) {
+      world.AddBox({{1.0 + 2.3 * i, 2, 0}, {1.6 + 2.3 * i, 8, 0.8 + 0.7 * i}});
+      world.AddBox({{2.0 * i + 1, 8.6, 2.2}, {2.0 * i + 1.5, 9.2, 2.8}});
+    }
+    mapping::DepthCameraOptions camera;
+    camera.rows = 48;
+    camera.cols = 64;
+    camera.max_range = 8;
+    camera.range_noise_sd = 0.02;
+    core::Rng rng(5);
+    std::vector<mapping::Scan> scans;
+    for (int i = 0; i < 16; ++i) {
+      const double a = 2 * M_PI * i / 16;
+      camera.pitch = 0.1 * (i % 4);
+      scans.push_back(mapping::ScanDepthCamera(
+          world, {5 + 4 * std::cos(a), 5 + 4 * std::sin(a), a + M_PI},
+          0.6 + 0.8 * (i % 4) - camera.mount_height, camera, rng));
+    }
+    return scans;
+  }();
+  if (state.range(0) == 0) {
+    mapping::WorldModel model;
+    size_t i = 0;
+    for (auto _ : state) {
+      benchmark::DoNotOptimize(model.Insert(frames[i++ % frames.size()]));
+    }
+  } else {
+    RawInsertLoop(state, frames, /*change_detection=*/true);
+  }
+  state.SetItemsProcessed(state.iterations() * 64 * 48);
+}
+BENCHMARK(BM_DepthFrameInsert)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("raw_octomap")
     ->Unit(benchmark::kMicrosecond);
 
 // A 720-beam level lidar's rays into geb079's truth octree (0.08 m) from 64
