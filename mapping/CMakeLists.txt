@@ -5,6 +5,7 @@ add_library(volohm_mapping
   cell_frame_3d.cc
   change_detector.cc
   change_detector_3d.cc
+  forest.cc
   grid_abstraction.cc
   grid_abstraction_3d.cc
   map_files.cc

@@ -191,6 +191,38 @@ bool GroundTruthWorld::Collides(const Eigen::Vector2d& xy, double radius,
   return hit;
 }
 
+bool GroundTruthWorld::CollidesSphere(const Eigen::Vector3d& centre,
+                                      double radius) const {
+  // Distance from the centre to the cube or box [lo, hi].
+  const auto distance = [&](const Eigen::Vector3d& lo,
+                            const Eigen::Vector3d& hi) {
+    return (lo - centre)
+        .cwiseMax(centre - hi)
+        .cwiseMax(Eigen::Vector3d::Zero())
+        .norm();
+  };
+  if (floor_z_ && centre.z() - radius < *floor_z_) return true;
+  bool hit = false;
+  const Eigen::Vector2d reach = Eigen::Vector2d::Constant(radius);
+  grid_->Overlapping(centre.head<2>() - reach, centre.head<2>() + reach,
+                     [&](int id) {
+                       const Entry& e = boxes_[id];
+                       if (!hit && e.present) {
+                         hit = distance(e.box.min, e.box.max) < radius;
+                       }
+                     });
+  if (hit || !octree_) return hit;
+  const Eigen::Vector3d r = Eigen::Vector3d::Constant(radius);
+  octree_->ForEachLeaf(
+      centre - r, centre + r,
+      [&](const Eigen::Vector3d& c, double size, bool occupied) {
+        if (!occupied || hit) return;
+        const Eigen::Vector3d half = Eigen::Vector3d::Constant(size / 2);
+        hit = distance(c - half, c + half) < radius;
+      });
+  return hit;
+}
+
 core::Grid<uint8_t> GroundTruthWorld::CollisionGrid(
     const Eigen::Vector2d& origin, double h, int rows, int cols, double radius,
     double z_min, double z_max) const {

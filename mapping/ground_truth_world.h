@@ -26,6 +26,14 @@ struct Box {
   }
 };
 
+// A vertical cylinder (a tree trunk, a pole): metres.
+struct Cylinder {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double radius = 0;
+  double z_min = 0;
+  double z_max = 0;
+};
+
 // Where the ray from `origin` along the unit `direction` enters `box` (0 when
 // it starts inside), if it does within `max_range`: the slab test.
 std::optional<double> RayBoxEntry(const Box& box, const Eigen::Vector3d& origin,
@@ -91,6 +99,10 @@ class GroundTruthWorld {
   // robot's true collision, which the executor counts.
   bool Collides(const Eigen::Vector2d& xy, double radius, double z_min,
                 double z_max) const;
+
+  // Whether a drone's sphere of `radius` at `centre` touches a present box, an
+  // occupied voxel of the static octree, or the floor: its true collision.
+  bool CollidesSphere(const Eigen::Vector3d& centre, double radius) const;
 
   // Collides at the centre of every cell of a grid (or the centre lies in an
   // obstacle, for a radius of 0) whose cell (row, col)

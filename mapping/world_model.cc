@@ -240,6 +240,37 @@ void WorldModel::FillBoxes(const std::vector<Box>& boxes, Fill fill) {
   impl_->Changed();
 }
 
+void WorldModel::FillCylinders(const std::vector<Cylinder>& cylinders,
+                               Fill fill) {
+  octomap::OcTree& tree = *impl_->tree;
+  const double res = tree.getResolution();
+  const float value = fill == Fill::kOccupied ? tree.getClampingThresMaxLog()
+                                              : tree.getClampingThresMinLog();
+  const auto first = [&](double lo) { return std::ceil(lo / res - 0.5); };
+  for (const Cylinder& c : cylinders) {
+    const Eigen::Vector3d r(c.radius, c.radius, 0);
+    const std::optional<Box> clipped =
+        ClipToOctree({Eigen::Vector3d(c.centre.x(), c.centre.y(), c.z_min) - r,
+                      Eigen::Vector3d(c.centre.x(), c.centre.y(), c.z_max) + r},
+                     res);
+    if (!clipped) continue;
+    const Box& box = *clipped;
+    for (double i = first(box.min.x()); (i + 0.5) * res <= box.max.x(); ++i) {
+      for (double j = first(box.min.y()); (j + 0.5) * res <= box.max.y(); ++j) {
+        const Eigen::Vector2d at((i + 0.5) * res, (j + 0.5) * res);
+        if ((at - c.centre).squaredNorm() > c.radius * c.radius) continue;
+        for (double k = first(box.min.z()); (k + 0.5) * res <= box.max.z();
+             ++k) {
+          tree.setNodeValue(at.x(), at.y(), (k + 0.5) * res, value,
+                            /*lazy_eval=*/true);
+        }
+      }
+    }
+  }
+  tree.updateInnerOccupancy();
+  impl_->Changed();
+}
+
 long WorldModel::Forget(const Box& unclipped) {
   octomap::OcTree& tree = *impl_->tree;
   const double res = tree.getResolution();

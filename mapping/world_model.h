@@ -96,6 +96,9 @@ class WorldModel {
   void FillBox(const Box& box, Fill fill);
   // The same for many boxes, with one pass over the inner nodes at the end.
   void FillBoxes(const std::vector<Box>& boxes, Fill fill);
+  // Sets every voxel whose centre lies in one of `cylinders` (within the
+  // radius of its axis, between its ends) to `fill`; no change is reported.
+  void FillCylinders(const std::vector<Cylinder>& cylinders, Fill fill);
 
   // Forgets every known voxel whose centre lies in `box`: they become
   // unknown, as if never observed (a recovery behaviour's costmap clearing).

@@ -52,6 +52,7 @@ volohm_test(core_tests LIB volohm_core
 volohm_test(mapping_tests LIB volohm_mapping
   mapping/change_detector_3d_test.cc
   mapping/change_detector_test.cc
+  mapping/forest_test.cc
   mapping/grid_abstraction_3d_test.cc
   mapping/grid_abstraction_test.cc
   mapping/map_files_test.cc

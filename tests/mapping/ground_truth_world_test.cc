@@ -104,6 +104,22 @@ TEST(GroundTruthWorld, CylinderCollidesWithBoxesInItsBandOnly) {
   EXPECT_FALSE(world.Collides({1.5, 1.5}, 0.2, 1.1, 2.0));    // passes above
 }
 
+TEST(GroundTruthWorld, SphereCollidesWithBoxesAtAnyHeightAndTheFloor) {
+  GroundTruthWorld world;
+  const int beam = world.AddBox({{2, 0, 1.5}, {3, 4, 2.0}});  // in mid-air
+  EXPECT_FALSE(world.CollidesSphere({2.5, 2, 1.0}, 0.45));    // 0.5 below
+  EXPECT_TRUE(world.CollidesSphere({2.5, 2, 1.0}, 0.55));
+  EXPECT_FALSE(world.CollidesSphere({2.5, 2, 2.6}, 0.55));  // 0.6 above
+  // Diagonally off the beam's edge: sqrt(0.3^2 + 0.4^2) = 0.5 m away.
+  EXPECT_FALSE(world.CollidesSphere({3.3, 2, 1.1}, 0.49));
+  EXPECT_TRUE(world.CollidesSphere({3.3, 2, 1.1}, 0.51));
+  world.RemoveBox(beam);
+  EXPECT_FALSE(world.CollidesSphere({2.5, 2, 1.0}, 0.55));
+  world.SetFloor(0.0);
+  EXPECT_TRUE(world.CollidesSphere({2.5, 2, 0.2}, 0.3));
+  EXPECT_FALSE(world.CollidesSphere({2.5, 2, 0.4}, 0.3));
+}
+
 TEST(GroundTruthWorld, CylinderCollidesWithTheStaticOctree) {
   auto octree = std::make_shared<WorldModel>();
   octree->FillBox({{3, 0, 0}, {3.3, 1, 1}}, WorldModel::Fill::kOccupied);
