@@ -56,6 +56,9 @@ const std::vector<std::pair<std::string, std::string>>& Descriptions() {
       {"BM_DStarLiteReplanMovingAi", "D* Lite's repair after the same block"},
       {"BM_FclValidityCheckGeb079",
        "FCL cylinder-vs-octree validity checks on geb079"},
+      {"BM_RrtConnectReplanForest",
+       "RRTConnect in R3 around a fallen trunk in a 15 m forest (ratio: its "
+       "length over 26-connected A*'s)"},
       {"BM_RrtConnectReplan", "RRTConnect replanning around a new box"},
       {"BM_RemainingPathCheckGeb079", "re-check of a remaining path on geb079"},
       {"BM_DecayFit1000SyntheticTraces",

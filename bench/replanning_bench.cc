@@ -1,5 +1,5 @@
 // FCL validity checks against the octree, and RRTConnect replanning after an
-// obstacle lands on the route.
+// obstacle lands on the route, in the plane and in flight.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -9,8 +9,12 @@
 
 #include "core/rng.h"
 #include "core/statistics.h"
+#include "mapping/forest.h"
+#include "mapping/ground_truth_world.h"
+#include "planning/grid_astar_3d.h"
 #include "planning/grid_planner.h"
 #include "planning/ompl_planner.h"
+#include "planning/ompl_planner_3d.h"
 #include "planning/path_check.h"
 #include "planning/plan_job.h"
 #include "planning/planning_world.h"
@@ -174,6 +178,69 @@ void BM_RemainingPathCheckGeb079(benchmark::State& state) {
       static_cast<double>(invalid) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_RemainingPathCheckGeb079)->Unit(benchmark::kMillisecond);
+
+// Issue 20's flight replan: a 15 m x 15 m x 5 m forest (0.2 trunks a square
+// metre, radii 0.1-0.3 m, seed 1) in a 0.1 m belief, with a fallen trunk (a
+// 0.4 m log at 0.8-1.2 m) across the route; a drone of radius 0.3 m replans
+// with RRTConnect in R3 from (1.1, 7.5, 1.1) to (13.9, 7.5, 1.1). The
+// reference: 26-connected A* over 0.2 m cells, blocked where the drone's
+// sphere at the centre touches a trunk voxel or the log (the voxels the
+// planner's FCL checks see).
+void BM_RrtConnectReplanForest(benchmark::State& state) {
+  const Eigen::Vector3d start(1.1, 7.5, 1.1), goal(13.9, 7.5, 1.1);
+  constexpr double kRadius = 0.3;
+  mapping::ForestOptions forest;
+  forest.clearings = {{start.head<2>(), 1.0}, {goal.head<2>(), 1.0}};
+  core::Rng rng(1);
+  auto belief = std::make_shared<mapping::WorldModel>();
+  belief->FillCylinders(mapping::ForestTrunks(forest, rng),
+                        mapping::WorldModel::Fill::kOccupied);
+  const mapping::Box log{{7.0, 2.0, 0.8}, {7.4, 13.0, 1.2}};
+  mapping::GroundTruthWorld truth;
+  truth.SetStaticOctree(belief);
+  truth.AddBox(log);
+  belief->FillBox(log, mapping::WorldModel::Fill::kOccupied);
+
+  const double h = 0.2;
+  core::Grid3<uint8_t> blocked(25, 75, 75, 0);
+  for (int i = 0; i < blocked.size(); ++i) {
+    const core::Cell3 c = blocked.CellOf(i);
+    blocked[i] = truth.CollidesSphere(
+        {(c.col + 0.5) * h, (c.row + 0.5) * h, (c.layer + 0.5) * h}, kRadius);
+  }
+  const auto cell_of = [&](const Eigen::Vector3d& p) {
+    return core::Cell3{static_cast<int>(p.z() / h), static_cast<int>(p.y() / h),
+                       static_cast<int>(p.x() / h)};
+  };
+  const planning::GridPath3dResult optimum =
+      planning::GridAStar3d(blocked, cell_of(start), cell_of(goal));
+
+  const planning::OctreeSphereChecker checker(*belief, kRadius);
+  planning::OmplPlanner3dOptions options;
+  options.bounds_max = {15, 15, 5};
+  options.motion_resolution =
+      planning::AutomaticMotionResolution(belief->resolution(), kRadius);
+  options.time_limit = 1.0;
+  planning::OmplPlanner3d planner(checker, options);
+  std::vector<double> ratios, times_ms;
+  long failures = 0;
+  for (auto _ : state) {
+    const planning::PlanResult3d result = planner.Plan({start, goal});
+    times_ms.push_back(result.stats.plan_ms);
+    if (result.solved()) {
+      ratios.push_back(result.length / (optimum.length * h));
+    } else {
+      ++failures;
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["astar26_m"] = optimum.found ? optimum.length * h : 0;
+  state.counters["median_ratio_to_astar26"] =
+      ratios.empty() ? 0 : core::Median(ratios);
+  state.counters["failures"] = static_cast<double>(failures);
+  state.counters["median_replan_ms"] = core::Median(times_ms);
+}
+BENCHMARK(BM_RrtConnectReplanForest)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace volohm
