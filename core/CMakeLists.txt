@@ -5,6 +5,7 @@ add_library(volohm_core
   data_dir.cc
   decimal.cc
   frozen_lake_map.cc
+  grid3.cc
   gnuplot.cc
   info_metrics.cc
   json_file.cc

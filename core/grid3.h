@@ -86,4 +86,31 @@ class Grid3 {
   std::vector<T> cells_;
 };
 
+// A step to a neighbouring cell: each component -1, 0 or 1, not all 0.
+struct Move3 {
+  int dl = 0, dr = 0, dc = 0;
+  int axes() const { return (dl != 0) + (dr != 0) + (dc != 0); }
+  double cost() const;  // its length in cells: 1, sqrt(2) or sqrt(3)
+  Cell3 From(Cell3 c) const { return {c.layer + dl, c.row + dr, c.col + dc}; }
+};
+
+// The 6 face moves (6-connected), or those then the 12 edge and 8 corner
+// diagonals (26-connected).
+const std::vector<Move3>& Moves3(bool with_diagonals);
+
+// Whether move `m` from `from` keeps to free cells: the cell it reaches and
+// every other cell of its bounding box (each component kept or zeroed), so
+// that no edge or corner is cut. `is_free(Cell3)` says whether a cell is on
+// the grid and free.
+template <class IsFree>
+bool MoveIsClear(Cell3 from, const Move3& m, IsFree&& is_free) {
+  for (int kept = 1; kept < 8; ++kept) {
+    const Cell3 c{from.layer + (kept & 1 ? m.dl : 0),
+                  from.row + (kept & 2 ? m.dr : 0),
+                  from.col + (kept & 4 ? m.dc : 0)};
+    if (!is_free(c)) return false;
+  }
+  return true;
+}
+
 }  // namespace volohm::core

@@ -9,6 +9,7 @@ add_library(volohm_learning
   frozen_lake_values.cc
   local_volitional_rule.cc
   maze_env.cc
+  maze_env_3d.cc
   page_hinkley.cc
   ph_reset_rule.cc
   q_learner.cc

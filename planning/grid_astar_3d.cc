@@ -29,28 +29,6 @@ double Heuristic(Cell3 a, Cell3 b, Connectivity3d connectivity) {
   return kSqrt3 * d[0] + kSqrt2 * (d[1] - d[0]) + (d[2] - d[1]);
 }
 
-struct Move {
-  int dl, dr, dc;
-  int axes;  // non-zero components: 1, 2 or 3
-};
-
-// The six face moves first, then the 12 edge and 8 corner diagonals.
-std::vector<Move> MovesOf(Connectivity3d connectivity) {
-  std::vector<Move> moves;
-  for (int axes = 1; axes <= 3; ++axes) {
-    for (int dl = -1; dl <= 1; ++dl) {
-      for (int dr = -1; dr <= 1; ++dr) {
-        for (int dc = -1; dc <= 1; ++dc) {
-          if ((dl != 0) + (dr != 0) + (dc != 0) == axes)
-            moves.push_back({dl, dr, dc, axes});
-        }
-      }
-    }
-    if (connectivity == Connectivity3d::kSix) break;
-  }
-  return moves;
-}
-
 }  // namespace
 
 GridPath3dResult GridAStar3d(const core::Grid3<uint8_t>& blocked, Cell3 start,
@@ -69,8 +47,8 @@ GridPath3dResult GridAStar3d(const core::Grid3<uint8_t>& blocked, Cell3 start,
             goal_index = blocked.Index(goal);
   g[start_index] = 0;
   open.push({Heuristic(start, goal, connectivity), 0, start_index});
-  const std::vector<Move> moves = MovesOf(connectivity);
-  const double cost_of[4] = {0, 1.0, kSqrt2, kSqrt3};
+  const std::vector<core::Move3>& moves =
+      core::Moves3(connectivity == Connectivity3d::kTwentySix);
   while (!open.empty()) {
     const Open top = open.top();
     open.pop();
@@ -79,21 +57,12 @@ GridPath3dResult GridAStar3d(const core::Grid3<uint8_t>& blocked, Cell3 start,
     ++result.expansions;
     if (top.index == goal_index) break;
     const Cell3 cell = blocked.CellOf(top.index);
-    for (const Move& m : moves) {
-      const Cell3 next{cell.layer + m.dl, cell.row + m.dr, cell.col + m.dc};
-      if (!free(next)) continue;
-      // No corner cutting: the move's other bounding-box cells (each
-      // component kept or zeroed) must be free too.
-      bool clear = true;
-      for (int kept = 1; clear && kept < 7; ++kept) {
-        const Cell3 corner{cell.layer + (kept & 1 ? m.dl : 0),
-                           cell.row + (kept & 2 ? m.dr : 0),
-                           cell.col + (kept & 4 ? m.dc : 0)};
-        clear = free(corner);
-      }
-      if (!clear) continue;
+    for (const core::Move3& m : moves) {
+      // No corner cutting: every cell of the move's bounding box is free.
+      if (!core::MoveIsClear(cell, m, free)) continue;
+      const Cell3 next = m.From(cell);
       const int index = blocked.Index(next);
-      const double cost = g[top.index] + cost_of[m.axes];
+      const double cost = g[top.index] + m.cost();
       if (cost < g[index]) {
         g[index] = cost;
         parent[index] = top.index;

@@ -96,6 +96,7 @@ volohm_test(learning_tests LIB volohm_learning
   learning/frozen_lake_test.cc
   learning/vec_frozen_lake_test.cc
   learning/frozen_lake_values_test.cc
+  learning/maze_env_3d_test.cc
   learning/page_hinkley_test.cc
   learning/q_learner_test.cc
   learning/sutton_barto_test.cc
