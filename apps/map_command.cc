@@ -2,8 +2,11 @@
 
 #include <iostream>
 #include <memory>
+#include <vector>
 
+#include "core/check.h"
 #include "mapping/map_files.h"
+#include "mapping/world_model.h"
 
 namespace volohm::apps {
 namespace {
@@ -17,6 +20,8 @@ struct MapFlags {
   mapping::GridWorldOptions world;
   double resolution = 0.1;
   int max_side = 1024;
+  std::string view = "top";
+  std::vector<double> slab;  // side and front views: metres along the sight
 };
 
 }  // namespace
@@ -45,8 +50,9 @@ std::function<int()> AddMapCommand(CLI::App& app) {
   add_slice(info);
   CLI::App* render = cmd->add_subcommand(
       "render",
-      "A top-down PNG: blocked black, free white, unknown grey (octrees: the "
-      "occupancy slice of the height band, north up).");
+      "A PNG: blocked black, free white, unknown grey; top-down (octrees: the "
+      "occupancy slice of the height band, north up), or an octree's side or "
+      "front view (--view).");
   render->add_option("FILE", flags->file, "the map")->required();
   render->add_option("--out", flags->out, "the PNG to write")->required();
   render
@@ -54,6 +60,20 @@ std::function<int()> AddMapCommand(CLI::App& app) {
                    "pixels on the longer side, at most")
       ->capture_default_str()
       ->check(CLI::Range(16, 16384));
+  render
+      ->add_option(
+          "--view", flags->view,
+          "octrees: top (the height band from above), side (seen along y "
+          "through --slab: x across, z up) or front (along x: y "
+          "across, z up)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"top", "side", "front"}));
+  render
+      ->add_option("--slab", flags->slab,
+                   "side and front views: MIN MAX, the metres of y (side) or x "
+                   "(front) seen through; default: 1 m at the middle of the "
+                   "octree's bounds")
+      ->expected(2);
   add_slice(render);
   CLI::App* convert =
       cmd->add_subcommand("convert",
@@ -87,8 +107,31 @@ std::function<int()> AddMapCommand(CLI::App& app) {
       std::cout << mapping::FormatMapInfo(
           flags->file, mapping::DescribeMap(flags->file, flags->slice));
     } else if (render->parsed()) {
-      mapping::RenderTopDown(mapping::LoadTopDown(flags->file, flags->slice),
-                             flags->out, flags->max_side);
+      const mapping::OctreeView view = mapping::ParseOctreeView(flags->view);
+      if (view == mapping::OctreeView::kTop) {
+        mapping::RenderTopDown(mapping::LoadTopDown(flags->file, flags->slice),
+                               flags->out, flags->max_side);
+      } else {
+        VOLOHM_THROW_UNLESS(
+            mapping::DetectMapFormat(flags->file) ==
+                mapping::MapFormat::kOctree,
+            flags->file << ": --view " << flags->view
+                        << " needs an octree (.bt or .ot); a grid map has "
+                           "only the top view");
+        const mapping::WorldModel model =
+            mapping::WorldModel::Load(flags->file);
+        std::vector<double> slab = flags->slab;
+        if (slab.empty()) {
+          Eigen::Vector3d lo, hi;
+          model.Bounds(lo, hi);
+          const int along = view == mapping::OctreeView::kSide ? 1 : 0;
+          const double middle = 0.5 * (lo[along] + hi[along]);
+          slab = {middle - 0.5, middle + 0.5};
+        }
+        mapping::RenderTopDown(
+            mapping::OctreeSideView(model, view, slab[0], slab[1]), flags->out,
+            flags->max_side);
+      }
       std::cout << "Wrote " << flags->out << "\n";
     } else {
       mapping::ConvertMap(flags->convert_in, flags->convert_out, flags->slice,

@@ -118,6 +118,88 @@ TopDownMap OctreeTopDown(const WorldModel& model, const SliceOptions& slice) {
   return map;
 }
 
+const char* OctreeViewName(OctreeView view) {
+  switch (view) {
+    case OctreeView::kSide:
+      return "side";
+    case OctreeView::kFront:
+      return "front";
+    default:
+      return "top";
+  }
+}
+
+OctreeView ParseOctreeView(const std::string& name) {
+  for (const OctreeView v :
+       {OctreeView::kTop, OctreeView::kSide, OctreeView::kFront}) {
+    if (name == OctreeViewName(v)) return v;
+  }
+  VOLOHM_THROW_UNLESS(false, "unknown view '" << name
+                                              << "'; expected top, side or "
+                                                 "front");
+  return OctreeView::kTop;
+}
+
+TopDownMap OctreeSideView(const WorldModel& model, OctreeView view,
+                          double slab_min, double slab_max) {
+  VOLOHM_THROW_UNLESS(view != OctreeView::kTop,
+                      "OctreeSideView takes the side or front view");
+  VOLOHM_THROW_UNLESS(
+      std::isfinite(slab_min) && std::isfinite(slab_max) && slab_min < slab_max,
+      "slab [" << slab_min << ", " << slab_max
+               << "] is invalid; expected finite metres with "
+                  "min < max");
+  const double res = model.resolution();
+  Eigen::Vector3d lo, hi;
+  model.Bounds(lo, hi);
+  // The picture's axes: (x, z) seen from the side, (y, z) from the front.
+  const int across = view == OctreeView::kSide ? 0 : 1;
+  const auto index = [&](double metres) {
+    return static_cast<int>(std::floor(metres / res + 1e-6));
+  };
+  const int u0 = index(lo[across]), v0 = index(lo.z());
+  // The last voxel below each upper bound (a bound is a voxel face).
+  const auto last = [&](double metres) {
+    return static_cast<int>(std::ceil(metres / res - 1e-6)) - 1;
+  };
+  const int cols = std::max(1, last(hi[across]) - u0 + 1);
+  const int rows = std::max(1, last(hi.z()) - v0 + 1);
+  TopDownMap map;
+  map.format = MapFormat::kOctree;
+  map.cells = core::Grid<CellState>(rows, cols, CellState::kUnknown);
+  map.cell_size = res;
+  map.origin = {u0 * res, v0 * res};
+  // Voxels whose centres lie in the slab, along the line of sight.
+  const int along = 1 - across;
+  Eigen::Vector3i box_lo(index(lo.x()), index(lo.y()), v0);
+  Eigen::Vector3i box_hi(last(hi.x()), last(hi.y()), last(hi.z()));
+  box_lo[along] = static_cast<int>(std::ceil(slab_min / res - 0.5));
+  box_hi[along] = static_cast<int>(std::floor(slab_max / res - 0.5));
+  if (box_lo[along] > box_hi[along]) return map;
+  model.ForEachKnownBlock(
+      box_lo, box_hi, [&](const Eigen::Vector3i& first, int n, bool occupied) {
+        if (first[along] + n - 1 < box_lo[along] ||
+            first[along] > box_hi[along]) {
+          return;  // a coarse leaf beside the slab
+        }
+        const int c0 = std::max(0, first[across] - u0);
+        const int c1 = std::min(cols - 1, first[across] + n - 1 - u0);
+        const int r0 = std::max(0, first.z() - v0);
+        const int r1 = std::min(rows - 1, first.z() + n - 1 - v0);
+        for (int r = r0; r <= r1; ++r) {
+          for (int c = c0; c <= c1; ++c) {
+            CellState& s = map.cells.at({r, c});
+            if (occupied) {
+              s = CellState::kBlocked;
+            } else if (s == CellState::kUnknown) {
+              s = CellState::kFree;
+            }
+          }
+        }
+      });
+  return map;
+}
+
 core::Grid<uint8_t> LoadBlockedGrid(const std::string& path) {
   const MapFormat format = DetectMapFormat(path);
   VOLOHM_THROW_UNLESS(format != MapFormat::kOctree,

@@ -58,6 +58,22 @@ core::Grid<uint8_t> LoadBlockedGrid(const std::string& path);
 // resolution.
 TopDownMap OctreeTopDown(const WorldModel& model, const SliceOptions& slice);
 
+// How an octree is looked at: from above (the height band's projection), or
+// from the side, the whole height projected along y (x to the right) or
+// along x (y to the right), z up: for flight.
+enum class OctreeView { kTop, kSide, kFront };
+// "top", "side", "front"; ParseOctreeView throws InputError naming the value.
+const char* OctreeViewName(OctreeView view);
+OctreeView ParseOctreeView(const std::string& name);
+
+// The side (or front) view of the slab [slab_min, slab_max] metres of y (or
+// x) of an octree, over its known bounds at its resolution, as a TopDownMap
+// whose second axis is z: a line of sight through the slab with an occupied
+// voxel is blocked, one with free voxels only is free, one with none unknown
+// (the top view's rule, turned on its side).
+TopDownMap OctreeSideView(const WorldModel& model, OctreeView view,
+                          double slab_min, double slab_max);
+
 // Columns of the octree's resolution over its known bounds, with the band of
 // `slice`: the frame of its top-down projection.
 CellFrame OctreeColumnFrame(const WorldModel& model, const SliceOptions& slice);

@@ -78,6 +78,14 @@ TEST(VolohmMapCli, RenderAndConvert) {
   const CommandRun to_slice = Volohm("map convert " + tree + " " + slice);
   ASSERT_EQ(to_slice.exit_code, 0) << to_slice.output;
   EXPECT_THAT(Volohm("map info " + slice).output, HasSubstr("98 x 98 cells"));
+  for (const std::string view : {"side", "front"}) {
+    const std::string side = Temp(view + ".png");
+    const CommandRun run =
+        Volohm("map render " + kData + "/octomap/geb079.bt --view " + view +
+               " --slab -1 0 --out " + side);
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    EXPECT_GT(std::filesystem::file_size(side), 100u) << view;
+  }
 }
 
 TEST(VolohmMapCli, BadInputExitsTwoNamingTheFile) {
@@ -99,6 +107,13 @@ TEST(VolohmMapCli, BadInputExitsTwoNamingTheFile) {
   run = Volohm("map render 4x4");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.output, HasSubstr("--out"));
+  run = Volohm("map render 4x4 --view side --out " + Temp("x.png"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.output, HasSubstr("4x4: --view side needs an octree"));
+  run = Volohm("map render " + kData + "/octomap/geb079.bt --view side " +
+               "--slab 3 1 --out " + Temp("x.png"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.output, HasSubstr("slab [3, 1] is invalid"));
 }
 
 TEST(VolohmCli, AMistypedCommandIsAnsweredWithTheClosestOne) {

@@ -21,6 +21,42 @@ std::string TempPath(const std::string& name) {
       .string();
 }
 
+// A box seen from the side through a slab that holds it, and through one
+// beside it: blocked exactly over its x-z rectangle in the first, nothing
+// blocked in the second; from the front, over its y-z rectangle.
+TEST(MapFiles, SideAndFrontViewsProjectTheSlabOnly) {
+  WorldModel model;
+  model.FillBox({{0, 0, 0}, {4, 4, 3}}, WorldModel::Fill::kFree);
+  model.FillBox({{1.0, 2.0, 0.5}, {1.5, 2.5, 1.5}},
+                WorldModel::Fill::kOccupied);
+  const TopDownMap side = OctreeSideView(model, OctreeView::kSide, 1.9, 2.6);
+  EXPECT_NEAR(side.cell_size, 0.1, 1e-12);
+  int blocked = 0;
+  for (int i = 0; i < side.cells.size(); ++i) {
+    const core::Cell c = side.cells.CellOf(i);
+    const double x = side.origin.x() + (c.col + 0.5) * 0.1;
+    const double z = side.origin.y() + (c.row + 0.5) * 0.1;
+    const bool in_box = x > 1.0 && x < 1.5 && z > 0.5 && z < 1.5;
+    EXPECT_EQ(side.cells[i] == CellState::kBlocked, in_box) << x << " " << z;
+    EXPECT_NE(side.cells[i], CellState::kUnknown) << x << " " << z;
+    blocked += in_box;
+  }
+  EXPECT_EQ(blocked, 5 * 10);
+  const TopDownMap beside = OctreeSideView(model, OctreeView::kSide, 3, 3.5);
+  for (int i = 0; i < beside.cells.size(); ++i) {
+    EXPECT_EQ(beside.cells[i], CellState::kFree);
+  }
+  const TopDownMap front = OctreeSideView(model, OctreeView::kFront, 0.9, 1.6);
+  int front_blocked = 0;
+  for (int i = 0; i < front.cells.size(); ++i) {
+    front_blocked += front.cells[i] == CellState::kBlocked;
+  }
+  EXPECT_EQ(front_blocked, 5 * 10);
+  EXPECT_THAT([&] { ParseOctreeView("above"); },
+              ::testing::ThrowsMessage<core::InputError>(::testing::HasSubstr(
+                  "unknown view 'above'; expected top, side or front")));
+}
+
 TEST(MapFiles, FormatsByNameAndExtension) {
   EXPECT_EQ(DetectMapFormat("4x4"), MapFormat::kFrozenLake);
   EXPECT_EQ(DetectMapFormat("a/b.map"), MapFormat::kMovingAi);
