@@ -108,6 +108,10 @@ std::function<int()> AddMapCommand(CLI::App& app) {
           flags->file, mapping::DescribeMap(flags->file, flags->slice));
     } else if (render->parsed()) {
       const mapping::OctreeView view = mapping::ParseOctreeView(flags->view);
+      VOLOHM_THROW_UNLESS(
+          view != mapping::OctreeView::kTop || flags->slab.empty(),
+          "--slab is for the side and front views; expected --view side or "
+          "front with it");
       if (view == mapping::OctreeView::kTop) {
         mapping::RenderTopDown(mapping::LoadTopDown(flags->file, flags->slice),
                                flags->out, flags->max_side);

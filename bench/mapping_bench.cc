@@ -106,9 +106,9 @@ BENCHMARK(BM_RawOctomapInsert)
 
 // Issue 20's frame: a drone's 64 x 48 depth camera (2 cm noise) in a 10 m x
 // 10 m x 4 m room of shelves and hanging boxes, 16 frames from 16 poses at
-// 0.6-3 m; arg 0 inserts them through WorldModel::Insert (change detection and
-// reporting included), arg 1 through OctoMap's insertPointCloud with its
-// change detection. Items are pixels.
+// 0.6-3 m on a circle clear of the shelves; arg 0 inserts them through
+// WorldModel::Insert (change detection and reporting included), arg 1 through
+// OctoMap's insertPointCloud with its change detection. Items are pixels.
 void BM_DepthFrameInsert(benchmark::State& state) {
   static const std::vector<mapping::Scan> frames = [] {
     mapping::GroundTruthWorld world;
@@ -128,7 +128,7 @@ void BM_DepthFrameInsert(benchmark::State& state) {
       const double a = 2 * M_PI * i / 16;
       camera.pitch = 0.1 * (i % 4);
       scans.push_back(mapping::ScanDepthCamera(
-          world, {5 + 4 * std::cos(a), 5 + 4 * std::sin(a), a + M_PI},
+          world, {5 + 4.4 * std::cos(a), 5 + 4.4 * std::sin(a), a + M_PI},
           0.6 + 0.8 * (i % 4) - camera.mount_height, camera, rng));
     }
     return scans;

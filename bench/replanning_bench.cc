@@ -214,6 +214,10 @@ void BM_RrtConnectReplanForest(benchmark::State& state) {
   };
   const planning::GridPath3dResult optimum =
       planning::GridAStar3d(blocked, cell_of(start), cell_of(goal));
+  if (!optimum.found) {
+    state.SkipWithError("no 26-connected route through the forest");
+    return;
+  }
 
   const planning::OctreeSphereChecker checker(*belief, kRadius);
   planning::OmplPlanner3dOptions options;
@@ -234,7 +238,7 @@ void BM_RrtConnectReplanForest(benchmark::State& state) {
     }
   }
   state.SetItemsProcessed(state.iterations());
-  state.counters["astar26_m"] = optimum.found ? optimum.length * h : 0;
+  state.counters["astar26_m"] = optimum.length * h;
   state.counters["median_ratio_to_astar26"] =
       ratios.empty() ? 0 : core::Median(ratios);
   state.counters["failures"] = static_cast<double>(failures);

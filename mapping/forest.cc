@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/check.h"
+#include "core/memory_budget.h"
 
 namespace volohm::mapping {
 
@@ -39,6 +40,8 @@ std::vector<Cylinder> ForestTrunks(const ForestOptions& options,
   // Enough draws for clearings that cover most of the floor; beyond that the
   // request cannot be met.
   const long max_draws = 100 * count + 1000;
+  core::RequireMemory(static_cast<double>(count) * sizeof(Cylinder),
+                      "a forest of " + std::to_string(count) + " trunks");
   std::vector<Cylinder> trunks;
   trunks.reserve(count);
   for (long draws = 0; static_cast<long>(trunks.size()) < count; ++draws) {

@@ -154,6 +154,14 @@ TopDownMap OctreeSideView(const WorldModel& model, OctreeView view,
   model.Bounds(lo, hi);
   // The picture's axes: (x, z) seen from the side, (y, z) from the front.
   const int across = view == OctreeView::kSide ? 0 : 1;
+  const int along = 1 - across;
+  VOLOHM_THROW_UNLESS(
+      slab_max > lo[along] && slab_min < hi[along],
+      "slab [" << slab_min << ", " << slab_max << "] misses the octree's "
+               << (along == 1 ? "y" : "x") << " range [" << lo[along] << ", "
+               << hi[along] << "] m; expected a slab that meets it");
+  slab_min = std::max(slab_min, lo[along]);
+  slab_max = std::min(slab_max, hi[along]);
   const auto index = [&](double metres) {
     return static_cast<int>(std::floor(metres / res + 1e-6));
   };
@@ -170,7 +178,6 @@ TopDownMap OctreeSideView(const WorldModel& model, OctreeView view,
   map.cell_size = res;
   map.origin = {u0 * res, v0 * res};
   // Voxels whose centres lie in the slab, along the line of sight.
-  const int along = 1 - across;
   Eigen::Vector3i box_lo(index(lo.x()), index(lo.y()), v0);
   Eigen::Vector3i box_hi(last(hi.x()), last(hi.y()), last(hi.z()));
   box_lo[along] = static_cast<int>(std::ceil(slab_min / res - 0.5));

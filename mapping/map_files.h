@@ -59,8 +59,8 @@ core::Grid<uint8_t> LoadBlockedGrid(const std::string& path);
 TopDownMap OctreeTopDown(const WorldModel& model, const SliceOptions& slice);
 
 // How an octree is looked at: from above (the height band's projection), or
-// from the side, the whole height projected along y (x to the right) or
-// along x (y to the right), z up: for flight.
+// from the side through a slab, z up: seen along +y (x to the right) or along
+// -x (y to the right).
 enum class OctreeView { kTop, kSide, kFront };
 // "top", "side", "front"; ParseOctreeView throws InputError naming the value.
 const char* OctreeViewName(OctreeView view);

@@ -35,6 +35,7 @@ volohm_test(core_tests LIB volohm_core
   core/csv_table_test.cc
   core/decimal_test.cc
   core/frozen_lake_map_test.cc
+  core/grid3_test.cc
   core/gnuplot_test.cc
   core/image_test.cc
   core/info_metrics_test.cc

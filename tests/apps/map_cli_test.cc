@@ -114,6 +114,15 @@ TEST(VolohmMapCli, BadInputExitsTwoNamingTheFile) {
                "--slab 3 1 --out " + Temp("x.png"));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.output, HasSubstr("slab [3, 1] is invalid"));
+  run = Volohm("map render " + kData + "/octomap/geb079.bt --view side " +
+               "--slab 50 60 --out " + Temp("x.png"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.output, HasSubstr("slab [50, 60] misses the octree's y "
+                                    "range [-7.52, 7.44] m"));
+  run = Volohm("map render " + kData + "/octomap/geb079.bt --slab 0 1 " +
+               "--out " + Temp("x.png"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.output, HasSubstr("--slab is for the side and front views"));
 }
 
 TEST(VolohmCli, AMistypedCommandIsAnsweredWithTheClosestOne) {
