@@ -27,17 +27,7 @@ StateSpaceKind ParseStateSpaceKind(const std::string& name) {
 namespace {
 
 internal::OmplSearch SearchOf(const OmplPlannerOptions& options) {
-  internal::OmplSearch search;
-  search.planner = options.planner;
-  search.layout = internal::LayoutOf(options.space);
-  search.bounds_min = options.bounds_min;
-  search.bounds_max = options.bounds_max;
-  search.time_limit = options.time_limit;
-  search.max_iterations = options.max_iterations;
-  search.motion_resolution = options.motion_resolution;
-  search.range = options.range;
-  search.simplify = options.simplify;
-  return search;
+  return internal::SearchOf(options, internal::LayoutOf(options.space));
 }
 
 }  // namespace

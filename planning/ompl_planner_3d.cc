@@ -8,17 +8,8 @@ namespace volohm::planning {
 namespace {
 
 internal::OmplSearch SearchOf(const OmplPlanner3dOptions& options) {
-  internal::OmplSearch search;
-  search.planner = options.planner;
-  search.layout = {3, options.space == FlightSpaceKind::kR3Yaw};
-  search.bounds_min = options.bounds_min;
-  search.bounds_max = options.bounds_max;
-  search.time_limit = options.time_limit;
-  search.max_iterations = options.max_iterations;
-  search.motion_resolution = options.motion_resolution;
-  search.range = options.range;
-  search.simplify = options.simplify;
-  return search;
+  return internal::SearchOf(options,
+                            {3, options.space == FlightSpaceKind::kR3Yaw});
 }
 
 }  // namespace

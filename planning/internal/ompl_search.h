@@ -24,6 +24,23 @@ struct OmplSearch {
   bool simplify = true;
 };
 
+// The search of a planner's options (OmplPlannerOptions, OmplPlanner3dOptions:
+// the same fields) in `layout`.
+template <class Options>
+OmplSearch SearchOf(const Options& options, SpaceLayout layout) {
+  OmplSearch search;
+  search.planner = options.planner;
+  search.layout = layout;
+  search.bounds_min = options.bounds_min;
+  search.bounds_max = options.bounds_max;
+  search.time_limit = options.time_limit;
+  search.max_iterations = options.max_iterations;
+  search.motion_resolution = options.motion_resolution;
+  search.range = options.range;
+  search.simplify = options.simplify;
+  return search;
+}
+
 struct OmplFound {
   PlanStatus status = PlanStatus::kNoSolution;  // exact, approximate or none
   std::vector<Position> path;
