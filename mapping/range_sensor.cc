@@ -104,6 +104,52 @@ void DepthCameraOptions::Validate() const {
   ValidateCommon("depth", max_range, range_noise_sd, dropout);
 }
 
+void Lidar3dOptions::Validate() const {
+  VOLOHM_THROW_UNLESS(
+      rings > 0 && beams > 0 &&
+          static_cast<long>(rings) * beams <= kMaxDepthPixels,
+      "lidar3d.rings x beams = " << rings << " x " << beams
+                                 << " is invalid; expected at least 1 x 1 "
+                                    "and at most "
+                                 << kMaxDepthPixels << " beams");
+  VOLOHM_THROW_UNLESS(std::isfinite(mount_height),
+                      "lidar3d.mount_height = " << mount_height
+                                                << " is invalid; expected "
+                                                   "finite metres");
+  VOLOHM_THROW_UNLESS(
+      vertical_fov >= 0 && vertical_fov < M_PI &&
+          (vertical_fov > 0 || rings == 1),
+      "lidar3d.vertical_fov = " << vertical_fov
+                                << " is invalid; expected [0, pi) radians, "
+                                   "above 0 for more than one ring");
+  ValidateCommon("lidar3d", max_range, range_noise_sd, dropout);
+}
+
+Scan ScanLidar3d(const GroundTruthWorld& world, const Pose2& pose,
+                 double floor_z, const Lidar3dOptions& options,
+                 core::Rng& rng) {
+  options.Validate();
+  Scan scan;
+  scan.origin = Eigen::Vector3d(pose.x, pose.y, floor_z + options.mount_height);
+  scan.max_range = options.max_range;
+  for (int ring = 0; ring < options.rings; ++ring) {
+    const double elevation =
+        options.rings == 1
+            ? 0.0
+            : options.vertical_fov *
+                  (static_cast<double>(ring) / (options.rings - 1) - 0.5);
+    for (int i = 0; i < options.beams; ++i) {
+      const double azimuth = pose.yaw + 2 * M_PI * i / options.beams;
+      const Eigen::Vector3d direction(std::cos(elevation) * std::cos(azimuth),
+                                      std::cos(elevation) * std::sin(azimuth),
+                                      std::sin(elevation));
+      Beam(world, direction, options.range_noise_sd, options.dropout, rng,
+           scan);
+    }
+  }
+  return scan;
+}
+
 Scan ScanLidar(const GroundTruthWorld& world, const Pose2& pose, double floor_z,
                const LidarOptions& options, core::Rng& rng) {
   return LidarScanFromRanges(LidarTrueRanges(world, pose, floor_z, options),

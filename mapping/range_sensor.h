@@ -58,6 +58,26 @@ struct DepthCameraOptions {
   void Validate() const;
 };
 
+// A spinning 3D lidar (a drone's, or a Velodyne's): `rings` rings of beams at
+// elevations spread evenly over the vertical field of view (one ring: level),
+// each of `beams` beams spread evenly over the full circle from the heading.
+struct Lidar3dOptions {
+  int rings = 16;
+  int beams = 360;             // per ring
+  double vertical_fov = 0.52;  // radians, in [0, pi); 0 only with one ring
+  double max_range = 10.0;     // metres
+  double mount_height = 0.1;   // metres above the pose
+  double range_noise_sd = 0.0;
+  double dropout = 0.0;
+  void Validate() const;
+};
+
+// One sweep from `pose` at height floor_z + mount_height, ring by ring from
+// the lowest, each beam as the depth camera's (noise and dropout drawn in
+// that order).
+Scan ScanLidar3d(const GroundTruthWorld& world, const Pose2& pose,
+                 double floor_z, const Lidar3dOptions& options, core::Rng& rng);
+
 // One planar sweep from `pose` at height floor_z + mount_height:
 // LidarScanFromRanges of LidarTrueRanges.
 Scan ScanLidar(const GroundTruthWorld& world, const Pose2& pose, double floor_z,

@@ -60,6 +60,47 @@ TEST(RangeSensor, DepthCameraLooksDownAtTheFloor) {
   for (const auto& h : scan.hits) EXPECT_NEAR(h.z(), 0.0, 1e-9);
 }
 
+// A drone 1 m above the floor between walls 4 m away: the level ring meets
+// the walls, the lowest ring (0.5 rad down) the floor at 1 / sin(0.5) m.
+TEST(RangeSensor, Lidar3dRingsSeeWallsAndTheFloor) {
+  GroundTruthWorld world;
+  world.SetFloor(0.0);
+  world.AddBox({{4, -10, 0}, {5, 10, 5}});
+  world.AddBox({{-5, -10, 0}, {-4, 10, 5}});
+  Lidar3dOptions o;
+  o.rings = 3;
+  o.beams = 4;  // +x, +y, -x, -y
+  o.vertical_fov = 1.0;
+  o.max_range = 20;
+  o.mount_height = 1.0;
+  core::Rng rng(1);
+  const Scan scan = ScanLidar3d(world, {0, 0, 0}, 0.0, o, rng);
+  EXPECT_EQ(scan.origin, Eigen::Vector3d(0, 0, 1));
+  // Every beam hits: the lowest ring the floor, the level ring the walls
+  // along x and nothing along y (misses), the highest ring the walls (at
+  // 4 / cos(0.5) m, below their tops) along x.
+  int floor = 0, wall = 0;
+  for (const Eigen::Vector3d& h : scan.hits) {
+    if (std::abs(h.z()) < 1e-9) {
+      ++floor;
+      EXPECT_NEAR((h - scan.origin).norm(), 1 / std::sin(0.5), 1e-9);
+    } else {
+      ++wall;
+      EXPECT_NEAR(std::abs(h.x()), 4, 1e-9) << h.transpose();
+    }
+  }
+  EXPECT_EQ(floor, 4);
+  EXPECT_EQ(wall, 4);
+  EXPECT_EQ(scan.misses.size(), 4u);  // level and upward along y
+  Lidar3dOptions bad;
+  bad.vertical_fov = 0;
+  EXPECT_THAT([&] { bad.Validate(); },
+              ::testing::ThrowsMessage<core::InputError>(
+                  ::testing::HasSubstr("lidar3d.vertical_fov = 0 is invalid")));
+  bad.rings = 1;
+  EXPECT_NO_THROW(bad.Validate());
+}
+
 TEST(RangeSensor, OptionsValidate) {
   EXPECT_NO_THROW(LidarOptions{}.Validate());
   EXPECT_NO_THROW(DepthCameraOptions{}.Validate());
