@@ -38,6 +38,13 @@ void Measure(const std::optional<double>& range,
   }
 }
 
+// The unit direction at `elevation` above the plane and `azimuth` from the x
+// axis, radians.
+Eigen::Vector3d BeamDirection(double elevation, double azimuth) {
+  return {std::cos(elevation) * std::cos(azimuth),
+          std::cos(elevation) * std::sin(azimuth), std::sin(elevation)};
+}
+
 // Casts one beam and files its result in `scan`.
 void Beam(const GroundTruthWorld& world, const Eigen::Vector3d& direction,
           double noise_sd, double dropout, core::Rng& rng, Scan& scan) {
@@ -140,11 +147,8 @@ Scan ScanLidar3d(const GroundTruthWorld& world, const Pose2& pose,
                   (static_cast<double>(ring) / (options.rings - 1) - 0.5);
     for (int i = 0; i < options.beams; ++i) {
       const double azimuth = pose.yaw + 2 * M_PI * i / options.beams;
-      const Eigen::Vector3d direction(std::cos(elevation) * std::cos(azimuth),
-                                      std::cos(elevation) * std::sin(azimuth),
-                                      std::sin(elevation));
-      Beam(world, direction, options.range_noise_sd, options.dropout, rng,
-           scan);
+      Beam(world, BeamDirection(elevation, azimuth), options.range_noise_sd,
+           options.dropout, rng, scan);
     }
   }
   return scan;
@@ -199,11 +203,8 @@ Scan ScanDepthCamera(const GroundTruthWorld& world, const Pose2& pose,
     for (int c = 0; c < options.cols; ++c) {
       const double azimuth =
           pose.yaw + options.horizontal_fov * (0.5 - (c + 0.5) / options.cols);
-      const Eigen::Vector3d direction(std::cos(elevation) * std::cos(azimuth),
-                                      std::cos(elevation) * std::sin(azimuth),
-                                      std::sin(elevation));
-      Beam(world, direction, options.range_noise_sd, options.dropout, rng,
-           scan);
+      Beam(world, BeamDirection(elevation, azimuth), options.range_noise_sd,
+           options.dropout, rng, scan);
     }
   }
   return scan;

@@ -2,8 +2,6 @@
 
 #include <ompl/util/RandomNumbers.h>
 
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <mutex>
 

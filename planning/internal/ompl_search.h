@@ -75,9 +75,7 @@ Result PlanThroughOmpl(const OmplSearch& search,
   std::atomic<long> checks{0};
   const auto valid = [&](const Point& p) {
     ++checks;
-    const auto inside = (p.array() >= search.bounds_min.array()).all() &&
-                        (p.array() <= search.bounds_max.array()).all();
-    return inside && is_valid(p);
+    return InsideBox(search.bounds_min, search.bounds_max, p) && is_valid(p);
   };
   if (!valid(start)) {
     result.status = PlanStatus::kInvalidStart;

@@ -212,10 +212,15 @@ inline ob::PlannerPtr MakePlanner(PlannerKind kind,
   return nullptr;
 }
 
+// Whether `p` lies in the box [lo, hi] the planner samples (faces included).
+template <class Point>
+bool InsideBox(const Position& lo, const Position& hi, const Point& p) {
+  return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
+}
+
 inline bool InsideBounds(const OmplPlannerOptions& options,
                          const Eigen::Vector2d& p) {
-  return (p.array() >= options.bounds_min.array()).all() &&
-         (p.array() <= options.bounds_max.array()).all();
+  return InsideBox(options.bounds_min, options.bounds_max, p);
 }
 
 // Start and goal as OMPL states; with a heading or yaw, both face from start
