@@ -14,6 +14,7 @@ add_executable(volohm
   navigate_map.cc
   navigate_replay.cc
   navigate_report.cc
+  flight_report.cc
   plan_command.cc
   plan_report.cc
   replicate_command.cc

@@ -8,6 +8,7 @@
 #include <optional>
 #include <thread>
 
+#include "apps/flight_report.h"
 #include "apps/navigate_report.h"
 #include "apps/shared_flags.h"
 #include "core/atomic_file.h"
@@ -17,8 +18,11 @@
 #include "core/progress.h"
 #include "core/split.h"
 #include "navigation/builtin_scenarios.h"
+#include "navigation/flight_scenario.h"
+#include "navigation/flight_summary.h"
 #include "navigation/navigation_config.h"
 #include "navigation/navigation_summary.h"
+#include "navigation/run_flight.h"
 #include "navigation/run_navigation.h"
 #include "navigation/scenario_preview.h"
 #include "navigation/scenario_writer.h"
@@ -65,11 +69,9 @@ std::string DirectoryNameOf(const std::string& name) {
   return dir.empty() || dir == "." || dir == ".." ? "scenario" : dir;
 }
 
-// The options of one scenario's run: the config file, then the flags.
-navigation::NavOptions OptionsFor(const NavigateFlags& flags,
-                                  navigation::NavScenario scenario) {
+// Everything but the scenario: the config file, then the flags.
+navigation::NavOptions SettingsFor(const NavigateFlags& flags) {
   navigation::NavOptions options;
-  options.scenario = std::move(scenario);
   if (!flags.config.empty()) navigation::LoadNavConfig(flags.config, options);
   const bool no_config = flags.config.empty();
   if (no_config || flags.controllers_flag->count() > 0) {
@@ -84,8 +86,44 @@ navigation::NavOptions OptionsFor(const NavigateFlags& flags,
         *core::ValueNamed(flags.notify, navigation::NotifyLevelNames());
   }
   options.keep_beliefs = !flags.out.empty();
+  options.ValidateSettings();
+  return options;
+}
+
+// The options of one scenario's run on the ground.
+navigation::NavOptions OptionsFor(const NavigateFlags& flags,
+                                  navigation::NavScenario scenario) {
+  navigation::NavOptions options = SettingsFor(flags);
+  options.scenario = std::move(scenario);
   options.Validate();
   return options;
+}
+
+// One scenario to run: on the ground, or in flight (issue 20).
+struct NavigateRun {
+  std::string name;
+  std::optional<navigation::NavOptions> ground;
+  std::optional<navigation::FlightOptions> flight;
+};
+
+// A flight scenario's run: its report on stdout and its files in `out`.
+void RunFlightScenario(const NavigateFlags& flags,
+                       const navigation::FlightOptions& options,
+                       const std::string& out) {
+  navigation::FlightResult result;
+  {
+    core::Progress progress("navigate", options.ProgressUnits(), !flags.quiet);
+    result = navigation::RunFlight(
+        options, [&](long units) { progress.Tick(units); }, flags.threads);
+  }
+  std::cout << navigation::FormatFlightReport(result);
+  if (out.empty()) return;
+  const auto files = WriteFlightOutputs(out, result);
+  std::cout << "Wrote " << out << "/";
+  for (size_t i = 0; i < files.size(); ++i) {
+    std::cout << (i ? ", " : "") << files[i];
+  }
+  std::cout << "\n";
 }
 
 // One scenario's run, its report on stdout and its files in `out`.
@@ -115,40 +153,61 @@ int RunNavigate(const NavigateFlags& flags) {
   // Every scenario and its options are checked before the first one runs.
   VOLOHM_THROW_UNLESS(flags.threads >= 1,
                       "--threads " << flags.threads << ": expected >= 1");
-  std::vector<navigation::NavOptions> runs;
+  std::vector<NavigateRun> runs;
   for (const std::string& spec : core::SplitCommaList(flags.scenario)) {
+    NavigateRun run;
+    if (navigation::IsFlightScenario(spec)) {
+      VOLOHM_THROW_UNLESS(!flags.print_scenario && !flags.dry_run,
+                          "--scenario " << spec
+                                        << ": a flight scenario has no "
+                                           "scenario file yet; --print-"
+                                           "scenario and --dry-run take "
+                                           "ground scenarios");
+      navigation::FlightOptions options;
+      options.scenario =
+          navigation::ResolveFlightScenario(spec, flags.data_dir);
+      options.settings = SettingsFor(flags);
+      options.Validate();
+      run.name = options.scenario.name;
+      run.flight = std::move(options);
+      runs.push_back(std::move(run));
+      continue;
+    }
     navigation::NavScenario scenario =
         navigation::ResolveScenario(spec, flags.data_dir);
     if (flags.print_scenario) {
       std::cout << (runs.empty() ? "" : "---\n")
                 << navigation::FormatScenario(scenario);
     }
-    runs.push_back(OptionsFor(flags, std::move(scenario)));
+    run.name = scenario.name;
+    run.ground = OptionsFor(flags, std::move(scenario));
+    runs.push_back(std::move(run));
   }
   if (flags.print_scenario) return 0;
   if (flags.dry_run) {
-    for (const navigation::NavOptions& options : runs) {
+    for (const NavigateRun& run : runs) {
+      const navigation::NavOptions& options = *run.ground;
       std::cout << navigation::FormatScenarioPreview(
           navigation::PreviewScenario(options.scenario, options.episodes,
                                       options.seed));
     }
     return 0;
   }
-  for (const navigation::NavOptions& options : runs) {
-    navigation::RequireFeasible(options.scenario);
+  for (const NavigateRun& run : runs) {
+    if (run.ground) navigation::RequireFeasible(run.ground->scenario);
   }
   // Several scenarios write into --out's subdirectories, one per scenario
   // name; every one is claimed first.
   std::vector<std::string> dirs;
   std::vector<std::unique_ptr<core::OutputDir>> claims;
-  for (const navigation::NavOptions& options : runs) {
-    const std::string name = DirectoryNameOf(options.scenario.name);
+  for (const NavigateRun& run : runs) {
+    const std::string name = DirectoryNameOf(run.name);
     std::string dir = flags.out;
     if (!dir.empty() && runs.size() > 1) {
       VOLOHM_THROW_UNLESS(
           std::find(dirs.begin(), dirs.end(), dir + "/" + name) == dirs.end(),
           "two scenarios go to " << flags.out << "/" << name << " (scenario '"
-                                 << options.scenario.name
+                                 << run.name
                                  << "'); --out keeps one directory per "
                                     "scenario name");
       dir += "/" + name;
@@ -161,7 +220,11 @@ int RunNavigate(const NavigateFlags& flags) {
   }
   for (size_t i = 0; i < runs.size(); ++i) {
     if (i > 0) std::cout << "\n";
-    RunOne(flags, runs[i], dirs[i]);
+    if (runs[i].flight) {
+      RunFlightScenario(flags, *runs[i].flight, dirs[i]);
+    } else {
+      RunOne(flags, *runs[i].ground, dirs[i]);
+    }
   }
   return 0;
 }

@@ -74,6 +74,27 @@ Eigen::Vector3d LidarOrigin(const Pose2& pose, double floor_z,
   return {pose.x, pose.y, floor_z + options.mount_height};
 }
 
+// The 3D lidar's beam directions from `pose`, ring by ring from the lowest.
+template <class Visit>
+void ForEachLidar3dBeam(const Pose2& pose, const Lidar3dOptions& options,
+                        Visit&& visit) {
+  for (int ring = 0; ring < options.rings; ++ring) {
+    const double elevation =
+        options.rings == 1
+            ? 0.0
+            : options.vertical_fov *
+                  (static_cast<double>(ring) / (options.rings - 1) - 0.5);
+    for (int i = 0; i < options.beams; ++i) {
+      visit(BeamDirection(elevation, pose.yaw + 2 * M_PI * i / options.beams));
+    }
+  }
+}
+
+Eigen::Vector3d Lidar3dOrigin(const Pose2& pose, double floor_z,
+                              const Lidar3dOptions& options) {
+  return {pose.x, pose.y, floor_z + options.mount_height};
+}
+
 }  // namespace
 
 void LidarOptions::Validate() const {
@@ -135,22 +156,40 @@ void Lidar3dOptions::Validate() const {
 Scan ScanLidar3d(const GroundTruthWorld& world, const Pose2& pose,
                  double floor_z, const Lidar3dOptions& options,
                  core::Rng& rng) {
+  return Lidar3dScanFromRanges(Lidar3dTrueRanges(world, pose, floor_z, options),
+                               pose, floor_z, options, rng);
+}
+
+TrueRanges Lidar3dTrueRanges(const GroundTruthWorld& world, const Pose2& pose,
+                             double floor_z, const Lidar3dOptions& options) {
   options.Validate();
+  const Eigen::Vector3d origin = Lidar3dOrigin(pose, floor_z, options);
+  TrueRanges ranges;
+  ranges.reserve(static_cast<size_t>(options.rings) * options.beams);
+  ForEachLidar3dBeam(pose, options, [&](const Eigen::Vector3d& d) {
+    ranges.push_back(world.CastRay(origin, d, options.max_range));
+  });
+  return ranges;
+}
+
+Scan Lidar3dScanFromRanges(const TrueRanges& ranges, const Pose2& pose,
+                           double floor_z, const Lidar3dOptions& options,
+                           core::Rng& rng) {
+  options.Validate();
+  VOLOHM_THROW_UNLESS(static_cast<long>(ranges.size()) ==
+                          static_cast<long>(options.rings) * options.beams,
+                      ranges.size() << " true ranges for a 3D lidar of "
+                                    << options.rings << " x " << options.beams
+                                    << " beams; expected one per beam");
   Scan scan;
-  scan.origin = Eigen::Vector3d(pose.x, pose.y, floor_z + options.mount_height);
+  scan.origin = Lidar3dOrigin(pose, floor_z, options);
   scan.max_range = options.max_range;
-  for (int ring = 0; ring < options.rings; ++ring) {
-    const double elevation =
-        options.rings == 1
-            ? 0.0
-            : options.vertical_fov *
-                  (static_cast<double>(ring) / (options.rings - 1) - 0.5);
-    for (int i = 0; i < options.beams; ++i) {
-      const double azimuth = pose.yaw + 2 * M_PI * i / options.beams;
-      Beam(world, BeamDirection(elevation, azimuth), options.range_noise_sd,
-           options.dropout, rng, scan);
-    }
-  }
+  size_t i = 0;
+  ForEachLidar3dBeam(pose, options, [&](const Eigen::Vector3d& d) {
+    const std::optional<double>& range = ranges[i++];
+    if (options.dropout > 0 && rng.Bernoulli(options.dropout)) return;
+    Measure(range, d, options.range_noise_sd, rng, scan);
+  });
   return scan;
 }
 

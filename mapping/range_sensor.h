@@ -77,6 +77,15 @@ struct Lidar3dOptions {
 // that order).
 Scan ScanLidar3d(const GroundTruthWorld& world, const Pose2& pose,
                  double floor_z, const Lidar3dOptions& options, core::Rng& rng);
+// The sweep's true ranges (ring by ring, as ScanLidar3d casts them) and the
+// sweep they give, as LidarTrueRanges and LidarScanFromRanges for the planar
+// lidar (declared below).
+std::vector<std::optional<double>> Lidar3dTrueRanges(
+    const GroundTruthWorld& world, const Pose2& pose, double floor_z,
+    const Lidar3dOptions& options);
+Scan Lidar3dScanFromRanges(const std::vector<std::optional<double>>& ranges,
+                           const Pose2& pose, double floor_z,
+                           const Lidar3dOptions& options, core::Rng& rng);
 
 // One planar sweep from `pose` at height floor_z + mount_height:
 // LidarScanFromRanges of LidarTrueRanges.

@@ -3,6 +3,11 @@
 add_library(volohm_navigation
   builtin_scenarios.cc
   change_attribution.cc
+  flight_controllers.cc
+  flight_optima.cc
+  flight_scenario.cc
+  flight_summary.cc
+  flight_world.cc
   internal/controller_support.cc
   learner_controller.cc
   nav_world.cc
@@ -10,10 +15,12 @@ add_library(volohm_navigation
   navigation_summary.cc
   planner_controller.cc
   planner_recovery.cc
+  run_flight.cc
   run_navigation.cc
   scenario.cc
   scenario_preview.cc
   scenario_writer.cc
+  subgoal_flight_env.cc
   subgoal_nav_env.cc
   value_prior.cc)
 target_link_libraries(volohm_navigation

@@ -5,6 +5,7 @@
 
 #include "core/check.h"
 #include "learning/sutton_barto.h"
+#include "navigation/flight_scenario.h"
 
 namespace volohm::navigation {
 namespace {
@@ -143,6 +144,11 @@ std::string DescribeBuiltinScenarios(const std::string& data_dir) {
     } catch (const core::InputError& e) {
       out << "builtin:" << name << "  unavailable: " << e.what() << "\n";
     }
+  }
+  for (const std::string& name : FlightScenarioNames()) {
+    const FlightScenario s = ResolveFlightScenario("builtin:" + name, data_dir);
+    out << "builtin:" << name << "  " << s.frame.layers << "x" << s.frame.rows
+        << "x" << s.frame.cols << "  (flight) " << s.description << "\n";
   }
   return out.str();
 }

@@ -1,7 +1,6 @@
 #include "navigation/nav_world.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -10,26 +9,13 @@
 #include "core/check.h"
 #include "core/decimal.h"
 #include "mapping/map_files.h"
+#include "navigation/internal/scoped_timer.h"
 #include "planning/path_check.h"
 
 namespace volohm::navigation {
 namespace {
 
-// Adds the wall time of its scope to a counter, in milliseconds.
-class ScopedTimer {
- public:
-  explicit ScopedTimer(double& total_ms)
-      : total_ms_(total_ms), start_(std::chrono::steady_clock::now()) {}
-  ~ScopedTimer() {
-    total_ms_ += std::chrono::duration<double, std::milli>(
-                     std::chrono::steady_clock::now() - start_)
-                     .count();
-  }
-
- private:
-  double& total_ms_;
-  std::chrono::steady_clock::time_point start_;
-};
+using internal::ScopedTimer;
 
 // The robot's cylinder against the ground truth.
 class TruthChecker : public planning::StateValidityChecker {

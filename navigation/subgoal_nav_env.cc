@@ -38,6 +38,23 @@ bool IsHazard(SubgoalOutcome outcome) {
          outcome != SubgoalOutcome::kKnownBlocked;
 }
 
+learning::StepResult SubgoalStep(SubgoalOutcome outcome, int state, int steps,
+                                 int max_steps, const SubgoalNavOptions& r) {
+  learning::StepResult result;
+  result.state = state;
+  if (outcome == SubgoalOutcome::kGoal) {
+    result.reward = r.goal_reward;
+    result.terminated = true;
+  } else if (IsHazard(outcome)) {
+    result.reward = r.hazard_reward;
+    result.terminated = true;
+  } else {
+    result.reward = r.step_reward;
+  }
+  result.truncated = !result.terminated && steps >= max_steps;
+  return result;
+}
+
 SubgoalNavEnv::SubgoalNavEnv(NavWorld& world, const SubgoalNavOptions& options)
     : world_(world),
       options_(options),
@@ -63,7 +80,6 @@ int SubgoalNavEnv::Reset(core::Rng& /*rng*/) {
 
 learning::StepResult SubgoalNavEnv::Step(int action, core::Rng& /*rng*/) {
   ++steps_;
-  learning::StepResult result;
   const core::Cell target = Target(cell_, action);
   const mapping::CellFrame& frame = world_.frame();
   const bool inside = target.row >= 0 && target.row < frame.rows &&
@@ -91,19 +107,8 @@ learning::StepResult SubgoalNavEnv::Step(int action, core::Rng& /*rng*/) {
         break;
     }
   }
-  result.state = StateOf(cell_);
-  if (last_outcome_ == SubgoalOutcome::kGoal) {
-    result.reward = options_.goal_reward;
-    result.terminated = true;
-  } else if (IsHazard(last_outcome_)) {
-    result.reward = options_.hazard_reward;
-    result.terminated = true;
-  } else {
-    result.reward = options_.step_reward;
-  }
-  result.truncated =
-      !result.terminated && steps_ >= world_.scenario().max_steps;
-  return result;
+  return SubgoalStep(last_outcome_, StateOf(cell_), steps_,
+                     world_.scenario().max_steps, options_);
 }
 
 std::vector<mapping::OmEvent> SubgoalNavEnv::TakeEvents() {

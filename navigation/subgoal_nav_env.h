@@ -37,6 +37,13 @@ enum class SubgoalOutcome {
 const char* SubgoalOutcomeName(SubgoalOutcome outcome);
 bool IsHazard(SubgoalOutcome outcome);
 
+// A subgoal's step as the learner sees it, on the ground or in flight: the
+// goal ends the episode with the goal reward, a hazard with the hazard
+// reward, anything else earns the step reward; the episode is truncated at
+// `max_steps` subgoals.
+learning::StepResult SubgoalStep(SubgoalOutcome outcome, int state, int steps,
+                                 int max_steps, const SubgoalNavOptions& r);
+
 class SubgoalNavEnv : public learning::Environment {
  public:
   // Borrows `world`, which must outlive the environment.

@@ -5,33 +5,53 @@
 #include <deque>
 
 namespace volohm::navigation {
-namespace {
 
-bool KnownBlocked(const SubgoalNavEnv& env, core::Cell cell) {
-  const auto& cells = env.world().abstraction().cells();
-  return !cells.Contains(cell) ||
-         cells.at(cell) == mapping::CellState::kBlocked;
+SubgoalGraph GraphOf(const SubgoalNavEnv& env) {
+  SubgoalGraph graph;
+  graph.num_states = env.NumStates();
+  graph.num_actions = env.NumActions();
+  graph.goal = env.StateOf(env.world().goal());
+  graph.target = [&env](int s, int a) {
+    const core::Cell target = env.Target(env.CellOf(s), a);
+    const mapping::CellFrame& frame = env.world().frame();
+    const bool on_grid = target.row >= 0 && target.row < frame.rows &&
+                         target.col >= 0 && target.col < frame.cols;
+    return on_grid ? env.StateOf(target) : -1;
+  };
+  graph.known_blocked = [&env](int s) {
+    return env.world().abstraction().cells().at(env.CellOf(s)) ==
+           mapping::CellState::kBlocked;
+  };
+  return graph;
 }
 
-}  // namespace
-
-core::Grid<int> SubgoalsToGoal(const SubgoalNavEnv& env) {
-  const mapping::CellFrame& frame = env.world().frame();
-  core::Grid<int> subgoals(frame.rows, frame.cols, -1);
-  const core::Cell goal = env.world().goal();
-  std::deque<core::Cell> open{goal};
-  subgoals.at(goal) = 0;
-  // Every action's move has its reverse among the actions, so a search from
-  // the goal over targets finds the subgoals to it.
+std::vector<int> SubgoalsToGoal(const SubgoalGraph& graph) {
+  std::vector<int> subgoals(graph.num_states, -1);
+  std::deque<int> open{graph.goal};
+  subgoals[graph.goal] = 0;
+  // Every move has its reverse among the actions, so a search from the goal
+  // over targets finds the subgoals to it.
   while (!open.empty()) {
-    const core::Cell cell = open.front();
+    const int s = open.front();
     open.pop_front();
-    for (int a = 0; a < env.NumActions(); ++a) {
-      const core::Cell next = env.Target(cell, a);
-      if (KnownBlocked(env, next) || subgoals.at(next) >= 0) continue;
-      subgoals.at(next) = subgoals.at(cell) + 1;
+    for (int a = 0; a < graph.num_actions; ++a) {
+      const int next = graph.target(s, a);
+      if (next < 0 || graph.known_blocked(next) || subgoals[next] >= 0) {
+        continue;
+      }
+      subgoals[next] = subgoals[s] + 1;
       open.push_back(next);
     }
+  }
+  return subgoals;
+}
+
+core::Grid<int> SubgoalsToGoal(const SubgoalNavEnv& env) {
+  const std::vector<int> by_state = SubgoalsToGoal(GraphOf(env));
+  const mapping::CellFrame& frame = env.world().frame();
+  core::Grid<int> subgoals(frame.rows, frame.cols, -1);
+  for (int s = 0; s < env.NumStates(); ++s) {
+    subgoals.at(env.CellOf(s)) = by_state[s];
   }
   return subgoals;
 }
@@ -45,29 +65,28 @@ double RouteReturn(int subgoals, double gamma, const SubgoalNavOptions& r) {
   return value + discount * r.goal_reward;
 }
 
-int CapValuesByBelief(learning::QLearner& q, const SubgoalNavEnv& env) {
-  const SubgoalNavOptions& r = env.options();
+int CapValuesByBelief(learning::QLearner& q, const SubgoalGraph& graph,
+                      const SubgoalNavOptions& r) {
   if (r.step_reward > 0 || r.goal_reward < 0) return 0;
   const double gamma = q.options().gamma;
-  const core::Grid<int> subgoals = SubgoalsToGoal(env);
-  const core::Cell goal = env.world().goal();
+  const std::vector<int> subgoals = SubgoalsToGoal(graph);
   // Without the goal, steps cost and a hazard ends it: no better than this.
   const double floor = std::max(0.0, r.hazard_reward);
-  // The best return from standing on `cell`, not the goal.
-  const auto best_from = [&](core::Cell cell) {
-    const int n = subgoals.at(cell);
+  // The best return from standing on state `s`, not the goal.
+  const auto best_from = [&](int s) {
+    const int n = subgoals[s];
     return n > 0 ? std::max(RouteReturn(n, gamma, r), floor) : floor;
   };
   int lowered = 0;
-  for (int s = 0; s < env.NumStates(); ++s) {
-    const core::Cell cell = env.CellOf(s);
-    if (cell == goal) continue;
-    for (int a = 0; a < env.NumActions(); ++a) {
-      const core::Cell target = env.Target(cell, a);
+  for (int s = 0; s < graph.num_states; ++s) {
+    if (s == graph.goal) continue;
+    for (int a = 0; a < graph.num_actions; ++a) {
+      const int target = graph.target(s, a);
       // A refused subgoal leaves the robot where it is.
-      const core::Cell lands = KnownBlocked(env, target) ? cell : target;
+      const bool refused = target < 0 || graph.known_blocked(target);
+      const int lands = refused ? s : target;
       const double bound =
-          lands == goal
+          lands == graph.goal
               ? r.goal_reward
               : std::max(r.step_reward + gamma * best_from(lands), floor);
       if (q.q(s, a) > bound) {
@@ -79,20 +98,23 @@ int CapValuesByBelief(learning::QLearner& q, const SubgoalNavEnv& env) {
   return lowered;
 }
 
-int SeedRoute(learning::QLearner& q, const SubgoalNavEnv& env,
-              const std::vector<core::Cell>& route) {
-  const SubgoalNavOptions& r = env.options();
+int CapValuesByBelief(learning::QLearner& q, const SubgoalNavEnv& env) {
+  return CapValuesByBelief(q, GraphOf(env), env.options());
+}
+
+int SeedRoute(learning::QLearner& q, const SubgoalGraph& graph,
+              const SubgoalNavOptions& r, const std::vector<int>& route) {
   const double gamma = q.options().gamma;
   const int n = static_cast<int>(route.size());
   int seeded = 0;
   for (int i = 0; i + 1 < n; ++i) {
-    const int s = env.StateOf(route[i]);
+    const int s = route[i];
     const int left = n - 1 - i;  // subgoals from route[i] to the goal
-    for (int a = 0; a < env.NumActions(); ++a) {
-      if (env.Target(route[i], a) != route[i + 1]) continue;
+    for (int a = 0; a < graph.num_actions; ++a) {
+      if (graph.target(s, a) != route[i + 1]) continue;
       const double value = RouteReturn(left, gamma, r);
       const double longer = RouteReturn(left + 1, gamma, r);
-      for (int b = 0; b < env.NumActions(); ++b) {
+      for (int b = 0; b < graph.num_actions; ++b) {
         if (b != a) q.set_q(s, b, std::min(q.q(s, b), longer));
       }
       q.set_q(s, a, value);
@@ -100,6 +122,13 @@ int SeedRoute(learning::QLearner& q, const SubgoalNavEnv& env,
     }
   }
   return seeded;
+}
+
+int SeedRoute(learning::QLearner& q, const SubgoalNavEnv& env,
+              const std::vector<core::Cell>& route) {
+  std::vector<int> states;
+  for (const core::Cell& cell : route) states.push_back(env.StateOf(cell));
+  return SeedRoute(q, GraphOf(env), env.options(), states);
 }
 
 }  // namespace volohm::navigation

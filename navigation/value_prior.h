@@ -15,6 +15,7 @@
 // does nothing.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "core/grid.h"
@@ -23,19 +24,40 @@
 
 namespace volohm::navigation {
 
-// Subgoals from every cell to the goal over the cells the belief does not
-// know to be blocked, with the environment's actions; -1 where the goal
-// cannot be reached.
+// What the prior reads of a subgoal environment, on the ground or in flight:
+// its states and actions, the goal's state, and where each action lands.
+// Every action's move must have its reverse among the actions.
+struct SubgoalGraph {
+  int num_states = 0;
+  int num_actions = 0;
+  int goal = 0;
+  // The state action `a` aims at from state `s`, or -1 off the grid.
+  std::function<int(int s, int a)> target;
+  // Whether the belief knows state `s` to be blocked: a subgoal there is
+  // refused, and the robot stays where it is.
+  std::function<bool(int s)> known_blocked;
+};
+SubgoalGraph GraphOf(const SubgoalNavEnv& env);
+
+// Subgoals from every state to the goal over the states the belief does not
+// know to be blocked; -1 where the goal cannot be reached.
+std::vector<int> SubgoalsToGoal(const SubgoalGraph& graph);
+// The same on the ground, by cell.
 core::Grid<int> SubgoalsToGoal(const SubgoalNavEnv& env);
 
 // The discounted return of reaching the goal in `subgoals` subgoals (>= 1).
 double RouteReturn(int subgoals, double gamma, const SubgoalNavOptions& r);
 
 // Part 1; returns how many values it lowered.
+int CapValuesByBelief(learning::QLearner& q, const SubgoalGraph& graph,
+                      const SubgoalNavOptions& r);
 int CapValuesByBelief(learning::QLearner& q, const SubgoalNavEnv& env);
 
-// Part 2. `route` is the cells from the start to the goal, each a neighbour
-// of the one before (an action's target); returns the steps seeded.
+// Part 2. `route` is the states from the start to the goal, each an action's
+// target from the one before; returns the steps seeded.
+int SeedRoute(learning::QLearner& q, const SubgoalGraph& graph,
+              const SubgoalNavOptions& r, const std::vector<int>& route);
+// The same on the ground, the route as cells.
 int SeedRoute(learning::QLearner& q, const SubgoalNavEnv& env,
               const std::vector<core::Cell>& route);
 

@@ -105,6 +105,7 @@ volohm_test(learning_tests LIB volohm_learning
 
 volohm_test(navigation_tests LIB volohm_navigation
   navigation/change_attribution_test.cc
+  navigation/flight_test.cc
   navigation/nav_world_test.cc
   navigation/navigation_config_test.cc
   navigation/run_navigation_test.cc

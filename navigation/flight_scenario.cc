@@ -1,0 +1,174 @@
+#include "navigation/flight_scenario.h"
+
+#include <cmath>
+
+#include "core/check.h"
+
+namespace volohm::navigation {
+namespace {
+
+constexpr const char* kBuiltinPrefix = "builtin:";
+
+bool InFrame(const mapping::CellFrame3d& f, core::Cell3 c) {
+  return c.layer >= 0 && c.layer < f.layers && c.row >= 0 && c.row < f.rows &&
+         c.col >= 0 && c.col < f.cols;
+}
+
+// The drone's sensor in the built-ins: 8 rings over 60 degrees, a beam every
+// 6 degrees, to 8 m, with 2 cm noise.
+mapping::Lidar3dOptions BuiltinLidar() {
+  mapping::Lidar3dOptions lidar;
+  lidar.rings = 8;
+  lidar.beams = 60;
+  lidar.vertical_fov = M_PI / 3;
+  lidar.max_range = 8.0;
+  lidar.mount_height = 0.0;
+  lidar.range_noise_sd = 0.02;
+  return lidar;
+}
+
+FlightScenario Common(const std::string& name, const std::string& description,
+                      int layers, int rows, int cols) {
+  FlightScenario s;
+  s.name = name;
+  s.spec = kBuiltinPrefix + name;
+  s.description = description;
+  s.frame.layers = layers;
+  s.frame.rows = rows;
+  s.frame.cols = cols;
+  s.frame.cell_size = 1.0;
+  // The cubes start one voxel above the floor: range noise flickers the
+  // floor's surface between the voxels on either side of z = 0, and those
+  // flickers would be changes in the lowest cubes.
+  s.frame.origin = {0.0, 0.0, s.voxel_size};
+  s.lidar = BuiltinLidar();
+  return s;
+}
+
+// 15 x 15 x 5 m of trunks (0.2 per square metre, as the mav_voxblox_planning
+// benchmark's middle density), the drone crossing it at 1.7 m; a trunk falls
+// across the route and lodges between the others at 1.45-1.75 m. Obstacle
+// faces stand a quarter voxel off the voxel boundaries (multiples of 0.2 m).
+FlightScenario DroneForest() {
+  FlightScenario s = Common(
+      "drone-forest",
+      "15 x 15 x 5 m of tree trunks (0.2 per square metre) in 1.5 m cubes; a "
+      "trunk falls across the route and lodges at the drone's height",
+      3, 10, 10);
+  s.frame.cell_size = 1.5;
+  s.forest_trunks = true;
+  s.forest.min = {0, 0};
+  s.forest.max = {15, 15};
+  s.forest.height = 5.0;
+  s.forest.density = 0.2;
+  s.start = {1, 5, 0};  // (0.75, 8.25, 2.45)
+  s.goal = {1, 5, 9};   // (14.25, 8.25, 2.45)
+  s.forest.clearings = {{{0.75, 8.25}, 1.0}, {{14.25, 8.25}, 1.0}};
+  s.diagonal = false;
+  FlightEvent fall;
+  fall.box = {{6.65, 1.05, 2.25}, {6.95, 13.95, 2.55}};
+  s.events = {fall};
+  return s;
+}
+
+// A 20 x 12 x 4 m warehouse: two rows of shelves 2.95 m tall, each with a
+// 0.85 m-high stretch (x in [9, 11]) that the drone flies over at 1.7 m; a
+// pallet is lifted onto the stretch of the first row, up to 2.55 m, and the
+// drone must climb over the shelves at 3.7 m. Faces stand a quarter voxel
+// off the voxel boundaries.
+FlightScenario DroneWarehouse() {
+  FlightScenario s = Common(
+      "drone-warehouse",
+      "20 x 12 x 4 m of 3 m shelves with low stretches to fly over; a pallet "
+      "is lifted into the gap above the route's",
+      4, 12, 20);
+  for (const double y : {3.05, 7.05}) {
+    s.boxes.push_back({{0.05, y, 0.0}, {8.95, y + 0.9, 2.95}});
+    s.boxes.push_back({{9.05, y, 0.0}, {10.95, y + 0.9, 0.85}});
+    s.boxes.push_back({{11.05, y, 0.0}, {19.95, y + 0.9, 2.95}});
+  }
+  s.start = {1, 1, 10};
+  s.goal = {1, 10, 10};
+  s.diagonal = false;
+  FlightEvent pallet;
+  pallet.box = {{9.05, 3.05, 1.05}, {10.95, 3.95, 2.55}};
+  s.events = {pallet};
+  return s;
+}
+
+}  // namespace
+
+void FlightScenario::Validate() const {
+  const auto fail = [&](const std::string& what) {
+    VOLOHM_THROW_UNLESS(false, "scenario '" << name << "': " << what);
+  };
+  try {
+    frame.Validate();
+    forest.Validate();
+    lidar.Validate();
+    timing.Validate();
+  } catch (const core::InputError& e) {
+    fail(e.what());
+  }
+  if (!(voxel_size > 0 && voxel_size <= frame.cell_size)) {
+    fail("voxel_size = " + std::to_string(voxel_size) +
+         " m; expected in (0, cell_size]");
+  }
+  if (!(drone_radius >= 0 && drone_radius < frame.cell_size / 2)) {
+    fail("drone_radius = " + std::to_string(drone_radius) +
+         " m; expected in [0, cell_size / 2)");
+  }
+  if (!(speed > 0 && std::isfinite(speed))) fail("speed must be > 0");
+  if (!(scan_spacing > 0 && std::isfinite(scan_spacing))) {
+    fail("scan_spacing must be > 0");
+  }
+  if (!InFrame(frame, start))
+    fail("start " + core::CellText(start) + " is outside the cubes");
+  if (!InFrame(frame, goal))
+    fail("goal " + core::CellText(goal) + " is outside the cubes");
+  if (start == goal) fail("start and goal are the same cube");
+  for (const FlightEvent& e : events) {
+    if (e.kind == FlightEvent::Kind::kUnblock &&
+        (e.obstacle < 0 || e.obstacle >= static_cast<int>(boxes.size()))) {
+      fail("an unblock event removes obstacle " + std::to_string(e.obstacle) +
+           "; expected an index into the " + std::to_string(boxes.size()) +
+           " boxes");
+    }
+    if (e.kind == FlightEvent::Kind::kMoveGoal && !InFrame(frame, e.goal)) {
+      fail("move_goal " + core::CellText(e.goal) + " is outside the cubes");
+    }
+  }
+  if (episodes < 1) fail("episodes must be >= 1");
+  if (max_steps < 1) fail("max_steps must be >= 1");
+}
+
+std::vector<std::string> FlightScenarioNames() {
+  return {"drone-forest", "drone-warehouse"};
+}
+
+bool IsFlightScenario(const std::string& spec) {
+  for (const std::string& name : FlightScenarioNames()) {
+    if (spec == kBuiltinPrefix + name) return true;
+  }
+  return false;
+}
+
+FlightScenario ResolveFlightScenario(const std::string& spec,
+                                     const std::string& /*data_dir*/) {
+  FlightScenario s;
+  if (spec == "builtin:drone-forest") {
+    s = DroneForest();
+  } else if (spec == "builtin:drone-warehouse") {
+    s = DroneWarehouse();
+  } else {
+    std::string known;
+    for (const std::string& n : FlightScenarioNames()) known += " " + n;
+    VOLOHM_THROW_UNLESS(
+        false, "unknown flight scenario '"
+                   << spec << "'; expected builtin: and one of:" << known);
+  }
+  s.Validate();
+  return s;
+}
+
+}  // namespace volohm::navigation

@@ -1,0 +1,76 @@
+// A flight scenario (issue 20): a drone in a cluttered volume, its 3D lidar,
+// the cubes its learner picks subgoals over, the task, and the Om events that
+// change the volume in mid-air. The 3D counterpart of NavScenario
+// (navigation/scenario.h); the built-ins are drone-forest, drone-warehouse
+// and geb079-3d.
+//
+// Frames: metres, z up, the floor at z = 0. The cubes are `frame`'s (layer:
+// z, row: y, col: x); the drone hovers at their centres.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/grid3.h"
+#include "mapping/cell_frame_3d.h"
+#include "mapping/forest.h"
+#include "mapping/ground_truth_world.h"
+#include "mapping/range_sensor.h"
+#include "navigation/scenario.h"
+
+namespace volohm::navigation {
+
+struct FlightEvent {
+  enum class Kind { kBlock, kUnblock, kMoveGoal };
+  Kind kind = Kind::kBlock;
+  mapping::Box box;   // kBlock: the obstacle that appears
+  int obstacle = -1;  // kUnblock: the index in `boxes` of the one removed
+  core::Cell3 goal;   // kMoveGoal: the new goal cube
+};
+
+struct FlightScenario {
+  std::string name;
+  std::string spec;         // builtin:NAME
+  std::string description;  // one line, for `volohm navigate --list`
+
+  // The cubes; their frame's box is also the volume the planner samples.
+  mapping::CellFrame3d frame;
+  double voxel_size = 0.2;  // the belief's resolution, metres
+
+  // The world: vertical trunks (a forest, when `forest_trunks` is set),
+  // boxes, and static geometry from an octree file, over the floor.
+  bool forest_trunks = false;
+  mapping::ForestOptions forest;
+  uint64_t forest_seed = 1;
+  std::vector<mapping::Box> boxes;
+  std::string octree;  // a .bt/.ot file; empty for none
+
+  // The drone: a sphere flying straight between waypoints, and its lidar,
+  // mounted at its centre plus the lidar's mount height.
+  double drone_radius = 0.25;
+  double speed = 1.0;  // metres per simulated second
+  mapping::Lidar3dOptions lidar;
+  double scan_spacing = 1.0;  // metres flown between scans (one on arrival)
+
+  core::Cell3 start;
+  core::Cell3 goal;
+  std::vector<FlightEvent> events;
+  NavEventTiming timing;
+
+  int episodes = 300;    // post-event budget (learner episodes)
+  int max_steps = 100;   // subgoals per episode
+  bool diagonal = true;  // subgoal actions: 26 neighbours, or the 6 faces
+
+  // Throws InputError naming the scenario when a cube lies outside the frame,
+  // the start or goal is not free, or a number is out of range.
+  void Validate() const;
+};
+
+// Whether `spec` names a built-in flight scenario (builtin:drone-forest, ...).
+bool IsFlightScenario(const std::string& spec);
+std::vector<std::string> FlightScenarioNames();  // "drone-forest", ...
+// builtin:NAME; geb079-3d reads octomap/geb079.bt from `data_dir`.
+FlightScenario ResolveFlightScenario(const std::string& spec,
+                                     const std::string& data_dir);
+
+}  // namespace volohm::navigation

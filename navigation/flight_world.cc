@@ -1,0 +1,282 @@
+#include "navigation/flight_world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <string>
+
+#include "core/check.h"
+#include "navigation/internal/scoped_timer.h"
+#include "navigation/nav_world.h"
+#include "planning/path_check.h"
+
+namespace volohm::navigation {
+namespace {
+
+using internal::ScopedTimer;
+
+// The truth's static geometry is ten times finer than a metre-cube belief
+// needs; trunks are drawn into it once per process for each scenario and
+// forest seed, and shared by every world built from them.
+constexpr double kTruthResolution = 0.1;
+
+std::shared_ptr<const mapping::WorldModel> StaticGeometry(
+    const FlightScenario& s) {
+  if (!s.forest_trunks && s.octree.empty()) return nullptr;
+  const std::string key = s.spec + "#" + std::to_string(s.forest_seed) + "#" +
+                          std::to_string(s.forest_trunks) + "#" + s.octree;
+  static std::mutex mutex;
+  static std::map<std::string, std::weak_ptr<const mapping::WorldModel>> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (auto shared = cache[key].lock()) return shared;
+  mapping::WorldModel octree;
+  if (!s.octree.empty()) {
+    octree = mapping::WorldModel::Load(s.octree);
+  } else {
+    mapping::WorldModelOptions options;
+    options.resolution = kTruthResolution;
+    octree = mapping::WorldModel(options);
+  }
+  if (s.forest_trunks) {
+    core::Rng rng(s.forest_seed);
+    octree.FillCylinders(mapping::ForestTrunks(s.forest, rng),
+                         mapping::WorldModel::Fill::kOccupied);
+  }
+  octree.IndexOccupiedVoxels();  // the lidar's rays read bits
+  auto built = std::make_shared<const mapping::WorldModel>(std::move(octree));
+  cache[key] = built;
+  return built;
+}
+
+// As NavWorld's: half a metre of an obstacle's face must change before a
+// cube flips (ChangeDetectorOptions's default of 5 is for 0.1 m voxels).
+mapping::ChangeDetectorOptions DetectorOptions(const FlightScenario& s) {
+  mapping::ChangeDetectorOptions options;
+  options.min_changed_voxels =
+      std::max(2, static_cast<int>(std::lround(0.5 / s.voxel_size)));
+  return options;
+}
+
+mapping::WorldModelOptions BeliefOptions(const FlightScenario& s) {
+  mapping::WorldModelOptions options;
+  options.resolution = s.voxel_size;
+  return options;
+}
+
+mapping::GridAbstraction3dOptions AbstractionOptions(const FlightScenario& s) {
+  return {s.frame, s.drone_radius};
+}
+
+}  // namespace
+
+FlightWorld::FlightWorld(const FlightScenario& scenario, uint64_t seed)
+    : scenario_(scenario),
+      rng_(seed),
+      belief_(BeliefOptions(scenario)),
+      detector_(scenario.frame, DetectorOptions(scenario)),
+      goal_(scenario.goal) {
+  scenario_.Validate();
+  static_octree_ = StaticGeometry(scenario_);
+  if (static_octree_) truth_.SetStaticOctree(static_octree_);
+  truth_.SetFloor(0.0);
+  for (const mapping::Box& box : scenario_.boxes) {
+    box_ids_.push_back(truth_.AddBox(box));
+  }
+  for (const auto& [what, cell] :
+       {std::pair<const char*, core::Cell3>{"start", scenario_.start},
+        {"goal", scenario_.goal}}) {
+    VOLOHM_THROW_UNLESS(
+        !truth_.CollidesSphere(Centre(cell), scenario_.drone_radius),
+        "scenario '" << scenario_.name << "': the " << what << " cube "
+                     << core::CellText(cell)
+                     << " is not free: the drone's sphere at its centre "
+                        "touches an obstacle; expected a free cube");
+  }
+  abstraction_ = std::make_unique<mapping::GridAbstraction3d>(
+      belief_, AbstractionOptions(scenario_));
+  MakeChecker();
+  motion_resolution_ = planning::AutomaticMotionResolution(
+      scenario_.voxel_size, scenario_.drone_radius);
+  position_ = Centre(scenario_.start);
+}
+
+FlightWorld::FlightWorld(const FlightWorld& other)
+    : scenario_(other.scenario_),
+      rng_(other.rng_),
+      truth_(other.truth_),
+      static_octree_(other.static_octree_),
+      box_ids_(other.box_ids_),
+      belief_(other.belief_),
+      true_ranges_(other.true_ranges_),
+      detector_(other.detector_),
+      abstraction_(
+          std::make_unique<mapping::GridAbstraction3d>(*other.abstraction_)),
+      motion_resolution_(other.motion_resolution_),
+      position_(other.position_),
+      time_(other.time_),
+      odometer_(other.odometer_),
+      goal_(other.goal_),
+      events_applied_(other.events_applied_),
+      scans_(other.scans_),
+      collisions_(other.collisions_),
+      timings_(other.timings_) {
+  MakeChecker();
+}
+
+FlightWorld::~FlightWorld() = default;
+
+std::unique_ptr<FlightWorld> FlightWorld::Fork() const {
+  return std::unique_ptr<FlightWorld>(new FlightWorld(*this));
+}
+
+void FlightWorld::MakeChecker() {
+  checker_ = std::make_unique<planning::OctreeSphereChecker>(
+      belief_, scenario_.drone_radius);
+}
+
+std::optional<mapping::OmEvent3d> FlightWorld::Scan() {
+  ++scans_;
+  mapping::Scan scan;
+  {
+    ScopedTimer timer(timings_.sensing_ms);
+    const mapping::Pose2 pose{position_.x(), position_.y(), 0.0};
+    // As NavWorld's: the truth's ranges from a place are kept until the
+    // truth changes (learners hover at cube centres, again and again); the
+    // noise is drawn anew.
+    const long beams =
+        static_cast<long>(scenario_.lidar.rings) * scenario_.lidar.beams;
+    const long places = static_cast<long>(true_ranges_.size()) + 1;
+    if (places * beams > NavWorld::kMaxKeptBeams ||
+        places > NavWorld::kMaxKeptPlaces) {
+      true_ranges_.clear();
+    }
+    auto [kept, is_new] =
+        true_ranges_.try_emplace({position_.x(), position_.y(), position_.z()});
+    if (is_new) {
+      kept->second = mapping::Lidar3dTrueRanges(truth_, pose, position_.z(),
+                                                scenario_.lidar);
+    }
+    scan = mapping::Lidar3dScanFromRanges(kept->second, pose, position_.z(),
+                                          scenario_.lidar, rng_);
+  }
+  ScopedTimer timer(timings_.mapping_ms);
+  const mapping::VoxelChanges changes = belief_.Insert(scan);
+  abstraction_->Update(belief_, changes);
+  return detector_.Observe(belief_, changes, time_);
+}
+
+bool FlightWorld::FeasibleOnBelief(const Eigen::Vector3d& from,
+                                   const Eigen::Vector3d& to) const {
+  if (checker_->IsValid(from) || (to - from).norm() < 1e-12) {
+    return planning::IsMotionValid(*checker_, from, to, motion_resolution_);
+  }
+  // A drone stopped against an obstacle it had not seen hovers in collision
+  // on the belief: its flight is checked from the first point clear of it,
+  // when that lies within a drone radius (backing away).
+  const Eigen::Vector3d direction = (to - from).normalized();
+  const double reach = std::min((to - from).norm(), scenario_.drone_radius);
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(reach / motion_resolution_)));
+  for (int i = 1; i <= steps; ++i) {
+    const Eigen::Vector3d p = from + direction * (reach * i / steps);
+    if (checker_->IsValid(p)) {
+      return planning::IsMotionValid(*checker_, p, to, motion_resolution_);
+    }
+  }
+  return false;
+}
+
+FlightMoveResult FlightWorld::MoveTo(const Eigen::Vector3d& target) {
+  FlightMoveResult result;
+  bool feasible;
+  {
+    ScopedTimer timer(timings_.checking_ms);
+    feasible = FeasibleOnBelief(position_, target);
+  }
+  if (!feasible) {
+    result.outcome = FlightMoveResult::Outcome::kInfeasible;
+    return result;
+  }
+  const Eigen::Vector3d from = position_;
+  const int steps = std::max(
+      1,
+      static_cast<int>(std::ceil((target - from).norm() / motion_resolution_)));
+  double since_scan = 0;
+  const auto scan = [&] {
+    if (auto event = Scan()) result.events.push_back(*event);
+    since_scan = 0;
+  };
+  for (int i = 1; i <= steps; ++i) {
+    const Eigen::Vector3d next = from + (target - from) * (double(i) / steps);
+    bool collides;
+    {
+      ScopedTimer timer(timings_.checking_ms);
+      collides = truth_.CollidesSphere(next, scenario_.drone_radius);
+    }
+    if (collides) {
+      result.outcome = FlightMoveResult::Outcome::kCollision;
+      ++collisions_;
+      break;
+    }
+    const double step = (next - position_).norm();
+    result.distance += step;
+    odometer_ += step;
+    time_ += step / scenario_.speed;
+    since_scan += step;
+    position_ = next;
+    if (since_scan >= scenario_.scan_spacing - 1e-9 && i < steps) scan();
+  }
+  scan();
+  return result;
+}
+
+void FlightWorld::ApplyEvents() {
+  VOLOHM_THROW_UNLESS(!events_applied_, "the scenario's events were applied");
+  events_applied_ = true;
+  for (const FlightEvent& event : scenario_.events) {
+    switch (event.kind) {
+      case FlightEvent::Kind::kBlock:
+        truth_.AddBox(event.box);
+        break;
+      case FlightEvent::Kind::kUnblock:
+        truth_.RemoveBox(box_ids_[event.obstacle]);
+        break;
+      case FlightEvent::Kind::kMoveGoal:
+        goal_ = event.goal;
+        break;
+    }
+  }
+  detector_.NoteTrueChange(time_);
+  true_ranges_.clear();
+}
+
+core::Grid3<uint8_t> FlightWorld::TrueBlockedCells() const {
+  const mapping::CellFrame3d& f = frame();
+  core::Grid3<uint8_t> blocked(f.layers, f.rows, f.cols, 0);
+  for (int i = 0; i < blocked.size(); ++i) {
+    blocked[i] = truth_.CollidesSphere(Centre(blocked.CellOf(i)),
+                                       scenario_.drone_radius);
+  }
+  return blocked;
+}
+
+core::Grid3<uint8_t> FlightWorld::TrueBlockedFine(double h) const {
+  const mapping::CellFrame3d& f = frame();
+  const int per_cell = static_cast<int>(std::lround(f.cell_size / h));
+  VOLOHM_THROW_UNLESS(per_cell >= 1 && std::abs(per_cell * h - f.cell_size) <
+                                           1e-9 * f.cell_size,
+                      "fine cube size " << h << " m: expected a divisor of "
+                                        << f.cell_size << " m");
+  core::Grid3<uint8_t> blocked(f.layers * per_cell, f.rows * per_cell,
+                               f.cols * per_cell, 0);
+  for (int i = 0; i < blocked.size(); ++i) {
+    const core::Cell3 c = blocked.CellOf(i);
+    const Eigen::Vector3d centre =
+        f.origin + Eigen::Vector3d(c.col + 0.5, c.row + 0.5, c.layer + 0.5) * h;
+    blocked[i] = truth_.CollidesSphere(centre, scenario_.drone_radius);
+  }
+  return blocked;
+}
+
+}  // namespace volohm::navigation

@@ -1,0 +1,217 @@
+// Flight (issue 20) through the navigation layer: the scenario's checks, the
+// world's flights and scans, the learner's view of it, the truth's optima,
+// and a whole run of the planner, the learner and the hybrid in a small hall
+// whose wall grows in mid-air.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "learning/agent_factory.h"
+#include "navigation/flight_optima.h"
+#include "navigation/flight_world.h"
+#include "navigation/run_flight.h"
+#include "navigation/subgoal_flight_env.h"
+
+namespace volohm::navigation {
+namespace {
+
+using ::testing::HasSubstr;
+
+// A 6 x 3 x 3 m hall of 1 m cubes; the drone flies along x at 1.5 m. The
+// change raises a wall across it at x in [2.05, 2.95], 2 m high: the route
+// climbs over it, in as many subgoals (diagonals) but more metres.
+FlightScenario Hall() {
+  FlightScenario s;
+  s.name = "hall";
+  s.spec = "test:hall";
+  s.frame.layers = 3;
+  s.frame.rows = 3;
+  s.frame.cols = 6;
+  s.lidar.rings = 6;
+  s.lidar.beams = 36;
+  s.lidar.vertical_fov = 1.6;
+  s.lidar.max_range = 6.0;
+  s.lidar.mount_height = 0.0;
+  s.lidar.range_noise_sd = 0.01;
+  s.start = {1, 1, 0};
+  s.goal = {1, 1, 5};
+  s.timing.min_episodes = 5;
+  s.timing.max_episodes = 200;
+  s.episodes = 150;
+  FlightEvent wall;
+  wall.box = {{2.05, 0.0, 0.0}, {2.95, 3.0, 2.0}};
+  s.events = {wall};
+  return s;
+}
+
+TEST(FlightScenario, RefusesCubesOutsideTheFrameByName) {
+  FlightScenario s = Hall();
+  s.goal = {3, 1, 5};
+  try {
+    s.Validate();
+    FAIL() << "accepted a goal above the frame";
+  } catch (const core::InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("scenario 'hall'"));
+    EXPECT_THAT(e.what(), HasSubstr("goal [3, 1, 5] is outside the cubes"));
+  }
+}
+
+TEST(FlightScenario, RefusesAStartInsideAnObstacle) {
+  FlightScenario s = Hall();
+  s.boxes = {{{0.0, 1.0, 1.0}, {1.0, 2.0, 2.0}}};
+  try {
+    FlightWorld world(s, 1);
+    FAIL() << "accepted a start inside a box";
+  } catch (const core::InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("the start cube [1, 1, 0] is not free"));
+  }
+}
+
+TEST(FlightScenario, BuiltinsResolveAndOthersAreNamed) {
+  for (const std::string& name : FlightScenarioNames()) {
+    EXPECT_TRUE(IsFlightScenario("builtin:" + name));
+    const FlightScenario s = ResolveFlightScenario("builtin:" + name, "");
+    FlightWorld world(s, 1);  // start and goal free
+    EXPECT_EQ(s.name, name);
+  }
+  EXPECT_FALSE(IsFlightScenario("builtin:warehouse"));
+  EXPECT_THROW(ResolveFlightScenario("builtin:drone-nowhere", ""),
+               core::InputError);
+}
+
+TEST(FlightWorld, FliesScansAndCountsACollisionWithAnUnseenWall) {
+  FlightScenario s = Hall();
+  FlightWorld world(s, 3);
+  EXPECT_FALSE(world.Scan().has_value());  // a static hall: no event
+  EXPECT_GT(world.belief().CountVoxels({0, 0, 0}, {6, 3, 3}).free, 0);
+  world.ApplyEvents();
+  // The belief has not seen the wall yet: the flight is allowed, and the
+  // truth stops it short of the wall's face.
+  const FlightMoveResult move = world.MoveTo(world.Centre({1, 1, 5}));
+  EXPECT_EQ(move.outcome, FlightMoveResult::Outcome::kCollision);
+  EXPECT_EQ(world.collisions(), 1);
+  EXPECT_LT(world.position().x(), 2.05 - s.drone_radius + 1e-9);
+  EXPECT_GT(world.position().x(), 1.5);
+  EXPECT_NEAR(world.odometer(), world.position().x() - 0.5, 1e-9);
+}
+
+TEST(FlightEdges, AThinPoleBetweenTwoFreeCubesCutsTheFlightBetweenThem) {
+  FlightScenario s = Hall();
+  s.events.clear();
+  s.boxes = {{{1.9, 1.4, 0.0}, {2.1, 1.6, 3.0}}};  // between cols 1 and 2
+  const FlightWorld world(s, 1);
+  const FlightEdges edges(world);
+  const core::Cell3 a{1, 1, 1}, b{1, 1, 2};
+  EXPECT_EQ(edges.blocked().at(a), 0);
+  EXPECT_EQ(edges.blocked().at(b), 0);
+  const std::vector<core::Move3>& moves = core::Moves3(true);
+  for (int m = 0; m < static_cast<int>(moves.size()); ++m) {
+    if (moves[m].From(a) == b) {
+      EXPECT_FALSE(edges.Clear(edges.blocked().Index(a), m));
+    }
+    if (moves[m].From(b) == a) {
+      EXPECT_FALSE(edges.Clear(edges.blocked().Index(b), m));
+    }
+  }
+  // Around the pole by a diagonal: still 5 subgoals along the hall.
+  EXPECT_EQ(edges.FewestSubgoals(s.start, s.goal), 5);
+}
+
+TEST(FlightEdges, TheWallKeepsTheSubgoalsAndLengthensTheFlight) {
+  FlightWorld world(Hall(), 1);
+  const FlightEdges before(world);
+  const double straight =
+      FineOptimum(world).LengthFrom(world.Centre({1, 1, 0}));
+  world.ApplyEvents();
+  const FlightEdges after(world);
+  EXPECT_EQ(before.FewestSubgoals({1, 1, 0}, {1, 1, 5}), 5);
+  EXPECT_EQ(after.FewestSubgoals({1, 1, 0}, {1, 1, 5}), 5);
+  EXPECT_EQ(after.blocked().at({1, 1, 2}), 1);
+  EXPECT_EQ(after.blocked().at({2, 1, 2}), 0);
+  // From the fine cube holding the start to the goal's: 5 m by 0.2 m cubes.
+  EXPECT_NEAR(straight, 5.0, 1e-9);
+  const double over = FineOptimum(world).LengthFrom(world.Centre({1, 1, 0}));
+  EXPECT_GT(over, 5.5);
+  EXPECT_LT(over, 7.5);
+}
+
+TEST(SubgoalFlightEnv, RefusesTheFrameEdgeAndReachesTheGoal) {
+  FlightScenario s = Hall();
+  FlightWorld world(s, 2);
+  SubgoalFlightEnv env(world);
+  core::Rng rng(1);
+  EXPECT_EQ(env.NumStates(), 54);
+  EXPECT_EQ(env.NumActions(), 26);
+  env.Reset(rng);
+  const std::vector<core::Move3>& moves = core::Moves3(true);
+  const auto action = [&](int dl, int dr, int dc) {
+    for (int a = 0; a < static_cast<int>(moves.size()); ++a) {
+      if (moves[a].dl == dl && moves[a].dr == dr && moves[a].dc == dc) {
+        return a;
+      }
+    }
+    return -1;
+  };
+  learning::StepResult step = env.Step(action(0, 0, -1), rng);  // x < 0
+  EXPECT_EQ(env.last_outcome(), SubgoalOutcome::kOffGrid);
+  EXPECT_EQ(step.state, env.StateOf(s.start));
+  for (int i = 0; i < 5; ++i) step = env.Step(action(0, 0, 1), rng);
+  EXPECT_EQ(env.last_outcome(), SubgoalOutcome::kGoal);
+  EXPECT_TRUE(step.terminated);
+  EXPECT_EQ(step.reward, 1.0);
+  EXPECT_NEAR(world.odometer(), 5.0, 1e-9);
+}
+
+FlightOptions HallOptions() {
+  FlightOptions options;
+  options.scenario = Hall();
+  options.settings.seed = 4;
+  return options;
+}
+
+TEST(RunFlight, ThePlannerTheLearnerAndTheHybridRecoverOverTheWall) {
+  const FlightResult r = RunFlight(HallOptions());
+  ASSERT_EQ(r.controllers.size(), 3u);
+  EXPECT_EQ(r.subgoals_before, 5);
+  EXPECT_EQ(r.subgoals_after, 5);
+  for (const FlightControllerResult& c : r.controllers) {
+    SCOPED_TRACE(c.controller.name);
+    EXPECT_TRUE(c.mastered);
+    EXPECT_TRUE(c.recovered);
+    EXPECT_GE(c.detections, 1);
+    EXPECT_GE(c.detection_latency, 0);
+    EXPECT_GE(c.path_length, c.optimal_length * 0.9);
+    // The route flies over the wall.
+    double top = 0;
+    for (const Eigen::Vector3d& p : c.route_after) top = std::max(top, p.z());
+    EXPECT_GT(top, 2.0 + 0.25 - 1e-9);
+  }
+}
+
+TEST(RunFlight, ResultsDoNotDependOnTheThreads) {
+  const FlightResult a = RunFlight(HallOptions(), {}, 1);
+  const FlightResult b = RunFlight(HallOptions(), {}, 2);
+  ASSERT_EQ(a.controllers.size(), b.controllers.size());
+  for (size_t i = 0; i < a.controllers.size(); ++i) {
+    const FlightControllerResult &x = a.controllers[i], &y = b.controllers[i];
+    EXPECT_EQ(x.recovery_episodes, y.recovery_episodes);
+    EXPECT_EQ(x.recovery_time, y.recovery_time);
+    EXPECT_EQ(x.decisions, y.decisions);
+    EXPECT_EQ(x.trajectory.size(), y.trajectory.size());
+    EXPECT_EQ(x.path_length, y.path_length) << x.controller.name;
+  }
+}
+
+TEST(RunFlight, RefusesGridPlannersByName) {
+  FlightOptions options = HallOptions();
+  options.settings.controllers = ParseNavControllers("dstar");
+  try {
+    RunFlight(options);
+    FAIL() << "ran D* Lite in flight";
+  } catch (const core::InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("controller 'dstar' on flight scenario "
+                                    "'hall'"));
+  }
+}
+
+}  // namespace
+}  // namespace volohm::navigation
