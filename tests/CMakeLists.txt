@@ -156,8 +156,10 @@ add_dependencies(replay_browser_tests volohm)
 volohm_test(hostile_matrix_tests LABEL slow apps/numeric_flag_matrix_test.cc)
 add_dependencies(hostile_matrix_tests volohm)
 
-# 20 random kills each of replicate and compare (about a minute).
-volohm_test(apps_slow_tests LABEL slow apps/crash_safety_test.cc)
+# 20 random kills each of replicate and compare (about a minute), and a
+# flight built-in end to end (about 20 s).
+volohm_test(apps_slow_tests LABEL slow apps/crash_safety_test.cc
+  apps/flight_cli_test.cc)
 add_dependencies(apps_slow_tests volohm)
 
 volohm_test(fuzz_regression_tests LIB volohm_fuzz_entries fuzz/fuzz_regression_test.cc)

@@ -51,6 +51,23 @@ TEST(NavigateCli, ListsTheBuiltins) {
   }
 }
 
+TEST(NavigateCli, ListsTheFlightBuiltinsAndRefusesWhatTheyLack) {
+  const CommandRun list = Volohm("navigate --list --data-dir " + kData);
+  EXPECT_THAT(list.output,
+              HasSubstr("builtin:drone-forest  3x10x10  (flight)"));
+  EXPECT_THAT(list.output, HasSubstr("builtin:drone-warehouse  4x12x20"));
+  const CommandRun dry =
+      Volohm("navigate --scenario builtin:drone-forest --dry-run");
+  EXPECT_EQ(dry.exit_code, 2) << dry.output;
+  EXPECT_THAT(dry.output, HasSubstr("--scenario builtin:drone-forest: a "
+                                    "flight scenario has no scenario file"));
+  const CommandRun dstar =
+      Volohm("navigate --scenario builtin:drone-warehouse --controllers dstar");
+  EXPECT_EQ(dstar.exit_code, 2) << dstar.output;
+  EXPECT_THAT(dstar.output, HasSubstr("controller 'dstar' on flight scenario "
+                                      "'drone-warehouse': grid planners"));
+}
+
 // The two end-to-end scenarios: the lifted lake and the warehouse
 // (about 6 s a run).
 class NavigateCliEndToEnd : public ::testing::TestWithParam<const char*> {};

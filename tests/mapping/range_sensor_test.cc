@@ -135,5 +135,31 @@ TEST(RangeSensor, TrueRangesThenNoiseAreTheScan) {
                   ::testing::HasSubstr("expected one per beam")));
 }
 
+// The same for the 3D lidar, ring by ring.
+TEST(RangeSensor, Lidar3dTrueRangesThenNoiseAreTheSweep) {
+  Lidar3dOptions o;
+  o.rings = 5;
+  o.beams = 36;
+  o.range_noise_sd = 0.05;
+  o.dropout = 0.2;
+  o.max_range = 5;
+  GroundTruthWorld world = Wall();
+  world.SetFloor(0.0);
+  const Pose2 pose{0.5, -0.2, 0.3};
+  const TrueRanges ranges = Lidar3dTrueRanges(world, pose, 1.0, o);
+  ASSERT_EQ(ranges.size(), 5u * 36u);
+  core::Rng a(7), b(7);
+  const Scan cast = ScanLidar3d(world, pose, 1.0, o, a);
+  const Scan kept = Lidar3dScanFromRanges(ranges, pose, 1.0, o, b);
+  EXPECT_EQ(kept.hits, cast.hits);
+  EXPECT_EQ(kept.misses, cast.misses);
+  EXPECT_GT(kept.hits.size(), 0u);
+  EXPECT_GT(kept.misses.size(), 0u);
+  EXPECT_EQ(a.NextU64(), b.NextU64());
+  EXPECT_THAT([&] { Lidar3dScanFromRanges(TrueRanges(36), pose, 1.0, o, b); },
+              ::testing::ThrowsMessage<core::InputError>(::testing::HasSubstr(
+                  "36 true ranges for a 3D lidar of 5 x 36 beams")));
+}
+
 }  // namespace
 }  // namespace volohm::mapping

@@ -161,6 +161,32 @@ TEST(SubgoalFlightEnv, RefusesTheFrameEdgeAndReachesTheGoal) {
   EXPECT_NEAR(world.odometer(), 5.0, 1e-9);
 }
 
+// A pole between two free cubes: once the drone has seen it, the flight
+// between them is refused (the drone stays, the episode goes on), not a
+// hazard.
+TEST(SubgoalFlightEnv, RefusesAFlightTheBeliefForbids) {
+  FlightScenario s = Hall();
+  s.events.clear();
+  s.boxes = {{{0.85, 1.35, 0.0}, {1.15, 1.65, 3.0}}};  // between cols 0 and 1
+  FlightWorld world(s, 2);
+  SubgoalFlightEnv env(world);
+  core::Rng rng(1);
+  env.Reset(rng);  // the scan sees the pole
+  EXPECT_NE(world.abstraction().cells().at({1, 1, 1}),
+            mapping::CellState::kBlocked);
+  const std::vector<core::Move3>& moves = core::Moves3(true);
+  int east = -1;
+  for (int a = 0; a < static_cast<int>(moves.size()); ++a) {
+    if (moves[a].dl == 0 && moves[a].dr == 0 && moves[a].dc == 1) east = a;
+  }
+  const learning::StepResult step = env.Step(east, rng);
+  EXPECT_EQ(env.last_outcome(), SubgoalOutcome::kKnownBlocked);
+  EXPECT_FALSE(step.terminated);
+  EXPECT_EQ(step.state, env.StateOf(s.start));
+  EXPECT_EQ(world.odometer(), 0.0);
+  EXPECT_EQ(world.collisions(), 0);
+}
+
 FlightOptions HallOptions() {
   FlightOptions options;
   options.scenario = Hall();
