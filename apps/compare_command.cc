@@ -91,7 +91,8 @@ std::function<int()> AddCompareCommand(CLI::App& app) {
       "scenarios and seeds, with statistics; resumable, shardable, "
       "mergeable.");
   cmd->add_option("--suite", flags->sweep.suite,
-                  "builtin (every built-in navigation scenario; the default), "
+                  "builtin (every built-in ground scenario; the default), "
+                  "drones (the flight built-ins, issue 20), "
                   "sutton-barto (the blocking and shortcut mazes, step-wise, "
                   "cumulative reward) or movingai (see --map)");
   cmd->add_option("--map", flags->sweep.movingai.map,
@@ -122,7 +123,8 @@ std::function<int()> AddCompareCommand(CLI::App& app) {
   cmd->add_option("--controllers", flags->sweep.controllers,
                   std::string("comma-separated: ") +
                       navigation::kControllersHelp + " (default " +
-                      compare::kNavigationControllers +
+                      compare::kNavigationControllers + "; drones: " +
+                      compare::kFlightControllers +
                       "; sutton-barto: rules alone, default " +
                       learning::SuttonBartoDefaultAgents() + ")");
   cmd->add_option("--trials", flags->sweep.trials, "seeds per scenario")

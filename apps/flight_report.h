@@ -1,5 +1,8 @@
 // What `volohm navigate --out` writes for a flight scenario: summary.json,
-// trajectory.csv (x, y, z) and episodes.csv.
+// trajectory.csv (x, y, z), episodes.csv, and top.png and side.png: a
+// learner's belief at the end (else the planner's) from above (the frame's
+// height) and from the side (along +y, through the slab the routes fly in and
+// a cube either side), with every controller's route after the change.
 #pragma once
 
 #include <string>
@@ -12,5 +15,8 @@ namespace volohm::apps {
 // Returns the files written.
 std::vector<std::string> WriteFlightOutputs(
     const std::string& dir, const navigation::FlightResult& result);
+
+// The routes' colours in the pictures: "planner blue, learner orange, ...".
+std::string FlightPictureKey(const navigation::FlightResult& result);
 
 }  // namespace volohm::apps

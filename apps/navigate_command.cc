@@ -123,7 +123,8 @@ void RunFlightScenario(const NavigateFlags& flags,
   for (size_t i = 0; i < files.size(); ++i) {
     std::cout << (i ? ", " : "") << files[i];
   }
-  std::cout << "\n";
+  std::cout << " (the routes after the change: " << FlightPictureKey(result)
+            << ")\n";
 }
 
 // One scenario's run, its report on stdout and its files in `out`.

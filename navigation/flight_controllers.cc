@@ -90,7 +90,12 @@ void CountEvents(FlightControllerResult& result) {
   }
 }
 
-void CopyTimings(const FlightWorld& world, FlightControllerResult& result) {
+void CopyFinalState(const FlightOptions& options, const FlightWorld& world,
+                    FlightControllerResult& result) {
+  if (options.settings.keep_beliefs) {
+    result.belief_after =
+        std::make_shared<const mapping::WorldModel>(world.belief());
+  }
   result.sensing_ms = world.timings().sensing_ms;
   result.mapping_ms = world.timings().mapping_ms;
   result.checking_ms = world.timings().checking_ms;
@@ -196,6 +201,7 @@ FlightControllerResult FlightPlanner::Run(
       if (!world.events_applied() &&
           world.odometer() - trip_start >=
               s.timing.route_fraction * first_length) {
+        result.scans_before = world.scans();
         world.ApplyEvents();
         result.change_time = world.time();
         trip = 0;
@@ -258,7 +264,7 @@ FlightControllerResult FlightPlanner::Run(
   if (progress) progress(options_.EpisodeBudget());
   result.decisions = pieces;
   CountEvents(result);
-  CopyTimings(world, result);
+  CopyFinalState(options_, world, result);
   result.compute_ms = Now() - t0;
   return result;
 }
@@ -322,6 +328,7 @@ FlightControllerResult FlightLearner::Run(
   const double t0 = Now();
   FlightControllerResult& result = result_;
   result.controller = spec;
+  result.scans_before = world_->scans();
   world_->ApplyEvents();
   result.change_time = world_->time();
   const long collisions_before = world_->collisions();
@@ -350,7 +357,7 @@ FlightControllerResult FlightLearner::Run(
   result.collisions = world_->collisions() - collisions_before;
   result.post_time = world_->time() - result.change_time;
   CountEvents(result);
-  CopyTimings(*world_, result);
+  CopyFinalState(options_, *world_, result);
   result.compute_ms = pretrain_ms_ + (Now() - t0);
   return result;
 }

@@ -21,9 +21,11 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "mapping/world_model.h"
 #include "navigation/flight_scenario.h"
 #include "navigation/run_navigation.h"
 
@@ -82,6 +84,7 @@ struct FlightControllerResult {
   int detections = 0;
   int false_alarms_before = 0;
   int false_alarms_after = 0;
+  long scans_before = 0;  // scans of the static volume
   double compute_ms = 0;
   double sensing_ms = 0;
   double mapping_ms = 0;
@@ -95,6 +98,8 @@ struct FlightControllerResult {
   std::vector<FlightTrajectoryPoint> trajectory;
   std::vector<Eigen::Vector3d> route_before;  // world metres
   std::vector<Eigen::Vector3d> route_after;
+  // The belief at the end, when NavOptions::keep_beliefs asks for it.
+  std::shared_ptr<const mapping::WorldModel> belief_after;
 };
 
 struct FlightResult {

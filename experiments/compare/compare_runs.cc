@@ -11,6 +11,7 @@
 #include "core/rng.h"
 #include "core/split.h"
 #include "navigation/builtin_scenarios.h"
+#include "navigation/run_flight.h"
 
 namespace volohm::compare {
 namespace {
@@ -35,7 +36,7 @@ std::vector<std::string> Glob(const std::string& pattern) {
 }  // namespace
 
 std::vector<std::string> KnownSuiteNames() {
-  return {"builtin", "movingai", "sutton-barto"};
+  return {"builtin", "drones", "movingai", "sutton-barto"};
 }
 
 std::vector<SuiteScenario> SuiteScenarios(const std::string& suite,
@@ -43,6 +44,13 @@ std::vector<SuiteScenario> SuiteScenarios(const std::string& suite,
   if (suite == "builtin") {
     std::vector<std::string> specs;
     for (const std::string& name : navigation::BuiltinScenarioNames()) {
+      specs.push_back("builtin:" + name);
+    }
+    return ScenarioList(specs, data_dir);
+  }
+  if (suite == "drones") {
+    std::vector<std::string> specs;
+    for (const std::string& name : navigation::FlightScenarioNames()) {
       specs.push_back("builtin:" + name);
     }
     return ScenarioList(specs, data_dir);
@@ -58,6 +66,13 @@ std::vector<SuiteScenario> ScenarioList(const std::vector<std::string>& specs,
                                         const std::string& data_dir) {
   std::vector<SuiteScenario> scenarios;
   for (const std::string& spec : specs) {
+    if (navigation::IsFlightScenario(spec)) {
+      SuiteScenario flight;
+      flight.id = spec;
+      flight.flight = navigation::ResolveFlightScenario(spec, data_dir);
+      scenarios.push_back(std::move(flight));
+      continue;
+    }
     if (spec.find_first_of("*?[") == std::string::npos) {
       scenarios.push_back({spec, navigation::ResolveScenario(spec, data_dir)});
       continue;
@@ -108,11 +123,56 @@ navigation::NavOptions CompareRunOptions(
     const std::vector<navigation::NavController>& controllers,
     const navigation::NavOptions& settings, uint64_t seed) {
   navigation::NavOptions options = settings;
-  options.scenario = scenario.scenario;
+  if (!scenario.flight) options.scenario = scenario.scenario;
   options.controllers = controllers;
   options.seed = seed;
   return options;
 }
+
+namespace {
+
+// A flight scenario's run (navigation/run_flight.h), in the same record. A
+// flight's events are one change whose detection is an Om event near it; the
+// ground's other detection figures (range, repeats by change) are not kept.
+RunRecord RunFlightRun(const CompareRun& run, const SuiteScenario& scenario,
+                       const navigation::NavOptions& settings) {
+  navigation::FlightOptions options;
+  options.scenario = *scenario.flight;
+  options.settings = settings;
+  const navigation::FlightResult result = navigation::RunFlight(options);
+  RunRecord record;
+  record.run = run;
+  record.scenario_id = scenario.id;
+  record.stratum = scenario.stratum;
+  const int budget = options.EpisodeBudget();
+  for (const navigation::FlightControllerResult& c : result.controllers) {
+    ControllerOutcome o;
+    o.name = c.controller.name;
+    o.recovered = c.recovered;
+    o.recovery_time = c.recovery_time;
+    o.post_time = c.post_time;
+    o.recovery_episodes = c.recovery_episodes;
+    o.episode_budget = !c.controller.learns() ? 0 : budget;
+    o.hazards = c.hazards;
+    o.collisions = c.collisions;
+    o.path_length = c.path_length;
+    o.optimal_length = c.optimal_length;
+    o.compute_ms = c.compute_ms;
+    o.changes = std::isfinite(c.change_time) ? 1 : 0;
+    o.detected = c.detections > 0 ? 1 : 0;
+    o.in_range = true;
+    o.detection_latency = c.detection_latency;
+    o.repeats = std::max(0, c.detections - 1);
+    o.true_events = c.detections;
+    o.false_alarms_before = c.false_alarms_before;
+    o.false_alarms_after = c.false_alarms_after;
+    o.scans_before = c.scans_before;
+    record.controllers.push_back(o);
+  }
+  return record;
+}
+
+}  // namespace
 
 RunRecord RunCompareRun(
     const CompareRun& run, const SuiteScenario& scenario,
@@ -120,6 +180,7 @@ RunRecord RunCompareRun(
     const navigation::NavOptions& settings) {
   const navigation::NavOptions options =
       CompareRunOptions(scenario, controllers, settings, run.seed);
+  if (scenario.flight) return RunFlightRun(run, scenario, options);
   const navigation::NavResult result = navigation::RunNavigation(options);
   RunRecord record;
   record.run = run;

@@ -7,9 +7,11 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "navigation/flight_scenario.h"
 #include "navigation/run_navigation.h"
 #include "navigation/scenario.h"
 
@@ -21,10 +23,13 @@ struct SuiteScenario {
   // A group the summary also pools by (the movingai suite's: where on the
   // route the change lies, near, mid or far); empty for none.
   std::string stratum;
+  // A flight scenario (builtin:drone-forest, ...): run by RunFlight, and
+  // `scenario` is not read.
+  std::optional<navigation::FlightScenario> flight;
 };
 
-// "builtin" (every built-in navigation scenario) and "sutton-barto" (the
-// mazes of learning/sutton_barto.h).
+// "builtin" (every built-in ground scenario), "drones" (the flight
+// built-ins) and "sutton-barto" (the mazes of learning/sutton_barto.h).
 std::vector<std::string> KnownSuiteNames();
 // A navigation suite's scenarios. Throws InputError naming the suite and
 // the known ones.
@@ -90,7 +95,8 @@ struct RunRecord {
   std::vector<ControllerOutcome> controllers;
 };
 
-// The navigation options of one run of `scenario`.
+// The navigation options of one run of `scenario` (for a flight scenario,
+// its settings: FlightOptions::settings).
 navigation::NavOptions CompareRunOptions(
     const SuiteScenario& scenario,
     const std::vector<navigation::NavController>& controllers,

@@ -11,6 +11,7 @@
 #include "core/version.h"
 #include "learning/agent_factory.h"
 #include "navigation/navigation_config.h"
+#include "navigation/run_flight.h"
 #include "navigation/scenario_preview.h"
 
 namespace volohm::compare {
@@ -111,7 +112,16 @@ Suite NavigationSuite(const SweepOptions& options,
   // Every scenario's checks (its memory estimate included) before the run
   // store is written: a refused sweep leaves nothing behind.
   for (const SuiteScenario& s : *scenarios) {
-    CompareRunOptions(s, controllers, settings, manifest.seed).Validate();
+    const navigation::NavOptions options =
+        CompareRunOptions(s, controllers, settings, manifest.seed);
+    if (s.flight) {
+      navigation::FlightOptions flight;
+      flight.scenario = *s.flight;
+      flight.settings = options;
+      flight.Validate();
+      continue;
+    }
+    options.Validate();
     navigation::RequireFeasible(s.scenario);
   }
   Suite suite;
@@ -139,7 +149,8 @@ CompareManifest ManifestOf(const SweepOptions& o) {
   manifest.controllers = !o.controllers.empty() ? o.controllers
                          : manifest.suite == kMazes
                              ? learning::SuttonBartoDefaultAgents()
-                             : kNavigationControllers;
+                         : manifest.suite == "drones" ? kFlightControllers
+                                                      : kNavigationControllers;
   manifest.trials = o.trials;
   manifest.seed = o.seed;
   manifest.episodes = o.episodes;

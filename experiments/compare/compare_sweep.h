@@ -22,6 +22,8 @@ namespace volohm::compare {
 // The controllers of a navigation suite when none are chosen.
 constexpr const char* kNavigationControllers =
     "planner,dstar,hybrid,fixed,volitional";
+// The same for the drones suite: D* Lite plans on the ground's cells.
+constexpr const char* kFlightControllers = "planner,hybrid,fixed,volitional";
 
 // A stated bound on the runs a sweep asks for: seeds per scenario.
 inline constexpr int kMaxCompareTrials = 10000;
