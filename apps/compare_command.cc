@@ -123,8 +123,8 @@ std::function<int()> AddCompareCommand(CLI::App& app) {
   cmd->add_option("--controllers", flags->sweep.controllers,
                   std::string("comma-separated: ") +
                       navigation::kControllersHelp + " (default " +
-                      compare::kNavigationControllers + "; drones: " +
-                      compare::kFlightControllers +
+                      compare::kNavigationControllers +
+                      "; drones: " + compare::kFlightControllers +
                       "; sutton-barto: rules alone, default " +
                       learning::SuttonBartoDefaultAgents() + ")");
   cmd->add_option("--trials", flags->sweep.trials, "seeds per scenario")

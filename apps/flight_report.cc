@@ -2,9 +2,10 @@
 
 #include <algorithm>
 
+#include "apps/navigate_report.h"
 #include "core/atomic_file.h"
-#include "core/image.h"
 #include "core/csv_table.h"
+#include "core/image.h"
 #include "core/json_file.h"
 #include "core/text_table.h"
 #include "mapping/map_files.h"
@@ -104,8 +105,7 @@ std::vector<std::string> WriteFlightOutputs(const std::string& dir,
                             navigation::FlightSummaryJson(r));
   written.push_back("summary.json");
   core::CsvTable trajectory({"controller", "episode", "time", "x", "y", "z"});
-  core::CsvTable episodes({"controller", "episode", "post_event", "return",
-                           "steps", "epsilon", "outcome", "sim_time"});
+  core::CsvTable episodes = EpisodesTable();
   for (const navigation::FlightControllerResult& c : r.controllers) {
     for (const navigation::FlightTrajectoryPoint& p : c.trajectory) {
       trajectory.AddRow({c.controller.name, std::to_string(p.episode),
@@ -113,12 +113,7 @@ std::vector<std::string> WriteFlightOutputs(const std::string& dir,
                          core::Fixed(p.position.y(), 3),
                          core::Fixed(p.position.z(), 3)});
     }
-    for (const navigation::NavEpisodeRecord& e : c.episodes) {
-      episodes.AddRow(
-          {c.controller.name, std::to_string(e.index), e.post_event ? "1" : "0",
-           core::Fixed(e.episode_return, 3), std::to_string(e.steps),
-           core::Fixed(e.epsilon, 4), e.outcome, core::Fixed(e.sim_time, 2)});
-    }
+    AddEpisodeRows(episodes, c.controller.name, c.episodes);
   }
   trajectory.WriteAtomically(dir + "/trajectory.csv");
   episodes.WriteAtomically(dir + "/episodes.csv");

@@ -23,6 +23,21 @@ using navigation::NavResult;
 
 }  // namespace
 
+core::CsvTable EpisodesTable() {
+  return core::CsvTable({"controller", "episode", "post_event", "return",
+                         "steps", "epsilon", "outcome", "sim_time"});
+}
+
+void AddEpisodeRows(core::CsvTable& table, const std::string& controller,
+                    const std::vector<navigation::NavEpisodeRecord>& episodes) {
+  for (const navigation::NavEpisodeRecord& e : episodes) {
+    table.AddRow({controller, std::to_string(e.index), e.post_event ? "1" : "0",
+                  core::Fixed(e.episode_return, 3), std::to_string(e.steps),
+                  core::Fixed(e.epsilon, 4), e.outcome,
+                  core::Fixed(e.sim_time, 2)});
+  }
+}
+
 std::vector<std::string> WriteNavigateOutputs(const std::string& dir,
                                               const NavResult& r) {
   core::EnsureDirectory(dir);
@@ -32,20 +47,14 @@ std::vector<std::string> WriteNavigateOutputs(const std::string& dir,
   written.push_back("summary.json");
 
   core::CsvTable trajectory({"controller", "episode", "time", "x", "y"});
-  core::CsvTable episodes({"controller", "episode", "post_event", "return",
-                           "steps", "epsilon", "outcome", "sim_time"});
+  core::CsvTable episodes = EpisodesTable();
   for (const NavControllerResult& c : r.controllers) {
     for (const navigation::NavTrajectoryPoint& p : c.trajectory) {
       trajectory.AddRow({c.controller.name, std::to_string(p.episode),
                          core::Fixed(p.time, 3), core::Fixed(p.position.x(), 3),
                          core::Fixed(p.position.y(), 3)});
     }
-    for (const navigation::NavEpisodeRecord& e : c.episodes) {
-      episodes.AddRow(
-          {c.controller.name, std::to_string(e.index), e.post_event ? "1" : "0",
-           core::Fixed(e.episode_return, 3), std::to_string(e.steps),
-           core::Fixed(e.epsilon, 4), e.outcome, core::Fixed(e.sim_time, 2)});
-    }
+    AddEpisodeRows(episodes, c.controller.name, c.episodes);
   }
   trajectory.WriteAtomically(dir + "/trajectory.csv");
   episodes.WriteAtomically(dir + "/episodes.csv");

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/csv_table.h"
 #include "navigation/run_navigation.h"
 
 namespace volohm::apps {
@@ -16,5 +17,10 @@ namespace volohm::apps {
 // written but the beliefs.
 std::vector<std::string> WriteNavigateOutputs(
     const std::string& dir, const navigation::NavResult& result);
+
+// episodes.csv's header, and one controller's rows (ground or flight).
+core::CsvTable EpisodesTable();
+void AddEpisodeRows(core::CsvTable& table, const std::string& controller,
+                    const std::vector<navigation::NavEpisodeRecord>& episodes);
 
 }  // namespace volohm::apps

@@ -50,6 +50,9 @@ const std::vector<std::pair<std::string, std::string>>& Descriptions() {
       {"BM_NavWorldScanWarehouse", "one 90-beam scan in the warehouse"},
       {"BM_NavWorldSubgoalMotionWarehouse",
        "one subgoal decision's motion (checks, scans)"},
+      {"BM_LearnerDecisions",
+       "a learner's first 100 episodes, items are decisions (flight:0 the 2D "
+       "warehouse, flight:1 drone-forest)"},
       {"BM_GridAStarMovingAi", "A* query on a Moving AI map"},
       {"BM_AStarReplanMovingAi",
        "A* from scratch after a cell of the path is blocked"},
@@ -92,6 +95,10 @@ const std::vector<Pair>& Pairs() {
       {"BM_AbstractionUpdateOneBox/side_m:80",
        "BM_AbstractionRebuild/side_m:80",
        "incremental abstraction update against a rebuild, 80 m (time)"},
+      {"BM_LearnerDecisions/flight:1/iterations:100",
+       "BM_LearnerDecisions/flight:0/iterations:100",
+       "a learner's 100 episodes in drone-forest against the 2D warehouse "
+       "(time; the decisions differ, see items/s)"},
       {"BM_SampleEntropyActions/1000", "BM_SampleEntropyPairCount/1000",
        "SampEn exact-match path against the pair count, N = 1000 (time)"},
   };

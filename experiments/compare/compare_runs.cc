@@ -131,6 +131,24 @@ navigation::NavOptions CompareRunOptions(
 
 namespace {
 
+// The figures a ground and a flight controller's results share.
+template <class Result>
+ControllerOutcome OutcomeOf(const Result& c, int budget) {
+  ControllerOutcome o;
+  o.name = c.controller.name;
+  o.recovered = c.recovered;
+  o.recovery_time = c.recovery_time;
+  o.post_time = c.post_time;
+  o.recovery_episodes = c.recovery_episodes;
+  o.episode_budget = !c.controller.learns() ? 0 : budget;
+  o.hazards = c.hazards;
+  o.collisions = c.collisions;
+  o.path_length = c.path_length;
+  o.optimal_length = c.optimal_length;
+  o.compute_ms = c.compute_ms;
+  return o;
+}
+
 // A flight scenario's run (navigation/run_flight.h), in the same record. A
 // flight's events are one change whose detection is an Om event near it; the
 // ground's other detection figures (range, repeats by change) are not kept.
@@ -146,18 +164,7 @@ RunRecord RunFlightRun(const CompareRun& run, const SuiteScenario& scenario,
   record.stratum = scenario.stratum;
   const int budget = options.EpisodeBudget();
   for (const navigation::FlightControllerResult& c : result.controllers) {
-    ControllerOutcome o;
-    o.name = c.controller.name;
-    o.recovered = c.recovered;
-    o.recovery_time = c.recovery_time;
-    o.post_time = c.post_time;
-    o.recovery_episodes = c.recovery_episodes;
-    o.episode_budget = !c.controller.learns() ? 0 : budget;
-    o.hazards = c.hazards;
-    o.collisions = c.collisions;
-    o.path_length = c.path_length;
-    o.optimal_length = c.optimal_length;
-    o.compute_ms = c.compute_ms;
+    ControllerOutcome o = OutcomeOf(c, budget);
     o.changes = std::isfinite(c.change_time) ? 1 : 0;
     o.detected = c.detections > 0 ? 1 : 0;
     o.in_range = true;
@@ -188,20 +195,9 @@ RunRecord RunCompareRun(
   record.stratum = scenario.stratum;
   const int budget = options.EpisodeBudget();
   for (const navigation::NavControllerResult& c : result.controllers) {
-    ControllerOutcome o;
-    o.name = c.controller.name;
-    o.recovered = c.recovered;
-    o.recovery_time = c.recovery_time;
-    o.post_time = c.post_time;
-    o.recovery_episodes = c.recovery_episodes;
-    o.episode_budget = !c.controller.learns() ? 0 : budget;
-    o.hazards = c.hazards;
-    o.collisions = c.collisions;
-    o.path_length = c.path_length;
-    o.optimal_length = c.optimal_length;
+    ControllerOutcome o = OutcomeOf(c, budget);
     o.goal_distance = c.goal_distance;
     o.goal_optimum = c.goal_optimum;
-    o.compute_ms = c.compute_ms;
     o.changes = c.detection.changes;
     o.detected = c.detection.detected;
     o.in_range = c.detection.in_range;
