@@ -213,7 +213,7 @@ INSTANTIATE_TEST_SUITE_P(
                    "unknown controller 'robot'; expected planner[:PLANNER], "
                    "dstar, learner[:RULE], hybrid[:RULE], or a RULE alone"},
         BadCompare{"suite", "--suite mall",
-                   "unknown suite 'mall'; expected one of: builtin "
+                   "unknown suite 'mall'; expected one of: builtin drones "
                    "movingai sutton-barto"},
         BadCompare{"maze_planner", "--suite sutton-barto --controllers planner",
                    "unknown controller 'planner' for the sutton-barto suite"},

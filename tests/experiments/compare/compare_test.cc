@@ -33,6 +33,21 @@ TEST(RunList, SeedsDependOnTheScenarioAndTrialAlone) {
   EXPECT_NE(RunList(one, 1, 10)[0].seed, b[0].seed);
 }
 
+TEST(SuiteScenarios, TheDronesSuiteHoldsTheFlightBuiltins) {
+  const std::vector<SuiteScenario> drones = SuiteScenarios("drones", "");
+  ASSERT_EQ(drones.size(), 2u);
+  EXPECT_EQ(drones[0].id, "builtin:drone-forest");
+  ASSERT_TRUE(drones[0].flight.has_value());
+  EXPECT_EQ(drones[0].flight->name, "drone-forest");
+  EXPECT_EQ(drones[1].id, "builtin:drone-warehouse");
+  // Ground and flight scenarios in one list keep their kinds.
+  const std::vector<SuiteScenario> mixed = ScenarioList(
+      {"builtin:frozenlake4x4", "builtin:drone-warehouse"}, VOLOHM_SHARED_DATA);
+  EXPECT_FALSE(mixed[0].flight.has_value());
+  EXPECT_EQ(mixed[0].scenario.name, "frozenlake4x4");
+  EXPECT_TRUE(mixed[1].flight.has_value());
+}
+
 TEST(Shard, SlicesPartitionTheRuns) {
   EXPECT_THAT([] { ParseShard("3/2"); },
               ThrowsMessage<core::InputError>(HasSubstr("1 <= K <= N")));
