@@ -239,8 +239,10 @@ std::function<int()> AddNavigateCommand(CLI::App& app) {
       "A robot maps its world from lidar scans; an Om event changes it; the "
       "planner, the subgoal learner and the hybrid recover.");
   AddScenarioListOption(cmd, &flags->scenario,
-                        "builtin:NAME (see --list) or a scenario YAML file; "
-                        "several run in turn, each into --out/NAME")
+                        "builtin:NAME (see --list; builtin:drone-forest and "
+                        "builtin:drone-warehouse fly a drone in 3D) or a "
+                        "scenario YAML file; several run in turn, each into "
+                        "--out/NAME")
       ->capture_default_str();
   flags->controllers_flag = cmd->add_option("--controllers", flags->controllers,
                                             std::string("comma-separated: ") +
@@ -277,7 +279,8 @@ std::function<int()> AddNavigateCommand(CLI::App& app) {
   cmd->add_option("--out", flags->out,
                   "directory for summary.json, trajectory.csv, episodes.csv, "
                   "the beliefs (.bt), map.png, traces.png and replay.html (the "
-                  "run to watch in a browser)");
+                  "run to watch in a browser); in flight summary.json, "
+                  "trajectory.csv, episodes.csv, top.png and side.png");
   AddForceFlag(cmd, &flags->force);
   cmd->add_flag("--list", flags->list, "list the built-in scenarios and exit");
   cmd->add_flag("--print-scenario", flags->print_scenario,
