@@ -160,10 +160,9 @@ int RunNavigate(const NavigateFlags& flags) {
     if (navigation::IsFlightScenario(spec)) {
       VOLOHM_THROW_UNLESS(!flags.print_scenario && !flags.dry_run,
                           "--scenario " << spec
-                                        << ": a flight scenario has no "
-                                           "scenario file yet; --print-"
-                                           "scenario and --dry-run take "
-                                           "ground scenarios");
+                                        << ": --print-scenario and --dry-run "
+                                           "take ground scenarios; a flight "
+                                           "scenario has neither yet");
       navigation::FlightOptions options;
       options.scenario =
           navigation::ResolveFlightScenario(spec, flags.data_dir);

@@ -6,6 +6,7 @@ add_library(volohm_navigation
   flight_controllers.cc
   flight_optima.cc
   flight_scenario.cc
+  flight_scenario_file.cc
   flight_summary.cc
   flight_world.cc
   internal/controller_support.cc

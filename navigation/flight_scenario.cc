@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/check.h"
+#include "core/text_file.h"
 
 namespace volohm::navigation {
 namespace {
@@ -150,7 +151,7 @@ bool IsFlightScenario(const std::string& spec) {
   for (const std::string& name : FlightScenarioNames()) {
     if (spec == kBuiltinPrefix + name) return true;
   }
-  return false;
+  return spec.rfind(kBuiltinPrefix, 0) != 0 && IsFlightScenarioFile(spec);
 }
 
 FlightScenario ResolveFlightScenario(const std::string& spec,
@@ -160,6 +161,8 @@ FlightScenario ResolveFlightScenario(const std::string& spec,
     s = DroneForest();
   } else if (spec == "builtin:drone-warehouse") {
     s = DroneWarehouse();
+  } else if (spec.rfind(kBuiltinPrefix, 0) != 0) {
+    return ParseFlightScenario(core::ReadTextFile(spec, "scenario"), spec);
   } else {
     std::string known;
     for (const std::string& n : FlightScenarioNames()) known += " " + n;

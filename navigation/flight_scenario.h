@@ -30,7 +30,7 @@ struct FlightEvent {
 
 struct FlightScenario {
   std::string name;
-  std::string spec;         // builtin:NAME
+  std::string spec;         // builtin:NAME, or the file's path
   std::string description;  // one line, for `volohm navigate --list`
 
   // The cubes; their frame's box is also the volume the planner samples.
@@ -66,11 +66,19 @@ struct FlightScenario {
   void Validate() const;
 };
 
-// Whether `spec` names a built-in flight scenario (builtin:drone-forest, ...).
+// Whether `spec` names a flight scenario: a built-in (builtin:drone-forest,
+// ...) or a scenario file with a `volume` (docs/scenarios.md).
 bool IsFlightScenario(const std::string& spec);
+bool IsFlightScenarioFile(const std::string& path);
 std::vector<std::string> FlightScenarioNames();  // "drone-forest", ...
-// builtin:NAME; geb079-3d reads octomap/geb079.bt from `data_dir`.
+// builtin:NAME, or a file.
 FlightScenario ResolveFlightScenario(const std::string& spec,
                                      const std::string& data_dir);
+
+// Parses a flight scenario file (navigation/flight_scenario_file.cc); errors
+// name the file, the line and the key, and what was expected. A relative
+// `volume.octree` is taken from the file's directory.
+FlightScenario ParseFlightScenario(const std::string& text,
+                                   const std::string& source);
 
 }  // namespace volohm::navigation

@@ -81,6 +81,13 @@ std::vector<SuiteScenario> ScenarioList(const std::vector<std::string>& specs,
     VOLOHM_THROW_UNLESS(!paths.empty(),
                         "scenario pattern '" << spec << "' matches no file");
     for (const std::string& path : paths) {
+      if (navigation::IsFlightScenarioFile(path)) {
+        SuiteScenario flight;
+        flight.id = path;
+        flight.flight = navigation::ResolveFlightScenario(path, data_dir);
+        scenarios.push_back(std::move(flight));
+        continue;
+      }
       scenarios.push_back({path, navigation::LoadScenarioFile(path)});
     }
   }

@@ -59,13 +59,33 @@ TEST(NavigateCli, ListsTheFlightBuiltinsAndRefusesWhatTheyLack) {
   const CommandRun dry =
       Volohm("navigate --scenario builtin:drone-forest --dry-run");
   EXPECT_EQ(dry.exit_code, 2) << dry.output;
-  EXPECT_THAT(dry.output, HasSubstr("--scenario builtin:drone-forest: a "
-                                    "flight scenario has no scenario file"));
+  EXPECT_THAT(dry.output,
+              HasSubstr("--scenario builtin:drone-forest: --print-scenario "
+                        "and --dry-run take ground scenarios"));
   const CommandRun dstar =
       Volohm("navigate --scenario builtin:drone-warehouse --controllers dstar");
   EXPECT_EQ(dstar.exit_code, 2) << dstar.output;
   EXPECT_THAT(dstar.output, HasSubstr("controller 'dstar' on flight scenario "
                                       "'drone-warehouse': grid planners"));
+}
+
+// A flight scenario file, run from another directory (about 3 s).
+TEST(NavigateCli, FliesAFlightScenarioFile) {
+  const std::string out = Temp("flight_hall");
+  const CommandRun run =
+      Volohm("navigate --quiet --scenario " + std::string(VOLOHM_TEST_DATA) +
+             "/flight_hall.yaml --out " + out);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("volohm navigate hall (flight): 3 x 3 x 6 "
+                                    "cubes of 1 m"));
+  EXPECT_THAT(run.output, HasSubstr("top.png, side.png (the routes after the "
+                                    "change: planner blue, learner orange, "
+                                    "hybrid green)"));
+  const nlohmann::json summary = Summary(out);
+  EXPECT_EQ(summary["scenario"]["flight"], true);
+  EXPECT_EQ(summary["scenario"]["cubes"], nlohmann::json({3, 3, 6}));
+  EXPECT_TRUE(summary["controllers"]["hybrid"]["recovered"].get<bool>());
+  std::filesystem::remove_all(out);
 }
 
 // The two end-to-end scenarios: the lifted lake and the warehouse

@@ -187,6 +187,66 @@ TEST(SubgoalFlightEnv, RefusesAFlightTheBeliefForbids) {
   EXPECT_EQ(world.collisions(), 0);
 }
 
+// The hall as a scenario file (tests/data/flight_hall.yaml): every key read,
+// and a file with a `volume` is a flight scenario.
+TEST(FlightScenarioFile, ReadsEveryKeyOfTheHall) {
+  const std::string path = std::string(VOLOHM_TEST_DATA) + "/flight_hall.yaml";
+  ASSERT_TRUE(IsFlightScenario(path));
+  const FlightScenario s = ResolveFlightScenario(path, "");
+  EXPECT_EQ(s.name, "hall");
+  EXPECT_EQ(s.spec, path);
+  EXPECT_EQ(s.frame.origin, Eigen::Vector3d(0, 0, 0.2));
+  EXPECT_EQ(s.frame.layers, 3);
+  EXPECT_EQ(s.frame.rows, 3);
+  EXPECT_EQ(s.frame.cols, 6);
+  EXPECT_EQ(s.lidar.rings, 6);
+  EXPECT_EQ(s.lidar.beams, 36);
+  EXPECT_EQ(s.lidar.vertical_fov, 1.6);
+  EXPECT_EQ(s.start, (core::Cell3{1, 1, 0}));
+  EXPECT_EQ(s.goal, (core::Cell3{1, 1, 5}));
+  ASSERT_EQ(s.events.size(), 1u);
+  EXPECT_EQ(s.events[0].kind, FlightEvent::Kind::kBlock);
+  EXPECT_EQ(s.events[0].box.max, Eigen::Vector3d(2.95, 3.0, 2.0));
+  EXPECT_EQ(s.timing.max_episodes, 200);
+  EXPECT_TRUE(s.diagonal);
+  EXPECT_FALSE(
+      IsFlightScenario(std::string(VOLOHM_SHARED_DATA) + "/octomap/geb079.bt"));
+  EXPECT_FALSE(IsFlightScenario("builtin:warehouse"));
+}
+
+TEST(FlightScenarioFile, ErrorsNameTheLineTheKeyAndWhatWasExpected) {
+  const auto message = [](const std::string& text) {
+    try {
+      ParseFlightScenario(text, "f.yaml");
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string head = "volume:\n  cubes: [3, 3, 3]\n";
+  EXPECT_THAT(message("volume:\n  cubes: [3, 3]\nstart: [0, 0, 0]\ngoal: "
+                      "[0, 0, 1]\n"),
+              HasSubstr("f.yaml:2: key 'volume.cubes' has the value '[3, 3]'; "
+                        "expected [layers, rows, cols]"));
+  EXPECT_THAT(message(head + "start: [0, 0]\ngoal: [0, 0, 1]\n"),
+              HasSubstr("f.yaml:3: key 'start' has the value '[0, 0]'; "
+                        "expected [layer, row, col]"));
+  EXPECT_THAT(
+      message(head + "start: [0, 0, 0]\ngoal: [0, 0, 1]\nevents:\n  - "
+                     "block: [[1, 1, 1], [0, 2, 2]]\n"),
+      HasSubstr("f.yaml:6: key 'events[].block': each of the first corner's"));
+  EXPECT_THAT(message(head + "start: [0, 0, 0]\ngoal: [0, 0, 1]\nevents:\n  - "
+                             "unblock: 0\n"),
+              HasSubstr("an unblock event removes obstacle 0; expected an "
+                        "index into the 0 boxes"));
+  EXPECT_THAT(message(head + "start: [0, 0, 0]\ngoal: [0, 0, 9]\n"),
+              HasSubstr("f.yaml: scenario 'f': goal [0, 0, 9] is outside the "
+                        "cubes"));
+  EXPECT_THAT(message(head + "  colour: red\nstart: [0, 0, 0]\ngoal: [0, 0, "
+                             "1]\n"),
+              HasSubstr("unknown key 'volume.colour'"));
+}
+
 FlightOptions HallOptions() {
   FlightOptions options;
   options.scenario = Hall();
