@@ -9,6 +9,8 @@ namespace volohm::navigation {
 namespace {
 
 constexpr const char* kBuiltinPrefix = "builtin:";
+// The most trunks a forest may hold (drone-forest has 45).
+constexpr long kMaxTrunks = 100000;
 
 bool InFrame(const mapping::CellFrame3d& f, core::Cell3 c) {
   return c.layer >= 0 && c.layer < f.layers && c.row >= 0 && c.row < f.rows &&
@@ -113,7 +115,38 @@ void FlightScenario::Validate() const {
   }
   if (!(voxel_size > 0 && voxel_size <= frame.cell_size)) {
     fail("voxel_size = " + std::to_string(voxel_size) +
-         " m; expected in (0, cell_size]");
+         " m; expected in (0, cube_size]");
+  }
+  // What a scenario file could ask for beyond the machine: a learner's
+  // values per cube and move (two tables per rule), and an octree whose
+  // 16-bit keys must reach the whole volume.
+  const long long cubes =
+      static_cast<long long>(frame.layers) * frame.rows * frame.cols;
+  if (cubes > kMaxFlightCubes) {
+    fail("the volume holds " + std::to_string(cubes) +
+         " cubes; expected at most " + std::to_string(kMaxFlightCubes));
+  }
+  const Eigen::Vector3d extent =
+      Eigen::Vector3d(frame.cols, frame.rows, frame.layers) * frame.cell_size;
+  const double reach =
+      (frame.origin.cwiseAbs() + extent).maxCoeff() / voxel_size;
+  if (!(reach < 32000)) {
+    fail("the volume reaches " + std::to_string(reach) +
+         " voxels from the origin; expected fewer than 32000 (OctoMap's keys): "
+         "a larger voxel_size or a smaller volume");
+  }
+  if (forest_trunks) {
+    const Eigen::Vector2d lo = frame.origin.head<2>();
+    const Eigen::Vector2d hi = lo + extent.head<2>();
+    if ((forest.min.array() < lo.array() - 1e-9).any() ||
+        (forest.max.array() > hi.array() + 1e-9).any()) {
+      fail("the forest's floor must lie within the volume's");
+    }
+    const double trunks = forest.density * (forest.max - forest.min).prod();
+    if (!(trunks <= kMaxTrunks)) {
+      fail("the forest would hold " + std::to_string(std::lround(trunks)) +
+           " trunks; expected at most " + std::to_string(kMaxTrunks));
+    }
   }
   if (!(drone_radius >= 0 && drone_radius < frame.cell_size / 2)) {
     fail("drone_radius = " + std::to_string(drone_radius) +

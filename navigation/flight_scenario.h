@@ -28,6 +28,10 @@ struct FlightEvent {
   core::Cell3 goal;   // kMoveGoal: the new goal cube
 };
 
+// The most cubes a flight scenario may hold: a learner's values for 26
+// moves are 208 bytes a cube, two tables per rule.
+inline constexpr long long kMaxFlightCubes = 1 << 20;
+
 struct FlightScenario {
   std::string name;
   std::string spec;         // builtin:NAME, or the file's path

@@ -245,6 +245,22 @@ TEST(FlightScenarioFile, ErrorsNameTheLineTheKeyAndWhatWasExpected) {
   EXPECT_THAT(message(head + "  colour: red\nstart: [0, 0, 0]\ngoal: [0, 0, "
                              "1]\n"),
               HasSubstr("unknown key 'volume.colour'"));
+  // Hostile sizes are refused before anything is allocated.
+  EXPECT_THAT(message("volume:\n  cubes: [1000, 1000, 1000]\nstart: [0, 0, "
+                      "0]\ngoal: [0, 0, 1]\n"),
+              HasSubstr("the volume holds 1000000000 cubes; expected at most "
+                        "1048576"));
+  EXPECT_THAT(message(head + "  voxel_size: 0.00001\nstart: [0, 0, 0]\ngoal: "
+                             "[0, 0, 1]\n"),
+              HasSubstr("voxels from the origin; expected fewer than 32000"));
+  EXPECT_THAT(message(head + "  forest: {min: [0, 0], max: [1e9, 1e9]}\nstart: "
+                             "[0, 0, 0]\ngoal: [0, 0, 1]\n"),
+              HasSubstr("the forest's floor must lie within the volume's"));
+  EXPECT_THAT(message("volume:\n  cubes: [3, 100, 1000]\n  cube_size: 100\n"
+                      "  voxel_size: 100\n  forest: {min: [0, 0], max: "
+                      "[100000, 10000]}\nstart: [0, 0, 0]\ngoal: [0, 0, 1]\n"),
+              HasSubstr("the forest would hold 200000000 trunks; expected at "
+                        "most 100000"));
 }
 
 FlightOptions HallOptions() {
