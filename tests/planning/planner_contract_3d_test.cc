@@ -62,6 +62,11 @@ class PlannerContract3d : public ::testing::TestWithParam<
                               std::tuple<PlannerKind, FlightSpaceKind>> {
  protected:
   PlannerContract3d() : model_(Room()), checker_(model_, kRadius) {
+    // InformedRRT* and BIT*'s informed samplers draw from OMPL's
+    // process-wide stream, whose seed is the clock's unless set: set once,
+    // each test (a process of its own under ctest) repeats. Unset, BIT* missed
+    // the window within its budget in 1 of 30 runs.
+    SeedOmplProcess(7);
     options_.planner = std::get<0>(GetParam());
     options_.space = std::get<1>(GetParam());
     options_.bounds_max = {8, 6, 4};
