@@ -40,16 +40,45 @@ planning::OmplPlanner3dOptions PlannerOptions(const FlightOptions& options,
   return ompl;
 }
 
-// The cubes a path crosses, in order, each once in a row.
+// The cubes a path crosses, in order, each once in a row. With face moves
+// only (no diagonals), a step that changes several axes at once gets the
+// cubes between, one axis at a time (a cube the belief does not know to be
+// blocked first), so that every step is a move.
 std::vector<core::Cell3> CubesAlong(const std::vector<Eigen::Vector3d>& path,
                                     const FlightWorld& world) {
   std::vector<core::Cell3> cubes;
   const double step = world.frame().cell_size / 8;
+  const auto& cells = world.abstraction().cells();
+  const auto known_blocked = [&](core::Cell3 c) {
+    return cells.at(c) == mapping::CellState::kBlocked;
+  };
   const auto add = [&](const Eigen::Vector3d& p) {
     const auto cube = world.frame().CellAt(p);
-    if (cube && (cubes.empty() || cubes.back() != *cube)) {
-      cubes.push_back(*cube);
+    if (!cube || (!cubes.empty() && cubes.back() == *cube)) return;
+    while (!world.scenario().diagonal && !cubes.empty()) {
+      const core::Cell3 prev = cubes.back();
+      const int axes = (prev.layer != cube->layer) + (prev.row != cube->row) +
+                       (prev.col != cube->col);
+      if (axes <= 1) break;
+      // Each one-axis step towards the cube; the first not known blocked.
+      std::vector<core::Cell3> options;
+      if (prev.col != cube->col)
+        options.push_back({prev.layer, prev.row, cube->col});
+      if (prev.row != cube->row)
+        options.push_back({prev.layer, cube->row, prev.col});
+      if (prev.layer != cube->layer) {
+        options.push_back({cube->layer, prev.row, prev.col});
+      }
+      core::Cell3 next = options.front();
+      for (const core::Cell3& o : options) {
+        if (!known_blocked(o)) {
+          next = o;
+          break;
+        }
+      }
+      cubes.push_back(next);
     }
+    cubes.push_back(*cube);
   };
   for (size_t i = 0; i + 1 < path.size(); ++i) {
     const int n = std::max(
@@ -304,8 +333,7 @@ FlightLearner::~FlightLearner() = default;
 void FlightLearner::Pretrain(const std::function<void(long)>& progress) {
   const double t0 = Now();
   const NavEventTiming& timing = options_.scenario.timing;
-  const int fewest =
-      truths_.before.FewestSubgoals(options_.scenario.start, world_->goal());
+  const int fewest = truths_.fewest_before;
   int streak = 0;
   while (result_.pre_episodes < timing.max_episodes) {
     RunEpisode(false, progress);

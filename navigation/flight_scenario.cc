@@ -9,8 +9,13 @@ namespace volohm::navigation {
 namespace {
 
 constexpr const char* kBuiltinPrefix = "builtin:";
-// The most trunks a forest may hold (drone-forest has 45).
+// The most trunks a forest may hold (drone-forest has 45), and the most
+// voxels they may fill (drone-forest's fill about 60,000).
 constexpr long kMaxTrunks = 100000;
+constexpr double kMaxTrunkVoxels = 2e7;
+// The belief's finest voxel, and the most voxels along a cube's edge.
+constexpr double kMinVoxel = 0.01;
+constexpr int kMaxVoxelsPerCube = 20;
 
 bool InFrame(const mapping::CellFrame3d& f, core::Cell3 c) {
   return c.layer >= 0 && c.layer < f.layers && c.row >= 0 && c.row < f.rows &&
@@ -113,9 +118,16 @@ void FlightScenario::Validate() const {
   } catch (const core::InputError& e) {
     fail(e.what());
   }
-  if (!(voxel_size > 0 && voxel_size <= frame.cell_size)) {
-    fail("voxel_size = " + std::to_string(voxel_size) +
-         " m; expected in (0, cube_size]");
+  if (!(voxel_size >= kMinVoxel && voxel_size <= frame.cell_size &&
+        frame.cell_size <= kMaxVoxelsPerCube * voxel_size)) {
+    fail("volume.voxel_size = " + std::to_string(voxel_size) +
+         " m; expected at least " + std::to_string(kMinVoxel) +
+         " m and from 1/" + std::to_string(kMaxVoxelsPerCube) +
+         " of volume.cube_size to all of it (a cube is judged voxel by voxel)");
+  }
+  if (!(std::abs(lidar.mount_height) <= frame.cell_size)) {
+    fail("sensor.mount_height = " + std::to_string(lidar.mount_height) +
+         " m; expected within a cube of the drone's centre");
   }
   // What a scenario file could ask for beyond the machine: a learner's
   // values per cube and move (two tables per rule), and an octree whose
@@ -136,6 +148,10 @@ void FlightScenario::Validate() const {
          "a larger voxel_size or a smaller volume");
   }
   if (forest_trunks) {
+    // The truth's trunks are drawn at kTruthResolution (flight_world.cc).
+    if (!((frame.origin.cwiseAbs() + extent).maxCoeff() / 0.1 < 32000)) {
+      fail("a forest's volume must lie within 3200 m of the origin");
+    }
     const Eigen::Vector2d lo = frame.origin.head<2>();
     const Eigen::Vector2d hi = lo + extent.head<2>();
     if ((forest.min.array() < lo.array() - 1e-9).any() ||
@@ -147,10 +163,18 @@ void FlightScenario::Validate() const {
       fail("the forest would hold " + std::to_string(std::lround(trunks)) +
            " trunks; expected at most " + std::to_string(kMaxTrunks));
     }
+    // The trunks' voxels at the truth's 0.1 m, at most.
+    const double voxels = trunks * M_PI * forest.max_radius *
+                          forest.max_radius * forest.height / 1e-3;
+    if (!(voxels <= kMaxTrunkVoxels)) {
+      fail("the forest's trunks would fill " + std::to_string(voxels) +
+           " voxels of 0.1 m; expected at most " +
+           std::to_string(kMaxTrunkVoxels));
+    }
   }
   if (!(drone_radius >= 0 && drone_radius < frame.cell_size / 2)) {
-    fail("drone_radius = " + std::to_string(drone_radius) +
-         " m; expected in [0, cell_size / 2)");
+    fail("drone.radius = " + std::to_string(drone_radius) +
+         " m; expected in [0, volume.cube_size / 2)");
   }
   if (!(speed > 0 && std::isfinite(speed))) fail("speed must be > 0");
   if (!(scan_spacing > 0 && std::isfinite(scan_spacing))) {

@@ -1,8 +1,8 @@
 // A flight scenario (issue 20): a drone in a cluttered volume, its 3D lidar,
 // the cubes its learner picks subgoals over, the task, and the Om events that
 // change the volume in mid-air. The 3D counterpart of NavScenario
-// (navigation/scenario.h); the built-ins are drone-forest, drone-warehouse
-// and geb079-3d.
+// (navigation/scenario.h); the built-ins are drone-forest and
+// drone-warehouse, and files with a `volume` describe others.
 //
 // Frames: metres, z up, the floor at z = 0. The cubes are `frame`'s (layer:
 // z, row: y, col: x); the drone hovers at their centres.
@@ -65,8 +65,9 @@ struct FlightScenario {
   int max_steps = 100;   // subgoals per episode
   bool diagonal = true;  // subgoal actions: 26 neighbours, or the 6 faces
 
-  // Throws InputError naming the scenario when a cube lies outside the frame,
-  // the start or goal is not free, or a number is out of range.
+  // Throws InputError naming the scenario when a cube lies outside the frame
+  // or a number is out of range (FlightWorld checks that the start and goal
+  // are free).
   void Validate() const;
 };
 

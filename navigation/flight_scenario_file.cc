@@ -119,7 +119,9 @@ void ReadVolume(const YAML::Node& node, const std::string& source,
                                     .Custom("centre",
                                             [&](const YAML::Node& p) {
                                               clearing.centre = FloorPointOf(
-                                                  p, source, "centre");
+                                                  p, source,
+                                                  "volume.forest.clearings[]."
+                                                  "centre");
                                             })
                                     .Field("radius", clearing.radius)
                                     .Apply();

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <sstream>
 #include <string>
 
 #include "core/check.h"
@@ -24,12 +25,21 @@ constexpr double kTruthResolution = 0.1;
 std::shared_ptr<const mapping::WorldModel> StaticGeometry(
     const FlightScenario& s) {
   if (!s.forest_trunks && s.octree.empty()) return nullptr;
-  const std::string key = s.spec + "#" + std::to_string(s.forest_seed) + "#" +
-                          std::to_string(s.forest_trunks) + "#" + s.octree;
+  // Every input of the geometry, so that two scenarios share it only when it
+  // is the same.
+  std::ostringstream key;
+  key.precision(17);
+  key << s.octree << "#" << s.forest_trunks << "#" << s.forest_seed << "#"
+      << s.forest.min.transpose() << "#" << s.forest.max.transpose() << "#"
+      << s.forest.height << "#" << s.forest.density << "#"
+      << s.forest.min_radius << "#" << s.forest.max_radius;
+  for (const mapping::Clearing& c : s.forest.clearings) {
+    key << "#" << c.centre.transpose() << "," << c.radius;
+  }
   static std::mutex mutex;
   static std::map<std::string, std::weak_ptr<const mapping::WorldModel>> cache;
   std::lock_guard<std::mutex> lock(mutex);
-  if (auto shared = cache[key].lock()) return shared;
+  if (auto shared = cache[key.str()].lock()) return shared;
   mapping::WorldModel octree;
   if (!s.octree.empty()) {
     octree = mapping::WorldModel::Load(s.octree);
@@ -45,7 +55,7 @@ std::shared_ptr<const mapping::WorldModel> StaticGeometry(
   }
   octree.IndexOccupiedVoxels();  // the lidar's rays read bits
   auto built = std::make_shared<const mapping::WorldModel>(std::move(octree));
-  cache[key] = built;
+  cache[key.str()] = built;
   return built;
 }
 
@@ -64,6 +74,11 @@ mapping::WorldModelOptions BeliefOptions(const FlightScenario& s) {
   return options;
 }
 
+const FlightScenario& Validated(const FlightScenario& s) {
+  s.Validate();
+  return s;
+}
+
 mapping::GridAbstraction3dOptions AbstractionOptions(const FlightScenario& s) {
   return {s.frame, s.drone_radius};
 }
@@ -71,12 +86,11 @@ mapping::GridAbstraction3dOptions AbstractionOptions(const FlightScenario& s) {
 }  // namespace
 
 FlightWorld::FlightWorld(const FlightScenario& scenario, uint64_t seed)
-    : scenario_(scenario),
+    : scenario_(Validated(scenario)),
       rng_(seed),
       belief_(BeliefOptions(scenario)),
       detector_(scenario.frame, DetectorOptions(scenario)),
       goal_(scenario.goal) {
-  scenario_.Validate();
   static_octree_ = StaticGeometry(scenario_);
   if (static_octree_) truth_.SetStaticOctree(static_octree_);
   truth_.SetFloor(0.0);

@@ -10,6 +10,7 @@
 #include "core/split.h"
 #include "core/version.h"
 #include "learning/agent_factory.h"
+#include "navigation/flight_world.h"
 #include "navigation/navigation_config.h"
 #include "navigation/run_flight.h"
 #include "navigation/scenario_preview.h"
@@ -119,6 +120,7 @@ Suite NavigationSuite(const SweepOptions& options,
       flight.scenario = *s.flight;
       flight.settings = options;
       flight.Validate();
+      navigation::FlightWorld(flight.scenario, 0);  // start and goal free
       continue;
     }
     options.Validate();
