@@ -250,17 +250,29 @@ TEST(FlightScenarioFile, ErrorsNameTheLineTheKeyAndWhatWasExpected) {
                       "0]\ngoal: [0, 0, 1]\n"),
               HasSubstr("the volume holds 1000000000 cubes; expected at most "
                         "1048576"));
-  EXPECT_THAT(message(head + "  voxel_size: 0.00001\nstart: [0, 0, 0]\ngoal: "
+  EXPECT_THAT(message(head + "  voxel_size: 0.01\nstart: [0, 0, 0]\ngoal: "
                              "[0, 0, 1]\n"),
+              HasSubstr("volume.voxel_size = 0.010000 m; expected at least "
+                        "0.010000 m and from 1/20 of volume.cube_size"));
+  EXPECT_THAT(message("volume:\n  origin: [10000, 0, 0]\n  cubes: [3, 3, 3]\n"
+                      "start: [0, 0, 0]\ngoal: [0, 0, 1]\n"),
               HasSubstr("voxels from the origin; expected fewer than 32000"));
   EXPECT_THAT(message(head + "  forest: {min: [0, 0], max: [1e9, 1e9]}\nstart: "
                              "[0, 0, 0]\ngoal: [0, 0, 1]\n"),
               HasSubstr("the forest's floor must lie within the volume's"));
-  EXPECT_THAT(message("volume:\n  cubes: [3, 100, 1000]\n  cube_size: 100\n"
-                      "  voxel_size: 100\n  forest: {min: [0, 0], max: "
-                      "[100000, 10000]}\nstart: [0, 0, 0]\ngoal: [0, 0, 1]\n"),
-              HasSubstr("the forest would hold 200000000 trunks; expected at "
+  const std::string wide =
+      "volume:\n  cubes: [3, 100, 100]\n  cube_size: 30\n  voxel_size: 2\n";
+  EXPECT_THAT(message(wide + "  forest: {min: [0, 0], max: [3000, 3000]}\n"
+                             "start: [0, 0, 0]\ngoal: [0, 0, 1]\n"),
+              HasSubstr("the forest would hold 1800000 trunks; expected at "
                         "most 100000"));
+  EXPECT_THAT(message(wide + "  forest: {min: [0, 0], max: [100, 100], height: "
+                             "3000}\nstart: [0, 0, 0]\ngoal: [0, 0, 1]\n"),
+              HasSubstr("the forest's trunks would fill"));
+  EXPECT_THAT(message("volume:\n  origin: [0, 0, 0]\n  cubes: [3, 100, 100]\n"
+                      "  cube_size: 40\n  voxel_size: 2\n  forest: {}\n"
+                      "start: [0, 0, 0]\ngoal: [0, 0, 1]\n"),
+              HasSubstr("a forest's volume must lie within 3200 m"));
 }
 
 FlightOptions HallOptions() {
