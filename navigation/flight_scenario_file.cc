@@ -7,6 +7,7 @@
 #include "core/text_file.h"
 #include "core/yaml_section.h"
 #include "navigation/flight_scenario.h"
+#include "navigation/internal/scenario_yaml.h"
 
 namespace volohm::navigation {
 namespace {
@@ -237,12 +238,7 @@ FlightScenario ParseFlightScenario(const std::string& text,
               [&](const YAML::Node& node) { ReadEvents(node, source, s); })
       .Custom("timing",
               [&](const YAML::Node& node) {
-                core::Section(node, source, "timing")
-                    .Field("min_episodes", s.timing.min_episodes)
-                    .Field("max_episodes", s.timing.max_episodes)
-                    .Field("mastery_streak", s.timing.mastery_streak)
-                    .Field("route_fraction", s.timing.route_fraction)
-                    .Apply();
+                internal::ReadEventTiming(node, source, s.timing);
               })
       .Field("episodes", s.episodes)
       .Field("max_steps", s.max_steps)

@@ -12,6 +12,7 @@
 #include "mapping/movingai.h"
 #include "mapping/world_model.h"
 #include "navigation/builtin_scenarios.h"
+#include "navigation/internal/scenario_yaml.h"
 #include "planning/state_validity.h"
 
 namespace volohm::navigation {
@@ -420,12 +421,7 @@ NavScenario ParseScenario(const std::string& text, const std::string& source) {
               })
       .Custom("timing",
               [&](const YAML::Node& node) {
-                core::Section(node, source, "timing")
-                    .Field("min_episodes", s.timing.min_episodes)
-                    .Field("max_episodes", s.timing.max_episodes)
-                    .Field("mastery_streak", s.timing.mastery_streak)
-                    .Field("route_fraction", s.timing.route_fraction)
-                    .Apply();
+                internal::ReadEventTiming(node, source, s.timing);
               })
       .Field("episodes", s.episodes)
       .Field("max_steps", s.max_steps)
