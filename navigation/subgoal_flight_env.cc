@@ -56,9 +56,7 @@ learning::StepResult SubgoalFlightEnv::Step(int action, core::Rng& /*rng*/) {
   if (!InFrame(target)) {
     last_outcome_ = SubgoalOutcome::kOffGrid;
   } else if (world_.abstraction().cells().at(target) ==
-                 mapping::CellState::kBlocked ||
-             !world_.FeasibleOnBelief(world_.position(),
-                                      world_.Centre(target))) {
+             mapping::CellState::kBlocked) {
     last_outcome_ = SubgoalOutcome::kKnownBlocked;
   } else {
     FlightMoveResult move = world_.MoveTo(world_.Centre(target));
@@ -66,7 +64,9 @@ learning::StepResult SubgoalFlightEnv::Step(int action, core::Rng& /*rng*/) {
       events_.push_back(std::move(event));
     }
     switch (move.outcome) {
-      case FlightMoveResult::Outcome::kInfeasible:  // checked above
+      // MoveTo checks the flight on the belief first and does not fly one it
+      // forbids: refused, as a known-blocked cube (see the header).
+      case FlightMoveResult::Outcome::kInfeasible:
         last_outcome_ = SubgoalOutcome::kKnownBlocked;
         break;
       case FlightMoveResult::Outcome::kCollision:
