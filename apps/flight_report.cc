@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "apps/navigate_replay.h"
 #include "apps/navigate_report.h"
 #include "core/atomic_file.h"
 #include "core/csv_table.h"
@@ -119,6 +120,8 @@ std::vector<std::string> WriteFlightOutputs(const std::string& dir,
   episodes.WriteAtomically(dir + "/episodes.csv");
   written.push_back("trajectory.csv");
   written.push_back("episodes.csv");
+  WriteReplay(dir + "/replay.html", r);
+  written.push_back("replay.html");
   if (WriteFlightPicture(r, mapping::OctreeView::kTop, dir + "/top.png")) {
     written.push_back("top.png");
   }

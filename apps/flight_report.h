@@ -1,5 +1,6 @@
 // What `volohm navigate --out` writes for a flight scenario: summary.json,
-// trajectory.csv (x, y, z), episodes.csv, and top.png and side.png: a
+// trajectory.csv (x, y, z), episodes.csv, replay.html (the run in an orbit
+// view: apps/navigate_replay.h), and top.png and side.png: a
 // learner's belief at the end (else the planner's) from above (the frame's
 // height) and from the side (along +y, through the slab the routes fly in and
 // a cube either side), with every controller's route after the change.

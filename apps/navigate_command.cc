@@ -18,6 +18,7 @@
 #include "core/progress.h"
 #include "core/split.h"
 #include "navigation/builtin_scenarios.h"
+#include "navigation/flight_preview.h"
 #include "navigation/flight_scenario.h"
 #include "navigation/flight_summary.h"
 #include "navigation/navigation_config.h"
@@ -158,14 +159,13 @@ int RunNavigate(const NavigateFlags& flags) {
   for (const std::string& spec : core::SplitCommaList(flags.scenario)) {
     NavigateRun run;
     if (navigation::IsFlightScenario(spec)) {
-      VOLOHM_THROW_UNLESS(!flags.print_scenario && !flags.dry_run,
-                          "--scenario " << spec
-                                        << ": --print-scenario and --dry-run "
-                                           "take ground scenarios; a flight "
-                                           "scenario has neither yet");
       navigation::FlightOptions options;
       options.scenario =
           navigation::ResolveFlightScenario(spec, flags.data_dir);
+      if (flags.print_scenario) {
+        std::cout << (runs.empty() ? "" : "---\n")
+                  << navigation::FormatFlightScenario(options.scenario);
+      }
       options.settings = SettingsFor(flags);
       options.Validate();
       run.name = options.scenario.name;
@@ -186,6 +186,12 @@ int RunNavigate(const NavigateFlags& flags) {
   if (flags.print_scenario) return 0;
   if (flags.dry_run) {
     for (const NavigateRun& run : runs) {
+      if (run.flight) {
+        const navigation::NavOptions& settings = run.flight->settings;
+        std::cout << navigation::FormatFlightPreview(navigation::PreviewFlight(
+            run.flight->scenario, settings.episodes, settings.seed));
+        continue;
+      }
       const navigation::NavOptions& options = *run.ground;
       std::cout << navigation::FormatScenarioPreview(
           navigation::PreviewScenario(options.scenario, options.episodes,
@@ -238,8 +244,9 @@ std::function<int()> AddNavigateCommand(CLI::App& app) {
       "A robot maps its world from lidar scans; an Om event changes it; the "
       "planner, the subgoal learner and the hybrid recover.");
   AddScenarioListOption(cmd, &flags->scenario,
-                        "builtin:NAME (see --list; builtin:drone-forest and "
-                        "builtin:drone-warehouse fly a drone in 3D) or a "
+                        "builtin:NAME (see --list; builtin:drone-forest, "
+                        "builtin:drone-warehouse and builtin:geb079-3d fly a "
+                        "drone in 3D) or a "
                         "scenario YAML file; several run in turn, each into "
                         "--out/NAME")
       ->capture_default_str();
@@ -279,7 +286,8 @@ std::function<int()> AddNavigateCommand(CLI::App& app) {
                   "directory for summary.json, trajectory.csv, episodes.csv, "
                   "the beliefs (.bt), map.png, traces.png and replay.html (the "
                   "run to watch in a browser); in flight summary.json, "
-                  "trajectory.csv, episodes.csv, top.png and side.png");
+                  "trajectory.csv, episodes.csv, replay.html, top.png and "
+                  "side.png");
   AddForceFlag(cmd, &flags->force);
   cmd->add_flag("--list", flags->list, "list the built-in scenarios and exit");
   cmd->add_flag("--print-scenario", flags->print_scenario,

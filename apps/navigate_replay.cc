@@ -138,14 +138,131 @@ nlohmann::json ReplayJson(const NavResult& r) {
           {"controllers", controllers}};
 }
 
-}  // namespace
+// Flight: cubes are [layer, row, col], flat indices layer-major, as Grid3's.
+nlohmann::json CubeJson(core::Cell3 c) { return {c.layer, c.row, c.col}; }
 
-std::string FormatReplay(const NavResult& result) {
+nlohmann::json PointJson(const Eigen::Vector3d& p) {
+  return {Rounded(p.x()), Rounded(p.y()), Rounded(p.z())};
+}
+
+nlohmann::json PointsJson(const std::vector<Eigen::Vector3d>& points) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Eigen::Vector3d& p : points) out.push_back(PointJson(p));
+  return out;
+}
+
+nlohmann::json FlatGrid(const core::Grid3<uint8_t>& grid) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int i = 0; i < grid.size(); ++i) out.push_back(grid[i] ? 1 : 0);
+  return out;
+}
+
+nlohmann::json ControllerJson(const navigation::FlightControllerResult& c,
+                              const core::Grid3<uint8_t>& frame) {
+  nlohmann::json trajectory = {{"t", nlohmann::json::array()},
+                               {"x", nlohmann::json::array()},
+                               {"y", nlohmann::json::array()},
+                               {"z", nlohmann::json::array()},
+                               {"e", nlohmann::json::array()}};
+  for (const navigation::FlightTrajectoryPoint& p : c.trajectory) {
+    trajectory["t"].push_back(Rounded(p.time));
+    trajectory["x"].push_back(Rounded(p.position.x()));
+    trajectory["y"].push_back(Rounded(p.position.y()));
+    trajectory["z"].push_back(Rounded(p.position.z()));
+    trajectory["e"].push_back(p.episode);
+  }
+  nlohmann::json episodes = {{"t", nlohmann::json::array()},
+                             {"eps", nlohmann::json::array()},
+                             {"post", nlohmann::json::array()}};
+  for (const navigation::NavEpisodeRecord& e : c.episodes) {
+    episodes["t"].push_back(Rounded(e.sim_time));
+    episodes["eps"].push_back(Rounded(e.epsilon));
+    episodes["post"].push_back(e.post_event ? 1 : 0);
+  }
+  nlohmann::json belief = {{"t", nlohmann::json::array()},
+                           {"i", nlohmann::json::array()},
+                           {"s", nlohmann::json::array()}};
+  for (const navigation::BeliefCubeChange& b : c.belief_changes) {
+    belief["t"].push_back(Rounded(b.time));
+    belief["i"].push_back(frame.Index(b.cube));
+    belief["s"].push_back(BeliefCode(b.state));
+  }
+  nlohmann::json events = nlohmann::json::array();
+  for (const navigation::FlightEventRecord& e : c.events) {
+    nlohmann::json cubes = nlohmann::json::array();
+    for (const core::Cell3& cube : e.cells) cubes.push_back(CubeJson(cube));
+    events.push_back(
+        {{"type", e.detection ? "detection" : "false alarm"},
+         {"detected_time", Rounded(e.time)},
+         {"latency", e.detection ? Rounded(e.time - c.change_time) : nullptr},
+         {"cells", cubes}});
+  }
+  return {{"name", c.controller.name},
+          {"change_time", Rounded(c.change_time)},
+          {"recovered", c.recovered},
+          {"recovery_time", Rounded(c.recovery_time)},
+          {"trajectory", trajectory},
+          {"episodes", episodes},
+          {"belief", belief},
+          {"events", events},
+          {"route_before", PointsJson(c.route_before)},
+          {"route_after", PointsJson(c.route_after)}};
+}
+
+nlohmann::json ReplayJson(const navigation::FlightResult& r) {
+  const navigation::FlightScenario& s = r.options.scenario;
+  // The cubes the change turned, and where the goal went.
+  nlohmann::json event_cells = nlohmann::json::array();
+  for (int i = 0; i < r.truth_before.size(); ++i) {
+    if (r.truth_before[i] != r.truth_after[i]) {
+      event_cells.push_back(CubeJson(r.truth_before.CellOf(i)));
+    }
+  }
+  nlohmann::json goal_after = nullptr;
+  std::string kinds;
+  for (const navigation::FlightEvent& e : s.events) {
+    const std::string kind = navigation::FlightEventKindName(e.kind);
+    if (kinds.find(kind) == std::string::npos) {
+      kinds += (kinds.empty() ? "" : ", ") + kind;
+    }
+    if (e.kind == navigation::FlightEvent::Kind::kMoveGoal) {
+      goal_after = CubeJson(e.goal);
+    }
+  }
+  nlohmann::json controllers = nlohmann::json::array();
+  for (const navigation::FlightControllerResult& c : r.controllers) {
+    controllers.push_back(ControllerJson(c, r.truth_before));
+  }
+  const Eigen::Vector3d& o = s.frame.origin;
+  return {{"scenario",
+           {{"flight", true},
+            {"name", s.name},
+            {"description", s.description},
+            {"layers", s.frame.layers},
+            {"rows", s.frame.rows},
+            {"cols", s.frame.cols},
+            {"cell_size", s.frame.cell_size},
+            {"origin", {o.x(), o.y(), o.z()}},
+            {"robot_radius", s.drone_radius},
+            {"start", CubeJson(s.start)},
+            {"goal", CubeJson(s.goal)},
+            {"start_point", PointJson(r.start_point)}}},
+          {"seed", r.options.settings.seed},
+          {"truth_before", FlatGrid(r.truth_before)},
+          {"truth_after", FlatGrid(r.truth_after)},
+          {"event_cells", event_cells},
+          {"event_kinds", kinds},
+          {"goal_after", goal_after},
+          {"controllers", controllers}};
+}
+
+// The page with `data` in its data block.
+std::string EmbedInPage(const nlohmann::json& data) {
   // Text that is not UTF-8 shows as U+FFFD rather than stop the run. Every
   // '<' (in JSON, only ever inside a string) becomes \u003c, the same JSON,
   // so that no "</script>" or "<!--" can end or bend the data's block.
-  const std::string dumped = ReplayJson(result).dump(
-      -1, ' ', false, nlohmann::json::error_handler_t::replace);
+  const std::string dumped =
+      data.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   std::string json;
   json.reserve(dumped.size());
   for (const char c : dumped) {
@@ -162,7 +279,22 @@ std::string FormatReplay(const NavResult& result) {
   return page.replace(at, placeholder.size(), json);
 }
 
+}  // namespace
+
+std::string FormatReplay(const NavResult& result) {
+  return EmbedInPage(ReplayJson(result));
+}
+
 void WriteReplay(const std::string& path, const NavResult& result) {
+  core::WriteFileAtomically(path, FormatReplay(result));
+}
+
+std::string FormatReplay(const navigation::FlightResult& result) {
+  return EmbedInPage(ReplayJson(result));
+}
+
+void WriteReplay(const std::string& path,
+                 const navigation::FlightResult& result) {
   core::WriteFileAtomically(path, FormatReplay(result));
 }
 

@@ -2,11 +2,13 @@
 // file with no network access. Per controller it plays the ground truth, the
 // belief as it fills in, the robot, its route and subgoals, the change and
 // each Om event, epsilon and the episode counter, with play, pause and a
-// time slider.
+// time slider. A flight's page shows the cubes in an orbit view (drag to
+// turn it; top, side and isometric presets).
 #pragma once
 
 #include <string>
 
+#include "navigation/run_flight.h"
 #include "navigation/run_navigation.h"
 
 namespace volohm::apps {
@@ -15,5 +17,10 @@ namespace volohm::apps {
 std::string FormatReplay(const navigation::NavResult& result);
 
 void WriteReplay(const std::string& path, const navigation::NavResult& result);
+
+std::string FormatReplay(const navigation::FlightResult& result);
+
+void WriteReplay(const std::string& path,
+                 const navigation::FlightResult& result);
 
 }  // namespace volohm::apps

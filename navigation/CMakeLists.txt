@@ -5,8 +5,10 @@ add_library(volohm_navigation
   change_attribution.cc
   flight_controllers.cc
   flight_optima.cc
+  flight_preview.cc
   flight_scenario.cc
   flight_scenario_file.cc
+  flight_scenario_writer.cc
   flight_summary.cc
   flight_world.cc
   internal/controller_support.cc

@@ -146,9 +146,14 @@ std::string DescribeBuiltinScenarios(const std::string& data_dir) {
     }
   }
   for (const std::string& name : FlightScenarioNames()) {
-    const FlightScenario s = ResolveFlightScenario("builtin:" + name, data_dir);
-    out << "builtin:" << name << "  " << s.frame.layers << "x" << s.frame.rows
-        << "x" << s.frame.cols << "  (flight) " << s.description << "\n";
+    try {
+      const FlightScenario s =
+          ResolveFlightScenario("builtin:" + name, data_dir);
+      out << "builtin:" << name << "  " << s.frame.layers << "x" << s.frame.rows
+          << "x" << s.frame.cols << "  (flight) " << s.description << "\n";
+    } catch (const core::InputError& e) {
+      out << "builtin:" << name << "  unavailable: " << e.what() << "\n";
+    }
   }
   return out.str();
 }

@@ -128,6 +128,7 @@ void CopyFinalState(const FlightOptions& options, const FlightWorld& world,
   result.sensing_ms = world.timings().sensing_ms;
   result.mapping_ms = world.timings().mapping_ms;
   result.checking_ms = world.timings().checking_ms;
+  result.belief_changes = world.belief_log();
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "navigation/flight_scenario.h"
 
 #include <cmath>
+#include <filesystem>
 
 #include "core/check.h"
 #include "core/text_file.h"
@@ -104,6 +105,32 @@ FlightScenario DroneWarehouse() {
   return s;
 }
 
+// OctoMap's scanned building floor (geb079, 0.08 m voxels) flown through:
+// its corridor, about 2.7 m between the walls and 2.8 m high, in 0.8 m
+// cubes at 0.6, 1.4 and 2.2 m (the lamps hang into the top layer), the drone
+// crossing 16 m of it at 1.4 m. A 0.95 m box appears in mid-air at head
+// height, centred on the corridor's axis: the drone ducks under it, climbs
+// over it or passes it at either side.
+FlightScenario Geb0793d(const std::string& data_dir) {
+  FlightScenario s =
+      Common("geb079-3d",
+             "OctoMap's scanned building floor, its corridor in 0.8 m cubes; "
+             "a box appears at head height on the route",
+             3, 3, 27);
+  s.frame.cell_size = 0.8;
+  s.voxel_size = 0.1;
+  s.frame.origin = {2.0, -1.2, 0.2};
+  s.octree = data_dir + "/octomap/geb079.bt";
+  s.drone_radius = 0.2;
+  s.start = {1, 1, 3};  // (4.8, 0, 1.4)
+  s.goal = {1, 1, 23};  // (20.8, 0, 1.4)
+  s.diagonal = false;
+  FlightEvent box;
+  box.box = {{12.325, -0.475, 0.925}, {13.275, 0.475, 1.875}};
+  s.events = {box};
+  return s;
+}
+
 }  // namespace
 
 void FlightScenario::Validate() const {
@@ -138,10 +165,7 @@ void FlightScenario::Validate() const {
     fail("the volume holds " + std::to_string(cubes) +
          " cubes; expected at most " + std::to_string(kMaxFlightCubes));
   }
-  const Eigen::Vector3d extent =
-      Eigen::Vector3d(frame.cols, frame.rows, frame.layers) * frame.cell_size;
-  const double reach =
-      (frame.origin.cwiseAbs() + extent).maxCoeff() / voxel_size;
+  const double reach = VolumeReach(frame) / voxel_size;
   if (!(reach < 32000)) {
     fail("the volume reaches " + std::to_string(reach) +
          " voxels from the origin; expected fewer than 32000 (OctoMap's keys): "
@@ -149,11 +173,12 @@ void FlightScenario::Validate() const {
   }
   if (forest_trunks) {
     // The truth's trunks are drawn at kTruthResolution (flight_world.cc).
-    if (!((frame.origin.cwiseAbs() + extent).maxCoeff() / 0.1 < 32000)) {
+    if (!(VolumeReach(frame) / 0.1 < 32000)) {
       fail("a forest's volume must lie within 3200 m of the origin");
     }
     const Eigen::Vector2d lo = frame.origin.head<2>();
-    const Eigen::Vector2d hi = lo + extent.head<2>();
+    const Eigen::Vector2d hi =
+        lo + Eigen::Vector2d(frame.cols, frame.rows) * frame.cell_size;
     if ((forest.min.array() < lo.array() - 1e-9).any() ||
         (forest.max.array() > hi.array() + 1e-9).any()) {
       fail("the forest's floor must lie within the volume's");
@@ -171,6 +196,12 @@ void FlightScenario::Validate() const {
            " voxels of 0.1 m; expected at most " +
            std::to_string(kMaxTrunkVoxels));
     }
+  }
+  // Checked here, not when a world is first built minutes into a sweep.
+  if (!octree.empty() && !std::filesystem::is_regular_file(octree)) {
+    fail("the octree " + octree +
+         " is not a readable file (built-ins read the shared data: see "
+         "--data-dir and VOLOHM_DATA_DIR)");
   }
   if (!(drone_radius >= 0 && drone_radius < frame.cell_size / 2)) {
     fail("drone.radius = " + std::to_string(drone_radius) +
@@ -200,8 +231,26 @@ void FlightScenario::Validate() const {
   if (max_steps < 1) fail("max_steps must be >= 1");
 }
 
+const char* FlightEventKindName(FlightEvent::Kind kind) {
+  switch (kind) {
+    case FlightEvent::Kind::kBlock:
+      return "block";
+    case FlightEvent::Kind::kUnblock:
+      return "unblock";
+    case FlightEvent::Kind::kMoveGoal:
+      return "move_goal";
+  }
+  return "?";
+}
+
+double VolumeReach(const mapping::CellFrame3d& frame) {
+  const Eigen::Vector3d extent =
+      Eigen::Vector3d(frame.cols, frame.rows, frame.layers) * frame.cell_size;
+  return (frame.origin.cwiseAbs() + extent).maxCoeff();
+}
+
 std::vector<std::string> FlightScenarioNames() {
-  return {"drone-forest", "drone-warehouse"};
+  return {"drone-forest", "drone-warehouse", "geb079-3d"};
 }
 
 bool IsFlightScenario(const std::string& spec) {
@@ -212,12 +261,14 @@ bool IsFlightScenario(const std::string& spec) {
 }
 
 FlightScenario ResolveFlightScenario(const std::string& spec,
-                                     const std::string& /*data_dir*/) {
+                                     const std::string& data_dir) {
   FlightScenario s;
   if (spec == "builtin:drone-forest") {
     s = DroneForest();
   } else if (spec == "builtin:drone-warehouse") {
     s = DroneWarehouse();
+  } else if (spec == "builtin:geb079-3d") {
+    s = Geb0793d(data_dir);
   } else if (spec.rfind(kBuiltinPrefix, 0) != 0) {
     return ParseFlightScenario(core::ReadTextFile(spec, "scenario"), spec);
   } else {

@@ -1,8 +1,8 @@
 // A flight scenario (issue 20): a drone in a cluttered volume, its 3D lidar,
 // the cubes its learner picks subgoals over, the task, and the Om events that
 // change the volume in mid-air. The 3D counterpart of NavScenario
-// (navigation/scenario.h); the built-ins are drone-forest and
-// drone-warehouse, and files with a `volume` describe others.
+// (navigation/scenario.h); the built-ins are drone-forest, drone-warehouse
+// and geb079-3d, and files with a `volume` describe others.
 //
 // Frames: metres, z up, the floor at z = 0. The cubes are `frame`'s (layer:
 // z, row: y, col: x); the drone hovers at their centres.
@@ -27,6 +27,8 @@ struct FlightEvent {
   int obstacle = -1;  // kUnblock: the index in `boxes` of the one removed
   core::Cell3 goal;   // kMoveGoal: the new goal cube
 };
+// The scenario file's words: "block", "unblock", "move_goal".
+const char* FlightEventKindName(FlightEvent::Kind kind);
 
 // The most cubes a flight scenario may hold: a learner's values for 26
 // moves are 208 bytes a cube, two tables per rule.
@@ -71,12 +73,17 @@ struct FlightScenario {
   void Validate() const;
 };
 
+// How far the volume may reach from the origin along an axis, metres: an
+// octree holding it needs fewer than 32000 voxels of that (its 16-bit keys).
+double VolumeReach(const mapping::CellFrame3d& frame);
+
 // Whether `spec` names a flight scenario: a built-in (builtin:drone-forest,
 // ...) or a scenario file with a `volume` (docs/scenarios.md).
 bool IsFlightScenario(const std::string& spec);
 bool IsFlightScenarioFile(const std::string& path);
 std::vector<std::string> FlightScenarioNames();  // "drone-forest", ...
-// builtin:NAME, or a file.
+// builtin:NAME, or a file; `data_dir` is where ../shared/data lies
+// (geb079-3d reads octomap/geb079.bt from it).
 FlightScenario ResolveFlightScenario(const std::string& spec,
                                      const std::string& data_dir);
 
@@ -85,5 +92,9 @@ FlightScenario ResolveFlightScenario(const std::string& spec,
 // `volume.octree` is taken from the file's directory.
 FlightScenario ParseFlightScenario(const std::string& text,
                                    const std::string& source);
+
+// YAML that ParseFlightScenario reads back to `scenario`, every key written
+// (navigation/flight_scenario_writer.cc; the octree's path absolute).
+std::string FormatFlightScenario(const FlightScenario& scenario);
 
 }  // namespace volohm::navigation

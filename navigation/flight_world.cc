@@ -43,6 +43,13 @@ std::shared_ptr<const mapping::WorldModel> StaticGeometry(
   mapping::WorldModel octree;
   if (!s.octree.empty()) {
     octree = mapping::WorldModel::Load(s.octree);
+    // The truth is asked about the whole volume, in the file's voxels.
+    VOLOHM_THROW_UNLESS(
+        VolumeReach(s.frame) / octree.resolution() < 32000,
+        "scenario '" << s.name << "': the volume reaches beyond the keys of "
+                     << s.octree << "'s " << octree.resolution()
+                     << " m voxels; expected within 32000 voxels of the "
+                        "origin");
   } else {
     mapping::WorldModelOptions options;
     options.resolution = kTruthResolution;
@@ -122,6 +129,7 @@ FlightWorld::FlightWorld(const FlightWorld& other)
       static_octree_(other.static_octree_),
       box_ids_(other.box_ids_),
       belief_(other.belief_),
+      belief_log_(other.belief_log_),
       true_ranges_(other.true_ranges_),
       detector_(other.detector_),
       abstraction_(
@@ -176,7 +184,9 @@ std::optional<mapping::OmEvent3d> FlightWorld::Scan() {
   }
   ScopedTimer timer(timings_.mapping_ms);
   const mapping::VoxelChanges changes = belief_.Insert(scan);
-  abstraction_->Update(belief_, changes);
+  for (const core::Cell3& cube : abstraction_->Update(belief_, changes)) {
+    belief_log_.push_back({time_, cube, abstraction_->cells().at(cube)});
+  }
   return detector_.Observe(belief_, changes, time_);
 }
 

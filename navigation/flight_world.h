@@ -36,6 +36,14 @@ struct FlightMoveResult {
   std::vector<mapping::OmEvent3d> events;  // confirmed by this flight's scans
 };
 
+// One cube of the belief's abstraction taking a new state, at a simulated
+// time.
+struct BeliefCubeChange {
+  double time = 0;
+  core::Cell3 cube;
+  mapping::CellState state = mapping::CellState::kUnknown;
+};
+
 class FlightWorld {
  public:
   // The belief starts empty: the drone knows only what it will scan. Throws
@@ -84,6 +92,11 @@ class FlightWorld {
   const mapping::GridAbstraction3d& abstraction() const {
     return *abstraction_;
   }
+  // Every change of the abstraction's cubes so far, in time order, from all
+  // unknown: enough to rebuild it at any moment (the replay).
+  const std::vector<BeliefCubeChange>& belief_log() const {
+    return belief_log_;
+  }
   const planning::StateValidityChecker3d& checker() const { return *checker_; }
   const mapping::GroundTruthWorld& truth() const { return truth_; }
   double motion_resolution() const { return motion_resolution_; }
@@ -108,6 +121,7 @@ class FlightWorld {
   std::shared_ptr<const mapping::WorldModel> static_octree_;
   std::vector<int> box_ids_;  // the truth's id of each scenario box
   mapping::WorldModel belief_;
+  std::vector<BeliefCubeChange> belief_log_;
   // The lidar's true ranges by where it hovered, since the truth last
   // changed; bounded as NavWorld's.
   std::map<std::tuple<double, double, double>, mapping::TrueRanges>

@@ -55,6 +55,8 @@ FlightResult RunFlight(const FlightOptions& options,
     result.subgoals_after = truths->fewest_after;
     result.optimal_before = FineOptimum(before).LengthFrom(result.start_point);
     result.optimal_after = truths->optimum_after.LengthFrom(result.start_point);
+    result.truth_before = before.TrueBlockedCells();
+    result.truth_after = after->TrueBlockedCells();
   }
   // As RunNavigation: the planners and the pre-training first, then the
   // learners and hybrids, each on a fork of its rule's pre-trained learner.

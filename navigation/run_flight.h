@@ -27,6 +27,7 @@
 
 #include "mapping/world_model.h"
 #include "navigation/flight_scenario.h"
+#include "navigation/flight_world.h"
 #include "navigation/run_navigation.h"
 
 namespace volohm::navigation {
@@ -98,6 +99,7 @@ struct FlightControllerResult {
   std::vector<FlightTrajectoryPoint> trajectory;
   std::vector<Eigen::Vector3d> route_before;  // world metres
   std::vector<Eigen::Vector3d> route_after;
+  std::vector<BeliefCubeChange> belief_changes;  // the world's belief_log()
   // The belief at the end, when NavOptions::keep_beliefs asks for it.
   std::shared_ptr<const mapping::WorldModel> belief_after;
 };
@@ -114,6 +116,9 @@ struct FlightResult {
   int subgoals_after = -1;
   Eigen::Vector3d start_point = Eigen::Vector3d::Zero();
   Eigen::Vector3d goal_point = Eigen::Vector3d::Zero();
+  // The cubes the truth blocks (FlightWorld::TrueBlockedCells).
+  core::Grid3<uint8_t> truth_before;
+  core::Grid3<uint8_t> truth_after;
   std::vector<FlightControllerResult> controllers;
 };
 

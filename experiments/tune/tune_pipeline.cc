@@ -7,9 +7,9 @@
 
 #include "core/check.h"
 #include "core/split.h"
+#include "experiments/compare/compare_runs.h"
 #include "experiments/replicate/replicate_config.h"
 #include "navigation/navigation_config.h"
-#include "navigation/scenario.h"
 
 namespace volohm::tune {
 namespace {
@@ -23,11 +23,10 @@ TuneTarget SweepTarget(const TuneOptions& o) {
   if (!o.scenario.empty()) {
     navigation::NavOptions options;
     if (!config.empty()) navigation::LoadNavConfig(config, options);
-    std::vector<navigation::NavScenario> scenarios;
-    for (const std::string& spec : core::SplitCommaList(o.scenario)) {
-      scenarios.push_back(navigation::ResolveScenario(spec, o.data_dir));
-    }
-    return NavigationTarget(options, scenarios, o.agent, o.threads);
+    return NavigationTarget(
+        options,
+        compare::ScenarioList(core::SplitCommaList(o.scenario), o.data_dir),
+        o.agent, o.threads);
   }
   replicate::ReplicateOptions options;
   if (!config.empty()) replicate::LoadReplicateConfig(config, options);

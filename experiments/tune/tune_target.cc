@@ -13,6 +13,7 @@
 #include "experiments/compare/compare_runs.h"
 #include "experiments/replicate/replicate_config.h"
 #include "navigation/navigation_config.h"
+#include "navigation/run_flight.h"
 
 namespace volohm::tune {
 namespace {
@@ -82,50 +83,82 @@ TuneTarget FrozenLakeTarget(const replicate::ReplicateOptions& base,
   return t;
 }
 
+namespace {
+
+// One tune run and its post-event returns from a learner's result, on the
+// ground or in flight.
+template <typename ControllerResult>
+void RecordLearnerRun(const ControllerResult& c, int budget, double rate,
+                      const std::string& source, const std::string& agent,
+                      Traces traces, TuneRun& run, TuneTrace& trace) {
+  run = {source, rate,
+         c.recovered ? static_cast<double>(c.recovery_episodes)
+                     : static_cast<double>(budget),
+         !c.recovered};
+  if (traces == Traces::kDrop) return;
+  trace.source = source;
+  trace.agent = agent;
+  for (const navigation::NavEpisodeRecord& e : c.episodes) {
+    if (e.post_event) trace.returns.push_back(e.episode_return);
+  }
+}
+
+}  // namespace
+
 TuneTarget NavigationTarget(
     const navigation::NavOptions& base,
-    const std::vector<navigation::NavScenario>& scenarios,
+    const std::vector<compare::SuiteScenario>& scenarios,
     const std::string& agent, int threads) {
   VOLOHM_THROW_UNLESS(!scenarios.empty(), "tune needs at least one scenario");
   base.ValidateSettings();
-  for (const navigation::NavScenario& s : scenarios) s.Validate();
+  const std::vector<navigation::NavController> learner =
+      navigation::ParseNavControllers("learner:" + agent);
+  for (const compare::SuiteScenario& s : scenarios) {
+    if (s.flight) {
+      navigation::FlightOptions o;
+      o.scenario = *s.flight;
+      o.settings = base;
+      o.settings.controllers = learner;
+      o.Validate();
+    } else {
+      s.scenario.Validate();
+    }
+  }
   TuneTarget t;
   t.kind = "navigate";
   t.agent = agent;
-  for (const navigation::NavScenario& s : scenarios) {
-    t.label += (t.label.empty() ? "" : ", ") + s.spec;
+  for (const compare::SuiteScenario& s : scenarios) {
+    t.label += (t.label.empty() ? "" : ", ") + s.id;
   }
   t.decay = base.agent.volitional.decay;
   t.default_rate = DecayRateOf(base.agent.volitional);
   t.config = navigation::NavConfigToJson(base);
-  const std::vector<navigation::NavController> learner =
-      navigation::ParseNavControllers("learner:" + agent);
   t.run = [base, scenarios, agent, learner, threads](double rate, uint64_t seed,
                                                      int trials, Traces traces,
                                                      const Tick& tick) {
     std::vector<TuneRun> runs(trials);
     std::vector<TuneTrace> trace(trials);
     core::ParallelFor(trials, threads, [&](int i) {
+      const compare::SuiteScenario& scenario = scenarios[i % scenarios.size()];
       navigation::NavOptions o = base;
-      o.scenario = scenarios[i % scenarios.size()];
       o.controllers = learner;
-      o.seed = core::DeriveSeed(seed, "tune", o.scenario.spec, i);
+      o.seed = core::DeriveSeed(seed, "tune", scenario.id, i);
       SetDecayRate(rate, o.agent.volitional);
-      const navigation::NavResult result = navigation::RunNavigation(o);
-      const navigation::NavControllerResult& c = result.controllers.front();
-      const int budget = o.EpisodeBudget();
-      const std::string source = RateLabel(rate) + ": " + o.scenario.spec +
-                                 " trial " + std::to_string(i);
-      runs[i] = {source, rate,
-                 c.recovered ? static_cast<double>(c.recovery_episodes)
-                             : static_cast<double>(budget),
-                 !c.recovered};
-      if (traces == Traces::kKeep) {
-        trace[i].source = source;
-        trace[i].agent = agent;
-        for (const navigation::NavEpisodeRecord& e : c.episodes) {
-          if (e.post_event) trace[i].returns.push_back(e.episode_return);
-        }
+      const std::string source =
+          RateLabel(rate) + ": " + scenario.id + " trial " + std::to_string(i);
+      if (scenario.flight) {
+        navigation::FlightOptions flight;
+        flight.scenario = *scenario.flight;
+        flight.settings = o;
+        RecordLearnerRun(navigation::RunFlight(flight).controllers.front(),
+                         flight.EpisodeBudget(), rate, source, agent, traces,
+                         runs[i], trace[i]);
+      } else {
+        o.scenario = scenario.scenario;
+        o.scenario.spec = scenario.id;
+        RecordLearnerRun(navigation::RunNavigation(o).controllers.front(),
+                         o.EpisodeBudget(), rate, source, agent, traces,
+                         runs[i], trace[i]);
       }
       if (tick) tick();
     });
@@ -151,13 +184,8 @@ TuneTarget TargetOfLogs(const TuneData& data, const std::string& data_dir,
   std::vector<std::string> specs = data.scenarios;
   std::sort(specs.begin(), specs.end());
   specs.erase(std::unique(specs.begin(), specs.end()), specs.end());
-  std::vector<navigation::NavScenario> scenarios;
-  for (const compare::SuiteScenario& s :
-       compare::ScenarioList(specs, data_dir)) {
-    scenarios.push_back(s.scenario);
-    scenarios.back().spec = s.id;
-  }
-  return NavigationTarget(options, scenarios, data.agent, threads);
+  return NavigationTarget(options, compare::ScenarioList(specs, data_dir),
+                          data.agent, threads);
 }
 
 void SetDecayRate(double lambda, learning::VolitionalOptions& options) {

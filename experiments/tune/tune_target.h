@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/compare/compare_runs.h"
 #include "experiments/replicate/replicate_options.h"
 #include "experiments/replicate/replicate_summary.h"
 #include "experiments/tune/tune_data.h"
@@ -53,13 +54,13 @@ struct TuneTarget {
 // replaced).
 TuneTarget FrozenLakeTarget(const replicate::ReplicateOptions& base,
                             const std::string& agent);
-// Navigation: trial i runs scenarios[i % size] with base's settings and the
-// seed DeriveSeed(seed, "tune", that scenario's spec, i). The controller is
-// the plain learner of `agent`; the cost is its post-event episodes to
-// recovery, the budget when censored.
+// Navigation, on the ground or in flight: trial i runs scenarios[i % size]
+// with base's settings and the seed DeriveSeed(seed, "tune", that
+// scenario's id, i). The controller is the plain learner of `agent`; the
+// cost is its post-event episodes to recovery, the budget when censored.
 TuneTarget NavigationTarget(
     const navigation::NavOptions& base,
-    const std::vector<navigation::NavScenario>& scenarios,
+    const std::vector<compare::SuiteScenario>& scenarios,
     const std::string& agent, int threads);
 // The target that produced logs read by ReadTuneData, rebuilt from their
 // configuration (and, for navigate and compare logs, their scenarios, looked

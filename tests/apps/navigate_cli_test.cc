@@ -51,22 +51,43 @@ TEST(NavigateCli, ListsTheBuiltins) {
   }
 }
 
-TEST(NavigateCli, ListsTheFlightBuiltinsAndRefusesWhatTheyLack) {
+TEST(NavigateCli, ListsTheFlightBuiltinsAndRefusesGridPlanners) {
   const CommandRun list = Volohm("navigate --list --data-dir " + kData);
   EXPECT_THAT(list.output,
               HasSubstr("builtin:drone-forest  3x10x10  (flight)"));
   EXPECT_THAT(list.output, HasSubstr("builtin:drone-warehouse  4x12x20"));
-  const CommandRun dry =
-      Volohm("navigate --scenario builtin:drone-forest --dry-run");
-  EXPECT_EQ(dry.exit_code, 2) << dry.output;
-  EXPECT_THAT(dry.output,
-              HasSubstr("--scenario builtin:drone-forest: --print-scenario "
-                        "and --dry-run take ground scenarios"));
+  EXPECT_THAT(list.output, HasSubstr("builtin:geb079-3d  3x3x27  (flight)"));
   const CommandRun dstar =
       Volohm("navigate --scenario builtin:drone-warehouse --controllers dstar");
   EXPECT_EQ(dstar.exit_code, 2) << dstar.output;
   EXPECT_THAT(dstar.output, HasSubstr("controller 'dstar' on flight scenario "
                                       "'drone-warehouse': grid planners"));
+}
+
+// A built-in flight printed as a file reads back as the same scenario, and
+// the dry run shows it with its optima before and after the fallen trunk.
+TEST(NavigateCli, PrintsAndDryRunsAFlightScenario) {
+  const CommandRun printed =
+      Volohm("navigate --scenario builtin:drone-forest --print-scenario");
+  ASSERT_EQ(printed.exit_code, 0) << printed.output;
+  EXPECT_THAT(printed.output, HasSubstr("  forest:  # vertical trunks"));
+  const std::string file = Temp("printed_forest.yaml");
+  std::ofstream(file) << printed.output;
+  const CommandRun again =
+      Volohm("navigate --scenario " + file + " --print-scenario");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(again.output, printed.output);
+  const CommandRun dry = Volohm("navigate --scenario " + file + " --dry-run");
+  ASSERT_EQ(dry.exit_code, 0) << dry.output;
+  EXPECT_THAT(dry.output, HasSubstr("scenario drone-forest (" + file +
+                                    "): valid (flight)"));
+  EXPECT_THAT(dry.output, HasSubstr("before the events: "));
+  EXPECT_THAT(dry.output, HasSubstr("fewest subgoals 11, shortest flight "
+                                    "13.66 m"));
+  EXPECT_THAT(dry.output, HasSubstr("fewest subgoals 13, shortest flight "
+                                    "13.93 m"));
+  EXPECT_THAT(dry.output, HasSubstr("each learner at most 70000 subgoals"));
+  std::filesystem::remove(file);
 }
 
 // A flight scenario file, run from another directory (about 3 s).

@@ -29,7 +29,7 @@ constexpr const char* kDriver = R"js(<script>
 window.volohmErrors = [];
 window.addEventListener("error", e => window.volohmErrors.push(String(e.message)));
 window.addEventListener("load", () => {
-  const report = { errors: window.volohmErrors, frames: [], tabs: 0, facts: [] };
+  const report = { errors: window.volohmErrors, frames: [], tabs: 0, facts: [], views: [] };
   try {
     const slider = document.getElementById("slider");
     const map = document.getElementById("map");
@@ -43,6 +43,14 @@ window.addEventListener("load", () => {
         report.frames.push(map.toDataURL());
         report.facts.push(document.getElementById("facts").textContent);
       }
+    }
+    // A flight's view presets, each drawn once.
+    const presets = [...document.querySelectorAll("#controls select")].find(
+        s => [...s.options].some(o => o.value === "top"));
+    for (const option of presets ? [...presets.options] : []) {
+      presets.value = option.value;
+      presets.dispatchEvent(new Event("change"));
+      report.views.push(map.toDataURL());
     }
     document.getElementById("play").click();
     document.getElementById("play").click();
@@ -167,6 +175,32 @@ TEST_F(ReplayInChromium, PlaysEveryControllerWithoutAnError) {
   ASSERT_TRUE(std::filesystem::exists(shot));
   EXPECT_GT(std::filesystem::file_size(shot), 10000u);
   std::cout << "screenshot: " << shot << "\n";
+}
+
+// A flight (the hall of tests/data): the same page in an orbit view; every
+// moment and every preset view draws something different.
+TEST_F(ReplayInChromium, PlaysAFlightInEveryView) {
+  const std::string out = FreshTempPath("replay", "flight");
+  const CommandRun run =
+      Volohm("navigate --quiet --scenario " + std::string(VOLOHM_TEST_DATA) +
+             "/flight_hall.yaml --out " + out);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json report = Drive(out + "/replay.html");
+  ASSERT_FALSE(report.is_null());
+  EXPECT_EQ(report["errors"], nlohmann::json::array()) << report["errors"];
+  EXPECT_EQ(report["tabs"], 3);
+  const auto& frames = report["frames"];
+  ASSERT_EQ(frames.size(), 33u);
+  for (int tab = 0; tab < 3; ++tab) {
+    std::set<std::string> distinct;
+    for (int k = 0; k < 11; ++k) distinct.insert(frames[tab * 11 + k]);
+    EXPECT_GE(distinct.size(), 8u) << "controller " << tab;
+  }
+  EXPECT_THAT(std::string(report["facts"][11]), HasSubstr("as it was"));
+  EXPECT_THAT(std::string(report["facts"][21]), HasSubstr("changed at"));
+  const auto& views = report["views"];
+  ASSERT_EQ(views.size(), 3u);  // isometric, top, side
+  EXPECT_EQ(std::set<std::string>(views.begin(), views.end()).size(), 3u);
 }
 
 // A scenario's name is data, not markup: one that closes the page's script

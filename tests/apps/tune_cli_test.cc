@@ -328,4 +328,21 @@ TEST(TuneCliNavigation, SweepsANavigationScenarioAndValidatesIt) {
   std::filesystem::remove_all(out);
 }
 
+// Flight (issue 20): the hall's plain learner at four rates, every run a
+// RunFlight (about 4 s).
+TEST(TuneCliNavigation, SweepsAFlightScenario) {
+  const std::string out = Temp("flight_sweep");
+  const std::string hall = std::string(VOLOHM_TEST_DATA) + "/flight_hall.yaml";
+  const CommandRun run =
+      Volohm("tune --sweep --scenario " + hall +
+             " --trials 1 --grid 0.02:0.6:4 --threads 2 --quiet --out " + out);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json s = Json(out + "/summary.json");
+  EXPECT_EQ(s["data"]["kind"], "navigate");
+  EXPECT_EQ(s["data"]["target"], hall);
+  EXPECT_EQ(s["surface"]["runs"], 4);
+  EXPECT_EQ(s["fits"].size(), 4u);  // return fits only
+  std::filesystem::remove_all(out);
+}
+
 }  // namespace

@@ -69,13 +69,83 @@ TEST(FlightScenario, RefusesAStartInsideAnObstacle) {
 TEST(FlightScenario, BuiltinsResolveAndOthersAreNamed) {
   for (const std::string& name : FlightScenarioNames()) {
     EXPECT_TRUE(IsFlightScenario("builtin:" + name));
-    const FlightScenario s = ResolveFlightScenario("builtin:" + name, "");
+    const FlightScenario s =
+        ResolveFlightScenario("builtin:" + name, VOLOHM_SHARED_DATA);
     FlightWorld world(s, 1);  // start and goal free
     EXPECT_EQ(s.name, name);
   }
   EXPECT_FALSE(IsFlightScenario("builtin:warehouse"));
   EXPECT_THROW(ResolveFlightScenario("builtin:drone-nowhere", ""),
                core::InputError);
+}
+
+// Every key is written, so a printed scenario that reads back prints the
+// same; the built-ins and the hall (boxes, a forest, an octree, events of
+// every kind between them) read back from anywhere.
+TEST(FormatFlightScenario, ReadsBackToTheSameScenario) {
+  std::vector<FlightScenario> scenarios;
+  for (const std::string& name : FlightScenarioNames()) {
+    scenarios.push_back(
+        ResolveFlightScenario("builtin:" + name, VOLOHM_SHARED_DATA));
+  }
+  FlightScenario hall = ResolveFlightScenario(
+      std::string(VOLOHM_TEST_DATA) + "/flight_hall.yaml", "");
+  hall.name = "a \"quoted\" hall";
+  hall.boxes = {{{0.1, 0.1, 0.0}, {0.3, 0.3, 0.5}}};
+  FlightEvent gone, goal;
+  gone.kind = FlightEvent::Kind::kUnblock;
+  gone.obstacle = 0;
+  goal.kind = FlightEvent::Kind::kMoveGoal;
+  goal.goal = {2, 1, 5};
+  hall.events.push_back(gone);
+  hall.events.push_back(goal);
+  scenarios.push_back(hall);
+  for (const FlightScenario& s : scenarios) {
+    SCOPED_TRACE(s.name);
+    const std::string text = FormatFlightScenario(s);
+    const FlightScenario read =
+        ParseFlightScenario(text, "/elsewhere/printed.yaml");
+    EXPECT_EQ(FormatFlightScenario(read), text);
+    EXPECT_EQ(read.name, s.name);
+    EXPECT_EQ(read.frame.origin, s.frame.origin);
+    EXPECT_EQ(read.forest_trunks, s.forest_trunks);
+    EXPECT_EQ(read.forest.clearings.size(), s.forest.clearings.size());
+    EXPECT_EQ(read.octree, s.octree);
+    ASSERT_EQ(read.events.size(), s.events.size());
+    for (size_t i = 0; i < s.events.size(); ++i) {
+      EXPECT_EQ(read.events[i].kind, s.events[i].kind);
+    }
+  }
+}
+
+TEST(FlightScenario, Geb0793dNamesTheOctreeItCannotRead) {
+  try {
+    ResolveFlightScenario("builtin:geb079-3d", "/nowhere");
+    FAIL() << "accepted a missing octree";
+  } catch (const core::InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("the octree /nowhere/octomap/geb079.bt "
+                                    "is not a readable file"));
+  }
+}
+
+// The scanned corridor is open along the drone's line at head height, and
+// the box closes it there: two more face moves (under, over or around).
+TEST(FlightEdges, Geb0793dBoxClosesTheCorridorAtHeadHeightOnly) {
+  const FlightScenario s =
+      ResolveFlightScenario("builtin:geb079-3d", VOLOHM_SHARED_DATA);
+  FlightWorld world(s, 1);
+  const FlightEdges before(world, s.voxel_size);
+  world.ApplyEvents();
+  const FlightEdges after(world, s.voxel_size);
+  EXPECT_EQ(before.FewestSubgoals(s.start, s.goal), 20);
+  EXPECT_EQ(after.FewestSubgoals(s.start, s.goal), 22);
+  EXPECT_EQ(before.blocked().at({1, 1, 13}), 0);
+  EXPECT_EQ(after.blocked().at({1, 1, 13}), 1);
+  for (const core::Cell3 beside :
+       {core::Cell3{0, 1, 13}, core::Cell3{2, 1, 13}, core::Cell3{1, 0, 13},
+        core::Cell3{1, 2, 13}}) {
+    EXPECT_EQ(after.blocked().at(beside), before.blocked().at(beside));
+  }
 }
 
 TEST(FlightWorld, FliesScansAndCountsACollisionWithAnUnseenWall) {

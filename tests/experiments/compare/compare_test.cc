@@ -34,12 +34,14 @@ TEST(RunList, SeedsDependOnTheScenarioAndTrialAlone) {
 }
 
 TEST(SuiteScenarios, TheDronesSuiteHoldsTheFlightBuiltins) {
-  const std::vector<SuiteScenario> drones = SuiteScenarios("drones", "");
-  ASSERT_EQ(drones.size(), 2u);
+  const std::vector<SuiteScenario> drones =
+      SuiteScenarios("drones", VOLOHM_SHARED_DATA);
+  ASSERT_EQ(drones.size(), 3u);
   EXPECT_EQ(drones[0].id, "builtin:drone-forest");
   ASSERT_TRUE(drones[0].flight.has_value());
   EXPECT_EQ(drones[0].flight->name, "drone-forest");
   EXPECT_EQ(drones[1].id, "builtin:drone-warehouse");
+  EXPECT_EQ(drones[2].id, "builtin:geb079-3d");
   // Ground and flight scenarios in one list keep their kinds.
   const std::vector<SuiteScenario> mixed = ScenarioList(
       {"builtin:frozenlake4x4", "builtin:drone-warehouse"}, VOLOHM_SHARED_DATA);

@@ -1,0 +1,161 @@
+#include "navigation/flight_preview.h"
+
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <sstream>
+
+#include "core/text_table.h"
+#include "navigation/flight_controllers.h"
+#include "navigation/internal/controller_support.h"
+
+namespace volohm::navigation {
+namespace {
+
+double MillisecondsOf(const std::function<void()>& f, int times) {
+  const double start = internal::Now();
+  for (int i = 0; i < times; ++i) f();
+  return (internal::Now() - start) / times;
+}
+
+int CountBlocked(const core::Grid3<uint8_t>& cubes) {
+  int n = 0;
+  for (int i = 0; i < cubes.size(); ++i) n += cubes[i] ? 1 : 0;
+  return n;
+}
+
+std::string RouteLine(const char* when, int blocked, int subgoals,
+                      double metres) {
+  std::string line =
+      std::string(when) + ": " + std::to_string(blocked) + " cubes blocked; ";
+  line += subgoals < 0 ? "NO ROUTE of cubes from start to goal (no learner "
+                         "can reach the goal)"
+                       : "fewest subgoals " + std::to_string(subgoals);
+  line += std::isfinite(metres)
+              ? ", shortest flight " + core::Fixed(metres, 2) + " m\n"
+              : ", no flight to the goal at all\n";
+  return line;
+}
+
+std::string WorldText(const FlightScenario& s) {
+  std::string text;
+  const auto add = [&](const std::string& part) {
+    text += (text.empty() ? "" : ", ") + part;
+  };
+  if (s.forest_trunks) {
+    add("trunks " + core::Fixed(s.forest.height, 1) + " m high at " +
+        core::Fixed(s.forest.density, 2) + " per square metre (seed " +
+        std::to_string(s.forest_seed) + ")");
+  }
+  if (!s.boxes.empty()) add(std::to_string(s.boxes.size()) + " boxes");
+  if (!s.octree.empty()) add("the octree " + s.octree);
+  return text.empty() ? "an empty volume" : text;
+}
+
+std::string BoxText(const mapping::Box& b) {
+  const auto point = [](const Eigen::Vector3d& p) {
+    return "(" + core::Fixed(p.x(), 3) + ", " + core::Fixed(p.y(), 3) + ", " +
+           core::Fixed(p.z(), 3) + ")";
+  };
+  return point(b.min) + " to " + point(b.max);
+}
+
+}  // namespace
+
+FlightPreview PreviewFlight(const FlightScenario& scenario, int episodes,
+                            uint64_t seed, int samples) {
+  FlightPreview p;
+  p.scenario = scenario;
+  p.episodes = episodes > 0 ? episodes : scenario.episodes;
+  FlightWorld world(scenario, seed);
+  {
+    std::unique_ptr<FlightWorld> after = world.Fork();
+    after->ApplyEvents();
+    const FlightTruths truths(world, *after);
+    const Eigen::Vector3d start = world.Centre(scenario.start);
+    p.blocked_before = CountBlocked(world.TrueBlockedCells());
+    p.blocked_after = CountBlocked(after->TrueBlockedCells());
+    p.subgoals_before = truths.fewest_before;
+    p.subgoals_after = truths.fewest_after;
+    p.length_before = FineOptimum(world).LengthFrom(start);
+    p.length_after = truths.optimum_after.LengthFrom(start);
+  }
+  // Back and forth to the first free face neighbour of the start (or just
+  // scans where there is none), then scans into a belief that holds what
+  // the drone sees from there.
+  const core::Grid3<uint8_t> blocked = world.TrueBlockedCells();
+  const Eigen::Vector3d a = world.Centre(scenario.start);
+  for (const core::Move3& m : core::Moves3(false)) {
+    const core::Cell3 n = m.From(scenario.start);
+    if (!blocked.Contains(n) || blocked.at(n)) continue;
+    const Eigen::Vector3d b = world.Centre(n);
+    p.motion_ms = MillisecondsOf(
+        [&] { world.MoveTo(world.position() == a ? b : a); }, samples);
+    break;
+  }
+  p.scan_ms = MillisecondsOf([&] { world.Scan(); }, samples);
+  if (p.motion_ms == 0) p.motion_ms = p.scan_ms;
+  p.max_learner_decisions =
+      static_cast<long>(scenario.timing.max_episodes + p.episodes) *
+      scenario.max_steps;
+  return p;
+}
+
+std::string FormatFlightPreview(const FlightPreview& p) {
+  const FlightScenario& s = p.scenario;
+  const mapping::CellFrame3d& f = s.frame;
+  std::ostringstream out;
+  out << "scenario " << s.name;
+  if (!s.spec.empty()) out << " (" << s.spec << ")";
+  out << ": valid (flight)\n";
+  if (!s.description.empty()) out << "  " << s.description << "\n";
+  out << "volume: " << f.layers << " x " << f.rows << " x " << f.cols
+      << " cubes (layers, rows, cols) of " << core::Fixed(f.cell_size, 2)
+      << " m from (" << core::Fixed(f.origin.x(), 2) << ", "
+      << core::Fixed(f.origin.y(), 2) << ", " << core::Fixed(f.origin.z(), 2)
+      << "); " << WorldText(s) << "\n"
+      << "  belief of " << core::Fixed(s.voxel_size, 3) << " m voxels; lidar "
+      << s.lidar.rings << " rings x " << s.lidar.beams << " beams over "
+      << core::Fixed(s.lidar.vertical_fov * 180 / M_PI, 0) << " degrees to "
+      << core::Fixed(s.lidar.max_range, 1) << " m, a scan every "
+      << core::Fixed(s.scan_spacing, 2) << " m; drone radius "
+      << core::Fixed(s.drone_radius, 2) << " m\n"
+      << "task: start " << core::CellText(s.start) << ", goal "
+      << core::CellText(s.goal) << ", " << (s.diagonal ? 26 : 6)
+      << " neighbours per subgoal\n"
+      << "events (all at once: learners after mastery, within "
+      << s.timing.min_episodes << "-" << s.timing.max_episodes
+      << " episodes; the planner after "
+      << core::Fixed(100 * s.timing.route_fraction, 0) << "% of its route):";
+  if (s.events.empty()) out << " none";
+  out << "\n";
+  for (const FlightEvent& e : s.events) {
+    out << "  " << FlightEventKindName(e.kind) << " ";
+    switch (e.kind) {
+      case FlightEvent::Kind::kBlock:
+        out << BoxText(e.box);
+        break;
+      case FlightEvent::Kind::kUnblock:
+        out << "box " << e.obstacle << ", " << BoxText(s.boxes[e.obstacle]);
+        break;
+      case FlightEvent::Kind::kMoveGoal:
+        out << core::CellText(e.goal);
+        break;
+    }
+    out << "\n";
+  }
+  out << RouteLine("before the events", p.blocked_before, p.subgoals_before,
+                   p.length_before)
+      << RouteLine("after the events", p.blocked_after, p.subgoals_after,
+                   p.length_after)
+      << "cost, measured here: a scan " << core::Fixed(p.scan_ms, 2)
+      << " ms, a subgoal's flight " << core::Fixed(p.motion_ms, 2)
+      << " ms; each learner at most " << p.max_learner_decisions
+      << " subgoals (" << s.timing.max_episodes << " pre-event and "
+      << p.episodes << " post-event episodes of " << s.max_steps
+      << "), so at most " << core::Fixed(p.max_learner_seconds(), 1)
+      << " s; mastery ends both phases early\n";
+  return out.str();
+}
+
+}  // namespace volohm::navigation
