@@ -52,6 +52,24 @@ std::string WorldText(const FlightScenario& s) {
   return text.empty() ? "an empty volume" : text;
 }
 
+std::string Degrees(double radians) {
+  return core::Fixed(radians * 180 / M_PI, 0);
+}
+
+std::string SensorText(const FlightScenario& s) {
+  if (s.sensor == FlightScenario::Sensor::kLidar) {
+    return "lidar " + std::to_string(s.lidar.rings) + " rings x " +
+           std::to_string(s.lidar.beams) + " beams over " +
+           Degrees(s.lidar.vertical_fov) + " degrees to " +
+           core::Fixed(s.lidar.max_range, 1) + " m";
+  }
+  return "depth camera " + std::to_string(s.camera.cols) + " x " +
+         std::to_string(s.camera.rows) + " over " +
+         Degrees(s.camera.horizontal_fov) + " x " +
+         Degrees(s.camera.vertical_fov) + " degrees to " +
+         core::Fixed(s.camera.max_range, 1) + " m along the heading";
+}
+
 std::string BoxText(const mapping::Box& b) {
   const auto point = [](const Eigen::Vector3d& p) {
     return "(" + core::Fixed(p.x(), 3) + ", " + core::Fixed(p.y(), 3) + ", " +
@@ -114,12 +132,9 @@ std::string FormatFlightPreview(const FlightPreview& p) {
       << " m from (" << core::Fixed(f.origin.x(), 2) << ", "
       << core::Fixed(f.origin.y(), 2) << ", " << core::Fixed(f.origin.z(), 2)
       << "); " << WorldText(s) << "\n"
-      << "  belief of " << core::Fixed(s.voxel_size, 3) << " m voxels; lidar "
-      << s.lidar.rings << " rings x " << s.lidar.beams << " beams over "
-      << core::Fixed(s.lidar.vertical_fov * 180 / M_PI, 0) << " degrees to "
-      << core::Fixed(s.lidar.max_range, 1) << " m, a scan every "
-      << core::Fixed(s.scan_spacing, 2) << " m; drone radius "
-      << core::Fixed(s.drone_radius, 2) << " m\n"
+      << "  belief of " << core::Fixed(s.voxel_size, 3) << " m voxels; "
+      << SensorText(s) << ", a scan every " << core::Fixed(s.scan_spacing, 2)
+      << " m; drone radius " << core::Fixed(s.drone_radius, 2) << " m\n"
       << "task: start " << core::CellText(s.start) << ", goal "
       << core::CellText(s.goal) << ", " << (s.diagonal ? 26 : 6)
       << " neighbours per subgoal\n"

@@ -140,7 +140,11 @@ void FlightScenario::Validate() const {
   try {
     frame.Validate();
     forest.Validate();
-    lidar.Validate();
+    if (sensor == Sensor::kLidar) {
+      lidar.Validate();
+    } else {
+      camera.Validate();
+    }
     timing.Validate();
   } catch (const core::InputError& e) {
     fail(e.what());
@@ -152,8 +156,10 @@ void FlightScenario::Validate() const {
          " m and from 1/" + std::to_string(kMaxVoxelsPerCube) +
          " of volume.cube_size to all of it (a cube is judged voxel by voxel)");
   }
-  if (!(std::abs(lidar.mount_height) <= frame.cell_size)) {
-    fail("sensor.mount_height = " + std::to_string(lidar.mount_height) +
+  const double mount =
+      sensor == Sensor::kLidar ? lidar.mount_height : camera.mount_height;
+  if (!(std::abs(mount) <= frame.cell_size)) {
+    fail("sensor.mount_height = " + std::to_string(mount) +
          " m; expected within a cube of the drone's centre");
   }
   // What a scenario file could ask for beyond the machine: a learner's

@@ -51,11 +51,16 @@ struct FlightScenario {
   std::vector<mapping::Box> boxes;
   std::string octree;  // a .bt/.ot file; empty for none
 
-  // The drone: a sphere flying straight between waypoints, and its lidar,
-  // mounted at its centre plus the lidar's mount height.
+  // The drone: a sphere flying straight between waypoints, and its sensor,
+  // mounted at its centre plus the sensor's mount height: a 3D lidar, or a
+  // depth camera looking along the drone's heading (the direction of its
+  // last flight that moved across the floor; at first, towards the goal).
   double drone_radius = 0.25;
   double speed = 1.0;  // metres per simulated second
+  enum class Sensor { kLidar, kDepthCamera };
+  Sensor sensor = Sensor::kLidar;
   mapping::Lidar3dOptions lidar;
+  mapping::DepthCameraOptions camera;
   double scan_spacing = 1.0;  // metres flown between scans (one on arrival)
 
   core::Cell3 start;

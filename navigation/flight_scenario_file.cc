@@ -144,6 +144,44 @@ void ReadVolume(const YAML::Node& node, const std::string& source,
       .Apply();
 }
 
+// `kind` (lidar, the default, or depth_camera) chooses the keys the rest of
+// the section may hold.
+void ReadSensor(const YAML::Node& node, const std::string& source,
+                FlightScenario& s) {
+  core::Section section(node, source, "sensor");  // a mapping
+  std::string kind = "lidar";
+  if (node["kind"]) kind = node["kind"].IsScalar() ? node["kind"].Scalar() : "";
+  section.Field("kind", kind).Field("scan_spacing", s.scan_spacing);
+  if (kind == "lidar") {
+    s.sensor = FlightScenario::Sensor::kLidar;
+    section.Field("rings", s.lidar.rings)
+        .Field("beams", s.lidar.beams)
+        .Field("vertical_fov", s.lidar.vertical_fov)
+        .Field("max_range", s.lidar.max_range)
+        .Field("mount_height", s.lidar.mount_height)
+        .Field("range_noise_sd", s.lidar.range_noise_sd)
+        .Field("dropout", s.lidar.dropout);
+  } else if (kind == "depth_camera") {
+    s.sensor = FlightScenario::Sensor::kDepthCamera;
+    s.camera.mount_height = 0.0;  // at the drone's centre, as the lidar's
+    section.Field("rows", s.camera.rows)
+        .Field("cols", s.camera.cols)
+        .Field("vertical_fov", s.camera.vertical_fov)
+        .Field("horizontal_fov", s.camera.horizontal_fov)
+        .Field("pitch", s.camera.pitch)
+        .Field("max_range", s.camera.max_range)
+        .Field("mount_height", s.camera.mount_height)
+        .Field("range_noise_sd", s.camera.range_noise_sd)
+        .Field("dropout", s.camera.dropout);
+  } else {
+    VOLOHM_THROW_UNLESS(false, core::Where(source, node["kind"])
+                                   << ": key 'sensor.kind' has the value '"
+                                   << kind
+                                   << "'; expected lidar or depth_camera");
+  }
+  section.Apply();
+}
+
 void ReadEvents(const YAML::Node& node, const std::string& source,
                 FlightScenario& s) {
   VOLOHM_THROW_UNLESS(node.IsSequence(),
@@ -217,18 +255,7 @@ FlightScenario ParseFlightScenario(const std::string& text,
                     .Apply();
               })
       .Custom("sensor",
-              [&](const YAML::Node& node) {
-                core::Section(node, source, "sensor")
-                    .Field("rings", s.lidar.rings)
-                    .Field("beams", s.lidar.beams)
-                    .Field("vertical_fov", s.lidar.vertical_fov)
-                    .Field("max_range", s.lidar.max_range)
-                    .Field("mount_height", s.lidar.mount_height)
-                    .Field("range_noise_sd", s.lidar.range_noise_sd)
-                    .Field("dropout", s.lidar.dropout)
-                    .Field("scan_spacing", s.scan_spacing)
-                    .Apply();
-              })
+              [&](const YAML::Node& node) { ReadSensor(node, source, s); })
       .Custom(
           "start",
           [&](const YAML::Node& n) { s.start = CubeOf(n, source, "start"); })

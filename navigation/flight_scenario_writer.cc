@@ -80,18 +80,36 @@ std::string FormatFlightScenario(const FlightScenario& s) {
   out << "drone:\n"
       << "  radius: " << YamlReal(s.drone_radius) << "  # metres\n"
       << "  speed: " << YamlReal(s.speed) << "  # metres per second\n"
-      << "sensor:\n"
-      << "  rings: " << s.lidar.rings << "\n"
-      << "  beams: " << s.lidar.beams << "  # per ring\n"
-      << "  vertical_fov: " << YamlReal(s.lidar.vertical_fov) << "  # radians\n"
-      << "  max_range: " << YamlReal(s.lidar.max_range) << "  # metres\n"
-      << "  mount_height: " << YamlReal(s.lidar.mount_height)
-      << "  # metres above the drone's centre\n"
-      << "  range_noise_sd: " << YamlReal(s.lidar.range_noise_sd)
-      << "  # metres\n"
-      << "  dropout: " << YamlReal(s.lidar.dropout)
-      << "  # probability a beam returns nothing\n"
-      << "  scan_spacing: " << YamlReal(s.scan_spacing)
+      << "sensor:\n";
+  if (s.sensor == FlightScenario::Sensor::kLidar) {
+    const mapping::Lidar3dOptions& l = s.lidar;
+    out << "  kind: lidar  # or depth_camera\n"
+        << "  rings: " << l.rings << "\n"
+        << "  beams: " << l.beams << "  # per ring\n"
+        << "  vertical_fov: " << YamlReal(l.vertical_fov) << "  # radians\n"
+        << "  max_range: " << YamlReal(l.max_range) << "  # metres\n"
+        << "  mount_height: " << YamlReal(l.mount_height)
+        << "  # metres above the drone's centre\n"
+        << "  range_noise_sd: " << YamlReal(l.range_noise_sd) << "  # metres\n"
+        << "  dropout: " << YamlReal(l.dropout)
+        << "  # probability a beam returns nothing\n";
+  } else {
+    const mapping::DepthCameraOptions& c = s.camera;
+    out << "  kind: depth_camera  # looks along the drone's heading\n"
+        << "  rows: " << c.rows << "\n"
+        << "  cols: " << c.cols << "\n"
+        << "  vertical_fov: " << YamlReal(c.vertical_fov) << "  # radians\n"
+        << "  horizontal_fov: " << YamlReal(c.horizontal_fov) << "  # radians\n"
+        << "  pitch: " << YamlReal(c.pitch)
+        << "  # radians, positive looks down\n"
+        << "  max_range: " << YamlReal(c.max_range) << "  # metres\n"
+        << "  mount_height: " << YamlReal(c.mount_height)
+        << "  # metres above the drone's centre\n"
+        << "  range_noise_sd: " << YamlReal(c.range_noise_sd) << "  # metres\n"
+        << "  dropout: " << YamlReal(c.dropout)
+        << "  # probability a beam returns nothing\n";
+  }
+  out << "  scan_spacing: " << YamlReal(s.scan_spacing)
       << "  # metres flown between scans\n"
       << "start: " << core::CellText(s.start) << "\n"
       << "goal: " << core::CellText(s.goal) << "\n";

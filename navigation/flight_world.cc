@@ -120,6 +120,8 @@ FlightWorld::FlightWorld(const FlightScenario& scenario, uint64_t seed)
   motion_resolution_ = planning::AutomaticMotionResolution(
       scenario_.voxel_size, scenario_.drone_radius);
   position_ = Centre(scenario_.start);
+  const Eigen::Vector3d to_goal = Centre(scenario_.goal) - position_;
+  heading_ = std::atan2(to_goal.y(), to_goal.x());
 }
 
 FlightWorld::FlightWorld(const FlightWorld& other)
@@ -136,6 +138,7 @@ FlightWorld::FlightWorld(const FlightWorld& other)
           std::make_unique<mapping::GridAbstraction3d>(*other.abstraction_)),
       motion_resolution_(other.motion_resolution_),
       position_(other.position_),
+      heading_(other.heading_),
       time_(other.time_),
       odometer_(other.odometer_),
       goal_(other.goal_),
@@ -162,25 +165,11 @@ std::optional<mapping::OmEvent3d> FlightWorld::Scan() {
   mapping::Scan scan;
   {
     ScopedTimer timer(timings_.sensing_ms);
-    const mapping::Pose2 pose{position_.x(), position_.y(), 0.0};
-    // As NavWorld's: the truth's ranges from a place are kept until the
-    // truth changes (learners hover at cube centres, again and again); the
-    // noise is drawn anew.
-    const long beams =
-        static_cast<long>(scenario_.lidar.rings) * scenario_.lidar.beams;
-    const long places = static_cast<long>(true_ranges_.size()) + 1;
-    if (places * beams > NavWorld::kMaxKeptBeams ||
-        places > NavWorld::kMaxKeptPlaces) {
-      true_ranges_.clear();
-    }
-    auto [kept, is_new] =
-        true_ranges_.try_emplace({position_.x(), position_.y(), position_.z()});
-    if (is_new) {
-      kept->second = mapping::Lidar3dTrueRanges(truth_, pose, position_.z(),
-                                                scenario_.lidar);
-    }
-    scan = mapping::Lidar3dScanFromRanges(kept->second, pose, position_.z(),
-                                          scenario_.lidar, rng_);
+    scan = scenario_.sensor == FlightScenario::Sensor::kDepthCamera
+               ? mapping::ScanDepthCamera(
+                     truth_, {position_.x(), position_.y(), heading_},
+                     position_.z(), scenario_.camera, rng_)
+               : LidarSweep();
   }
   ScopedTimer timer(timings_.mapping_ms);
   const mapping::VoxelChanges changes = belief_.Insert(scan);
@@ -189,6 +178,29 @@ std::optional<mapping::OmEvent3d> FlightWorld::Scan() {
   }
   return detector_.Observe(belief_, changes, time_);
 }
+
+mapping::Scan FlightWorld::LidarSweep() {
+  const mapping::Pose2 pose{position_.x(), position_.y(), 0.0};
+  // As NavWorld's: the truth's ranges from a place are kept until the truth
+  // changes (learners hover at cube centres, again and again); the noise is
+  // drawn anew.
+  const long beams =
+      static_cast<long>(scenario_.lidar.rings) * scenario_.lidar.beams;
+  const long places = static_cast<long>(true_ranges_.size()) + 1;
+  if (places * beams > NavWorld::kMaxKeptBeams ||
+      places > NavWorld::kMaxKeptPlaces) {
+    true_ranges_.clear();
+  }
+  auto [kept, is_new] =
+      true_ranges_.try_emplace({position_.x(), position_.y(), position_.z()});
+  if (is_new) {
+    kept->second = mapping::Lidar3dTrueRanges(truth_, pose, position_.z(),
+                                              scenario_.lidar);
+  }
+  return mapping::Lidar3dScanFromRanges(kept->second, pose, position_.z(),
+                                        scenario_.lidar, rng_);
+}
+
 
 bool FlightWorld::FeasibleOnBelief(const Eigen::Vector3d& from,
                                    const Eigen::Vector3d& to) const {
@@ -223,6 +235,9 @@ FlightMoveResult FlightWorld::MoveTo(const Eigen::Vector3d& target) {
     return result;
   }
   const Eigen::Vector3d from = position_;
+  if ((target - from).head<2>().norm() > 1e-9) {
+    heading_ = std::atan2(target.y() - from.y(), target.x() - from.x());
+  }
   const int steps = std::max(
       1,
       static_cast<int>(std::ceil((target - from).norm() / motion_resolution_)));

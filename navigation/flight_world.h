@@ -1,6 +1,7 @@
 // The simulated drone in its volume (issue 20), the 3D counterpart of
 // NavWorld (navigation/nav_world.h): the ground truth it never reads (trunks,
-// boxes, a scanned octree, the floor), its 3D lidar, the OctoMap belief with
+// boxes, a scanned octree, the floor), its 3D lidar or depth camera, the
+// OctoMap belief with
 // 3D change detection, the cubes of the abstraction over the belief, and the
 // FCL sphere checker that plans against the belief. Flights are straight:
 // checked on the belief first, then flown against the ground truth, where a
@@ -66,7 +67,7 @@ class FlightWorld {
   double odometer() const { return odometer_; }  // metres flown so far
   void Teleport(const Eigen::Vector3d& p) { position_ = p; }
 
-  // One lidar sweep from where the drone hovers, into the belief; the
+  // One sweep of the sensor from where the drone hovers, into the belief; the
   // abstraction and the change detector see its changes.
   std::optional<mapping::OmEvent3d> Scan();
   // Flies straight to `target`, scanning every `scan_spacing` metres and on
@@ -114,6 +115,8 @@ class FlightWorld {
  private:
   FlightWorld(const FlightWorld& other);  // for Fork
   void MakeChecker();
+  // The lidar's sweep from where the drone hovers.
+  mapping::Scan LidarSweep();
 
   FlightScenario scenario_;
   core::Rng rng_;
@@ -131,6 +134,7 @@ class FlightWorld {
   std::unique_ptr<planning::StateValidityChecker3d> checker_;
   double motion_resolution_ = 0.1;
   Eigen::Vector3d position_ = Eigen::Vector3d::Zero();
+  double heading_ = 0;  // radians: where a depth camera looks
   double time_ = 0;
   double odometer_ = 0;
   core::Cell3 goal_;

@@ -100,6 +100,9 @@ TEST(FormatFlightScenario, ReadsBackToTheSameScenario) {
   hall.events.push_back(gone);
   hall.events.push_back(goal);
   scenarios.push_back(hall);
+  hall.sensor = FlightScenario::Sensor::kDepthCamera;
+  hall.camera.pitch = 0.25;
+  scenarios.push_back(hall);
   for (const FlightScenario& s : scenarios) {
     SCOPED_TRACE(s.name);
     const std::string text = FormatFlightScenario(s);
@@ -162,6 +165,52 @@ TEST(FlightWorld, FliesScansAndCountsACollisionWithAnUnseenWall) {
   EXPECT_LT(world.position().x(), 2.05 - s.drone_radius + 1e-9);
   EXPECT_GT(world.position().x(), 1.5);
   EXPECT_NEAR(world.odometer(), world.position().x() - 0.5, 1e-9);
+}
+
+// A depth camera looks along the drone's heading: towards the goal at
+// first, then the way the drone last flew.
+TEST(FlightWorld, ADepthCameraSeesAlongTheHeading) {
+  FlightScenario s = Hall();
+  s.events.clear();
+  s.sensor = FlightScenario::Sensor::kDepthCamera;
+  s.camera.mount_height = 0.0;
+  s.start = {1, 1, 2};
+  s.goal = {1, 1, 5};
+  FlightWorld world(s, 1);
+  const auto seen = [&](double x0, double x1) {
+    return world.belief().CountVoxels({x0, 0.2, 0.2}, {x1, 2.8, 2.8}).free;
+  };
+  world.Scan();
+  EXPECT_GT(seen(3.5, 5.5), 0);           // ahead, towards the goal
+  EXPECT_EQ(seen(0.2, 1.5), 0);           // behind
+  world.MoveTo(world.Centre({1, 1, 1}));  // back, along -x
+  EXPECT_GT(seen(0.2, 1.0), 0);
+}
+
+TEST(FlightScenarioFile, ADepthCameraTakesItsOwnKeys) {
+  const std::string head =
+      "volume:\n  cubes: [3, 3, 3]\nstart: [0, 0, 0]\ngoal: [0, 0, 2]\n";
+  const FlightScenario camera = ParseFlightScenario(
+      head + "sensor:\n  kind: depth_camera\n  cols: 64\n  rows: 48\n",
+      "f.yaml");
+  EXPECT_EQ(camera.sensor, FlightScenario::Sensor::kDepthCamera);
+  EXPECT_EQ(camera.camera.cols, 64);
+  EXPECT_EQ(camera.camera.mount_height, 0.0);
+  EXPECT_EQ(ParseFlightScenario(head, "f.yaml").sensor,
+            FlightScenario::Sensor::kLidar);
+  const auto message = [&](const std::string& sensor) {
+    try {
+      ParseFlightScenario(head + sensor, "f.yaml");
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_THAT(message("sensor:\n  kind: depth_camera\n  rings: 8\n"),
+              HasSubstr("f.yaml:7: unknown key 'sensor.rings'"));
+  EXPECT_THAT(message("sensor:\n  kind: sonar\n"),
+              HasSubstr("f.yaml:6: key 'sensor.kind' has the value 'sonar'; "
+                        "expected lidar or depth_camera"));
 }
 
 TEST(FlightEdges, AThinPoleBetweenTwoFreeCubesCutsTheFlightBetweenThem) {
@@ -368,6 +417,22 @@ TEST(RunFlight, ThePlannerTheLearnerAndTheHybridRecoverOverTheWall) {
     double top = 0;
     for (const Eigen::Vector3d& p : c.route_after) top = std::max(top, p.z());
     EXPECT_GT(top, 2.0 + 0.25 - 1e-9);
+  }
+}
+
+// With a depth camera instead of the lidar (it sees less at a time: the
+// wall only once the drone faces it), every controller still recovers.
+TEST(RunFlight, EveryControllerRecoversWithADepthCamera) {
+  FlightOptions options = HallOptions();
+  options.scenario.sensor = FlightScenario::Sensor::kDepthCamera;
+  options.scenario.camera.mount_height = 0.0;
+  options.scenario.camera.horizontal_fov = 1.6;
+  options.scenario.camera.vertical_fov = 1.6;
+  const FlightResult r = RunFlight(options, {}, 2);
+  for (const FlightControllerResult& c : r.controllers) {
+    SCOPED_TRACE(c.controller.name);
+    EXPECT_TRUE(c.recovered);
+    EXPECT_GE(c.detections, 1);
   }
 }
 
