@@ -47,6 +47,9 @@ std::string WorldText(const FlightScenario& s) {
         core::Fixed(s.forest.density, 2) + " per square metre (seed " +
         std::to_string(s.forest_seed) + ")");
   }
+  if (!s.cylinders.empty()) {
+    add(std::to_string(s.cylinders.size()) + " cylinders");
+  }
   if (!s.boxes.empty()) add(std::to_string(s.boxes.size()) + " boxes");
   if (!s.octree.empty()) add("the octree " + s.octree);
   return text.empty() ? "an empty volume" : text;

@@ -11,7 +11,7 @@ namespace {
 
 constexpr const char* kBuiltinPrefix = "builtin:";
 // The most trunks a forest may hold (drone-forest has 45), and the most
-// voxels they may fill (drone-forest's fill about 60,000).
+// voxels trunks and cylinders may fill (drone-forest's fill about 60,000).
 constexpr long kMaxTrunks = 100000;
 constexpr double kMaxTrunkVoxels = 2e7;
 // The belief's finest voxel, and the most voxels along a cube's edge.
@@ -177,11 +177,36 @@ void FlightScenario::Validate() const {
          " voxels from the origin; expected fewer than 32000 (OctoMap's keys): "
          "a larger voxel_size or a smaller volume");
   }
-  if (forest_trunks) {
-    // The truth's trunks are drawn at kTruthResolution (flight_world.cc).
+  // The voxels of 0.1 m that trunks and cylinders fill, at most.
+  double drawn_voxels = 0;
+  if (forest_trunks || !cylinders.empty()) {
+    // Drawn at kTruthResolution (flight_world.cc).
     if (!(VolumeReach(frame) / 0.1 < 32000)) {
-      fail("a forest's volume must lie within 3200 m of the origin");
+      fail(
+          "a volume with trunks or cylinders must lie within 3200 m of the "
+          "origin");
     }
+  }
+  const Eigen::Vector3d top =
+      frame.origin +
+      Eigen::Vector3d(frame.cols, frame.rows, frame.layers) * frame.cell_size;
+  for (size_t i = 0; i < cylinders.size(); ++i) {
+    const mapping::Cylinder& c = cylinders[i];
+    const std::string which = "volume.cylinders[" + std::to_string(i) + "]";
+    const bool inside =
+        c.radius > 0 && c.z_min >= 0 && c.z_min < c.z_max &&
+        c.z_max <= top.z() + 1e-9 &&
+        (c.centre.array() - c.radius >= frame.origin.head<2>().array() - 1e-9)
+            .all() &&
+        (c.centre.array() + c.radius <= top.head<2>().array() + 1e-9).all();
+    if (!inside) {
+      fail(which +
+           ": expected a radius > 0 and 0 <= z_min < z_max, the cylinder "
+           "within the volume (between the floor and its top)");
+    }
+    drawn_voxels += M_PI * c.radius * c.radius * (c.z_max - c.z_min) / 1e-3;
+  }
+  if (forest_trunks) {
     const Eigen::Vector2d lo = frame.origin.head<2>();
     const Eigen::Vector2d hi =
         lo + Eigen::Vector2d(frame.cols, frame.rows) * frame.cell_size;
@@ -194,14 +219,13 @@ void FlightScenario::Validate() const {
       fail("the forest would hold " + std::to_string(std::lround(trunks)) +
            " trunks; expected at most " + std::to_string(kMaxTrunks));
     }
-    // The trunks' voxels at the truth's 0.1 m, at most.
-    const double voxels = trunks * M_PI * forest.max_radius *
-                          forest.max_radius * forest.height / 1e-3;
-    if (!(voxels <= kMaxTrunkVoxels)) {
-      fail("the forest's trunks would fill " + std::to_string(voxels) +
-           " voxels of 0.1 m; expected at most " +
-           std::to_string(kMaxTrunkVoxels));
-    }
+    drawn_voxels += trunks * M_PI * forest.max_radius * forest.max_radius *
+                    forest.height / 1e-3;
+  }
+  if (!(drawn_voxels <= kMaxTrunkVoxels)) {
+    fail("the trunks and cylinders would fill " + std::to_string(drawn_voxels) +
+         " voxels of 0.1 m; expected at most " +
+         std::to_string(kMaxTrunkVoxels));
   }
   // Checked here, not when a world is first built minutes into a sweep.
   if (!octree.empty() && !std::filesystem::is_regular_file(octree)) {

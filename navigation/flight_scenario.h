@@ -44,10 +44,13 @@ struct FlightScenario {
   double voxel_size = 0.2;  // the belief's resolution, metres
 
   // The world: vertical trunks (a forest, when `forest_trunks` is set),
-  // boxes, and static geometry from an octree file, over the floor.
+  // vertical cylinders at any height (poles, pipes, lamps), boxes, and
+  // static geometry from an octree file, over the floor. Trunks and
+  // cylinders are drawn into the truth's octree (0.1 m, or the file's).
   bool forest_trunks = false;
   mapping::ForestOptions forest;
   uint64_t forest_seed = 1;
+  std::vector<mapping::Cylinder> cylinders;
   std::vector<mapping::Box> boxes;
   std::string octree;  // a .bt/.ot file; empty for none
 

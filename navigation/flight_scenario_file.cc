@@ -67,6 +67,29 @@ mapping::Box BoxOf(const YAML::Node& node, const std::string& source,
   return box;
 }
 
+// {centre: [x, y], radius: r, z: [z_min, z_max]}: a vertical cylinder.
+mapping::Cylinder CylinderOf(const YAML::Node& node,
+                             const std::string& source) {
+  const std::string key = "volume.cylinders[]";
+  mapping::Cylinder c;
+  core::Section(node, source, key)
+      .Require({"centre", "radius", "z"})
+      .Custom("centre",
+              [&](const YAML::Node& p) {
+                c.centre = FloorPointOf(p, source, key + ".centre");
+              })
+      .Field("radius", c.radius)
+      .Custom("z",
+              [&](const YAML::Node& z) {
+                const Eigen::Vector2d band =
+                    FloorPointOf(z, source, key + ".z");
+                c.z_min = band.x();
+                c.z_max = band.y();
+              })
+      .Apply();
+  return c;
+}
+
 void ReadVolume(const YAML::Node& node, const std::string& source,
                 FlightScenario& s) {
   core::Section(node, source, "volume")
@@ -130,6 +153,16 @@ void ReadVolume(const YAML::Node& node, const std::string& source,
                               }
                             })
                     .Apply();
+              })
+      .Custom("cylinders",
+              [&](const YAML::Node& list) {
+                VOLOHM_THROW_UNLESS(list.IsSequence(),
+                                    core::Where(source, list)
+                                        << ": key 'volume.cylinders' expects "
+                                           "a list of {centre, radius, z}");
+                for (const YAML::Node& item : list) {
+                  s.cylinders.push_back(CylinderOf(item, source));
+                }
               })
       .Custom("boxes",
               [&](const YAML::Node& list) {

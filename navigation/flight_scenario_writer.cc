@@ -69,6 +69,16 @@ std::string FormatFlightScenario(const FlightScenario& s) {
       }
     }
   }
+  if (s.cylinders.empty()) {
+    out << "  cylinders: []\n";
+  } else {
+    out << "  cylinders:  # vertical, from z[0] to z[1]\n";
+    for (const mapping::Cylinder& c : s.cylinders) {
+      out << "    - {centre: " << FloorPointText(c.centre)
+          << ", radius: " << YamlReal(c.radius) << ", z: [" << YamlReal(c.z_min)
+          << ", " << YamlReal(c.z_max) << "]}\n";
+    }
+  }
   if (s.boxes.empty()) {
     out << "  boxes: []\n";
   } else {

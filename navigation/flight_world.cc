@@ -18,13 +18,15 @@ namespace {
 using internal::ScopedTimer;
 
 // The truth's static geometry is ten times finer than a metre-cube belief
-// needs; trunks are drawn into it once per process for each scenario and
-// forest seed, and shared by every world built from them.
+// needs; trunks and cylinders are drawn into it once per process for each
+// scenario and forest seed, and shared by every world built from them.
 constexpr double kTruthResolution = 0.1;
 
 std::shared_ptr<const mapping::WorldModel> StaticGeometry(
     const FlightScenario& s) {
-  if (!s.forest_trunks && s.octree.empty()) return nullptr;
+  if (!s.forest_trunks && s.cylinders.empty() && s.octree.empty()) {
+    return nullptr;
+  }
   // Every input of the geometry, so that two scenarios share it only when it
   // is the same.
   std::ostringstream key;
@@ -35,6 +37,10 @@ std::shared_ptr<const mapping::WorldModel> StaticGeometry(
       << s.forest.min_radius << "#" << s.forest.max_radius;
   for (const mapping::Clearing& c : s.forest.clearings) {
     key << "#" << c.centre.transpose() << "," << c.radius;
+  }
+  for (const mapping::Cylinder& c : s.cylinders) {
+    key << "#c" << c.centre.transpose() << "," << c.radius << "," << c.z_min
+        << "," << c.z_max;
   }
   static std::mutex mutex;
   static std::map<std::string, std::weak_ptr<const mapping::WorldModel>> cache;
@@ -60,6 +66,7 @@ std::shared_ptr<const mapping::WorldModel> StaticGeometry(
     octree.FillCylinders(mapping::ForestTrunks(s.forest, rng),
                          mapping::WorldModel::Fill::kOccupied);
   }
+  octree.FillCylinders(s.cylinders, mapping::WorldModel::Fill::kOccupied);
   octree.IndexOccupiedVoxels();  // the lidar's rays read bits
   auto built = std::make_shared<const mapping::WorldModel>(std::move(octree));
   cache[key.str()] = built;
@@ -200,7 +207,6 @@ mapping::Scan FlightWorld::LidarSweep() {
   return mapping::Lidar3dScanFromRanges(kept->second, pose, position_.z(),
                                         scenario_.lidar, rng_);
 }
-
 
 bool FlightWorld::FeasibleOnBelief(const Eigen::Vector3d& from,
                                    const Eigen::Vector3d& to) const {

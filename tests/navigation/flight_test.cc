@@ -235,6 +235,51 @@ TEST(FlightEdges, AThinPoleBetweenTwoFreeCubesCutsTheFlightBetweenThem) {
   EXPECT_EQ(edges.FewestSubgoals(s.start, s.goal), 5);
 }
 
+// A cylinder of a file, hanging in mid-air between two cubes of the upper
+// layer, cuts the flight between them there and not below it.
+TEST(FlightEdges, ACylinderAtAHeightCutsOnlyTheFlightsAtThatHeight) {
+  const std::string text =
+      "volume:\n  cubes: [3, 3, 6]\n  cylinders:\n    - {centre: [2, 1.5], "
+      "radius: 0.1, z: [1.6, 2.9]}\nstart: [2, 1, 0]\ngoal: [2, 1, 5]\n"
+      "events: []\n";
+  const FlightScenario s = ParseFlightScenario(text, "pole.yaml");
+  ASSERT_EQ(s.cylinders.size(), 1u);
+  EXPECT_EQ(s.cylinders[0].z_min, 1.6);
+  const FlightWorld world(s, 1);
+  const FlightEdges edges(world);
+  const auto clear = [&](core::Cell3 a, core::Cell3 b) {
+    const std::vector<core::Move3>& moves = core::Moves3(true);
+    for (int m = 0; m < static_cast<int>(moves.size()); ++m) {
+      if (moves[m].From(a) == b) {
+        return edges.Clear(edges.blocked().Index(a), m);
+      }
+    }
+    return false;
+  };
+  EXPECT_FALSE(clear({2, 1, 1}, {2, 1, 2}));  // at 2.5 m: through the pole
+  EXPECT_TRUE(clear({0, 1, 1}, {0, 1, 2}));   // at 0.5 m: under it
+  const std::string printed = FormatFlightScenario(s);
+  EXPECT_THAT(printed, HasSubstr("- {centre: [2, 1.5], radius: 0.1, z: [1.6, "
+                                 "2.9]}"));
+  EXPECT_EQ(FormatFlightScenario(ParseFlightScenario(printed, "p.yaml")),
+            printed);
+  // Outside the volume, or upside down: refused by index.
+  for (const char* bad : {"{centre: [5.95, 1], radius: 0.1, z: [0, 1]}",
+                          "{centre: [2, 1], radius: 0.1, z: [1, 0.5]}",
+                          "{centre: [2, 1], radius: 0, z: [0, 1]}"}) {
+    try {
+      ParseFlightScenario("volume:\n  cubes: [3, 3, 6]\n  cylinders: [" +
+                              std::string(bad) +
+                              "]\nstart: [0, 0, 0]\ngoal: [0, 0, 1]\n",
+                          "bad.yaml");
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const core::InputError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("volume.cylinders[0]: expected a radius "
+                                      "> 0 and 0 <= z_min < z_max"));
+    }
+  }
+}
+
 TEST(FlightEdges, TheWallKeepsTheSubgoalsAndLengthensTheFlight) {
   FlightWorld world(Hall(), 1);
   const FlightEdges before(world);
@@ -387,11 +432,12 @@ TEST(FlightScenarioFile, ErrorsNameTheLineTheKeyAndWhatWasExpected) {
                         "most 100000"));
   EXPECT_THAT(message(wide + "  forest: {min: [0, 0], max: [100, 100], height: "
                              "3000}\nstart: [0, 0, 0]\ngoal: [0, 0, 1]\n"),
-              HasSubstr("the forest's trunks would fill"));
-  EXPECT_THAT(message("volume:\n  origin: [0, 0, 0]\n  cubes: [3, 100, 100]\n"
-                      "  cube_size: 40\n  voxel_size: 2\n  forest: {}\n"
-                      "start: [0, 0, 0]\ngoal: [0, 0, 1]\n"),
-              HasSubstr("a forest's volume must lie within 3200 m"));
+              HasSubstr("the trunks and cylinders would fill"));
+  EXPECT_THAT(
+      message("volume:\n  origin: [0, 0, 0]\n  cubes: [3, 100, 100]\n"
+              "  cube_size: 40\n  voxel_size: 2\n  forest: {}\n"
+              "start: [0, 0, 0]\ngoal: [0, 0, 1]\n"),
+      HasSubstr("a volume with trunks or cylinders must lie within 3200 m"));
 }
 
 FlightOptions HallOptions() {
