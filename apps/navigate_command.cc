@@ -201,6 +201,7 @@ int RunNavigate(const NavigateFlags& flags) {
   }
   for (const NavigateRun& run : runs) {
     if (run.ground) navigation::RequireFeasible(run.ground->scenario);
+    if (run.flight) navigation::RequireFlyable(run.flight->scenario);
   }
   // Several scenarios write into --out's subdirectories, one per scenario
   // name; every one is claimed first.

@@ -48,35 +48,90 @@ int BeliefCode(mapping::CellState state) {
   }
 }
 
+// Flight: cubes are [layer, row, col], flat indices layer-major, as Grid3's.
+nlohmann::json CubeJson(core::Cell3 c) { return {c.layer, c.row, c.col}; }
+
+nlohmann::json PointJson(const Eigen::Vector3d& p) {
+  return {Rounded(p.x()), Rounded(p.y()), Rounded(p.z())};
+}
+
+nlohmann::json PointsJson(const std::vector<Eigen::Vector3d>& points) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Eigen::Vector3d& p : points) out.push_back(PointJson(p));
+  return out;
+}
+
+nlohmann::json FlatGrid(const core::Grid3<uint8_t>& grid) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int i = 0; i < grid.size(); ++i) out.push_back(grid[i] ? 1 : 0);
+  return out;
+}
+
 // Columns rather than rows of objects: a learner drives tens of thousands
-// of subgoals.
+// of subgoals. Positions are 2D on the ground, 3D in flight.
+template <typename Point>
+nlohmann::json TrajectoryJson(const std::vector<Point>& points) {
+  constexpr bool kFlight = decltype(Point::position)::RowsAtCompileTime == 3;
+  nlohmann::json out = {{"t", nlohmann::json::array()},
+                        {"x", nlohmann::json::array()},
+                        {"y", nlohmann::json::array()},
+                        {"e", nlohmann::json::array()}};
+  if (kFlight) out["z"] = nlohmann::json::array();
+  for (const Point& p : points) {
+    out["t"].push_back(Rounded(p.time));
+    out["x"].push_back(Rounded(p.position.x()));
+    out["y"].push_back(Rounded(p.position.y()));
+    if constexpr (kFlight) out["z"].push_back(Rounded(p.position.z()));
+    out["e"].push_back(p.episode);
+  }
+  return out;
+}
+
+nlohmann::json EpisodesJson(
+    const std::vector<navigation::NavEpisodeRecord>& records) {
+  nlohmann::json out = {{"t", nlohmann::json::array()},
+                        {"eps", nlohmann::json::array()},
+                        {"post", nlohmann::json::array()}};
+  for (const navigation::NavEpisodeRecord& e : records) {
+    out["t"].push_back(Rounded(e.sim_time));
+    out["eps"].push_back(Rounded(e.epsilon));
+    out["post"].push_back(e.post_event ? 1 : 0);
+  }
+  return out;
+}
+
+// The belief's log of cell (or cube) changes; `index` flattens a cell as
+// the page does.
+template <typename Change, typename Index>
+nlohmann::json BeliefJson(const std::vector<Change>& changes, Index index) {
+  nlohmann::json out = {{"t", nlohmann::json::array()},
+                        {"i", nlohmann::json::array()},
+                        {"s", nlohmann::json::array()}};
+  for (const Change& b : changes) {
+    out["t"].push_back(Rounded(b.time));
+    out["i"].push_back(index(b));
+    out["s"].push_back(BeliefCode(b.state));
+  }
+  return out;
+}
+
+// What every controller's entry holds, ground or flight.
+template <typename Result>
+nlohmann::json ControllerJson(const Result& c, nlohmann::json belief,
+                              nlohmann::json events) {
+  return {{"name", c.controller.name},
+          {"change_time", Rounded(c.change_time)},
+          {"recovered", c.recovered},
+          {"recovery_time", Rounded(c.recovery_time)},
+          {"trajectory", TrajectoryJson(c.trajectory)},
+          {"episodes", EpisodesJson(c.episodes)},
+          {"belief", std::move(belief)},
+          {"events", std::move(events)},
+          {"route_before", PointsJson(c.route_before)},
+          {"route_after", PointsJson(c.route_after)}};
+}
+
 nlohmann::json ControllerJson(const NavControllerResult& c, int cols) {
-  nlohmann::json trajectory = {{"t", nlohmann::json::array()},
-                               {"x", nlohmann::json::array()},
-                               {"y", nlohmann::json::array()},
-                               {"e", nlohmann::json::array()}};
-  for (const navigation::NavTrajectoryPoint& p : c.trajectory) {
-    trajectory["t"].push_back(Rounded(p.time));
-    trajectory["x"].push_back(Rounded(p.position.x()));
-    trajectory["y"].push_back(Rounded(p.position.y()));
-    trajectory["e"].push_back(p.episode);
-  }
-  nlohmann::json episodes = {{"t", nlohmann::json::array()},
-                             {"eps", nlohmann::json::array()},
-                             {"post", nlohmann::json::array()}};
-  for (const navigation::NavEpisodeRecord& e : c.episodes) {
-    episodes["t"].push_back(Rounded(e.sim_time));
-    episodes["eps"].push_back(Rounded(e.epsilon));
-    episodes["post"].push_back(e.post_event ? 1 : 0);
-  }
-  nlohmann::json belief = {{"t", nlohmann::json::array()},
-                           {"i", nlohmann::json::array()},
-                           {"s", nlohmann::json::array()}};
-  for (const navigation::BeliefCellChange& b : c.belief_changes) {
-    belief["t"].push_back(Rounded(b.time));
-    belief["i"].push_back(b.cell.row * cols + b.cell.col);
-    belief["s"].push_back(BeliefCode(b.state));
-  }
   nlohmann::json events = nlohmann::json::array();
   for (const navigation::NavEventRecord& e : c.events) {
     nlohmann::json cells = nlohmann::json::array();
@@ -86,16 +141,11 @@ nlohmann::json ControllerJson(const NavControllerResult& c, int cols) {
                       {"latency", Rounded(e.latency)},
                       {"cells", cells}});
   }
-  return {{"name", c.controller.name},
-          {"change_time", Rounded(c.change_time)},
-          {"recovered", c.recovered},
-          {"recovery_time", Rounded(c.recovery_time)},
-          {"trajectory", trajectory},
-          {"episodes", episodes},
-          {"belief", belief},
-          {"events", events},
-          {"route_before", PointsJson(c.route_before)},
-          {"route_after", PointsJson(c.route_after)}};
+  const auto index = [cols](const navigation::BeliefCellChange& b) {
+    return b.cell.row * cols + b.cell.col;
+  };
+  return ControllerJson(c, BeliefJson(c.belief_changes, index),
+                        std::move(events));
 }
 
 nlohmann::json ReplayJson(const NavResult& r) {
@@ -138,55 +188,8 @@ nlohmann::json ReplayJson(const NavResult& r) {
           {"controllers", controllers}};
 }
 
-// Flight: cubes are [layer, row, col], flat indices layer-major, as Grid3's.
-nlohmann::json CubeJson(core::Cell3 c) { return {c.layer, c.row, c.col}; }
-
-nlohmann::json PointJson(const Eigen::Vector3d& p) {
-  return {Rounded(p.x()), Rounded(p.y()), Rounded(p.z())};
-}
-
-nlohmann::json PointsJson(const std::vector<Eigen::Vector3d>& points) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const Eigen::Vector3d& p : points) out.push_back(PointJson(p));
-  return out;
-}
-
-nlohmann::json FlatGrid(const core::Grid3<uint8_t>& grid) {
-  nlohmann::json out = nlohmann::json::array();
-  for (int i = 0; i < grid.size(); ++i) out.push_back(grid[i] ? 1 : 0);
-  return out;
-}
-
 nlohmann::json ControllerJson(const navigation::FlightControllerResult& c,
                               const core::Grid3<uint8_t>& frame) {
-  nlohmann::json trajectory = {{"t", nlohmann::json::array()},
-                               {"x", nlohmann::json::array()},
-                               {"y", nlohmann::json::array()},
-                               {"z", nlohmann::json::array()},
-                               {"e", nlohmann::json::array()}};
-  for (const navigation::FlightTrajectoryPoint& p : c.trajectory) {
-    trajectory["t"].push_back(Rounded(p.time));
-    trajectory["x"].push_back(Rounded(p.position.x()));
-    trajectory["y"].push_back(Rounded(p.position.y()));
-    trajectory["z"].push_back(Rounded(p.position.z()));
-    trajectory["e"].push_back(p.episode);
-  }
-  nlohmann::json episodes = {{"t", nlohmann::json::array()},
-                             {"eps", nlohmann::json::array()},
-                             {"post", nlohmann::json::array()}};
-  for (const navigation::NavEpisodeRecord& e : c.episodes) {
-    episodes["t"].push_back(Rounded(e.sim_time));
-    episodes["eps"].push_back(Rounded(e.epsilon));
-    episodes["post"].push_back(e.post_event ? 1 : 0);
-  }
-  nlohmann::json belief = {{"t", nlohmann::json::array()},
-                           {"i", nlohmann::json::array()},
-                           {"s", nlohmann::json::array()}};
-  for (const navigation::BeliefCubeChange& b : c.belief_changes) {
-    belief["t"].push_back(Rounded(b.time));
-    belief["i"].push_back(frame.Index(b.cube));
-    belief["s"].push_back(BeliefCode(b.state));
-  }
   nlohmann::json events = nlohmann::json::array();
   for (const navigation::FlightEventRecord& e : c.events) {
     nlohmann::json cubes = nlohmann::json::array();
@@ -197,16 +200,11 @@ nlohmann::json ControllerJson(const navigation::FlightControllerResult& c,
          {"latency", e.detection ? Rounded(e.time - c.change_time) : nullptr},
          {"cells", cubes}});
   }
-  return {{"name", c.controller.name},
-          {"change_time", Rounded(c.change_time)},
-          {"recovered", c.recovered},
-          {"recovery_time", Rounded(c.recovery_time)},
-          {"trajectory", trajectory},
-          {"episodes", episodes},
-          {"belief", belief},
-          {"events", events},
-          {"route_before", PointsJson(c.route_before)},
-          {"route_after", PointsJson(c.route_after)}};
+  const auto index = [&frame](const navigation::BeliefCubeChange& b) {
+    return frame.Index(b.cube);
+  };
+  return ControllerJson(c, BeliefJson(c.belief_changes, index),
+                        std::move(events));
 }
 
 nlohmann::json ReplayJson(const navigation::FlightResult& r) {

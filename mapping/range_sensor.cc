@@ -129,6 +129,10 @@ void DepthCameraOptions::Validate() const {
                       "depth fields of view "
                           << vertical_fov << " x " << horizontal_fov
                           << " are invalid; expected (0, pi) radians");
+  VOLOHM_THROW_UNLESS(std::abs(pitch) <= M_PI / 2,
+                      "depth.pitch = " << pitch
+                                       << " is invalid; expected radians in "
+                                          "[-pi/2, pi/2]");
   ValidateCommon("depth", max_range, range_noise_sd, dropout);
 }
 

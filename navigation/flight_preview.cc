@@ -7,16 +7,10 @@
 
 #include "core/text_table.h"
 #include "navigation/flight_controllers.h"
-#include "navigation/internal/controller_support.h"
+#include "navigation/internal/preview_text.h"
 
 namespace volohm::navigation {
 namespace {
-
-double MillisecondsOf(const std::function<void()>& f, int times) {
-  const double start = internal::Now();
-  for (int i = 0; i < times; ++i) f();
-  return (internal::Now() - start) / times;
-}
 
 int CountBlocked(const core::Grid3<uint8_t>& cubes) {
   int n = 0;
@@ -110,11 +104,12 @@ FlightPreview PreviewFlight(const FlightScenario& scenario, int episodes,
     const core::Cell3 n = m.From(scenario.start);
     if (!blocked.Contains(n) || blocked.at(n)) continue;
     const Eigen::Vector3d b = world.Centre(n);
-    p.motion_ms = MillisecondsOf(
-        [&] { world.MoveTo(world.position() == a ? b : a); }, samples);
+    int k = 0;
+    p.motion_ms = internal::MillisecondsOf(
+        [&] { world.MoveTo(k++ % 2 == 0 ? b : a); }, samples);
     break;
   }
-  p.scan_ms = MillisecondsOf([&] { world.Scan(); }, samples);
+  p.scan_ms = internal::MillisecondsOf([&] { world.Scan(); }, samples);
   if (p.motion_ms == 0) p.motion_ms = p.scan_ms;
   p.max_learner_decisions =
       static_cast<long>(scenario.timing.max_episodes + p.episodes) *
@@ -141,10 +136,7 @@ std::string FormatFlightPreview(const FlightPreview& p) {
       << "task: start " << core::CellText(s.start) << ", goal "
       << core::CellText(s.goal) << ", " << (s.diagonal ? 26 : 6)
       << " neighbours per subgoal\n"
-      << "events (all at once: learners after mastery, within "
-      << s.timing.min_episodes << "-" << s.timing.max_episodes
-      << " episodes; the planner after "
-      << core::Fixed(100 * s.timing.route_fraction, 0) << "% of its route):";
+      << internal::EventTimingText(s.timing);
   if (s.events.empty()) out << " none";
   out << "\n";
   for (const FlightEvent& e : s.events) {
@@ -166,13 +158,9 @@ std::string FormatFlightPreview(const FlightPreview& p) {
                    p.length_before)
       << RouteLine("after the events", p.blocked_after, p.subgoals_after,
                    p.length_after)
-      << "cost, measured here: a scan " << core::Fixed(p.scan_ms, 2)
-      << " ms, a subgoal's flight " << core::Fixed(p.motion_ms, 2)
-      << " ms; each learner at most " << p.max_learner_decisions
-      << " subgoals (" << s.timing.max_episodes << " pre-event and "
-      << p.episodes << " post-event episodes of " << s.max_steps
-      << "), so at most " << core::Fixed(p.max_learner_seconds(), 1)
-      << " s; mastery ends both phases early\n";
+      << internal::CostText(p.scan_ms, p.motion_ms, "flight",
+                            p.max_learner_decisions, s.timing.max_episodes,
+                            p.episodes, s.max_steps);
   return out.str();
 }
 

@@ -11,9 +11,9 @@ namespace {
 
 constexpr const char* kBuiltinPrefix = "builtin:";
 // The most trunks a forest may hold (drone-forest has 45), and the most
-// voxels trunks and cylinders may fill (drone-forest's fill about 60,000).
+// cylinders a volume may hold.
 constexpr long kMaxTrunks = 100000;
-constexpr double kMaxTrunkVoxels = 2e7;
+constexpr long kMaxCylinders = 100000;
 // The belief's finest voxel, and the most voxels along a cube's edge.
 constexpr double kMinVoxel = 0.01;
 constexpr int kMaxVoxelsPerCube = 20;
@@ -177,8 +177,10 @@ void FlightScenario::Validate() const {
          " voxels from the origin; expected fewer than 32000 (OctoMap's keys): "
          "a larger voxel_size or a smaller volume");
   }
-  // The voxels of 0.1 m that trunks and cylinders fill, at most.
-  double drawn_voxels = 0;
+  if (static_cast<long>(cylinders.size()) > kMaxCylinders) {
+    fail("the volume holds " + std::to_string(cylinders.size()) +
+         " cylinders; expected at most " + std::to_string(kMaxCylinders));
+  }
   if (forest_trunks || !cylinders.empty()) {
     // Drawn at kTruthResolution (flight_world.cc).
     if (!(VolumeReach(frame) / 0.1 < 32000)) {
@@ -204,7 +206,6 @@ void FlightScenario::Validate() const {
            ": expected a radius > 0 and 0 <= z_min < z_max, the cylinder "
            "within the volume (between the floor and its top)");
     }
-    drawn_voxels += M_PI * c.radius * c.radius * (c.z_max - c.z_min) / 1e-3;
   }
   if (forest_trunks) {
     const Eigen::Vector2d lo = frame.origin.head<2>();
@@ -219,13 +220,14 @@ void FlightScenario::Validate() const {
       fail("the forest would hold " + std::to_string(std::lround(trunks)) +
            " trunks; expected at most " + std::to_string(kMaxTrunks));
     }
-    drawn_voxels += trunks * M_PI * forest.max_radius * forest.max_radius *
-                    forest.height / 1e-3;
   }
-  if (!(drawn_voxels <= kMaxTrunkVoxels)) {
-    fail("the trunks and cylinders would fill " + std::to_string(drawn_voxels) +
+  // At the truth's 0.1 m here; an octree file's own resolution is checked
+  // when it is read (flight_world.cc).
+  const double drawn = DrawnVoxels(*this, 0.1);
+  if (!(drawn <= kMaxDrawnVoxels)) {
+    fail("the trunks and cylinders would fill " + std::to_string(drawn) +
          " voxels of 0.1 m; expected at most " +
-         std::to_string(kMaxTrunkVoxels));
+         std::to_string(kMaxDrawnVoxels));
   }
   // Checked here, not when a world is first built minutes into a sweep.
   if (!octree.empty() && !std::filesystem::is_regular_file(octree)) {
@@ -271,6 +273,22 @@ const char* FlightEventKindName(FlightEvent::Kind kind) {
       return "move_goal";
   }
   return "?";
+}
+
+double DrawnVoxels(const FlightScenario& s, double resolution) {
+  const auto column = [resolution](double radius, double height) {
+    const double side = std::ceil(2 * radius / resolution) + 1;
+    return side * side * (std::ceil(height / resolution) + 1);
+  };
+  double voxels = 0;
+  for (const mapping::Cylinder& c : s.cylinders) {
+    voxels += column(c.radius, c.z_max - c.z_min);
+  }
+  if (s.forest_trunks) {
+    voxels += s.forest.density * (s.forest.max - s.forest.min).prod() *
+              column(s.forest.max_radius, s.forest.height);
+  }
+  return voxels;
 }
 
 double VolumeReach(const mapping::CellFrame3d& frame) {

@@ -34,6 +34,13 @@ const char* FlightEventKindName(FlightEvent::Kind kind);
 // moves are 208 bytes a cube, two tables per rule.
 inline constexpr long long kMaxFlightCubes = 1 << 20;
 
+// The depth camera's defaults on a drone: at its centre, as the lidar.
+inline mapping::DepthCameraOptions DroneCamera() {
+  mapping::DepthCameraOptions camera;
+  camera.mount_height = 0.0;
+  return camera;
+}
+
 struct FlightScenario {
   std::string name;
   std::string spec;         // builtin:NAME, or the file's path
@@ -63,7 +70,7 @@ struct FlightScenario {
   enum class Sensor { kLidar, kDepthCamera };
   Sensor sensor = Sensor::kLidar;
   mapping::Lidar3dOptions lidar;
-  mapping::DepthCameraOptions camera;
+  mapping::DepthCameraOptions camera = DroneCamera();
   double scan_spacing = 1.0;  // metres flown between scans (one on arrival)
 
   core::Cell3 start;
@@ -80,6 +87,12 @@ struct FlightScenario {
   // are free).
   void Validate() const;
 };
+
+// The most voxels trunks and cylinders may fill in the truth's octree, and
+// how many they fill at most at `resolution` (each as the square columns of
+// voxels around it: a thin cylinder still fills a column).
+inline constexpr double kMaxDrawnVoxels = 2e7;
+double DrawnVoxels(const FlightScenario& scenario, double resolution);
 
 // How far the volume may reach from the origin along an axis, metres: an
 // octree holding it needs fewer than 32000 voxels of that (its 16-bit keys).

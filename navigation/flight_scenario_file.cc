@@ -196,7 +196,6 @@ void ReadSensor(const YAML::Node& node, const std::string& source,
         .Field("dropout", s.lidar.dropout);
   } else if (kind == "depth_camera") {
     s.sensor = FlightScenario::Sensor::kDepthCamera;
-    s.camera.mount_height = 0.0;  // at the drone's centre, as the lidar's
     section.Field("rows", s.camera.rows)
         .Field("cols", s.camera.cols)
         .Field("vertical_fov", s.camera.vertical_fov)

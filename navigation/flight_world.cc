@@ -45,31 +45,43 @@ std::shared_ptr<const mapping::WorldModel> StaticGeometry(
   static std::mutex mutex;
   static std::map<std::string, std::weak_ptr<const mapping::WorldModel>> cache;
   std::lock_guard<std::mutex> lock(mutex);
-  if (auto shared = cache[key.str()].lock()) return shared;
-  mapping::WorldModel octree;
-  if (!s.octree.empty()) {
-    octree = mapping::WorldModel::Load(s.octree);
-    // The truth is asked about the whole volume, in the file's voxels.
-    VOLOHM_THROW_UNLESS(
-        VolumeReach(s.frame) / octree.resolution() < 32000,
-        "scenario '" << s.name << "': the volume reaches beyond the keys of "
-                     << s.octree << "'s " << octree.resolution()
-                     << " m voxels; expected within 32000 voxels of the "
-                        "origin");
-  } else {
-    mapping::WorldModelOptions options;
-    options.resolution = kTruthResolution;
-    octree = mapping::WorldModel(options);
+  std::shared_ptr<const mapping::WorldModel> built = cache[key.str()].lock();
+  if (!built) {
+    mapping::WorldModel octree;
+    if (!s.octree.empty()) {
+      octree = mapping::WorldModel::Load(s.octree);
+    } else {
+      mapping::WorldModelOptions options;
+      options.resolution = kTruthResolution;
+      octree = mapping::WorldModel(options);
+    }
+    const double drawn = DrawnVoxels(s, octree.resolution());
+    VOLOHM_THROW_UNLESS(drawn <= kMaxDrawnVoxels,
+                        "scenario '"
+                            << s.name
+                            << "': the trunks and cylinders would "
+                               "fill "
+                            << drawn << " voxels of " << octree.resolution()
+                            << " m; expected at most " << kMaxDrawnVoxels);
+    if (s.forest_trunks) {
+      core::Rng rng(s.forest_seed);
+      octree.FillCylinders(mapping::ForestTrunks(s.forest, rng),
+                           mapping::WorldModel::Fill::kOccupied);
+    }
+    octree.FillCylinders(s.cylinders, mapping::WorldModel::Fill::kOccupied);
+    octree.IndexOccupiedVoxels();  // the lidar's rays read bits
+    built = std::make_shared<const mapping::WorldModel>(std::move(octree));
+    cache[key.str()] = built;
   }
-  if (s.forest_trunks) {
-    core::Rng rng(s.forest_seed);
-    octree.FillCylinders(mapping::ForestTrunks(s.forest, rng),
-                         mapping::WorldModel::Fill::kOccupied);
-  }
-  octree.FillCylinders(s.cylinders, mapping::WorldModel::Fill::kOccupied);
-  octree.IndexOccupiedVoxels();  // the lidar's rays read bits
-  auto built = std::make_shared<const mapping::WorldModel>(std::move(octree));
-  cache[key.str()] = built;
+  // The truth is asked about the whole volume, in its voxels (a frame the
+  // cache's key does not hold).
+  VOLOHM_THROW_UNLESS(
+      VolumeReach(s.frame) / built->resolution() < 32000,
+      "scenario '" << s.name << "': the volume reaches beyond the keys of "
+                   << (s.octree.empty() ? "the truth" : s.octree) << "'s "
+                   << built->resolution()
+                   << " m voxels; expected within 32000 voxels of the "
+                      "origin");
   return built;
 }
 
@@ -126,9 +138,15 @@ FlightWorld::FlightWorld(const FlightScenario& scenario, uint64_t seed)
   MakeChecker();
   motion_resolution_ = planning::AutomaticMotionResolution(
       scenario_.voxel_size, scenario_.drone_radius);
-  position_ = Centre(scenario_.start);
-  const Eigen::Vector3d to_goal = Centre(scenario_.goal) - position_;
-  heading_ = std::atan2(to_goal.y(), to_goal.x());
+  Teleport(Centre(scenario_.start));
+}
+
+void FlightWorld::Teleport(const Eigen::Vector3d& p) {
+  position_ = p;
+  const Eigen::Vector3d to_goal = Centre(goal_) - p;
+  if (to_goal.head<2>().norm() > 1e-9) {
+    heading_ = std::atan2(to_goal.y(), to_goal.x());
+  }
 }
 
 FlightWorld::FlightWorld(const FlightWorld& other)

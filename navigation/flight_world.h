@@ -65,7 +65,8 @@ class FlightWorld {
   const Eigen::Vector3d& position() const { return position_; }
   double time() const { return time_; }          // simulated seconds
   double odometer() const { return odometer_; }  // metres flown so far
-  void Teleport(const Eigen::Vector3d& p) { position_ = p; }
+  // Puts the drone at `p`, facing the goal (an episode's or a trip's start).
+  void Teleport(const Eigen::Vector3d& p);
 
   // One sweep of the sensor from where the drone hovers, into the belief; the
   // abstraction and the change detector see its changes.

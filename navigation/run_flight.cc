@@ -35,6 +35,17 @@ long FlightOptions::ProgressUnits() const {
              scenario.timing.max_episodes;
 }
 
+void RequireFlyable(const FlightScenario& scenario) {
+  const FlightWorld world(scenario, 0);  // throws for a start or goal
+  VOLOHM_THROW_UNLESS(
+      FlightEdges(world).FewestSubgoals(scenario.start, scenario.goal) >= 0,
+      "scenario '" << scenario.name << "': no route of cubes leads from the "
+                   << "start " << core::CellText(scenario.start)
+                   << " to the goal " << core::CellText(scenario.goal)
+                   << " on the truth before any event; expected one "
+                      "(navigate --dry-run counts the blocked cubes)");
+}
+
 FlightResult RunFlight(const FlightOptions& options,
                        const std::function<void(long)>& progress, int threads) {
   options.Validate();

@@ -122,6 +122,12 @@ struct FlightResult {
   std::vector<FlightControllerResult> controllers;
 };
 
+// Throws InputError, naming the scenario, when its start or goal cube is not
+// free on the truth, or no route of cubes leads from one to the other before
+// the events: a run that could not succeed, refused before anything runs
+// (navigate, compare and tune; RequireFeasible's counterpart).
+void RequireFlyable(const FlightScenario& scenario);
+
 // As RunNavigation: progress in episodes, controllers on up to `threads`
 // threads with results that do not depend on it.
 FlightResult RunFlight(const FlightOptions& options,

@@ -6,17 +6,11 @@
 
 #include "core/check.h"
 #include "core/text_table.h"
-#include "navigation/internal/controller_support.h"
+#include "navigation/internal/preview_text.h"
 #include "navigation/nav_world.h"
 
 namespace volohm::navigation {
 namespace {
-
-double MillisecondsOf(const std::function<void()>& f, int times) {
-  const double start = internal::Now();
-  for (int i = 0; i < times; ++i) f();
-  return (internal::Now() - start) / times;
-}
 
 // As the learners' optimum (internal::OptimalLength), with the path.
 planning::GridPathResult ShortestRoute(const NavScenario& s,
@@ -131,10 +125,10 @@ ScenarioPreview PreviewScenario(const NavScenario& scenario, int episodes,
     const Eigen::Vector2d a = world.Centre(p.route_before.path[0]);
     const Eigen::Vector2d b = world.Centre(p.route_before.path[1]);
     int k = 0;
-    p.motion_ms =
-        MillisecondsOf([&] { world.MoveTo(k++ % 2 == 0 ? b : a); }, samples);
+    p.motion_ms = internal::MillisecondsOf(
+        [&] { world.MoveTo(k++ % 2 == 0 ? b : a); }, samples);
   }
-  p.scan_ms = MillisecondsOf([&] { world.Scan(); }, samples);
+  p.scan_ms = internal::MillisecondsOf([&] { world.Scan(); }, samples);
   if (p.motion_ms == 0) p.motion_ms = p.scan_ms;
   p.max_learner_decisions =
       static_cast<long>(scenario.timing.max_episodes + p.episodes) *
@@ -165,10 +159,7 @@ std::string FormatScenarioPreview(const ScenarioPreview& p) {
   out << "task: start " << core::CellText(s.start) << ", goal "
       << core::CellText(s.goal) << ", " << (s.eight_connected ? 8 : 4)
       << " neighbours per subgoal\n";
-  out << "events (all at once: learners after mastery, within "
-      << s.timing.min_episodes << "-" << s.timing.max_episodes
-      << " episodes; the planner after "
-      << core::Fixed(100 * s.timing.route_fraction, 0) << "% of its route):";
+  out << internal::EventTimingText(s.timing);
   if (s.events.empty()) out << " none";
   out << "\n";
   for (const NavEvent& e : s.events) {
@@ -192,13 +183,9 @@ std::string FormatScenarioPreview(const ScenarioPreview& p) {
     out << "(" << s.rows << " x " << s.cols
         << " cells: too large to draw here; navigate --out draws map.png)\n";
   }
-  out << "cost, measured here: a scan " << core::Fixed(p.scan_ms, 2)
-      << " ms, a subgoal's motion " << core::Fixed(p.motion_ms, 2)
-      << " ms; each learner at most " << p.max_learner_decisions
-      << " subgoals (" << s.timing.max_episodes << " pre-event and "
-      << p.episodes << " post-event episodes of " << s.max_steps
-      << "), so at most " << core::Fixed(p.max_learner_seconds(), 1)
-      << " s; mastery ends both phases early\n";
+  out << internal::CostText(p.scan_ms, p.motion_ms, "motion",
+                            p.max_learner_decisions, s.timing.max_episodes,
+                            p.episodes, s.max_steps);
   return out.str();
 }
 

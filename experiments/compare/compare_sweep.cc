@@ -120,7 +120,7 @@ Suite NavigationSuite(const SweepOptions& options,
       flight.scenario = *s.flight;
       flight.settings = options;
       flight.Validate();
-      navigation::FlightWorld(flight.scenario, 0);  // start and goal free
+      navigation::RequireFlyable(flight.scenario);
       continue;
     }
     options.Validate();

@@ -14,6 +14,7 @@
 #include "experiments/replicate/replicate_config.h"
 #include "navigation/navigation_config.h"
 #include "navigation/run_flight.h"
+#include "navigation/scenario_preview.h"
 
 namespace volohm::tune {
 namespace {
@@ -120,8 +121,10 @@ TuneTarget NavigationTarget(
       o.settings = base;
       o.settings.controllers = learner;
       o.Validate();
+      navigation::RequireFlyable(o.scenario);
     } else {
       s.scenario.Validate();
+      navigation::RequireFeasible(s.scenario);
     }
   }
   TuneTarget t;

@@ -79,6 +79,87 @@ TEST(FlightScenario, BuiltinsResolveAndOthersAreNamed) {
                core::InputError);
 }
 
+// Every field but the spec, one by one.
+void ExpectSameFlightScenario(const FlightScenario& a,
+                              const FlightScenario& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.description, b.description);
+  EXPECT_EQ(a.frame.origin, b.frame.origin);
+  EXPECT_EQ(a.frame.layers, b.frame.layers);
+  EXPECT_EQ(a.frame.rows, b.frame.rows);
+  EXPECT_EQ(a.frame.cols, b.frame.cols);
+  EXPECT_EQ(a.frame.cell_size, b.frame.cell_size);
+  EXPECT_EQ(a.voxel_size, b.voxel_size);
+  EXPECT_EQ(a.forest_trunks, b.forest_trunks);
+  if (a.forest_trunks) {
+    EXPECT_EQ(a.forest_seed, b.forest_seed);
+    EXPECT_EQ(a.forest.min, b.forest.min);
+    EXPECT_EQ(a.forest.max, b.forest.max);
+    EXPECT_EQ(a.forest.height, b.forest.height);
+    EXPECT_EQ(a.forest.density, b.forest.density);
+    EXPECT_EQ(a.forest.min_radius, b.forest.min_radius);
+    EXPECT_EQ(a.forest.max_radius, b.forest.max_radius);
+    ASSERT_EQ(a.forest.clearings.size(), b.forest.clearings.size());
+    for (size_t i = 0; i < a.forest.clearings.size(); ++i) {
+      EXPECT_EQ(a.forest.clearings[i].centre, b.forest.clearings[i].centre);
+      EXPECT_EQ(a.forest.clearings[i].radius, b.forest.clearings[i].radius);
+    }
+  }
+  ASSERT_EQ(a.cylinders.size(), b.cylinders.size());
+  for (size_t i = 0; i < a.cylinders.size(); ++i) {
+    EXPECT_EQ(a.cylinders[i].centre, b.cylinders[i].centre);
+    EXPECT_EQ(a.cylinders[i].radius, b.cylinders[i].radius);
+    EXPECT_EQ(a.cylinders[i].z_min, b.cylinders[i].z_min);
+    EXPECT_EQ(a.cylinders[i].z_max, b.cylinders[i].z_max);
+  }
+  ASSERT_EQ(a.boxes.size(), b.boxes.size());
+  for (size_t i = 0; i < a.boxes.size(); ++i) {
+    EXPECT_EQ(a.boxes[i].min, b.boxes[i].min);
+    EXPECT_EQ(a.boxes[i].max, b.boxes[i].max);
+  }
+  EXPECT_EQ(a.octree, b.octree);
+  EXPECT_EQ(a.drone_radius, b.drone_radius);
+  EXPECT_EQ(a.speed, b.speed);
+  EXPECT_EQ(a.sensor, b.sensor);
+  if (a.sensor == FlightScenario::Sensor::kLidar) {
+    EXPECT_EQ(a.lidar.rings, b.lidar.rings);
+    EXPECT_EQ(a.lidar.beams, b.lidar.beams);
+    EXPECT_EQ(a.lidar.vertical_fov, b.lidar.vertical_fov);
+    EXPECT_EQ(a.lidar.max_range, b.lidar.max_range);
+    EXPECT_EQ(a.lidar.mount_height, b.lidar.mount_height);
+    EXPECT_EQ(a.lidar.range_noise_sd, b.lidar.range_noise_sd);
+    EXPECT_EQ(a.lidar.dropout, b.lidar.dropout);
+  } else {
+    EXPECT_EQ(a.camera.rows, b.camera.rows);
+    EXPECT_EQ(a.camera.cols, b.camera.cols);
+    EXPECT_EQ(a.camera.vertical_fov, b.camera.vertical_fov);
+    EXPECT_EQ(a.camera.horizontal_fov, b.camera.horizontal_fov);
+    EXPECT_EQ(a.camera.pitch, b.camera.pitch);
+    EXPECT_EQ(a.camera.max_range, b.camera.max_range);
+    EXPECT_EQ(a.camera.mount_height, b.camera.mount_height);
+    EXPECT_EQ(a.camera.range_noise_sd, b.camera.range_noise_sd);
+    EXPECT_EQ(a.camera.dropout, b.camera.dropout);
+  }
+  EXPECT_EQ(a.scan_spacing, b.scan_spacing);
+  EXPECT_EQ(a.start, b.start);
+  EXPECT_EQ(a.goal, b.goal);
+  ASSERT_EQ(a.events.size(), b.events.size());
+  for (size_t i = 0; i < a.events.size(); ++i) {
+    EXPECT_EQ(a.events[i].kind, b.events[i].kind);
+    EXPECT_EQ(a.events[i].box.min, b.events[i].box.min);
+    EXPECT_EQ(a.events[i].box.max, b.events[i].box.max);
+    EXPECT_EQ(a.events[i].obstacle, b.events[i].obstacle);
+    EXPECT_EQ(a.events[i].goal, b.events[i].goal);
+  }
+  EXPECT_EQ(a.timing.min_episodes, b.timing.min_episodes);
+  EXPECT_EQ(a.timing.max_episodes, b.timing.max_episodes);
+  EXPECT_EQ(a.timing.mastery_streak, b.timing.mastery_streak);
+  EXPECT_EQ(a.timing.route_fraction, b.timing.route_fraction);
+  EXPECT_EQ(a.episodes, b.episodes);
+  EXPECT_EQ(a.max_steps, b.max_steps);
+  EXPECT_EQ(a.diagonal, b.diagonal);
+}
+
 // Every key is written, so a printed scenario that reads back prints the
 // same; the built-ins and the hall (boxes, a forest, an octree, events of
 // every kind between them) read back from anywhere.
@@ -102,6 +183,9 @@ TEST(FormatFlightScenario, ReadsBackToTheSameScenario) {
   scenarios.push_back(hall);
   hall.sensor = FlightScenario::Sensor::kDepthCamera;
   hall.camera.pitch = 0.25;
+  hall.camera.rows = 7;
+  hall.cylinders = {{{2.0, 1.5}, 0.1, 1.6, 2.9}};
+  hall.scan_spacing = 0.7;
   scenarios.push_back(hall);
   for (const FlightScenario& s : scenarios) {
     SCOPED_TRACE(s.name);
@@ -109,15 +193,7 @@ TEST(FormatFlightScenario, ReadsBackToTheSameScenario) {
     const FlightScenario read =
         ParseFlightScenario(text, "/elsewhere/printed.yaml");
     EXPECT_EQ(FormatFlightScenario(read), text);
-    EXPECT_EQ(read.name, s.name);
-    EXPECT_EQ(read.frame.origin, s.frame.origin);
-    EXPECT_EQ(read.forest_trunks, s.forest_trunks);
-    EXPECT_EQ(read.forest.clearings.size(), s.forest.clearings.size());
-    EXPECT_EQ(read.octree, s.octree);
-    ASSERT_EQ(read.events.size(), s.events.size());
-    for (size_t i = 0; i < s.events.size(); ++i) {
-      EXPECT_EQ(read.events[i].kind, s.events[i].kind);
-    }
+    ExpectSameFlightScenario(read, s);
   }
 }
 
@@ -168,23 +244,28 @@ TEST(FlightWorld, FliesScansAndCountsACollisionWithAnUnseenWall) {
 }
 
 // A depth camera looks along the drone's heading: towards the goal at
-// first, then the way the drone last flew.
+// first and after every Teleport (an episode's start), else the way the
+// drone last flew across the floor.
 TEST(FlightWorld, ADepthCameraSeesAlongTheHeading) {
   FlightScenario s = Hall();
   s.events.clear();
   s.sensor = FlightScenario::Sensor::kDepthCamera;
-  s.camera.mount_height = 0.0;
   s.start = {1, 1, 2};
-  s.goal = {1, 1, 5};
+  s.goal = {1, 1, 0};  // along -x
   FlightWorld world(s, 1);
   const auto seen = [&](double x0, double x1) {
     return world.belief().CountVoxels({x0, 0.2, 0.2}, {x1, 2.8, 2.8}).free;
   };
   world.Scan();
-  EXPECT_GT(seen(3.5, 5.5), 0);           // ahead, towards the goal
-  EXPECT_EQ(seen(0.2, 1.5), 0);           // behind
-  world.MoveTo(world.Centre({1, 1, 1}));  // back, along -x
-  EXPECT_GT(seen(0.2, 1.0), 0);
+  EXPECT_GT(seen(0.2, 1.5), 0);           // ahead, towards the goal
+  EXPECT_EQ(seen(3.5, 5.5), 0);           // behind
+  world.MoveTo(world.Centre({1, 1, 3}));  // along +x
+  EXPECT_GT(seen(4.0, 5.5), 0);
+  const long before = seen(0.0, 6.0);
+  world.Teleport(world.Centre({1, 1, 4}));  // facing the goal again
+  world.Scan();
+  EXPECT_GT(seen(0.0, 6.0), before);
+  EXPECT_GT(seen(1.5, 2.0), 0);
 }
 
 TEST(FlightScenarioFile, ADepthCameraTakesItsOwnKeys) {
@@ -192,7 +273,7 @@ TEST(FlightScenarioFile, ADepthCameraTakesItsOwnKeys) {
       "volume:\n  cubes: [3, 3, 3]\nstart: [0, 0, 0]\ngoal: [0, 0, 2]\n";
   const FlightScenario camera = ParseFlightScenario(
       head + "sensor:\n  kind: depth_camera\n  cols: 64\n  rows: 48\n",
-      "f.yaml");
+      "f.yaml");  // at the drone's centre unless it says otherwise
   EXPECT_EQ(camera.sensor, FlightScenario::Sensor::kDepthCamera);
   EXPECT_EQ(camera.camera.cols, 64);
   EXPECT_EQ(camera.camera.mount_height, 0.0);
@@ -277,6 +358,40 @@ TEST(FlightEdges, ACylinderAtAHeightCutsOnlyTheFlightsAtThatHeight) {
       EXPECT_THAT(e.what(), HasSubstr("volume.cylinders[0]: expected a radius "
                                       "> 0 and 0 <= z_min < z_max"));
     }
+  }
+}
+
+// A cylinder fills at least a column of voxels however thin it is: many
+// thin ones are refused before any is drawn.
+TEST(FlightScenarioFile, ThinCylindersCountAsTheColumnsTheyFill) {
+  std::string text =
+      "volume:\n  cubes: [100, 100, 100]\n  cube_size: 3\n  voxel_size: "
+      "0.5\n  cylinders:\n";
+  for (int i = 0; i < 2000; ++i) {
+    text += "    - {centre: [" + std::to_string(1 + i % 250) + ", " +
+            std::to_string(1 + i / 250) + "], radius: 1e-6, z: [0, 290]}\n";
+  }
+  text += "start: [0, 0, 0]\ngoal: [0, 0, 1]\n";
+  try {
+    ParseFlightScenario(text, "thin.yaml");
+    FAIL() << "accepted 2000 columns of 2900 voxels";
+  } catch (const core::InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("the trunks and cylinders would fill"));
+  }
+}
+
+TEST(RequireFlyable, RefusesAGoalNoRouteOfCubesReaches) {
+  FlightScenario s = Hall();
+  RequireFlyable(s);
+  // A wall across the hall, floor to ceiling: no route before any event.
+  s.boxes = {{{2.05, 0.0, 0.0}, {2.95, 3.0, 3.5}}};
+  try {
+    RequireFlyable(s);
+    FAIL() << "accepted a goal behind a wall";
+  } catch (const core::InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("scenario 'hall': no route of cubes leads "
+                                    "from the start [1, 1, 0] to the goal "
+                                    "[1, 1, 5]"));
   }
 }
 
@@ -471,7 +586,6 @@ TEST(RunFlight, ThePlannerTheLearnerAndTheHybridRecoverOverTheWall) {
 TEST(RunFlight, EveryControllerRecoversWithADepthCamera) {
   FlightOptions options = HallOptions();
   options.scenario.sensor = FlightScenario::Sensor::kDepthCamera;
-  options.scenario.camera.mount_height = 0.0;
   options.scenario.camera.horizontal_fov = 1.6;
   options.scenario.camera.vertical_fov = 1.6;
   const FlightResult r = RunFlight(options, {}, 2);
