@@ -97,6 +97,82 @@ double SampEnOf(Iterator begin, Iterator end,
 
 }  // namespace
 
+namespace {
+
+// The pre-event rows of a trial's trace, computed after pre-training from
+// what their sliding windows held: the last pre_trace_episodes episodes (and
+// the entropy_window - 1 before them, for the first rows' windows), and the
+// last sampen_window actions, which the post-event SampEn window starts
+// from. The same rows as feeding both windows every step, at the cost of
+// the episodes kept: the windows hold nothing older.
+class PreEventTrace {
+ public:
+  explicit PreEventTrace(const ReplicateOptions& options)
+      : options_(options),
+        keep_(options.keep_traces && options.pre_trace_episodes > 0),
+        kept_episodes_(options.pre_trace_episodes + options.entropy_window -
+                       1) {}
+
+  void Remember(int state, int action) {
+    if (!options_.keep_traces) return;
+    if (keep_) episode_.push_back({state, action});
+    actions_.push_back(action);
+    if (static_cast<int>(actions_.size()) > options_.sampen_window) {
+      actions_.pop_front();
+    }
+  }
+
+  void EndEpisode(const learning::EpisodeOutcome& outcome, double epsilon) {
+    if (!keep_) return;
+    episodes_.push_back(std::move(episode_));
+    episode_.clear();
+    if (static_cast<int>(episodes_.size()) > kept_episodes_) {
+      episodes_.pop_front();
+    }
+    rows_.push_back({0, outcome.episode_return, outcome.steps, epsilon,
+                     std::numeric_limits<double>::quiet_NaN(), 0.0});
+    if (static_cast<int>(rows_.size()) > options_.pre_trace_episodes) {
+      rows_.pop_front();
+    }
+  }
+
+  // Appends the rows (episodes -n+1 .. 0) to `trace`, and pushes the last
+  // actions into the post-event SampEn window.
+  void Finish(int num_states, int num_actions,
+              core::SlidingSampleEntropy& sampen,
+              std::vector<EpisodeTrace>& trace) {
+    if (!options_.keep_traces) return;
+    for (const int action : actions_) sampen.Push(action);
+    core::PolicyEntropyWindow entropy(num_states, num_actions,
+                                      options_.entropy_window);
+    const int first_row =
+        static_cast<int>(episodes_.size()) - static_cast<int>(rows_.size());
+    for (int k = 0; k < static_cast<int>(episodes_.size()); ++k) {
+      for (const auto& [state, action] : episodes_[k]) {
+        entropy.Add(state, action);
+      }
+      entropy.EndEpisode();
+      if (k >= first_row) rows_[k - first_row].policy_entropy = entropy.Bits();
+    }
+    const int n = static_cast<int>(rows_.size());
+    for (int i = 0; i < n; ++i) {
+      rows_[i].episode = i - n + 1;
+      trace.push_back(rows_[i]);
+    }
+  }
+
+ private:
+  const ReplicateOptions& options_;
+  const bool keep_;
+  const int kept_episodes_;
+  std::vector<std::pair<int, int>> episode_;  // this episode's (state, action)
+  std::deque<std::vector<std::pair<int, int>>> episodes_;
+  std::deque<int> actions_;
+  std::deque<EpisodeTrace> rows_;
+};
+
+}  // namespace
+
 TrialResult RunReplicateTrial(const ReplicateOptions& options,
                               const core::TileMap& map,
                               const std::string& agent_name, int trial) {
@@ -122,26 +198,21 @@ TrialResult RunReplicateTrial(const ReplicateOptions& options,
     entropy.Add(state, action);
     recent_sampen.Push(action);
   };
-  std::deque<EpisodeTrace> pre_trace;
 
-  // Pre-training to mastery.
+  // Pre-training to mastery. Its trace keeps the last pre_trace_episodes
+  // episodes, and both of its windows are sliding: the pre-event rows are
+  // computed once it ends, from what those windows held (PreEventTrace).
+  PreEventTrace pre(options);
   {
     GreedyOptimality optimal(env, options.greedy_tolerance);
     int streak = 0;
     while (result.pretrain_episodes < options.mastery.max_episodes) {
-      const learning::EpisodeOutcome outcome =
-          learning::RunEpisode(env, agent, rng, remember);
+      const learning::EpisodeOutcome outcome = learning::RunEpisode(
+          env, agent, rng, [&](int s, int a) { pre.Remember(s, a); });
       ++result.pretrain_episodes;
       result.steps += outcome.steps;
-      entropy.EndEpisode();
-      if (options.keep_traces && options.pre_trace_episodes > 0) {
-        // episode_epsilon() is still the epsilon this episode used.
-        pre_trace.push_back(
-            {0, outcome.episode_return, outcome.steps, agent.episode_epsilon(),
-             std::numeric_limits<double>::quiet_NaN(), entropy.Bits()});
-        if (static_cast<int>(pre_trace.size()) > options.pre_trace_episodes)
-          pre_trace.pop_front();
-      }
+      // episode_epsilon() is still the epsilon this episode used.
+      pre.EndEpisode(outcome, agent.episode_epsilon());
       streak = optimal.Holds(env, agent.learner()) ? streak + 1 : 0;
       if (streak >= options.mastery.k &&
           result.pretrain_episodes >= options.mastery.min_episodes) {
@@ -150,11 +221,7 @@ TrialResult RunReplicateTrial(const ReplicateOptions& options,
       }
     }
   }
-  for (size_t i = 0; i < pre_trace.size(); ++i) {
-    pre_trace[i].episode =
-        static_cast<int>(i) - static_cast<int>(pre_trace.size()) + 1;
-    result.trace.push_back(pre_trace[i]);
-  }
+  pre.Finish(env.NumStates(), env.NumActions(), recent_sampen, result.trace);
   if (result.mastered) agent.OnMastery();
   result.triggers_before_event = agent.rule().triggers();
 
