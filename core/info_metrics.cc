@@ -104,13 +104,18 @@ namespace {
 // The population SD divides by n, the sample SD by n - 1.
 enum class SdDivisor { kPopulation, kSample };
 
-double StandardDeviationWithDivisor(const std::vector<double>& x,
-                                    SdDivisor divisor) {
+// Of any range of numbers, in its order (a window's deque of actions gives
+// the bits its copy as doubles would).
+template <typename Range>
+double StandardDeviationWithDivisor(const Range& x, SdDivisor divisor) {
   const double n = static_cast<double>(x.size());
   if (x.size() < 2) return 0;
   const double mean = std::accumulate(x.begin(), x.end(), 0.0) / n;
   double ss = 0;
-  for (const double v : x) ss += (v - mean) * (v - mean);
+  for (const auto value : x) {
+    const double v = static_cast<double>(value);
+    ss += (v - mean) * (v - mean);
+  }
   return std::sqrt(ss / (divisor == SdDivisor::kSample ? n - 1 : n));
 }
 
@@ -216,8 +221,8 @@ void CountPairs(const std::vector<double>& x, int m, Within within, int64_t& a,
 namespace {
 
 // The absolute tolerance `options` gives for `x`.
-double SampEnTolerance(const std::vector<double>& x,
-                       const SampleEntropyOptions& options) {
+template <typename Range>
+double SampEnTolerance(const Range& x, const SampleEntropyOptions& options) {
   switch (options.tolerance) {
     case ToleranceRule::kSdPopulation:
       return options.r *
@@ -229,12 +234,17 @@ double SampEnTolerance(const std::vector<double>& x,
   }
 }
 
+// Whether tolerance `t` admits only exact matches of integer values.
+bool ExactMatchesOnlyOfIntegers(double t, const SampleEntropyOptions& options) {
+  const bool strict = options.comparison == MatchComparison::kStrict;
+  const bool exact_only = strict ? t <= 1.0 : t < 1.0;
+  return exact_only && (strict ? t > 0 : t >= 0);
+}
+
 // Whether tolerance `t` admits only exact matches of `x`'s values.
 bool ExactMatchesOnly(const std::vector<double>& x, double t,
                       const SampleEntropyOptions& options) {
-  const bool strict = options.comparison == MatchComparison::kStrict;
-  const bool exact_only = strict ? t <= 1.0 : t < 1.0;
-  return exact_only && AllIntegers(x) && (strict ? t > 0 : t >= 0);
+  return ExactMatchesOnlyOfIntegers(t, options) && AllIntegers(x);
 }
 
 // -ln(A / B) of the counts, +inf or NaN where that is undefined.
@@ -278,12 +288,24 @@ SampleEntropyResult SampleEntropy(const std::vector<double>& x,
   return result;
 }
 
+namespace {
+
+int CheckedWindow(int window) {
+  VOLOHM_THROW_UNLESS(window >= 1 && window <= kMaxSampleEntropyWindow,
+                      "sampen window = " << window << ", expected 1 to "
+                                         << kMaxSampleEntropyWindow);
+  return window;
+}
+
+}  // namespace
+
 SlidingSampleEntropy::SlidingSampleEntropy(int window,
                                            const SampleEntropyOptions& options)
-    : window_(window), options_(options), flat_(options.m + 1 <= kSmallLength) {
+    : window_(CheckedWindow(window)),
+      options_(options),
+      values_(window_ + 1),
+      flat_(options.m + 1 <= kSmallLength) {
   options_.Validate();
-  VOLOHM_THROW_UNLESS(window >= 1,
-                      "sampen window = " << window << ", expected >= 1");
   if (flat_) {
     int codes = 1;
     for (int k = 0; k < options_.m; ++k) codes *= kSmall;
@@ -357,12 +379,14 @@ void SlidingSampleEntropy::Count(int start, int direction) {
 }
 
 SampleEntropyResult SlidingSampleEntropy::Result() const {
-  const std::vector<double> x(values_.begin(), values_.end());
+  // The window's values are integers: read in place unless a tolerance that
+  // admits near matches needs the whole count.
   SampleEntropyResult result;
-  result.tolerance = SampEnTolerance(x, options_);
+  result.tolerance = SampEnTolerance(values_, options_);
   if (size() > options_.m + 1) {
-    if (!ExactMatchesOnly(x, result.tolerance, options_)) {
-      return SampleEntropy(x, options_);
+    if (!ExactMatchesOnlyOfIntegers(result.tolerance, options_)) {
+      return SampleEntropy(std::vector<double>(values_.begin(), values_.end()),
+                           options_);
     }
     // The window's N - m templates are exactly those counted.
     result.a = a_;
@@ -401,6 +425,8 @@ void PolicyEntropyWindow::Add(int state, int action) {
 }
 
 void PolicyEntropyWindow::EndEpisode() {
+  // The episode that leaves lends its storage to the next one.
+  std::vector<int> next;
   while (static_cast<int>(episodes_.size()) > window_episodes_) {
     for (const int pair : episodes_.front()) {
       counts_[pair] -= 1;
@@ -408,9 +434,11 @@ void PolicyEntropyWindow::EndEpisode() {
       stale_[pair / num_actions_] = 1;
       total_ -= 1;
     }
+    next = std::move(episodes_.front());
     episodes_.pop_front();
   }
-  episodes_.emplace_back();
+  next.clear();
+  episodes_.push_back(std::move(next));
 }
 
 void PolicyEntropyWindow::Clear() {
@@ -424,13 +452,12 @@ void PolicyEntropyWindow::Clear() {
 double PolicyEntropyWindow::Bits() {
   if (total_ <= 0) return 0;
   double bits = 0;
-  std::vector<double> row;
   for (size_t s = 0; s < state_counts_.size(); ++s) {
     if (state_counts_[s] <= 0) continue;
     if (stale_[s]) {
-      row.assign(counts_.begin() + s * num_actions_,
-                 counts_.begin() + (s + 1) * num_actions_);
-      state_bits_[s] = EntropyBits(row);
+      row_.assign(counts_.begin() + s * num_actions_,
+                  counts_.begin() + (s + 1) * num_actions_);
+      state_bits_[s] = EntropyBits(row_);
       stale_[s] = 0;
     }
     bits += state_counts_[s] / total_ * state_bits_[s];

@@ -54,6 +54,7 @@ class PolicyEntropyWindow {
   // changed since.
   std::vector<double> state_bits_;
   std::vector<uint8_t> stale_;
+  std::vector<double> row_;  // scratch: one state's counts
 };
 
 enum class ToleranceRule {
@@ -110,11 +111,15 @@ SampleEntropyResult SampleEntropy(const std::vector<double>& x,
 // deviation instead of a sort. It equals SampleEntropy of the window bit for
 // bit; a window whose tolerance admits more than exact matches is handed to
 // SampleEntropy itself.
+// The longest window a SlidingSampleEntropy keeps (its ring is allocated
+// whole).
+inline constexpr int kMaxSampleEntropyWindow = 1 << 20;
+
 class SlidingSampleEntropy {
  public:
   SlidingSampleEntropy(int window, const SampleEntropyOptions& options);
   void Push(int value);
-  int size() const { return static_cast<int>(values_.size()); }
+  int size() const { return values_.size(); }
   SampleEntropyResult Result() const;
 
  private:
@@ -126,9 +131,35 @@ class SlidingSampleEntropy {
   // moves the counts into maps keyed by the template.
   static constexpr int kSmall = 16, kSmallLength = 4;
   void UseMaps();
+  // The window's values, oldest first, contiguous: a ring of `capacity`
+  // slots whose every value is written twice, at its slot and one capacity
+  // on, so that any `capacity` values in a row lie side by side.
+  class Values {
+   public:
+    explicit Values(int capacity)
+        : capacity_(capacity), slots_(2 * static_cast<size_t>(capacity)) {}
+    void push_back(int value) {
+      const int slot = (head_ + size_) % capacity_;
+      slots_[slot] = slots_[slot + capacity_] = value;
+      ++size_;
+    }
+    void pop_front() {
+      head_ = (head_ + 1) % capacity_;
+      --size_;
+    }
+    int size() const { return size_; }
+    const int* begin() const { return slots_.data() + head_; }
+    const int* end() const { return begin() + size_; }
+    int operator[](int i) const { return begin()[i]; }
+
+   private:
+    int capacity_;
+    std::vector<int> slots_;
+    int head_ = 0, size_ = 0;
+  };
   int window_;
   SampleEntropyOptions options_;
-  std::deque<int> values_;
+  Values values_;  // one more than the window while a value comes in
   bool flat_;
   std::vector<int64_t> flat_long_, flat_short_;
   std::map<std::vector<int>, int64_t> long_counts_, short_counts_;

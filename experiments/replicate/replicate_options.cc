@@ -151,10 +151,12 @@ void ReplicateOptions::Validate() const {
       mi_window > 0,
       "metrics.mi_window = " << mi_window << " is invalid; expected > 0");
   sampen.Validate();  // bounds m before m + 1 is formed
-  VOLOHM_THROW_UNLESS(sampen_window > sampen.m + 1,
+  VOLOHM_THROW_UNLESS(sampen_window > sampen.m + 1 &&
+                          sampen_window <= core::kMaxSampleEntropyWindow,
                       "metrics.sampen_window = "
-                          << sampen_window << " is invalid; expected > m + 1 = "
-                          << sampen.m + 1);
+                          << sampen_window
+                          << " is invalid; expected > m + 1 = " << sampen.m + 1
+                          << " and at most " << core::kMaxSampleEntropyWindow);
   VOLOHM_THROW_UNLESS(entropy_window > 0, "metrics.entropy_window = "
                                               << entropy_window
                                               << " is invalid; expected > 0");

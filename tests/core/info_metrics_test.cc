@@ -143,6 +143,17 @@ TEST(PolicyEntropyWindow, IsTheConditionalEntropyOfTheWindowsPairs) {
 // large), template lengths past the flat limit, windows shorter than a
 // template, both tolerance rules and comparisons, and tolerances wide enough
 // to leave the exact-match path.
+TEST(SlidingSampleEntropy, RefusesAWindowItCouldNotHold) {
+  for (const int window : {0, kMaxSampleEntropyWindow + 1}) {
+    try {
+      SlidingSampleEntropy sliding(window, SampleEntropyOptions{});
+      ADD_FAILURE() << "accepted window " << window;
+    } catch (const InputError& e) {
+      EXPECT_THAT(e.what(), ::testing::HasSubstr("expected 1 to 1048576"));
+    }
+  }
+}
+
 TEST(SlidingSampleEntropy, EqualsSampleEntropyOfTheWindowAfterEveryPush) {
   Rng rng(11);
   int checks = 0;
