@@ -4,6 +4,7 @@ add_library(volohm_navigation
   builtin_scenarios.cc
   change_attribution.cc
   flight_controllers.cc
+  flight_cube_route.cc
   flight_optima.cc
   flight_preview.cc
   flight_scenario.cc

@@ -5,6 +5,7 @@
 
 #include "learning/agent_factory.h"
 #include "learning/episode.h"
+#include "navigation/flight_cube_route.h"
 #include "navigation/internal/controller_support.h"
 #include "navigation/value_prior.h"
 #include "planning/ompl_planner_3d.h"
@@ -180,11 +181,16 @@ FlightControllerResult FlightPlanner::Run(
   const NavOptions& settings = options_.settings;
   FlightWorld world(s,
                     core::DeriveSeed(settings.seed, "navigate", "sensor", 0));
-  planning::OmplPlanner3d planner(
-      world.checker(),
-      PlannerOptions(options_, world, spec.planner,
-                     core::DeriveSeed(settings.seed, "navigate",
-                                      "planner:" + spec.name, 0)));
+  // OMPL in R3, or A* over the belief's cubes (planner:astar).
+  const bool over_cubes = spec.planner == planning::PlannerKind::kAStar;
+  std::unique_ptr<planning::OmplPlanner3d> ompl;
+  if (!over_cubes) {
+    ompl = std::make_unique<planning::OmplPlanner3d>(
+        world.checker(),
+        PlannerOptions(options_, world, spec.planner,
+                       core::DeriveSeed(settings.seed, "navigate",
+                                        "planner:" + spec.name, 0)));
+  }
   FlightControllerResult result;
   result.controller = spec;
   result.mastered = true;
@@ -198,8 +204,15 @@ FlightControllerResult FlightPlanner::Run(
       if (attempt > 0) {
         if (auto event = world.Scan()) record(*event);
       }
+      if (over_cubes) {
+        std::vector<Eigen::Vector3d> route = Timed(result.planning_ms, [&] {
+          return CubeRouteOnBelief(world, world.position());
+        });
+        if (!route.empty()) return route;
+        continue;
+      }
       const planning::PlanResult3d plan = Timed(result.planning_ms, [&] {
-        return planner.Plan({world.position(), world.Centre(world.goal())});
+        return ompl->Plan({world.position(), world.Centre(world.goal())});
       });
       if (plan.solved()) return plan.path;
     }

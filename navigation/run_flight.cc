@@ -16,12 +16,12 @@ void FlightOptions::Validate() const {
   for (const NavController& c : settings.controllers) {
     VOLOHM_THROW_UNLESS(
         c.kind != NavControllerKind::kPlanner ||
-            !planning::IsGridPlanner(c.planner),
+            c.planner != planning::PlannerKind::kDStarLite,
         "controller '" << c.name << "' on flight scenario '" << scenario.name
-                       << "': grid planners (dstar, astar) plan on the "
-                          "ground's cells; expected an OMPL planner "
-                          "(rrtconnect, rrtstar, informedrrtstar, prmstar, "
-                          "bitstar)");
+                       << "': D* Lite repairs its plan on the ground's "
+                          "cells; expected an OMPL planner (rrtconnect, "
+                          "rrtstar, informedrrtstar, prmstar, bitstar) or "
+                          "planner:astar (A* over the cubes, replanned)");
   }
 }
 

@@ -51,7 +51,7 @@ TEST(NavigateCli, ListsTheBuiltins) {
   }
 }
 
-TEST(NavigateCli, ListsTheFlightBuiltinsAndRefusesGridPlanners) {
+TEST(NavigateCli, ListsTheFlightBuiltinsAndRefusesDStarLite) {
   const CommandRun list = Volohm("navigate --list --data-dir " + kData);
   EXPECT_THAT(list.output,
               HasSubstr("builtin:drone-forest  3x10x10  (flight)"));
@@ -61,7 +61,7 @@ TEST(NavigateCli, ListsTheFlightBuiltinsAndRefusesGridPlanners) {
       Volohm("navigate --scenario builtin:drone-warehouse --controllers dstar");
   EXPECT_EQ(dstar.exit_code, 2) << dstar.output;
   EXPECT_THAT(dstar.output, HasSubstr("controller 'dstar' on flight scenario "
-                                      "'drone-warehouse': grid planners"));
+                                      "'drone-warehouse': D* Lite repairs"));
 }
 
 // A built-in flight printed as a file reads back as the same scenario, and

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "learning/agent_factory.h"
+#include "navigation/flight_cube_route.h"
 #include "navigation/flight_optima.h"
 #include "navigation/flight_world.h"
 #include "navigation/run_flight.h"
@@ -610,7 +611,7 @@ TEST(RunFlight, ResultsDoNotDependOnTheThreads) {
   }
 }
 
-TEST(RunFlight, RefusesGridPlannersByName) {
+TEST(RunFlight, RefusesDStarLiteByName) {
   FlightOptions options = HallOptions();
   options.settings.controllers = ParseNavControllers("dstar");
   try {
@@ -618,8 +619,45 @@ TEST(RunFlight, RefusesGridPlannersByName) {
     FAIL() << "ran D* Lite in flight";
   } catch (const core::InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("controller 'dstar' on flight scenario "
-                                    "'hall'"));
+                                    "'hall': D* Lite repairs its plan on the "
+                                    "ground's cells"));
   }
+}
+
+// planner:astar in flight: A* over the belief's cubes, replanned when the
+// wall shows up, climbs over it and recovers, as the OMPL planner does.
+TEST(RunFlight, AStarOverTheCubesRecoversOverTheWall) {
+  FlightOptions options = HallOptions();
+  options.settings.controllers = ParseNavControllers("planner:astar");
+  const FlightResult r = RunFlight(options);
+  const FlightControllerResult& c = r.controllers.front();
+  EXPECT_TRUE(c.recovered);
+  EXPECT_GE(c.detections, 1);
+  double top = 0;
+  for (const Eigen::Vector3d& p : c.route_after) top = std::max(top, p.z());
+  EXPECT_GT(top, 2.0 + 0.25 - 1e-9);
+}
+
+// The route keeps to cubes the belief does not know blocked and to flights
+// it holds clear: a known pole between two cubes sends it around.
+TEST(CubeRouteOnBelief, GoesAroundAPoleTheBeliefHasSeen) {
+  FlightScenario s = Hall();
+  s.events.clear();
+  s.boxes = {{{1.9, 1.4, 0.0}, {2.1, 1.6, 3.0}}};  // between cols 1 and 2
+  FlightWorld world(s, 1);
+  const Eigen::Vector3d from = world.Centre({1, 1, 1});
+  const std::vector<Eigen::Vector3d> unseen = CubeRouteOnBelief(world, from);
+  ASSERT_EQ(unseen.size(), 5u);  // straight along the hall: nothing seen yet
+  world.Teleport(from);
+  world.Scan();
+  const std::vector<Eigen::Vector3d> seen = CubeRouteOnBelief(world, from);
+  ASSERT_GE(seen.size(), 5u);
+  EXPECT_EQ(seen.front(), from);
+  EXPECT_EQ(seen.back(), world.Centre(s.goal));
+  for (size_t i = 1; i < seen.size(); ++i) {
+    EXPECT_TRUE(world.FeasibleOnBelief(seen[i - 1], seen[i]));
+  }
+  EXPECT_NE(seen, unseen);  // not through the pole
 }
 
 }  // namespace
