@@ -74,7 +74,8 @@ std::vector<SuiteScenario> ScenarioList(const std::vector<std::string>& specs,
       continue;
     }
     if (spec.find_first_of("*?[") == std::string::npos) {
-      scenarios.push_back({spec, navigation::ResolveScenario(spec, data_dir)});
+      scenarios.push_back({spec, navigation::ResolveScenario(spec, data_dir),
+                           "", std::nullopt});
       continue;
     }
     const std::vector<std::string> paths = Glob(spec);
@@ -88,7 +89,8 @@ std::vector<SuiteScenario> ScenarioList(const std::vector<std::string>& specs,
         scenarios.push_back(std::move(flight));
         continue;
       }
-      scenarios.push_back({path, navigation::LoadScenarioFile(path)});
+      scenarios.push_back(
+          {path, navigation::LoadScenarioFile(path), "", std::nullopt});
     }
   }
   VOLOHM_THROW_UNLESS(!scenarios.empty(), "no scenario chosen");

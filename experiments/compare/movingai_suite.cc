@@ -134,7 +134,8 @@ std::vector<SuiteScenario> MovingAiScenarios(const MovingAiSuiteOptions& o) {
         // Room for the detour several times over.
         s.max_steps =
             std::max(s.max_steps, 4 * static_cast<int>(detour.length));
-        problem_scenarios.push_back({"movingai:" + id, s, stratum});
+        problem_scenarios.push_back(
+            {"movingai:" + id, s, stratum, std::nullopt});
         break;
       }
     }
