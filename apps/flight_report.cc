@@ -39,8 +39,7 @@ bool WriteFlightPicture(const navigation::FlightResult& r,
   }
   if (with_belief == nullptr) return false;
   const mapping::CellFrame3d& f = r.options.scenario.frame;
-  const Eigen::Vector3d top =
-      f.origin + Eigen::Vector3d(f.cols, f.rows, f.layers) * f.cell_size;
+  const Eigen::Vector3d top = f.origin + f.Size();
   mapping::TopDownMap map;
   if (view == mapping::OctreeView::kTop) {
     mapping::SliceOptions band;

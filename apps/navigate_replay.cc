@@ -31,10 +31,25 @@ nlohmann::json PointsJson(const std::vector<Eigen::Vector2d>& points) {
   return out;
 }
 
-nlohmann::json FlatGrid(const core::Grid<uint8_t>& grid) {
+// A grid's cells (Grid, Grid3), 1 where non-zero, in its flat order.
+template <typename Grid>
+nlohmann::json FlatGrid(const Grid& grid) {
   nlohmann::json out = nlohmann::json::array();
   for (int i = 0; i < grid.size(); ++i) out.push_back(grid[i] ? 1 : 0);
   return out;
+}
+
+// The events' kinds, each once, in their order: "block, move_goal".
+template <typename Event, typename KindName>
+std::string EventKinds(const std::vector<Event>& events, KindName name) {
+  std::string kinds;
+  for (const Event& e : events) {
+    const std::string kind = name(e.kind);
+    if (kinds.find(kind) == std::string::npos) {
+      kinds += (kinds.empty() ? "" : ", ") + kind;
+    }
+  }
+  return kinds;
 }
 
 int BeliefCode(mapping::CellState state) {
@@ -58,12 +73,6 @@ nlohmann::json PointJson(const Eigen::Vector3d& p) {
 nlohmann::json PointsJson(const std::vector<Eigen::Vector3d>& points) {
   nlohmann::json out = nlohmann::json::array();
   for (const Eigen::Vector3d& p : points) out.push_back(PointJson(p));
-  return out;
-}
-
-nlohmann::json FlatGrid(const core::Grid3<uint8_t>& grid) {
-  nlohmann::json out = nlohmann::json::array();
-  for (int i = 0; i < grid.size(); ++i) out.push_back(grid[i] ? 1 : 0);
   return out;
 }
 
@@ -152,12 +161,7 @@ nlohmann::json ReplayJson(const NavResult& r) {
   const navigation::NavScenario& s = r.options.scenario;
   nlohmann::json event_cells = nlohmann::json::array();
   nlohmann::json goal_after = nullptr;
-  std::string kinds;
   for (const NavEvent& e : s.events) {
-    const std::string kind = navigation::NavEventKindName(e.kind);
-    if (kinds.find(kind) == std::string::npos) {
-      kinds += (kinds.empty() ? "" : ", ") + kind;
-    }
     if (e.kind == NavEvent::Kind::kMoveGoal) {
       goal_after = CellJson(e.cells.front());
       continue;
@@ -183,13 +187,14 @@ nlohmann::json ReplayJson(const NavResult& r) {
           {"truth_before", FlatGrid(r.truth_before)},
           {"truth_after", FlatGrid(r.truth_after)},
           {"event_cells", event_cells},
-          {"event_kinds", kinds},
+          {"event_kinds", EventKinds(s.events, navigation::NavEventKindName)},
           {"goal_after", goal_after},
           {"controllers", controllers}};
 }
 
+// `cubes` flattens a cube as the page does (Grid3's order).
 nlohmann::json ControllerJson(const navigation::FlightControllerResult& c,
-                              const core::Grid3<uint8_t>& frame) {
+                              const core::Grid3<uint8_t>& cubes) {
   nlohmann::json events = nlohmann::json::array();
   for (const navigation::FlightEventRecord& e : c.events) {
     nlohmann::json cubes = nlohmann::json::array();
@@ -200,8 +205,8 @@ nlohmann::json ControllerJson(const navigation::FlightControllerResult& c,
          {"latency", e.detection ? Rounded(e.time - c.change_time) : nullptr},
          {"cells", cubes}});
   }
-  const auto index = [&frame](const navigation::BeliefCubeChange& b) {
-    return frame.Index(b.cube);
+  const auto index = [&cubes](const navigation::BeliefCubeChange& b) {
+    return cubes.Index(b.cube);
   };
   return ControllerJson(c, BeliefJson(c.belief_changes, index),
                         std::move(events));
@@ -217,12 +222,7 @@ nlohmann::json ReplayJson(const navigation::FlightResult& r) {
     }
   }
   nlohmann::json goal_after = nullptr;
-  std::string kinds;
   for (const navigation::FlightEvent& e : s.events) {
-    const std::string kind = navigation::FlightEventKindName(e.kind);
-    if (kinds.find(kind) == std::string::npos) {
-      kinds += (kinds.empty() ? "" : ", ") + kind;
-    }
     if (e.kind == navigation::FlightEvent::Kind::kMoveGoal) {
       goal_after = CubeJson(e.goal);
     }
@@ -232,26 +232,27 @@ nlohmann::json ReplayJson(const navigation::FlightResult& r) {
     controllers.push_back(ControllerJson(c, r.truth_before));
   }
   const Eigen::Vector3d& o = s.frame.origin;
-  return {{"scenario",
-           {{"flight", true},
-            {"name", s.name},
-            {"description", s.description},
-            {"layers", s.frame.layers},
-            {"rows", s.frame.rows},
-            {"cols", s.frame.cols},
-            {"cell_size", s.frame.cell_size},
-            {"origin", {o.x(), o.y(), o.z()}},
-            {"robot_radius", s.drone_radius},
-            {"start", CubeJson(s.start)},
-            {"goal", CubeJson(s.goal)},
-            {"start_point", PointJson(r.start_point)}}},
-          {"seed", r.options.settings.seed},
-          {"truth_before", FlatGrid(r.truth_before)},
-          {"truth_after", FlatGrid(r.truth_after)},
-          {"event_cells", event_cells},
-          {"event_kinds", kinds},
-          {"goal_after", goal_after},
-          {"controllers", controllers}};
+  return {
+      {"scenario",
+       {{"flight", true},
+        {"name", s.name},
+        {"description", s.description},
+        {"layers", s.frame.layers},
+        {"rows", s.frame.rows},
+        {"cols", s.frame.cols},
+        {"cell_size", s.frame.cell_size},
+        {"origin", {o.x(), o.y(), o.z()}},
+        {"robot_radius", s.drone_radius},
+        {"start", CubeJson(s.start)},
+        {"goal", CubeJson(s.goal)},
+        {"start_point", PointJson(r.start_point)}}},
+      {"seed", r.options.settings.seed},
+      {"truth_before", FlatGrid(r.truth_before)},
+      {"truth_after", FlatGrid(r.truth_after)},
+      {"event_cells", event_cells},
+      {"event_kinds", EventKinds(s.events, navigation::FlightEventKindName)},
+      {"goal_after", goal_after},
+      {"controllers", controllers}};
 }
 
 // The page with `data` in its data block.

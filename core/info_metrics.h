@@ -104,6 +104,10 @@ struct SampleEntropyResult {
 SampleEntropyResult SampleEntropy(const std::vector<double>& x,
                                   const SampleEntropyOptions& options);
 
+// The longest window a SlidingSampleEntropy keeps (its ring is allocated
+// whole).
+inline constexpr int kMaxSampleEntropyWindow = 1 << 20;
+
 // SampEn over the last `window` of a stream of integers (actions), kept up
 // to date as values come and go: the exact-match counts are updated
 // incrementally (a value's arrival completes one template, the oldest
@@ -111,9 +115,6 @@ SampleEntropyResult SampleEntropy(const std::vector<double>& x,
 // deviation instead of a sort. It equals SampleEntropy of the window bit for
 // bit; a window whose tolerance admits more than exact matches is handed to
 // SampleEntropy itself.
-// The longest window a SlidingSampleEntropy keeps (its ring is allocated
-// whole).
-inline constexpr int kMaxSampleEntropyWindow = 1 << 20;
 
 class SlidingSampleEntropy {
  public:

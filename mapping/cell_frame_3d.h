@@ -21,6 +21,10 @@ struct CellFrame3d {
   // it), or none outside the frame.
   std::optional<core::Cell3> CellAt(const Eigen::Vector3d& point) const;
   Eigen::Vector3d Centre(core::Cell3 cell) const;
+  // Metres along x, y and z; the far corner is origin + Size().
+  Eigen::Vector3d Size() const {
+    return Eigen::Vector3d(cols, rows, layers) * cell_size;
+  }
 };
 
 }  // namespace volohm::mapping

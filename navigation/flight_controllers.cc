@@ -32,8 +32,7 @@ planning::OmplPlanner3dOptions PlannerOptions(const FlightOptions& options,
   const mapping::CellFrame3d& f = world.frame();
   ompl.planner = kind;
   ompl.bounds_min = f.origin;
-  ompl.bounds_max =
-      f.origin + Eigen::Vector3d(f.cols, f.rows, f.layers) * f.cell_size;
+  ompl.bounds_max = f.origin + f.Size();
   ompl.motion_resolution = world.motion_resolution();
   ompl.time_limit = options.settings.planner_time_limit;
   ompl.max_iterations = options.settings.planner_iterations;

@@ -83,12 +83,13 @@ FlightPreview PreviewFlight(const FlightScenario& scenario, int episodes,
   p.scenario = scenario;
   p.episodes = episodes > 0 ? episodes : scenario.episodes;
   FlightWorld world(scenario, seed);
+  const core::Grid3<uint8_t> blocked = world.TrueBlockedCells();
   {
     std::unique_ptr<FlightWorld> after = world.Fork();
     after->ApplyEvents();
     const FlightTruths truths(world, *after);
     const Eigen::Vector3d start = world.Centre(scenario.start);
-    p.blocked_before = CountBlocked(world.TrueBlockedCells());
+    p.blocked_before = CountBlocked(blocked);
     p.blocked_after = CountBlocked(after->TrueBlockedCells());
     p.subgoals_before = truths.fewest_before;
     p.subgoals_after = truths.fewest_after;
@@ -98,7 +99,6 @@ FlightPreview PreviewFlight(const FlightScenario& scenario, int episodes,
   // Back and forth to the first free face neighbour of the start (or just
   // scans where there is none), then scans into a belief that holds what
   // the drone sees from there.
-  const core::Grid3<uint8_t> blocked = world.TrueBlockedCells();
   const Eigen::Vector3d a = world.Centre(scenario.start);
   for (const core::Move3& m : core::Moves3(false)) {
     const core::Cell3 n = m.From(scenario.start);
@@ -111,9 +111,8 @@ FlightPreview PreviewFlight(const FlightScenario& scenario, int episodes,
   }
   p.scan_ms = internal::MillisecondsOf([&] { world.Scan(); }, samples);
   if (p.motion_ms == 0) p.motion_ms = p.scan_ms;
-  p.max_learner_decisions =
-      static_cast<long>(scenario.timing.max_episodes + p.episodes) *
-      scenario.max_steps;
+  p.max_learner_decisions = internal::MaxLearnerDecisions(
+      scenario.timing, p.episodes, scenario.max_steps);
   return p;
 }
 

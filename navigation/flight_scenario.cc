@@ -189,9 +189,7 @@ void FlightScenario::Validate() const {
           "origin");
     }
   }
-  const Eigen::Vector3d top =
-      frame.origin +
-      Eigen::Vector3d(frame.cols, frame.rows, frame.layers) * frame.cell_size;
+  const Eigen::Vector3d top = frame.origin + frame.Size();
   for (size_t i = 0; i < cylinders.size(); ++i) {
     const mapping::Cylinder& c = cylinders[i];
     const std::string which = "volume.cylinders[" + std::to_string(i) + "]";
@@ -208,11 +206,8 @@ void FlightScenario::Validate() const {
     }
   }
   if (forest_trunks) {
-    const Eigen::Vector2d lo = frame.origin.head<2>();
-    const Eigen::Vector2d hi =
-        lo + Eigen::Vector2d(frame.cols, frame.rows) * frame.cell_size;
-    if ((forest.min.array() < lo.array() - 1e-9).any() ||
-        (forest.max.array() > hi.array() + 1e-9).any()) {
+    if ((forest.min.array() < frame.origin.head<2>().array() - 1e-9).any() ||
+        (forest.max.array() > top.head<2>().array() + 1e-9).any()) {
       fail("the forest's floor must lie within the volume's");
     }
     const double trunks = forest.density * (forest.max - forest.min).prod();
@@ -292,9 +287,7 @@ double DrawnVoxels(const FlightScenario& s, double resolution) {
 }
 
 double VolumeReach(const mapping::CellFrame3d& frame) {
-  const Eigen::Vector3d extent =
-      Eigen::Vector3d(frame.cols, frame.rows, frame.layers) * frame.cell_size;
-  return (frame.origin.cwiseAbs() + extent).maxCoeff();
+  return (frame.origin.cwiseAbs() + frame.Size()).maxCoeff();
 }
 
 std::vector<std::string> FlightScenarioNames() {

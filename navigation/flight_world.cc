@@ -143,10 +143,12 @@ FlightWorld::FlightWorld(const FlightScenario& scenario, uint64_t seed)
 
 void FlightWorld::Teleport(const Eigen::Vector3d& p) {
   position_ = p;
-  const Eigen::Vector3d to_goal = Centre(goal_) - p;
-  if (to_goal.head<2>().norm() > 1e-9) {
-    heading_ = std::atan2(to_goal.y(), to_goal.x());
-  }
+  FaceTowards(Centre(goal_));
+}
+
+void FlightWorld::FaceTowards(const Eigen::Vector3d& point) {
+  const Eigen::Vector3d to = point - position_;
+  if (to.head<2>().norm() > 1e-9) heading_ = std::atan2(to.y(), to.x());
 }
 
 FlightWorld::FlightWorld(const FlightWorld& other)
@@ -259,9 +261,7 @@ FlightMoveResult FlightWorld::MoveTo(const Eigen::Vector3d& target) {
     return result;
   }
   const Eigen::Vector3d from = position_;
-  if ((target - from).head<2>().norm() > 1e-9) {
-    heading_ = std::atan2(target.y() - from.y(), target.x() - from.x());
-  }
+  FaceTowards(target);
   const int steps = std::max(
       1,
       static_cast<int>(std::ceil((target - from).norm() / motion_resolution_)));

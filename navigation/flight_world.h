@@ -1,11 +1,10 @@
 // The simulated drone in its volume (issue 20), the 3D counterpart of
 // NavWorld (navigation/nav_world.h): the ground truth it never reads (trunks,
 // boxes, a scanned octree, the floor), its 3D lidar or depth camera, the
-// OctoMap belief with
-// 3D change detection, the cubes of the abstraction over the belief, and the
-// FCL sphere checker that plans against the belief. Flights are straight:
-// checked on the belief first, then flown against the ground truth, where a
-// collision stops the drone and is counted.
+// OctoMap belief with 3D change detection, the cubes of the abstraction over
+// the belief, and the FCL sphere checker that plans against the belief.
+// Flights are straight: checked on the belief first, then flown against the
+// ground truth, where a collision stops the drone and is counted.
 #pragma once
 
 #include <Eigen/Core>
@@ -118,6 +117,9 @@ class FlightWorld {
   void MakeChecker();
   // The lidar's sweep from where the drone hovers.
   mapping::Scan LidarSweep();
+  // Turns the heading towards `point`, unless it lies straight above or
+  // below.
+  void FaceTowards(const Eigen::Vector3d& point);
 
   FlightScenario scenario_;
   core::Rng rng_;

@@ -130,9 +130,8 @@ ScenarioPreview PreviewScenario(const NavScenario& scenario, int episodes,
   }
   p.scan_ms = internal::MillisecondsOf([&] { world.Scan(); }, samples);
   if (p.motion_ms == 0) p.motion_ms = p.scan_ms;
-  p.max_learner_decisions =
-      static_cast<long>(scenario.timing.max_episodes + p.episodes) *
-      scenario.max_steps;
+  p.max_learner_decisions = internal::MaxLearnerDecisions(
+      scenario.timing, p.episodes, scenario.max_steps);
   return p;
 }
 

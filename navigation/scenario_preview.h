@@ -29,9 +29,6 @@ struct ScenarioPreview {
   // Each learner's subgoals at most: every pre-event and post-event episode
   // run to max_steps.
   long max_learner_decisions = 0;
-  double max_learner_seconds() const {
-    return max_learner_decisions * motion_ms / 1000;
-  }
 };
 
 // Builds the world (as a run would, seeded with `seed`), applies the events

@@ -12,6 +12,7 @@
 #include "core/split.h"
 #include "navigation/builtin_scenarios.h"
 #include "navigation/run_flight.h"
+#include "navigation/scenario_preview.h"
 
 namespace volohm::compare {
 namespace {
@@ -136,6 +137,20 @@ navigation::NavOptions CompareRunOptions(
   options.controllers = controllers;
   options.seed = seed;
   return options;
+}
+
+void RequireRunnable(const SuiteScenario& scenario,
+                     const navigation::NavOptions& options) {
+  if (scenario.flight) {
+    navigation::FlightOptions flight;
+    flight.scenario = *scenario.flight;
+    flight.settings = options;
+    flight.Validate();
+    navigation::RequireFlyable(flight.scenario);
+    return;
+  }
+  options.Validate();
+  navigation::RequireFeasible(scenario.scenario);
 }
 
 namespace {

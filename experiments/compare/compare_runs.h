@@ -102,6 +102,14 @@ navigation::NavOptions CompareRunOptions(
     const std::vector<navigation::NavController>& controllers,
     const navigation::NavOptions& settings, uint64_t seed);
 
+// Throws InputError when `scenario` cannot run with `options` (its
+// CompareRunOptions): settings and memory on the ground
+// (NavOptions::Validate), FlightOptions::Validate in flight, and a route
+// from the start to the goal (RequireFeasible, RequireFlyable). A sweep
+// (compare's, tune's) checks every scenario so before it writes anything.
+void RequireRunnable(const SuiteScenario& scenario,
+                     const navigation::NavOptions& options);
+
 // Runs every controller on the run's scenario and seed, with `settings`'s
 // agent, rewards, planner limits and post-change budget (episodes > 0
 // overrides the scenario's); its scenario, controllers and seed are the

@@ -10,10 +10,7 @@
 #include "core/split.h"
 #include "core/version.h"
 #include "learning/agent_factory.h"
-#include "navigation/flight_world.h"
 #include "navigation/navigation_config.h"
-#include "navigation/run_flight.h"
-#include "navigation/scenario_preview.h"
 
 namespace volohm::compare {
 namespace {
@@ -113,18 +110,8 @@ Suite NavigationSuite(const SweepOptions& options,
   // Every scenario's checks (its memory estimate included) before the run
   // store is written: a refused sweep leaves nothing behind.
   for (const SuiteScenario& s : *scenarios) {
-    const navigation::NavOptions options =
-        CompareRunOptions(s, controllers, settings, manifest.seed);
-    if (s.flight) {
-      navigation::FlightOptions flight;
-      flight.scenario = *s.flight;
-      flight.settings = options;
-      flight.Validate();
-      navigation::RequireFlyable(flight.scenario);
-      continue;
-    }
-    options.Validate();
-    navigation::RequireFeasible(s.scenario);
+    RequireRunnable(s,
+                    CompareRunOptions(s, controllers, settings, manifest.seed));
   }
   Suite suite;
   for (const auto& s : *scenarios) suite.scenario_ids.push_back(s.id);

@@ -95,10 +95,6 @@ double SampEnOf(Iterator begin, Iterator end,
   return DefinedValue(core::SampleEntropy(x, options));
 }
 
-}  // namespace
-
-namespace {
-
 // The pre-event rows of a trial's trace, computed after pre-training from
 // what their sliding windows held: the last pre_trace_episodes episodes (and
 // the entropy_window - 1 before them, for the first rows' windows), and the

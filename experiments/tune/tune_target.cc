@@ -14,7 +14,6 @@
 #include "experiments/replicate/replicate_config.h"
 #include "navigation/navigation_config.h"
 #include "navigation/run_flight.h"
-#include "navigation/scenario_preview.h"
 
 namespace volohm::tune {
 namespace {
@@ -115,17 +114,8 @@ TuneTarget NavigationTarget(
   const std::vector<navigation::NavController> learner =
       navigation::ParseNavControllers("learner:" + agent);
   for (const compare::SuiteScenario& s : scenarios) {
-    if (s.flight) {
-      navigation::FlightOptions o;
-      o.scenario = *s.flight;
-      o.settings = base;
-      o.settings.controllers = learner;
-      o.Validate();
-      navigation::RequireFlyable(o.scenario);
-    } else {
-      s.scenario.Validate();
-      navigation::RequireFeasible(s.scenario);
-    }
+    compare::RequireRunnable(
+        s, compare::CompareRunOptions(s, learner, base, base.seed));
   }
   TuneTarget t;
   t.kind = "navigate";

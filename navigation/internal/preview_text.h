@@ -19,6 +19,13 @@ inline double MillisecondsOf(const std::function<void()>& f, int times) {
   return (Now() - start) / times;
 }
 
+// Each learner's subgoals at most: every pre-event and post-event episode
+// run to max_steps.
+inline long MaxLearnerDecisions(const NavEventTiming& timing, int post_episodes,
+                                int max_steps) {
+  return static_cast<long>(timing.max_episodes + post_episodes) * max_steps;
+}
+
 // "events (all at once: learners after mastery, ...):".
 inline std::string EventTimingText(const NavEventTiming& t) {
   return "events (all at once: learners after mastery, within " +
