@@ -1,6 +1,7 @@
 #include "apps/replicate_report.h"
 
 #include <cmath>
+#include <future>
 #include <map>
 #include <sstream>
 
@@ -51,11 +52,8 @@ void WriteEpisodes(const std::string& dir, const ReplicateResult& r) {
                            "epsilon", "sampen", "policy_entropy"});
   for (const auto& trial : r.trials) {
     for (const auto& e : trial.trace) {
-      t.AddRow({trial.agent, std::to_string(trial.trial),
-                std::to_string(e.episode), core::FormatDouble(e.episode_return),
-                std::to_string(e.steps), core::FormatDouble(e.epsilon),
-                core::FormatDouble(e.sampen),
-                core::FormatDouble(e.policy_entropy)});
+      t.AddRow({trial.agent, trial.trial, e.episode, e.episode_return, e.steps,
+                e.epsilon, e.sampen, e.policy_entropy});
     }
   }
   t.Commit();
@@ -130,7 +128,6 @@ std::vector<std::string> WritePlots(const std::string& dir,
   core::WriteFileAtomically(dir + "/curves.dat", CurveData(r));
   core::WriteFileAtomically(dir + "/kaplan_meier.dat", KaplanMeierData(r));
   const auto& agents = r.options.agents;
-  std::vector<std::string> rendered;
   // Every trial runs at least this many post-event episodes: beyond it, means
   // would be over the slow survivors only.
   const int common =
@@ -157,8 +154,6 @@ std::vector<std::string> WritePlots(const std::string& dir,
        << " axes x1y2 with lines dt 2 lc " << i + 1 << " title '" << agents[i]
        << " epsilon'";
   }
-  if (core::RenderGnuplot(dir, "learning_curve", lc.str()))
-    rendered.push_back("learning_curve.png");
 
   std::ostringstream km;
   km << "set title 'Kaplan-Meier: share not yet converged ("
@@ -171,8 +166,6 @@ std::vector<std::string> WritePlots(const std::string& dir,
        << " using 1:2 with steps lw 2 lc " << i + 1 << " title '" << agents[i]
        << "'";
   }
-  if (core::RenderGnuplot(dir, "kaplan_meier", km.str()))
-    rendered.push_back("kaplan_meier.png");
 
   std::ostringstream se;
   se << "set title 'Sample entropy of the last " << r.options.sampen_window
@@ -188,9 +181,9 @@ std::vector<std::string> WritePlots(const std::string& dir,
        << "'curves.dat' using 1:" << 4 + 3 * static_cast<int>(i)
        << " with lines lw 2 lc " << i + 1 << " title '" << agents[i] << "'";
   }
-  if (core::RenderGnuplot(dir, "sampen", se.str()))
-    rendered.push_back("sampen.png");
-  return rendered;
+  return core::RenderGnuplots(dir, {{"learning_curve", lc.str()},
+                                    {"kaplan_meier", km.str()},
+                                    {"sampen", se.str()}});
 }
 
 }  // namespace
@@ -199,12 +192,19 @@ std::vector<std::string> WriteReplicateOutputs(const std::string& dir,
                                                const ReplicateResult& r,
                                                const ReplicateSummary& s) {
   core::EnsureDirectory(dir);
+  // The plots need their own data only: gnuplot draws them while the rest is
+  // written.
+  std::future<std::vector<std::string>> rendering;
+  if (r.options.keep_traces) {
+    rendering =
+        std::async(std::launch::async, [&] { return WritePlots(dir, r); });
+  }
   core::WriteJsonAtomically(dir + "/summary.json",
                             replicate::SummaryToJson(r, s));
   WriteTrials(dir, r);
   if (r.options.keep_traces) WriteEpisodes(dir, r);
-  const auto plots =
-      r.options.keep_traces ? WritePlots(dir, r) : std::vector<std::string>{};
+  const std::vector<std::string> plots =
+      rendering.valid() ? rendering.get() : std::vector<std::string>{};
   std::ostringstream md;
   md << "# volohm replicate\n\nversion " << core::Version() << "\n\n```\n"
      << replicate::FormatReplicateReport(r, s) << "```\n\n";

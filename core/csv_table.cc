@@ -11,22 +11,38 @@
 namespace volohm::core {
 namespace {
 
-std::string Quote(const std::string& field) {
-  if (field.find_first_of(",\"\n\r") == std::string::npos) return field;
-  std::string out = "\"";
+void AppendQuoted(std::string_view field, std::string& out) {
+  if (field.find_first_of(",\"\n\r") == std::string_view::npos) {
+    out += field;
+    return;
+  }
+  out += '"';
   for (const char c : field) {
     if (c == '"') out += '"';
     out += c;
   }
-  return out + "\"";
+  out += '"';
 }
 
 void AppendRow(const std::vector<std::string>& fields, std::string& out) {
   for (size_t i = 0; i < fields.size(); ++i) {
     if (i > 0) out += ',';
-    out += Quote(fields[i]);
+    AppendQuoted(fields[i], out);
   }
   out += '\n';
+}
+
+// The text FormatDouble returns, appended.
+void AppendDouble(double value, std::string& out) {
+  if (std::isnan(value)) {
+    out += "nan";
+  } else if (std::isinf(value)) {
+    out += value > 0 ? "inf" : "-inf";
+  } else {
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+    out.append(buffer, result.ptr);
+  }
 }
 
 }  // namespace
@@ -74,6 +90,36 @@ void CsvStreamWriter::AddRow(const std::vector<std::string>& fields) {
   if (buffer_.size() >= (1 << 16)) Flush();
 }
 
+void CsvStreamWriter::AddRow(std::initializer_list<CsvField> fields) {
+  VOLOHM_DEMAND(fields.size() == columns_);
+  bool first = true;
+  for (const CsvField& field : fields) {
+    if (!first) buffer_ += ',';
+    first = false;
+    field.AppendTo(buffer_);
+  }
+  buffer_ += '\n';
+  if (buffer_.size() >= (1 << 16)) Flush();
+}
+
+void CsvField::AppendTo(std::string& out) const {
+  switch (kind_) {
+    case Kind::kText:
+      AppendQuoted(text_, out);
+      return;
+    case Kind::kInteger: {
+      char buffer[24];
+      const auto result =
+          std::to_chars(buffer, buffer + sizeof(buffer), integer_);
+      out.append(buffer, result.ptr);
+      return;
+    }
+    case Kind::kReal:
+      AppendDouble(real_, out);
+      return;
+  }
+}
+
 void CsvStreamWriter::Flush() {
   file_.Write(buffer_);
   buffer_.clear();
@@ -85,11 +131,9 @@ void CsvStreamWriter::Commit() {
 }
 
 std::string FormatDouble(double value) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
+  std::string text;
+  AppendDouble(value, text);
+  return text;
 }
 
 namespace {

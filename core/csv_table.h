@@ -2,8 +2,11 @@
 // needed).
 #pragma once
 
+#include <cstdint>
 #include <initializer_list>
 #include <string>
+#include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "core/atomic_file.h"
@@ -26,6 +29,30 @@ class CsvTable {
   std::vector<std::vector<std::string>> rows_;
 };
 
+// One field of a CsvStreamWriter row, formatted straight into the row: text
+// (quoted where needed), an integer (as std::to_string writes it) or a double
+// (as FormatDouble writes it).
+class CsvField {
+ public:
+  CsvField(std::string_view text) : kind_(Kind::kText), text_(text) {}
+  CsvField(const std::string& text) : CsvField(std::string_view(text)) {}
+  CsvField(const char* text) : CsvField(std::string_view(text)) {}
+  template <typename Integer,
+            std::enable_if_t<std::is_integral_v<Integer>, int> = 0>
+  CsvField(Integer value)
+      : kind_(Kind::kInteger), integer_(static_cast<int64_t>(value)) {}
+  CsvField(double value) : kind_(Kind::kReal), real_(value) {}
+
+  void AppendTo(std::string& out) const;
+
+ private:
+  enum class Kind { kText, kInteger, kReal };
+  Kind kind_;
+  std::string_view text_;
+  int64_t integer_ = 0;
+  double real_ = 0;
+};
+
 // A CSV table written as its rows come (for tables too large to hold), to
 // a file that appears whole when Commit renames it over `path`
 // (AtomicFileWriter); without a Commit, nothing is written.
@@ -34,6 +61,8 @@ class CsvStreamWriter {
   CsvStreamWriter(const std::string& path, std::vector<std::string> header);
   // One row; it must have as many fields as the header.
   void AddRow(const std::vector<std::string>& fields);
+  // The same, with no string made per field (a million rows want it).
+  void AddRow(std::initializer_list<CsvField> fields);
   void Commit();
 
  private:

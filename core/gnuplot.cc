@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
+#include <future>
 #include <optional>
 #include <string>
 #include <vector>
@@ -128,6 +130,29 @@ bool RenderGnuplot(const std::string& dir, const std::string& name,
   if (!png_bytes || !IsWholePng(*png_bytes)) return false;
   WriteFileAtomically((directory / png).string(), *png_bytes);
   return true;
+}
+
+std::vector<std::string> RenderGnuplots(const std::string& dir,
+                                        const std::vector<GnuplotPlot>& plots) {
+  std::vector<std::future<bool>> rendering;
+  for (const GnuplotPlot& plot : plots) {
+    rendering.push_back(std::async(std::launch::async, [&dir, &plot] {
+      return RenderGnuplot(dir, plot.name, plot.body, plot.width, plot.height);
+    }));
+  }
+  // Every future is waited for before any exception leaves (a future from
+  // std::async waits in its destructor too, but not in this order).
+  std::vector<std::string> rendered;
+  std::exception_ptr failure;
+  for (size_t i = 0; i < plots.size(); ++i) {
+    try {
+      if (rendering[i].get()) rendered.push_back(plots[i].name + ".png");
+    } catch (...) {
+      if (!failure) failure = std::current_exception();
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+  return rendered;
 }
 
 }  // namespace volohm::core

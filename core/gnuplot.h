@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace volohm::core {
 
@@ -20,5 +21,20 @@ bool GnuplotAvailable();
 // disk).
 bool RenderGnuplot(const std::string& dir, const std::string& name,
                    const std::string& body, int width = 900, int height = 540);
+
+// The arguments of one RenderGnuplot.
+struct GnuplotPlot {
+  std::string name;
+  std::string body;
+  int width = 900;
+  int height = 540;
+};
+
+// RenderGnuplot of every plot, side by side: each gnuplot is its own process,
+// started before any has finished (a gnuplot spends most of its time starting
+// up). Returns the names of the PNGs rendered (NAME.png), in the plots' order.
+// Throws what RenderGnuplot throws, once every plot has finished.
+std::vector<std::string> RenderGnuplots(const std::string& dir,
+                                        const std::vector<GnuplotPlot>& plots);
 
 }  // namespace volohm::core

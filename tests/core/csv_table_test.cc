@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -43,6 +44,29 @@ TEST(CsvStreamWriter, WritesWhatCsvTableWrites) {
   std::stringstream text;
   text << in.rdbuf();
   EXPECT_EQ(text.str(), table.ToString());
+}
+
+// Fields given as numbers are written as std::to_string and FormatDouble
+// write them, and text is quoted as CsvTable quotes it.
+TEST(CsvStreamWriter, FormatsNumbersAsTheirStrings) {
+  const std::string path = testing::TempDir() + "/fields.csv";
+  CsvTable table({"text", "int", "long", "real"});
+  CsvStreamWriter stream(path, {"text", "int", "long", "real"});
+  const std::vector<double> reals = {0.1,  1.0 / 3, -2.5e-300, 1e21,
+                                     -0.0, NAN,     INFINITY,  -INFINITY};
+  for (size_t i = 0; i < reals.size(); ++i) {
+    const std::string text = i % 2 ? "a, \"quoted\"" : "plain";
+    const int integer = -17 * static_cast<int>(i);
+    const int64_t wide = INT64_MIN + static_cast<int64_t>(i);
+    table.AddRow({text, std::to_string(integer), std::to_string(wide),
+                  FormatDouble(reals[i])});
+    stream.AddRow({text, integer, wide, reals[i]});
+  }
+  stream.Commit();
+  std::ifstream in(path);
+  std::stringstream read;
+  read << in.rdbuf();
+  EXPECT_EQ(read.str(), table.ToString());
 }
 
 TEST(CsvDocument, ReadsBackWhatCsvTableWrites) {

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -47,6 +49,36 @@ TEST(RenderGnuplot, AFailedRenderLeavesNoPng) {
   EXPECT_FALSE(RenderGnuplot(dir.string(), "bad", "plot this is not gnuplot"));
   EXPECT_FALSE(fs::exists(dir / "bad.png"));
   EXPECT_TRUE(fs::exists(dir / "bad.gp"));
+  fs::remove_all(dir);
+}
+
+// Plots rendered side by side are each the PNG RenderGnuplot makes alone, and
+// one that fails leaves the others rendered and named in order.
+TEST(RenderGnuplots, RendersEachPlotAsRenderGnuplotDoes) {
+  if (!GnuplotAvailable()) GTEST_SKIP() << "gnuplot is not installed";
+  const fs::path dir = volohm::testing::FreshTempPath("gnuplot", "many");
+  fs::create_directories(dir);
+  const std::vector<GnuplotPlot> plots = {
+      {"sine", "plot sin(x) with lines notitle"},
+      {"bad", "plot this is not gnuplot"},
+      {"small", "plot x*x with lines notitle", 300, 200},
+  };
+  EXPECT_EQ(RenderGnuplots(dir.string(), plots),
+            (std::vector<std::string>{"sine.png", "small.png"}));
+  EXPECT_FALSE(fs::exists(dir / "bad.png"));
+  const fs::path alone = dir / "alone";
+  fs::create_directories(alone);
+  ASSERT_TRUE(RenderGnuplot(alone.string(), "small", plots[2].body, 300, 200));
+  const auto bytes = [](const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(bytes(dir / "small.png"), bytes(alone / "small.png"));
+  EXPECT_EQ(bytes(dir / "small.gp"), bytes(alone / "small.gp"));
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos)
+        << entry.path() << " left behind";
+  }
   fs::remove_all(dir);
 }
 
