@@ -139,13 +139,15 @@ class SlidingSampleEntropy {
    public:
     explicit Values(int capacity)
         : capacity_(capacity), slots_(2 * static_cast<size_t>(capacity)) {}
+    // Every step pushes: no division (size_ never exceeds capacity_).
     void push_back(int value) {
-      const int slot = (head_ + size_) % capacity_;
+      int slot = head_ + size_;
+      if (slot >= capacity_) slot -= capacity_;
       slots_[slot] = slots_[slot + capacity_] = value;
       ++size_;
     }
     void pop_front() {
-      head_ = (head_ + 1) % capacity_;
+      if (++head_ == capacity_) head_ = 0;
       --size_;
     }
     int size() const { return size_; }

@@ -121,8 +121,11 @@ class PreEventTrace {
   void EndEpisode(const learning::EpisodeOutcome& outcome, double epsilon) {
     if (!keep_) return;
     episodes_.push_back(std::move(episode_));
-    episode_.clear();
+    episode_ = {};
     if (static_cast<int>(episodes_.size()) > kept_episodes_) {
+      // The episode that leaves lends its storage to the next one.
+      episode_ = std::move(episodes_.front());
+      episode_.clear();
       episodes_.pop_front();
     }
     rows_.push_back({0, outcome.episode_return, outcome.steps, epsilon,
