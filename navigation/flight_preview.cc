@@ -67,14 +67,6 @@ std::string SensorText(const FlightScenario& s) {
          core::Fixed(s.camera.max_range, 1) + " m along the heading";
 }
 
-std::string BoxText(const mapping::Box& b) {
-  const auto point = [](const Eigen::Vector3d& p) {
-    return "(" + core::Fixed(p.x(), 3) + ", " + core::Fixed(p.y(), 3) + ", " +
-           core::Fixed(p.z(), 3) + ")";
-  };
-  return point(b.min) + " to " + point(b.max);
-}
-
 }  // namespace
 
 FlightPreview PreviewFlight(const FlightScenario& scenario, int episodes,
@@ -139,25 +131,18 @@ std::string FormatFlightPreview(const FlightPreview& p) {
   if (s.events.empty()) out << " none";
   out << "\n";
   for (const FlightEvent& e : s.events) {
-    out << "  " << FlightEventKindName(e.kind) << " ";
-    switch (e.kind) {
-      case FlightEvent::Kind::kBlock:
-        out << BoxText(e.box);
-        break;
-      case FlightEvent::Kind::kUnblock:
-        out << "box " << e.obstacle << ", " << BoxText(s.boxes[e.obstacle]);
-        break;
-      case FlightEvent::Kind::kMoveGoal:
-        out << core::CellText(e.goal);
-        break;
-    }
-    out << "\n";
+    out << "  " << FlightEventText(s, e) << "\n";
   }
   out << RouteLine("before the events", p.blocked_before, p.subgoals_before,
                    p.length_before)
       << RouteLine("after the events", p.blocked_after, p.subgoals_after,
-                   p.length_after)
-      << internal::CostText(p.scan_ms, p.motion_ms, "flight",
+                   p.length_after);
+  if (p.subgoals_before < 0 || (p.subgoals_after < 0 && s.expect_recovery)) {
+    out << "navigate, compare and tune refuse to fly it"
+        << (p.subgoals_before >= 0 ? " (unless expect_recovery: false)" : "")
+        << "\n";
+  }
+  out << internal::CostText(p.scan_ms, p.motion_ms, "flight",
                             p.max_learner_decisions, s.timing.max_episodes,
                             p.episodes, s.max_steps);
   return out.str();

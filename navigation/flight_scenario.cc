@@ -5,6 +5,7 @@
 
 #include "core/check.h"
 #include "core/text_file.h"
+#include "core/text_table.h"
 
 namespace volohm::navigation {
 namespace {
@@ -268,6 +269,32 @@ const char* FlightEventKindName(FlightEvent::Kind kind) {
       return "move_goal";
   }
   return "?";
+}
+
+namespace {
+
+std::string BoxText(const mapping::Box& b) {
+  const auto point = [](const Eigen::Vector3d& p) {
+    return "(" + core::Fixed(p.x(), 3) + ", " + core::Fixed(p.y(), 3) + ", " +
+           core::Fixed(p.z(), 3) + ")";
+  };
+  return point(b.min) + " to " + point(b.max);
+}
+
+}  // namespace
+
+std::string FlightEventText(const FlightScenario& s, const FlightEvent& e) {
+  const std::string kind = std::string(FlightEventKindName(e.kind)) + " ";
+  switch (e.kind) {
+    case FlightEvent::Kind::kBlock:
+      return kind + BoxText(e.box);
+    case FlightEvent::Kind::kUnblock:
+      return kind + "box " + std::to_string(e.obstacle) + ", " +
+             BoxText(s.boxes[e.obstacle]);
+    case FlightEvent::Kind::kMoveGoal:
+      return kind + core::CellText(e.goal);
+  }
+  return kind;
 }
 
 double DrawnVoxels(const FlightScenario& s, double resolution) {

@@ -81,12 +81,21 @@ struct FlightScenario {
   int episodes = 300;    // post-event budget (learner episodes)
   int max_steps = 100;   // subgoals per episode
   bool diagonal = true;  // subgoal actions: 26 neighbours, or the 6 faces
+  // Whether a route of cubes to the goal remains after the events
+  // (RequireFlyable refuses a scenario whose events cut the goal off unless
+  // this is false).
+  bool expect_recovery = true;
 
   // Throws InputError naming the scenario when a cube lies outside the frame
   // or a number is out of range (FlightWorld checks that the start and goal
   // are free).
   void Validate() const;
 };
+
+// One event as a person reads it: "block (x, y, z) to (x, y, z)", "unblock
+// box 0, (x, y, z) to (x, y, z)" or "move_goal [layer, row, col]".
+std::string FlightEventText(const FlightScenario& scenario,
+                            const FlightEvent& event);
 
 // The most voxels trunks and cylinders may fill in the truth's octree, and
 // how many they fill at most at `resolution` (each as the square columns of

@@ -301,7 +301,8 @@ FlightScenario ParseFlightScenario(const std::string& text,
               })
       .Field("episodes", s.episodes)
       .Field("max_steps", s.max_steps)
-      .Field("diagonal", s.diagonal);
+      .Field("diagonal", s.diagonal)
+      .Field("expect_recovery", s.expect_recovery);
   core::WithYamlErrors(source, [&] { top.Apply(); });
   if (!s.octree.empty() && std::filesystem::path(s.octree).is_relative()) {
     s.octree = (std::filesystem::path(source).parent_path() / s.octree)

@@ -147,7 +147,9 @@ std::string FormatFlightScenario(const FlightScenario& s) {
   out << "episodes: " << s.episodes << "  # post-event budget\n"
       << "max_steps: " << s.max_steps << "  # subgoals per episode\n"
       << "diagonal: " << (s.diagonal ? "true" : "false")
-      << "  # 26 neighbours; false: the 6 faces\n";
+      << "  # 26 neighbours; false: the 6 faces\n"
+      << "expect_recovery: " << (s.expect_recovery ? "true" : "false")
+      << "  # false: the events may cut the goal off\n";
   return out.str();
 }
 

@@ -37,13 +37,31 @@ long FlightOptions::ProgressUnits() const {
 
 void RequireFlyable(const FlightScenario& scenario) {
   const FlightWorld world(scenario, 0);  // throws for a start or goal
+  const std::string where = "scenario '" + scenario.name + "'";
   VOLOHM_THROW_UNLESS(
       FlightEdges(world).FewestSubgoals(scenario.start, scenario.goal) >= 0,
-      "scenario '" << scenario.name << "': no route of cubes leads from the "
-                   << "start " << core::CellText(scenario.start)
-                   << " to the goal " << core::CellText(scenario.goal)
-                   << " on the truth before any event; expected one "
-                      "(navigate --dry-run counts the blocked cubes)");
+      where << ": no route of cubes leads from the start "
+            << core::CellText(scenario.start) << " to the goal "
+            << core::CellText(scenario.goal)
+            << " on the truth before any event; expected one "
+               "(navigate --dry-run counts the blocked cubes)");
+  if (!scenario.expect_recovery || scenario.events.empty()) return;
+  const std::unique_ptr<FlightWorld> after = world.Fork();
+  after->ApplyEvents();
+  if (FlightEdges(*after).FewestSubgoals(scenario.start, after->goal()) >= 0) {
+    return;
+  }
+  std::string events;
+  for (const FlightEvent& e : scenario.events) {
+    events += (events.empty() ? "" : "; ") + FlightEventText(scenario, e);
+  }
+  throw core::InputError(
+      where + ": after its events (" + events +
+      ") no route of cubes leads from the start " +
+      core::CellText(scenario.start) + " to the goal " +
+      core::CellText(after->goal()) +
+      " on the truth, so no controller can recover; expected one, or "
+      "expect_recovery: false in the scenario to run it anyway");
 }
 
 FlightResult RunFlight(const FlightOptions& options,

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -87,6 +88,40 @@ TEST(NavigateCli, PrintsAndDryRunsAFlightScenario) {
   EXPECT_THAT(dry.output, HasSubstr("fewest subgoals 13, shortest flight "
                                     "13.93 m"));
   EXPECT_THAT(dry.output, HasSubstr("each learner at most 70000 subgoals"));
+  std::filesystem::remove(file);
+}
+
+// The hall with its wall raised to the ceiling: navigate refuses to fly it,
+// naming the event, and the dry run says why (and no longer once the file
+// says expect_recovery: false).
+TEST(NavigateCli, RefusesAFlightWhoseEventsCutTheGoalOff) {
+  std::ifstream in(std::string(VOLOHM_TEST_DATA) + "/flight_hall.yaml");
+  std::stringstream hall;
+  hall << in.rdbuf();
+  std::string text = hall.str();
+  const std::string wall = "[2.95, 3.0, 2.0]]";
+  ASSERT_NE(text.find(wall), std::string::npos);
+  text.replace(text.find(wall), wall.size(), "[2.95, 3.0, 3.5]]");
+  const std::string file = Temp("walled_hall.yaml");
+  std::ofstream(file) << text;
+  const CommandRun refused = Volohm("navigate --quiet --scenario " + file);
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_THAT(refused.output,
+              HasSubstr("scenario 'hall': after its events (block (2.050, "
+                        "0.000, 0.000) to (2.950, 3.000, 3.500)) no route of "
+                        "cubes leads"));
+  const CommandRun dry = Volohm("navigate --scenario " + file + " --dry-run");
+  ASSERT_EQ(dry.exit_code, 0) << dry.output;
+  EXPECT_THAT(dry.output, HasSubstr("after the events: "));
+  EXPECT_THAT(dry.output, HasSubstr("NO ROUTE of cubes"));
+  EXPECT_THAT(dry.output,
+              HasSubstr("navigate, compare and tune refuse to fly it (unless "
+                        "expect_recovery: false)"));
+  std::ofstream(file, std::ios::app) << "expect_recovery: false\n";
+  const CommandRun allowed =
+      Volohm("navigate --scenario " + file + " --dry-run");
+  ASSERT_EQ(allowed.exit_code, 0) << allowed.output;
+  EXPECT_THAT(allowed.output, Not(HasSubstr("refuse to fly it")));
   std::filesystem::remove(file);
 }
 

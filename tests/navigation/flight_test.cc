@@ -159,6 +159,7 @@ void ExpectSameFlightScenario(const FlightScenario& a,
   EXPECT_EQ(a.episodes, b.episodes);
   EXPECT_EQ(a.max_steps, b.max_steps);
   EXPECT_EQ(a.diagonal, b.diagonal);
+  EXPECT_EQ(a.expect_recovery, b.expect_recovery);
 }
 
 // Every key is written, so a printed scenario that reads back prints the
@@ -187,6 +188,7 @@ TEST(FormatFlightScenario, ReadsBackToTheSameScenario) {
   hall.camera.rows = 7;
   hall.cylinders = {{{2.0, 1.5}, 0.1, 1.6, 2.9}};
   hall.scan_spacing = 0.7;
+  hall.expect_recovery = false;
   scenarios.push_back(hall);
   for (const FlightScenario& s : scenarios) {
     SCOPED_TRACE(s.name);
@@ -394,6 +396,29 @@ TEST(RequireFlyable, RefusesAGoalNoRouteOfCubesReaches) {
                                     "from the start [1, 1, 0] to the goal "
                                     "[1, 1, 5]"));
   }
+}
+
+// An event that walls the hall off, floor to ceiling, leaves no controller a
+// way to recover: refused, naming the event, unless the scenario expects it.
+TEST(RequireFlyable, RefusesEventsThatCutTheGoalOff) {
+  FlightScenario s = Hall();
+  s.events.resize(1);
+  s.events[0].kind = FlightEvent::Kind::kBlock;
+  s.events[0].box = {{2.05, 0.0, 0.0}, {2.95, 3.0, 3.5}};
+  try {
+    RequireFlyable(s);
+    FAIL() << "accepted events that wall the goal off";
+  } catch (const core::InputError& e) {
+    EXPECT_THAT(e.what(),
+                HasSubstr("scenario 'hall': after its events (block (2.050, "
+                          "0.000, 0.000) to (2.950, 3.000, 3.500)) no route of "
+                          "cubes leads from the start [1, 1, 0] to the goal "
+                          "[1, 1, 5] on the truth, so no controller can "
+                          "recover; expected one, or expect_recovery: false"));
+  }
+  s.expect_recovery = false;
+  RequireFlyable(s);
+  RequireFlyable(Hall());  // its wall leaves a way over
 }
 
 TEST(FlightEdges, TheWallKeepsTheSubgoalsAndLengthensTheFlight) {
