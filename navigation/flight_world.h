@@ -20,6 +20,7 @@
 #include "mapping/grid_abstraction_3d.h"
 #include "mapping/ground_truth_world.h"
 #include "mapping/world_model.h"
+#include "navigation/belief_cube_change.h"
 #include "navigation/flight_scenario.h"
 #include "planning/state_validity.h"
 
@@ -34,14 +35,6 @@ struct FlightMoveResult {
   Outcome outcome = Outcome::kArrived;
   double distance = 0;                     // metres flown
   std::vector<mapping::OmEvent3d> events;  // confirmed by this flight's scans
-};
-
-// One cube of the belief's abstraction taking a new state, at a simulated
-// time.
-struct BeliefCubeChange {
-  double time = 0;
-  core::Cell3 cube;
-  mapping::CellState state = mapping::CellState::kUnknown;
 };
 
 class FlightWorld {

@@ -27,7 +27,7 @@
 
 #include "mapping/world_model.h"
 #include "navigation/flight_scenario.h"
-#include "navigation/flight_world.h"
+#include "navigation/belief_cube_change.h"
 #include "navigation/run_navigation.h"
 
 namespace volohm::navigation {
