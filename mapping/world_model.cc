@@ -398,20 +398,21 @@ void WorldModel::ForEachKnownBlock(
 VoxelCounts WorldModel::CountVoxels(const Eigen::Vector3d& min,
                                     const Eigen::Vector3d& max) const {
   VoxelCounts counts;
-  const double res = resolution();
-  ForEachLeaf(
-      min, max, [&](const Eigen::Vector3d& c, double size, bool occupied) {
-        // A pruned leaf stands for (size / resolution)^3 voxels; count those
-        // inside the box.
-        long n = 1;
-        if (size > res * 1.5) {
-          const Eigen::Vector3d lo = (c.array() - size / 2).max(min.array());
-          const Eigen::Vector3d hi = (c.array() + size / 2).min(max.array());
-          const Eigen::Vector3d extent =
-              ((hi - lo) / res).array().round().max(0.0);
-          n = static_cast<long>(extent.x() * extent.y() * extent.z());
+  const std::optional<Box> box = ClipToOctree({min, max}, resolution());
+  if (!box) return counts;
+  const std::optional<Eigen::Vector3i> lo = VoxelIndexOf(box->min);
+  const std::optional<Eigen::Vector3i> hi = VoxelIndexOf(box->max);
+  if (!lo || !hi) return counts;
+  ForEachKnownBlock(
+      *lo, *hi, [&](const Eigen::Vector3i& first, int n, bool occupied) {
+        // A pruned leaf counts the voxels of its cube in the box, as they
+        // would count unpruned (a column through it counts its height).
+        long voxels = 1;
+        for (int axis = 0; axis < 3; ++axis) {
+          voxels *= std::max(0, std::min(first[axis] + n - 1, (*hi)[axis]) -
+                                    std::max(first[axis], (*lo)[axis]) + 1);
         }
-        (occupied ? counts.occupied : counts.free) += n;
+        (occupied ? counts.occupied : counts.free) += voxels;
       });
   return counts;
 }

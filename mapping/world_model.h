@@ -120,7 +120,9 @@ class WorldModel {
   bool IndexOccupiedVoxels();
 
   Occupancy At(const Eigen::Vector3d& point) const;
-  // Leaf voxels (at full resolution) with centres inside [min, max], by state.
+  // Known voxels (at full resolution) from the voxel holding `min` to the one
+  // holding `max`, by state: a voxel counts once however OctoMap has pruned
+  // it (a pruned leaf counts those of its voxels in the box).
   VoxelCounts CountVoxels(const Eigen::Vector3d& min,
                           const Eigen::Vector3d& max) const;
 

@@ -10,9 +10,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <utility>
+#include <vector>
 
 #include "core/check.h"
 #include "core/rng.h"
+#include "mapping/range_sensor.h"
 
 namespace volohm::mapping {
 namespace {
@@ -153,6 +156,65 @@ TEST(WorldModel, SavingNeverFollowsALinkAtTheOldTemporaryName) {
   EXPECT_EQ(WorldModel::Load(path).num_occupied_leaves(),
             model.num_occupied_leaves());
   std::filesystem::remove(path + ".tmp");
+}
+
+// A voxel counts once whichever leaf holds it: boxes through pruned leaves
+// (a column, a slab, a corner) count what a voxel-by-voxel walk finds.
+TEST(WorldModel, CountsPrunedVoxelsAsTheirVoxels) {
+  WorldModelOptions options;
+  options.resolution = 0.2;
+  WorldModel model(options);
+  // Misses through a 1.6 m cube until its voxels clamp free and prune, and
+  // hits on a face beyond it.
+  for (int repeat = 0; repeat < 12; ++repeat) {
+    Scan scan;
+    scan.origin = {0.05, 0.05, 0.05};
+    scan.max_range = 10;
+    for (double x = 0.05; x < 1.6; x += 0.1) {
+      for (double y = 0.05; y < 1.6; y += 0.1) {
+        scan.misses.push_back(
+            scan.origin + (Eigen::Vector3d(x, y, 1.55) - scan.origin) * 1.01);
+        scan.hits.push_back({x + 1.6, y, 1.7});
+      }
+    }
+    model.Insert(scan);
+  }
+  long pruned = 0;
+  model.ForEachLeaf(
+      {0, 0, 0}, {1.6, 1.6, 1.6},
+      [&](const Eigen::Vector3d&, double size, bool) { pruned += size > 0.3; });
+  ASSERT_GT(pruned, 0) << "no leaf was pruned: the test checks nothing";
+  const auto walk = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    VoxelCounts counts;
+    const Eigen::Vector3i a = *model.VoxelIndexOf(lo);
+    const Eigen::Vector3i b = *model.VoxelIndexOf(hi);
+    for (int i = a.x(); i <= b.x(); ++i) {
+      for (int j = a.y(); j <= b.y(); ++j) {
+        for (int k = a.z(); k <= b.z(); ++k) {
+          const Occupancy o =
+              model.At(Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5) * 0.2);
+          if (o == Occupancy::kFree) ++counts.free;
+          if (o == Occupancy::kOccupied) ++counts.occupied;
+        }
+      }
+    }
+    return counts;
+  };
+  const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> boxes = {
+      {{0.7, 0.7, 0.1}, {0.7, 0.7, 1.5}},        // a column at a voxel centre
+      {{0.5, 0.9, 0.0}, {1.3, 0.9, 1.6}},        // a wall one voxel thick
+      {{0.25, 0.35, 0.45}, {1.15, 1.05, 0.95}},  // corners mid-voxel
+      {{0.0, 0.0, 0.0}, {3.4, 1.6, 1.8}},        // the cube and the hits
+  };
+  for (const auto& [lo, hi] : boxes) {
+    SCOPED_TRACE(::testing::Message()
+                 << lo.transpose() << " to " << hi.transpose());
+    const VoxelCounts counted = model.CountVoxels(lo, hi);
+    const VoxelCounts walked = walk(lo, hi);
+    EXPECT_GT(walked.free, 0);
+    EXPECT_EQ(counted.free, walked.free);
+    EXPECT_EQ(counted.occupied, walked.occupied);
+  }
 }
 
 // Issue 21: a height band beyond the octree's 2^16 keys a side crashed every
