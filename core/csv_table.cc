@@ -107,10 +107,13 @@ void CsvField::AppendTo(std::string& out) const {
     case Kind::kText:
       AppendQuoted(text_, out);
       return;
-    case Kind::kInteger: {
+    case Kind::kSigned:
+    case Kind::kUnsigned: {
       char buffer[24];
       const auto result =
-          std::to_chars(buffer, buffer + sizeof(buffer), integer_);
+          kind_ == Kind::kSigned
+              ? std::to_chars(buffer, buffer + sizeof(buffer), signed_)
+              : std::to_chars(buffer, buffer + sizeof(buffer), unsigned_);
       out.append(buffer, result.ptr);
       return;
     }

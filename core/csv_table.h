@@ -31,25 +31,31 @@ class CsvTable {
 
 // One field of a CsvStreamWriter row, formatted straight into the row: text
 // (quoted where needed), an integer (as std::to_string writes it) or a double
-// (as FormatDouble writes it).
+// (as FormatDouble writes it). It holds a view of its text: make one only as
+// an AddRow argument.
 class CsvField {
  public:
   CsvField(std::string_view text) : kind_(Kind::kText), text_(text) {}
   CsvField(const std::string& text) : CsvField(std::string_view(text)) {}
   CsvField(const char* text) : CsvField(std::string_view(text)) {}
   template <typename Integer,
-            std::enable_if_t<std::is_integral_v<Integer>, int> = 0>
+            std::enable_if_t<std::is_integral_v<Integer> &&
+                                 !std::is_same_v<Integer, char>,
+                             int> = 0>
   CsvField(Integer value)
-      : kind_(Kind::kInteger), integer_(static_cast<int64_t>(value)) {}
+      : kind_(std::is_signed_v<Integer> ? Kind::kSigned : Kind::kUnsigned),
+        signed_(static_cast<int64_t>(value)),
+        unsigned_(static_cast<uint64_t>(value)) {}
   CsvField(double value) : kind_(Kind::kReal), real_(value) {}
 
   void AppendTo(std::string& out) const;
 
  private:
-  enum class Kind { kText, kInteger, kReal };
+  enum class Kind { kText, kSigned, kUnsigned, kReal };
   Kind kind_;
   std::string_view text_;
-  int64_t integer_ = 0;
+  int64_t signed_ = 0;
+  uint64_t unsigned_ = 0;
   double real_ = 0;
 };
 

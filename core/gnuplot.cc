@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "core/check.h"
 
 namespace volohm::core {
 namespace {
@@ -134,6 +135,12 @@ bool RenderGnuplot(const std::string& dir, const std::string& name,
 
 std::vector<std::string> RenderGnuplots(const std::string& dir,
                                         const std::vector<GnuplotPlot>& plots) {
+  for (size_t i = 0; i < plots.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      // Each render's temporaries are named after its plot.
+      VOLOHM_DEMAND(plots[i].name != plots[j].name);
+    }
+  }
   std::vector<std::future<bool>> rendering;
   for (const GnuplotPlot& plot : plots) {
     rendering.push_back(std::async(std::launch::async, [&dir, &plot] {

@@ -32,7 +32,8 @@ struct GnuplotPlot {
 
 // RenderGnuplot of every plot, side by side: each gnuplot is its own process,
 // started before any has finished (a gnuplot spends most of its time starting
-// up). Returns the names of the PNGs rendered (NAME.png), in the plots' order.
+// up). The names must differ. Returns the names of the PNGs rendered
+// (NAME.png), in the plots' order.
 // Throws what RenderGnuplot throws, once every plot has finished.
 std::vector<std::string> RenderGnuplots(const std::string& dir,
                                         const std::vector<GnuplotPlot>& plots);

@@ -139,7 +139,8 @@ class SlidingSampleEntropy {
    public:
     explicit Values(int capacity)
         : capacity_(capacity), slots_(2 * static_cast<size_t>(capacity)) {}
-    // Every step pushes: no division (size_ never exceeds capacity_).
+    // Every step pushes: no division (a push finds size_ < capacity_, so the
+    // slot is below 2 capacity_).
     void push_back(int value) {
       int slot = head_ + size_;
       if (slot >= capacity_) slot -= capacity_;

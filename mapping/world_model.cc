@@ -402,15 +402,17 @@ VoxelCounts WorldModel::CountVoxels(const Eigen::Vector3d& min,
   if (!box) return counts;
   const std::optional<Eigen::Vector3i> lo = VoxelIndexOf(box->min);
   const std::optional<Eigen::Vector3i> hi = VoxelIndexOf(box->max);
-  if (!lo || !hi) return counts;
+  VOLOHM_DEMAND(lo && hi);  // the clipped box lies inside the key range
   ForEachKnownBlock(
       *lo, *hi, [&](const Eigen::Vector3i& first, int n, bool occupied) {
         // A pruned leaf counts the voxels of its cube in the box, as they
         // would count unpruned (a column through it counts its height).
+        const Eigen::Vector3i a = first.cwiseMax(*lo);
+        const Eigen::Vector3i b =
+            (first + Eigen::Vector3i::Constant(n - 1)).cwiseMin(*hi);
         long voxels = 1;
         for (int axis = 0; axis < 3; ++axis) {
-          voxels *= std::max(0, std::min(first[axis] + n - 1, (*hi)[axis]) -
-                                    std::max(first[axis], (*lo)[axis]) + 1);
+          voxels *= std::max(0, b[axis] - a[axis] + 1);
         }
         (occupied ? counts.occupied : counts.free) += voxels;
       });

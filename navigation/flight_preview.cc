@@ -8,6 +8,7 @@
 #include "core/text_table.h"
 #include "navigation/flight_controllers.h"
 #include "navigation/internal/preview_text.h"
+#include "navigation/run_flight.h"
 
 namespace volohm::navigation {
 namespace {
@@ -87,6 +88,7 @@ FlightPreview PreviewFlight(const FlightScenario& scenario, int episodes,
     p.subgoals_after = truths.fewest_after;
     p.length_before = FineOptimum(world).LengthFrom(start);
     p.length_after = truths.optimum_after.LengthFrom(start);
+    p.refusal = FlightRefusal(world, *after).value_or("");
   }
   // Back and forth to the first free face neighbour of the start (or just
   // scans where there is none), then scans into a belief that holds what
@@ -137,10 +139,8 @@ std::string FormatFlightPreview(const FlightPreview& p) {
                    p.length_before)
       << RouteLine("after the events", p.blocked_after, p.subgoals_after,
                    p.length_after);
-  if (p.subgoals_before < 0 || (p.subgoals_after < 0 && s.expect_recovery)) {
-    out << "navigate, compare and tune refuse to fly it"
-        << (p.subgoals_before >= 0 ? " (unless expect_recovery: false)" : "")
-        << "\n";
+  if (!p.refusal.empty()) {
+    out << "navigate, compare and tune refuse to fly it: " << p.refusal << "\n";
   }
   out << internal::CostText(p.scan_ms, p.motion_ms, "flight",
                             p.max_learner_decisions, s.timing.max_episodes,

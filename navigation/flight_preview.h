@@ -31,6 +31,9 @@ struct FlightPreview {
   // Each learner's subgoals at most: every pre-event and post-event episode
   // run to max_steps.
   long max_learner_decisions = 0;
+  // Why navigate, compare and tune would refuse to fly it (FlightRefusal),
+  // or empty.
+  std::string refusal;
 };
 
 // Builds the volume (as a run would, seeded with `seed`), applies the events

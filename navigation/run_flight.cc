@@ -35,33 +35,37 @@ long FlightOptions::ProgressUnits() const {
              scenario.timing.max_episodes;
 }
 
-void RequireFlyable(const FlightScenario& scenario) {
-  const FlightWorld world(scenario, 0);  // throws for a start or goal
-  const std::string where = "scenario '" + scenario.name + "'";
-  VOLOHM_THROW_UNLESS(
-      FlightEdges(world).FewestSubgoals(scenario.start, scenario.goal) >= 0,
-      where << ": no route of cubes leads from the start "
-            << core::CellText(scenario.start) << " to the goal "
-            << core::CellText(scenario.goal)
-            << " on the truth before any event; expected one "
-               "(navigate --dry-run counts the blocked cubes)");
-  if (!scenario.expect_recovery || scenario.events.empty()) return;
-  const std::unique_ptr<FlightWorld> after = world.Fork();
-  after->ApplyEvents();
-  if (FlightEdges(*after).FewestSubgoals(scenario.start, after->goal()) >= 0) {
-    return;
+std::optional<std::string> FlightRefusal(const FlightWorld& before,
+                                         const FlightWorld& after) {
+  const FlightScenario& s = before.scenario();
+  if (FlightEdges(before).FewestSubgoals(s.start, s.goal) < 0) {
+    return "no route of cubes leads from the start " + core::CellText(s.start) +
+           " to the goal " + core::CellText(s.goal) +
+           " on the truth before any event; expected one (navigate --dry-run "
+           "counts the blocked cubes)";
+  }
+  if (!s.expect_recovery ||
+      FlightEdges(after).FewestSubgoals(s.start, after.goal()) >= 0) {
+    return std::nullopt;
   }
   std::string events;
-  for (const FlightEvent& e : scenario.events) {
-    events += (events.empty() ? "" : "; ") + FlightEventText(scenario, e);
+  for (const FlightEvent& e : s.events) {
+    events += (events.empty() ? "" : "; ") + FlightEventText(s, e);
   }
-  throw core::InputError(
-      where + ": after its events (" + events +
-      ") no route of cubes leads from the start " +
-      core::CellText(scenario.start) + " to the goal " +
-      core::CellText(after->goal()) +
-      " on the truth, so no controller can recover; expected one, or "
-      "expect_recovery: false in the scenario to run it anyway");
+  return "after its events (" + events +
+         ") no route of cubes leads from the start " + core::CellText(s.start) +
+         " to the goal " + core::CellText(after.goal()) +
+         " on the truth, so no controller can recover; expected one, or "
+         "expect_recovery: false in the scenario to run it anyway";
+}
+
+void RequireFlyable(const FlightScenario& scenario) {
+  const FlightWorld before(scenario, 0);  // throws for a start or goal
+  const std::unique_ptr<FlightWorld> after = before.Fork();
+  after->ApplyEvents();
+  if (const auto refusal = FlightRefusal(before, *after)) {
+    throw core::InputError("scenario '" + scenario.name + "': " + *refusal);
+  }
 }
 
 FlightResult RunFlight(const FlightOptions& options,

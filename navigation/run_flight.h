@@ -22,15 +22,18 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "mapping/world_model.h"
-#include "navigation/flight_scenario.h"
 #include "navigation/belief_cube_change.h"
+#include "navigation/flight_scenario.h"
 #include "navigation/run_navigation.h"
 
 namespace volohm::navigation {
+
+class FlightWorld;
 
 struct FlightOptions {
   FlightScenario scenario;
@@ -127,6 +130,10 @@ struct FlightResult {
 // the events: a run that could not succeed, refused before anything runs
 // (navigate, compare and tune; RequireFeasible's counterpart).
 void RequireFlyable(const FlightScenario& scenario);
+// Why RequireFlyable refuses the scenario of `before` (`after`: a fork of it
+// with the events applied), or nothing. The dry run prints it.
+std::optional<std::string> FlightRefusal(const FlightWorld& before,
+                                         const FlightWorld& after);
 
 // As RunNavigation: progress in episodes, controllers on up to `threads`
 // threads with results that do not depend on it.

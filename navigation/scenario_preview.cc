@@ -169,7 +169,7 @@ std::string FormatScenarioPreview(const ScenarioPreview& p) {
   out << RouteLine("before the events", p.route_before)
       << RouteLine("after the events", p.route_after);
   if (!p.route_before.found || (!p.route_after.found && s.expect_recovery)) {
-    out << "navigate and compare refuse to run it"
+    out << "navigate, compare and tune refuse to run it"
         << (p.route_before.found ? " (unless expect_recovery: false)" : "")
         << "\n";
   }

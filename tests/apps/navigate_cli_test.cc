@@ -115,8 +115,9 @@ TEST(NavigateCli, RefusesAFlightWhoseEventsCutTheGoalOff) {
   EXPECT_THAT(dry.output, HasSubstr("after the events: "));
   EXPECT_THAT(dry.output, HasSubstr("NO ROUTE of cubes"));
   EXPECT_THAT(dry.output,
-              HasSubstr("navigate, compare and tune refuse to fly it (unless "
-                        "expect_recovery: false)"));
+              HasSubstr("navigate, compare and tune refuse to fly it: after "
+                        "its events (block (2.050, 0.000, 0.000) to (2.950, "
+                        "3.000, 3.500)) no route of cubes leads"));
   std::ofstream(file, std::ios::app) << "expect_recovery: false\n";
   const CommandRun allowed =
       Volohm("navigate --scenario " + file + " --dry-run");

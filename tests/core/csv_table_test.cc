@@ -50,17 +50,18 @@ TEST(CsvStreamWriter, WritesWhatCsvTableWrites) {
 // write them, and text is quoted as CsvTable quotes it.
 TEST(CsvStreamWriter, FormatsNumbersAsTheirStrings) {
   const std::string path = testing::TempDir() + "/fields.csv";
-  CsvTable table({"text", "int", "long", "real"});
-  CsvStreamWriter stream(path, {"text", "int", "long", "real"});
+  CsvTable table({"text", "int", "long", "seed", "real"});
+  CsvStreamWriter stream(path, {"text", "int", "long", "seed", "real"});
   const std::vector<double> reals = {0.1,  1.0 / 3, -2.5e-300, 1e21,
                                      -0.0, NAN,     INFINITY,  -INFINITY};
   for (size_t i = 0; i < reals.size(); ++i) {
     const std::string text = i % 2 ? "a, \"quoted\"" : "plain";
     const int integer = -17 * static_cast<int>(i);
     const int64_t wide = INT64_MIN + static_cast<int64_t>(i);
+    const uint64_t seed = UINT64_MAX - i;  // half of all seeds are >= 2^63
     table.AddRow({text, std::to_string(integer), std::to_string(wide),
-                  FormatDouble(reals[i])});
-    stream.AddRow({text, integer, wide, reals[i]});
+                  std::to_string(seed), FormatDouble(reals[i])});
+    stream.AddRow({text, integer, wide, seed, reals[i]});
   }
   stream.Commit();
   std::ifstream in(path);

@@ -8,6 +8,7 @@
 #include "learning/agent_factory.h"
 #include "navigation/flight_cube_route.h"
 #include "navigation/flight_optima.h"
+#include "navigation/flight_preview.h"
 #include "navigation/flight_world.h"
 #include "navigation/run_flight.h"
 #include "navigation/subgoal_flight_env.h"
@@ -416,9 +417,21 @@ TEST(RequireFlyable, RefusesEventsThatCutTheGoalOff) {
                           "[1, 1, 5] on the truth, so no controller can "
                           "recover; expected one, or expect_recovery: false"));
   }
+  // The dry run gives the same reason.
+  EXPECT_THAT(PreviewFlight(s, 0, 1, 1).refusal,
+              HasSubstr("after its events (block (2.050, 0.000, 0.000)"));
   s.expect_recovery = false;
   RequireFlyable(s);
-  RequireFlyable(Hall());  // its wall leaves a way over
+  EXPECT_EQ(PreviewFlight(s, 0, 1, 1).refusal, "");
+  // A wall 0.15 m under the drone's sphere in the top layer leaves it a way
+  // over, if not one with a voxel to spare (the learners' optimum): flown,
+  // and the dry run agrees.
+  s = Hall();
+  s.events[0].box.max.z() = 2.1;
+  RequireFlyable(s);
+  const FlightPreview gap = PreviewFlight(s, 0, 1, 1);
+  EXPECT_EQ(gap.subgoals_after, -1);
+  EXPECT_EQ(gap.refusal, "");
 }
 
 TEST(FlightEdges, TheWallKeepsTheSubgoalsAndLengthensTheFlight) {
