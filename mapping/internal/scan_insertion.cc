@@ -1,5 +1,6 @@
 #include "mapping/internal/scan_insertion.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -90,6 +91,71 @@ void ForEachRayKey(const octomap::OcTree& tree, const octomap::point3d& origin,
   }
 }
 
+// OccupancyOcTreeBase::updateNode(key, update, lazy_eval = true) without its
+// search from the root for the early abort (the mirror has made it): the
+// descent of updateNodeRecurs, expanding a pruned node and creating a missing
+// child as it does, then the leaf's update. The tree's change detection is
+// off (WorldModel's trees).
+octomap::OcTreeNode* UpdateLeafLazily(octomap::OcTree& tree,
+                                      const octomap::OcTreeKey& key,
+                                      float update) {
+  octomap::OcTreeNode* node = tree.getRoot();
+  if (node == nullptr) return tree.updateNode(key, update, true);
+  const unsigned leaf_depth = tree.getTreeDepth();
+  bool just_created = false;
+  for (unsigned depth = 0; depth < leaf_depth; ++depth) {
+    const unsigned child =
+        octomap::computeChildIdx(key, leaf_depth - 1 - depth);
+    bool created = false;
+    if (!tree.nodeChildExists(node, child)) {
+      if (!tree.nodeHasChildren(node) && !just_created) {
+        tree.expandNode(node);
+      } else {
+        tree.createNodeChild(node, child);
+        created = true;
+      }
+    }
+    node = tree.getNodeChild(node, child);
+    just_created = created;
+  }
+  tree.updateNodeLogOdds(node, update);
+  return node;
+}
+
+// The key's path from the root as a number: three bits a level (OctoMap's
+// child index: x, then y, then z), the root's child first. Sorted, the keys
+// under any node are contiguous.
+uint64_t PathOf(const octomap::OcTreeKey& key, unsigned depth) {
+  uint64_t path = 0;
+  for (int bit = static_cast<int>(depth) - 1; bit >= 0; --bit) {
+    path = path << 3 | octomap::computeChildIdx(key, bit);
+  }
+  return path;
+}
+
+// What OctoMap's eager updateNode does on the way back up from each leaf, done
+// once per inner node over the sorted paths of the leaves updated under
+// `node` (at `depth`): each child first, then the node is pruned if its
+// children allow, else takes their largest log-odds. The tree it leaves is
+// the one updating each leaf eagerly leaves, since a node's pruning and value
+// depend only on its children's.
+void UpdateInnerNodes(octomap::OcTree& tree, octomap::OcTreeNode* node,
+                      unsigned depth, const uint64_t* begin,
+                      const uint64_t* end) {
+  const unsigned leaf_depth = tree.getTreeDepth();
+  if (depth == leaf_depth) return;
+  const unsigned shift = 3 * (leaf_depth - 1 - depth);
+  for (const uint64_t* first = begin; first != end;) {
+    const unsigned child = (*first >> shift) & 7;
+    const uint64_t* last = first;
+    while (last != end && ((*last >> shift) & 7) == child) ++last;
+    UpdateInnerNodes(tree, tree.getNodeChild(node, child), depth + 1, first,
+                     last);
+    first = last;
+  }
+  if (!tree.pruneNode(node)) node->updateOccupancyChildren();
+}
+
 }  // namespace
 
 void ScanInserter::File(const VoxelMirror::Slot& slot,
@@ -143,6 +209,8 @@ VoxelChanges ScanInserter::Insert(octomap::OcTree& tree,
   const float clamp_min = tree.getClampingThresMinLog();
   const float occupied_from = tree.getOccupancyThresLog();
   VoxelChanges changes;
+  const unsigned depth = tree.getTreeDepth();
+  paths_.clear();
   for (const auto& [key, slot] : keys_) {
     const uint8_t flags = slot.flags();
     const bool was_known = flags & VoxelMirror::kKnown;
@@ -153,10 +221,9 @@ VoxelChanges ScanInserter::Insert(octomap::OcTree& tree,
                       (update <= 0 && before <= clamp_min))) {
       continue;
     }
-    // The updated leaf, or the parent it was pruned into: the voxel's value
-    // either way.
-    const octomap::OcTreeNode* node =
-        tree.updateNode(key, update, /*lazy_eval=*/false);
+    // The leaf alone (lazily): its ancestors are updated once, below.
+    const octomap::OcTreeNode* node = UpdateLeafLazily(tree, key, update);
+    paths_.push_back(PathOf(key, depth));
     mirror_->Set(slot, node->getLogOdds());
     const bool was_occupied = before >= occupied_from;
     const bool occupied = slot.log_odds() >= occupied_from;
@@ -167,6 +234,11 @@ VoxelChanges ScanInserter::Insert(octomap::OcTree& tree,
       (occupied ? changes.occupied : changes.freed)
           .push_back(ToEigen(tree.keyToCoord(key)));
     }
+  }
+  if (!paths_.empty()) {
+    std::sort(paths_.begin(), paths_.end());
+    UpdateInnerNodes(tree, tree.getRoot(), 0, paths_.data(),
+                     paths_.data() + paths_.size());
   }
   return changes;
 }

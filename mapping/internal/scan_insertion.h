@@ -45,6 +45,8 @@ class ScanInserter {
   uint32_t stamp_ = 0;
   // This scan's distinct keys, and their voxels.
   std::vector<std::pair<octomap::OcTreeKey, VoxelMirror::Slot>> keys_;
+  // The paths (PathOf) of the leaves this scan updated.
+  std::vector<uint64_t> paths_;
 };
 
 }  // namespace volohm::mapping::internal
