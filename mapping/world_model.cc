@@ -403,6 +403,19 @@ VoxelCounts WorldModel::CountVoxels(const Eigen::Vector3d& min,
   const std::optional<Eigen::Vector3i> lo = VoxelIndexOf(box->min);
   const std::optional<Eigen::Vector3i> hi = VoxelIndexOf(box->max);
   VOLOHM_DEMAND(lo && hi);  // the clipped box lies inside the key range
+  if (const internal::VoxelMirror* mirror = impl_->inserter.mirror()) {
+    // The voxels in a lookup each, brick by brick, instead of the tree's box
+    // iterator: the same counts (a test holds the two to each other).
+    const auto key = [](const Eigen::Vector3i& index) {
+      return octomap::OcTreeKey(static_cast<uint16_t>(index.x() + kCentreKey),
+                                static_cast<uint16_t>(index.y() + kCentreKey),
+                                static_cast<uint16_t>(index.z() + kCentreKey));
+    };
+    mirror->Count(key(*lo), key(*hi),
+                  static_cast<float>(impl_->tree->getOccupancyThresLog()),
+                  counts.free, counts.occupied);
+    return counts;
+  }
   ForEachKnownBlock(
       *lo, *hi, [&](const Eigen::Vector3i& first, int n, bool occupied) {
         // A pruned leaf counts the voxels of its cube in the box, as they

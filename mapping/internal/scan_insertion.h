@@ -36,6 +36,10 @@ class ScanInserter {
   // insertion.
   void Invalidate() { mirror_.reset(); }
 
+  // The mirror of the tree as of the last insertion, or null when there is
+  // none (none yet, or invalidated since).
+  const VoxelMirror* mirror() const { return mirror_ ? &*mirror_ : nullptr; }
+
  private:
   // Files `key` for this scan, once: a hit, or a ray passing through.
   void File(const VoxelMirror::Slot& slot, const octomap::OcTreeKey& key,

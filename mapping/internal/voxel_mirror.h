@@ -71,6 +71,13 @@ class VoxelMirror {
   // Known voxels in the mirror.
   long CountKnown() const;
 
+  // The known voxels with keys in [lo, hi] (inclusive on each axis): those
+  // whose log-odds reach `occupied_from` are added to `occupied`, the rest to
+  // `free`. Read only (no brick is made, the cache is not touched): brick by
+  // brick.
+  void Count(const octomap::OcTreeKey& lo, const octomap::OcTreeKey& hi,
+             float occupied_from, long& free, long& occupied) const;
+
  private:
   static uint64_t BrickId(const octomap::OcTreeKey& key) {
     return uint64_t{key[0]} >> kBitsXY | (uint64_t{key[1]} >> kBitsXY) << 16 |

@@ -217,6 +217,47 @@ TEST(WorldModel, CountsPrunedVoxelsAsTheirVoxels) {
   }
 }
 
+// After an insertion the counts come from the inserter's mirror of the tree;
+// a copy (which has none until its first insertion) counts from the tree:
+// boxes of every shape, in a scanned room with pruned leaves, agree.
+TEST(WorldModel, CountsTheSameFromTheMirrorAsFromTheTree) {
+  core::Rng rng(3);
+  WorldModelOptions options;
+  options.resolution = 0.2;
+  WorldModel model(options);
+  for (int repeat = 0; repeat < 8; ++repeat) {
+    Scan scan;
+    scan.origin = {1.0 + 0.1 * repeat, 1.0, 0.5};
+    scan.max_range = 6;
+    for (int beam = 0; beam < 2000; ++beam) {
+      const Eigen::Vector3d d(rng.Uniform(-1, 1), rng.Uniform(-1, 1),
+                              rng.Uniform(-0.5, 0.5));
+      const double range = rng.Uniform(0.5, 5.0);
+      scan.hits.push_back(scan.origin + range * d.normalized());
+    }
+    model.Insert(scan);
+  }
+  const WorldModel copy(model);
+  for (int box = 0; box < 200; ++box) {
+    const Eigen::Vector3d a(rng.Uniform(-4, 6), rng.Uniform(-4, 6),
+                            rng.Uniform(-2, 3));
+    Eigen::Vector3d b =
+        a + Eigen::Vector3d(rng.Uniform(0, 3), rng.Uniform(0, 3),
+                            rng.Uniform(0, 2));
+    if (box % 4 == 0) b.x() = a.x();  // a wall
+    if (box % 8 == 0) b.y() = a.y();  // a column
+    SCOPED_TRACE(::testing::Message()
+                 << a.transpose() << " to " << b.transpose());
+    const VoxelCounts mirrored = model.CountVoxels(a, b);
+    const VoxelCounts walked = copy.CountVoxels(a, b);
+    EXPECT_EQ(mirrored.free, walked.free);
+    EXPECT_EQ(mirrored.occupied, walked.occupied);
+  }
+  const VoxelCounts all = model.CountVoxels({-9, -9, -9}, {9, 9, 9});
+  EXPECT_GT(all.free, 1000);
+  EXPECT_GT(all.occupied, 1000);
+}
+
 // Issue 21: a height band beyond the octree's 2^16 keys a side crashed every
 // command that projected geb079 (OctoMap's box iterator is undefined there).
 // Queries are clipped to the key range: nothing lies outside it.
