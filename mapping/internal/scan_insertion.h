@@ -7,9 +7,12 @@
 // free is dropped at once (OctoMap's early abort, without a search from the
 // root), the rest are de-duplicated by a stamp instead of two hash sets, and
 // a voxel's state before and after its update is read from the mirror
-// instead of a hash map of changed keys and a search per change.
-// Each key is updated once per scan, so the order of the updates does not
-// change the tree (tests/mapping/scan_insertion_test.cc holds it to OctoMap's
+// instead of a hash map of changed keys and a search per change. Each leaf is
+// updated lazily, and the inner nodes above the scan's leaves are pruned or
+// updated once, bottom up, after the last: OctoMap's eager updateNode does
+// that once per leaf below them. Each key is updated once per scan, so the
+// order of the updates does not change the tree
+// (tests/mapping/scan_insertion_test.cc holds it, node for node, to OctoMap's
 // own insertion). Internal to mapping/.
 #pragma once
 
