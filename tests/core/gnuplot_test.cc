@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,27 @@ TEST(RenderGnuplots, RendersEachPlotAsRenderGnuplotDoes) {
   for (const auto& entry : fs::directory_iterator(dir)) {
     EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos)
         << entry.path() << " left behind";
+  }
+  fs::remove_all(dir);
+}
+
+// A plot that cannot be written throws, once every other has finished: the
+// others' PNGs are whole.
+TEST(RenderGnuplots, ThrowsWhatAPlotThrowsAfterTheOthersFinish) {
+  const fs::path dir = volohm::testing::FreshTempPath("gnuplot", "throws");
+  fs::create_directories(dir);
+  fs::create_directories(dir /
+                         "blocked.gp");  // a directory where a script goes
+  const std::vector<GnuplotPlot> plots = {
+      {"first", "plot x with lines notitle"},
+      {"blocked", "plot x with lines notitle"},
+      {"last", "plot x*x with lines notitle"},
+  };
+  EXPECT_THROW(RenderGnuplots(dir.string(), plots), std::runtime_error);
+  if (GnuplotAvailable()) {
+    for (const char* name : {"first.png", "last.png"}) {
+      EXPECT_GT(fs::file_size(dir / name), 0u) << name;
+    }
   }
   fs::remove_all(dir);
 }
