@@ -127,8 +127,9 @@ struct FlightResult {
 
 // Throws InputError, naming the scenario, when its start or goal cube is not
 // free on the truth, or no route of cubes leads from one to the other before
-// the events: a run that could not succeed, refused before anything runs
-// (navigate, compare and tune; RequireFeasible's counterpart).
+// the events (or after them, unless the scenario says expect_recovery: false):
+// a run that could not succeed, refused before anything runs (navigate,
+// compare and tune; RequireFeasible's counterpart).
 void RequireFlyable(const FlightScenario& scenario);
 // Why RequireFlyable refuses the scenario of `before` (`after`: a fork of it
 // with the events applied), or nothing. The dry run prints it.
