@@ -115,7 +115,6 @@ inline constexpr int kMaxSampleEntropyWindow = 1 << 20;
 // deviation instead of a sort. It equals SampleEntropy of the window bit for
 // bit; a window whose tolerance admits more than exact matches is handed to
 // SampleEntropy itself.
-
 class SlidingSampleEntropy {
  public:
   SlidingSampleEntropy(int window, const SampleEntropyOptions& options);

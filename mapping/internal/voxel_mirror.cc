@@ -43,28 +43,28 @@ void VoxelMirror::Count(const octomap::OcTreeKey& lo,
                         const octomap::OcTreeKey& hi, float occupied_from,
                         long& free, long& occupied) const {
   constexpr unsigned kSideXY = 1u << kBitsXY, kSideZ = 1u << kBitsZ;
+  const auto key = [](unsigned x, unsigned y, unsigned z) {
+    return octomap::OcTreeKey(static_cast<uint16_t>(x),
+                              static_cast<uint16_t>(y),
+                              static_cast<uint16_t>(z));
+  };
   for (unsigned bz = lo[2] >> kBitsZ; bz <= (hi[2] >> kBitsZ); ++bz) {
     for (unsigned by = lo[1] >> kBitsXY; by <= (hi[1] >> kBitsXY); ++by) {
       for (unsigned bx = lo[0] >> kBitsXY; bx <= (hi[0] >> kBitsXY); ++bx) {
-        const auto found = bricks_.find(uint64_t{bx} | uint64_t{by} << 16 |
-                                        uint64_t{bz} << 32);
+        // The box's voxels in this brick: [x0, x1] x [y0, y1] x [z0, z1].
+        const unsigned x0 = std::max<unsigned>(lo[0], bx * kSideXY);
+        const unsigned y0 = std::max<unsigned>(lo[1], by * kSideXY);
+        const unsigned z0 = std::max<unsigned>(lo[2], bz * kSideZ);
+        const auto found = bricks_.find(BrickId(key(x0, y0, z0)));
         if (found == bricks_.end()) continue;
         const Brick& brick = *found->second;
-        // The box's voxels in this brick.
-        const unsigned x0 = std::max<unsigned>(lo[0], bx * kSideXY);
-        const unsigned x1 =
-            std::min<unsigned>(hi[0], bx * kSideXY + kSideXY - 1);
-        const unsigned y0 = std::max<unsigned>(lo[1], by * kSideXY);
-        const unsigned y1 =
-            std::min<unsigned>(hi[1], by * kSideXY + kSideXY - 1);
-        const unsigned z0 = std::max<unsigned>(lo[2], bz * kSideZ);
-        const unsigned z1 = std::min<unsigned>(hi[2], bz * kSideZ + kSideZ - 1);
+        const unsigned x1 = std::min<unsigned>(hi[0], (bx + 1) * kSideXY - 1);
+        const unsigned y1 = std::min<unsigned>(hi[1], (by + 1) * kSideXY - 1);
+        const unsigned z1 = std::min<unsigned>(hi[2], (bz + 1) * kSideZ - 1);
         for (unsigned z = z0; z <= z1; ++z) {
           for (unsigned y = y0; y <= y1; ++y) {
             for (unsigned x = x0; x <= x1; ++x) {
-              const unsigned index = (x & (kSideXY - 1)) |
-                                     (y & (kSideXY - 1)) << kBitsXY |
-                                     (z & (kSideZ - 1)) << (2 * kBitsXY);
+              const unsigned index = IndexInBrick(key(x, y, z));
               if (!(brick.flags[index] & kKnown)) continue;
               ++(brick.log_odds[index] >= occupied_from ? occupied : free);
             }

@@ -50,14 +50,10 @@ class VoxelMirror {
   // The voxel at `key`, unknown until set; the slot lives as long as the
   // mirror.
   Slot At(const octomap::OcTreeKey& key) {
-    constexpr unsigned kMaskXY = (1u << kBitsXY) - 1;
-    constexpr unsigned kMaskZ = (1u << kBitsZ) - 1;
-    const unsigned index = (key[0] & kMaskXY) | (key[1] & kMaskXY) << kBitsXY |
-                           (key[2] & kMaskZ) << (2 * kBitsXY);
     const uint64_t id = BrickId(key);
     CacheEntry& entry = cache_[CacheIndex(id)];
     if (entry.id != id) entry = {id, Find(id)};
-    return {entry.brick, index};
+    return {entry.brick, IndexInBrick(key)};
   }
 
   // Makes the voxel known with `log_odds`.
@@ -79,6 +75,12 @@ class VoxelMirror {
              float occupied_from, long& free, long& occupied) const;
 
  private:
+  static unsigned IndexInBrick(const octomap::OcTreeKey& key) {
+    constexpr unsigned kMaskXY = (1u << kBitsXY) - 1;
+    constexpr unsigned kMaskZ = (1u << kBitsZ) - 1;
+    return (key[0] & kMaskXY) | (key[1] & kMaskXY) << kBitsXY |
+           (key[2] & kMaskZ) << (2 * kBitsXY);
+  }
   static uint64_t BrickId(const octomap::OcTreeKey& key) {
     return uint64_t{key[0]} >> kBitsXY | (uint64_t{key[1]} >> kBitsXY) << 16 |
            (uint64_t{key[2]} >> kBitsZ) << 32;
